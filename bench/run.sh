@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
-exe="$build/runner/mmcsim"
+exe="$build/mmcsim"
 [ -x "$exe" ] || { echo "bench/run.sh: $exe not built (scripts/build.sh)" >&2; exit 2; }
 cpu=$(sed -n 's/^model name[[:space:]]*: *//p' /proc/cpuinfo | head -1)
 for args in "scenarios/flight_steps.yaml" "scenarios/hover.yaml --no-sweep --no-commands"; do

@@ -1,7 +1,7 @@
 # The paper's Fig. 17 experiment (A10): the pitch angle loop's Kp_out starts at 1.4 and rises by 1
 # every 10 s, hover at 5 m; each level starts with a 1 deg pitch reference step (alternating sign)
 # that excites the loop.  A level oscillates "sustainedly" when its oscillation does not halve
-# within 5 s (run_exp_gain.c); the run goes on to Kp_out = 10.4, where the masses hit their stops
+# within 5 s (exp_gain.c); the run goes on to Kp_out = 10.4, where the masses hit their stops
 # (Fig. 18).  gain_ramp.csv: t, Kp_out, pitch, reference, mass positions x1, x3.
 kind: gain_ramp
 model: ../models/mmc_quad.xml

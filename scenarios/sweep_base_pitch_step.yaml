@@ -1,6 +1,6 @@
 # Base of the payload studies (sweep_payload_grid.yaml, sweep_payload_mc.yaml): hover at 5 m, then a
 # 10 deg pitch step at t = 1 s with the paper's cascade (Kp_in 0.7, Kp_out 1.4), held 8 s: the
-# nominal response settles (2 % band) in ~3.1 s (runner/README.md), so the window holds the rise,
+# nominal response settles (2 % band) in ~3.1 s (sim/README.md), so the window holds the rise,
 # the overshoot and the settling of every case of the study.
 kind: flight
 model: ../models/mmc_quad.xml

@@ -5,6 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
-build/runner/mmcsim run scenarios/flight_steps.yaml --out out/flight_steps
-build/runner/mmcsim report --out out/report
+build/mmcsim run scenarios/flight_steps.yaml --out out/flight_steps
+build/mmcsim report --out out/report
 echo "report: $(pwd)/out/report/index.html"

@@ -24,7 +24,7 @@ mkdir -p "$out/corpus" "$out/artifacts"
 # libcyaml and libyaml are the system's.
 clang -g -O1 -std=c11 -D_POSIX_C_SOURCE=200809L -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
   -I"$root/runner" -I"$root/params" -I"$root/util" $(pkg-config --cflags libcyaml) \
-  "$root/tests/fuzz/fuzz_scenario.c" "$root/runner/run_scenario.c" "$root/params/mmc_params.c" \
+  "$root/tests/fuzz/fuzz_scenario.c" "$root/sim/sim_scenario.c" "$root/params/mmc_params.c" \
   "$root"/util/*.c \
   $(pkg-config --libs libcyaml) -lm -o "$out/fuzz_scenario"
 cp "$root"/tests/fuzz/corpus/* "$root"/tests/fuzz/regressions/* "$out/corpus/" 2>/dev/null || true

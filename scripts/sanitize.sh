@@ -20,7 +20,7 @@ cmake --build "$build" -j"$jobs"
 # a short scenario, end to end, and the analysis
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$build/runner/mmcsim" run "$root/tests/runner/data/short_step.yaml" --out "$tmp/run" --json > "$tmp/run.json"
-"$build/runner/mmcsim" analyze --json > "$tmp/analyze.json"
+"$build/mmcsim" run "$root/tests/data/short_step.yaml" --out "$tmp/run" --json > "$tmp/run.json"
+"$build/mmcsim" analyze --json > "$tmp/analyze.json"
 grep -q '"status":[[:space:]]*"ok"' "$tmp/run.json"
 echo "sanitize: unit tests, mmcsim run (short_step) and mmcsim analyze clean under ASan + UBSan"

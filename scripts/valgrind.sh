@@ -17,11 +17,11 @@ if ! command -v valgrind > /dev/null; then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends valgrind
 fi
-if [ ! -x "$build/runner/mmcsim" ]; then
+if [ ! -x "$build/mmcsim" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
   cmake --build "$build" -j"${JOBS:-$(nproc)}" --target mmcsim
 fi
-exe="$build/runner/mmcsim"
+exe="$build/mmcsim"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 vg=(valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect,possible
@@ -41,12 +41,12 @@ check() {
     fail=1
   fi
 }
-check run 0 "$exe" run "$root/tests/runner/data/short_step.yaml" --out "$tmp/out" --json
+check run 0 "$exe" run "$root/tests/data/short_step.yaml" --out "$tmp/out" --json
 check run_bad_input 2 "$exe" run "$root/tests/bad_inputs/scenarios/typo_param_key.yaml" --out "$tmp/bad"
-check run_diverged 1 "$exe" run "$root/tests/runner/data/diverge.yaml" --out "$tmp/div"
+check run_diverged 1 "$exe" run "$root/tests/data/diverge.yaml" --out "$tmp/div"
 check analyze 0 "$exe" analyze --json
 check check_model 0 "$exe" check-model "$root/models/mmc_quad.xml"
 # two threads stepping one model each (a one-case sweep over a 0.5 s base, two values)
-check sweep 0 "$exe" sweep "$root/tests/runner/data/valgrind_sweep.yaml" --jobs 2 --out "$tmp/sweep" --quiet
+check sweep 0 "$exe" sweep "$root/tests/data/valgrind_sweep.yaml" --jobs 2 --out "$tmp/sweep" --quiet
 [ $fail -eq 0 ] && echo "valgrind: every run clean (no invalid access, no leak)"
 exit $fail

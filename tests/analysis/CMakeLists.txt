@@ -7,11 +7,3 @@ endforeach()
 add_test(NAME analysis_tf COMMAND ana_tf_test)
 add_test(NAME analysis_vehicle COMMAND ana_vehicle_test)
 add_test(NAME analysis_fit COMMAND ana_fit_test)
-
-# The command: needs the mmcsim executable (runner/) and cJSON to read its output.
-if(TARGET mmcsim)
-  add_executable(ana_cmd_test ana_cmd_test.c)
-  target_include_directories(ana_cmd_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(ana_cmd_test PRIVATE mmc_params PkgConfig::CJSON ${MATH_LIB})
-  add_test(NAME analysis_cmd COMMAND ana_cmd_test $<TARGET_FILE:mmcsim> ${CMAKE_CURRENT_BINARY_DIR}/plot_data)
-endif()

@@ -232,7 +232,7 @@ static void test_testbed(const mmc_params* p0) {
   /* static tilt per mass offset: theta / u = G / s -> 2 m g / (-k) (moment balance 2 m g u = -k theta) */
   double w = 1e-4;
   CHECK_REL(cabs(ana_tf_freq(&gtb, w)) / w, 2 * p.m * p.g / tb.k_nm_rad, 1e-6); /* O(w^2) */
-  /* z_b = 0.05 m: the body's weight joins in, k = 19.3 N m/rad (tests/runner/run_gimbal_freq_test.c) */
+  /* z_b = 0.05 m: the body's weight joins in, k = 19.3 N m/rad (tests/exp/exp_gimbal_freq_test.c) */
   p.z_b = 0.05;
   ana_testbed_from_params(&p, ANA_GIMBAL_RING_I_KGM2, &tb);
   CHECK_REL(tb.k_nm_rad, p.M * p.g * (4 * p.m * p.z_m / p.M + p.z_b) + k_servo, 1e-12);

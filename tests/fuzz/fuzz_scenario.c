@@ -1,5 +1,5 @@
 /* Fuzz target for the scenario loader (issue 7): libFuzzer feeds arbitrary bytes
- * as a scenario file to run_scenario_load.  Besides the sanitizers' findings
+ * as a scenario file to sim_scenario_load.  Besides the sanitizers' findings
  * (crash, leak, overflow, undefined behaviour) it checks the loader's contract:
  *   - it returns 0 or -1, nothing else;
  *   - on -1 the message is a non-empty line starting with the file's path;
@@ -18,7 +18,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "run_scenario.h"
+#include "sim_scenario.h"
 
 static void contract_failed(const char* what, const char* err) {
   fprintf(stderr, "fuzz_scenario: contract violated: %s (%s)\n", what, err);
@@ -28,7 +28,7 @@ static void contract_failed(const char* what, const char* err) {
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static char path[64];
-  static run_scenario sc; /* large: not on the stack */
+  static sim_scenario sc; /* large: not on the stack */
   if (!path[0]) snprintf(path, sizeof path, "/tmp/mmc_fuzz_%ld.yaml", (long)getpid());
   FILE* f = fopen(path, "wb");
   if (!f) return 0;
@@ -38,7 +38,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   fclose(f);
   char err[1024] = "";
-  int rc = run_scenario_load(path, &sc, err, sizeof err);
+  int rc = sim_scenario_load(path, &sc, err, sizeof err);
   if (rc != 0 && rc != -1) contract_failed("return code not 0 or -1", err);
   if (rc == -1) {
     if (!err[0] || strncmp(err, path, strlen(path)) != 0) contract_failed("message does not name the file", err);
@@ -47,12 +47,12 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!(sc.duration_s > 0.0 && isfinite(sc.duration_s))) contract_failed("duration_s", "loaded");
     if (!(sc.timestep_s > 0.0 && sc.timestep_s <= sc.duration_s)) contract_failed("timestep_s", "loaded");
     if (!isfinite(sc.init_height_m)) contract_failed("initial.height_m", "loaded");
-    if (sc.n_schedule < 0 || sc.n_schedule > RUN_SCHEDULE_MAX) contract_failed("n_schedule", "loaded");
+    if (sc.n_schedule < 0 || sc.n_schedule > SIM_SCHEDULE_MAX) contract_failed("n_schedule", "loaded");
     for (int i = 0; i < sc.n_schedule; i++) {
-      const run_ref_point* p = &sc.schedule[i];
+      const sim_ref_point* p = &sc.schedule[i];
       if (!(p->t_s >= 0.0 && p->t_s <= sc.duration_s)) contract_failed("schedule t_s range", "loaded");
       if (i > 0 && !(p->t_s > sc.schedule[i - 1].t_s)) contract_failed("schedule order", "loaded");
-      for (int a = 0; a < RUN_AXIS_COUNT; a++)
+      for (int a = 0; a < SIM_AXIS_COUNT; a++)
         if (!isfinite(p->ref[a])) contract_failed("schedule reference", "loaded");
     }
     for (int i = 0; i < mmc_param_count(); i++)

@@ -8,7 +8,7 @@
  *     through or onto a regular file refused with ENOTDIR;
  *   - mmc_fs_first_missing / mmc_fs_remove_tree: the top of what creating a
  *     path adds, and its removal (nothing else touched).
- * (The stop request, once here too, is tested by tests/runner/run_stop_test.c.) */
+ * (The stop request, once here too, is tested by tests/sim/sim_stop_test.c.) */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>

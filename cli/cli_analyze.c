@@ -1,0 +1,515 @@
+/* mmcsim analyze: the paper's linear analysis (MODEL.md sections 3, 4, 6) for the
+ * parameter set of a model, as a paper-vs-ours table, JSON, or plot data. */
+#include <cjson/cJSON.h>
+#include <complex.h>
+#include <math.h>
+#include <mujoco/mujoco.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "ana_report.h"
+#include "ana_vehicle.h"
+#include "mmc_params.h"
+#include "cli.h"
+
+#ifndef MMC_SOURCE_DIR
+#define MMC_SOURCE_DIR "."
+#endif
+
+static void usage(FILE* f) {
+  fprintf(f,
+          "usage: mmcsim analyze [--model FILE] [--set NAME=VALUE]... [--gimbal] [--json] [--plot-data DIR]\n"
+          "\n"
+          "The paper's linear analysis for the model's parameters (its <custom><numeric> values):\n"
+          "G_mm (38) and its ZOH (39), PT1 variant, G_r (48), margins and crossovers, critical\n"
+          "gains of the rate loop, of (61) and of the exact sampled-data cascade, step metrics,\n"
+          "design studies A3-A8.  Default output: a table, the paper's value beside ours.\n"
+          "\n"
+          "  --model FILE      MJCF model to take the parameters from\n"
+          "                    (default %s/models/mmc_quad.xml, else models/ beside the executable)\n"
+          "  --set NAME=VALUE  override a canonical parameter (see 'mmcsim params'); repeatable\n"
+          "  --gimbal          the testbed model G_gb (47) (mu = 0) in place of G_mm (38)\n"
+          "  --json            one JSON object on stdout (gain margin null when infinite)\n"
+          "  --plot-data DIR   CSV data of Figs. 4, 5, 7, 8, 9, 10-12, 13, 14 into DIR\n",
+          MMC_SOURCE_DIR);
+}
+
+/* The default model: the source tree's (the build tree's binary knows it), else
+ * next to the executable (../models, ../../models, ../share/mmcsim/models). */
+static const char* default_model(char* buf, size_t bufsz) {
+  const char* src = MMC_SOURCE_DIR "/models/mmc_quad.xml";
+  FILE* f = fopen(src, "r");
+  if (f) {
+    fclose(f);
+    return src;
+  }
+  char exe[1024];
+  ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+  if (n > 0) {
+    exe[n] = '\0';
+    char* slash = strrchr(exe, '/');
+    if (slash) *slash = '\0';
+    const char* rel[] = {"/../models/mmc_quad.xml", "/../../models/mmc_quad.xml",
+                         "/../share/mmcsim/models/mmc_quad.xml"};
+    for (size_t i = 0; i < sizeof(rel) / sizeof(rel[0]); i++) {
+      snprintf(buf, bufsz, "%s%s", exe, rel[i]);
+      f = fopen(buf, "r");
+      if (f) {
+        fclose(f);
+        return buf;
+      }
+    }
+  }
+  return src; /* the error message then names the source-tree path */
+}
+
+/* TODO(integrator): switch to mmc_params_from_model (plugin/mmc_plugin.h) once the
+ * plugin library is linked into mmcsim; this reader does the same job with the
+ * same rule (every canonical name, one scalar numeric each). */
+static int params_from_file(const char* path, mmc_params* p, char* err, size_t errsz) {
+  char lerr[1024] = "";
+  mjModel* m = mj_loadXML(path, NULL, lerr, sizeof(lerr));
+  if (!m) {
+    for (char* c = lerr; *c; c++) /* [issue 7] MuJoCo's message spans lines: one line */
+      if (*c == '\n') *c = (c[1] == '\0') ? '\0' : ' ';
+    snprintf(err, errsz, "cannot load model %s: %s", path, lerr);
+    return -1;
+  }
+  const mmc_param_info* t = mmc_param_table();
+  int bad = 0;
+  size_t used = (size_t)snprintf(err, errsz, "model %s lacks a scalar <custom><numeric> for:", path);
+  for (int i = 0; i < mmc_param_count(); i++) {
+    int id = mj_name2id(m, mjOBJ_NUMERIC, t[i].name);
+    if (id < 0 || m->numeric_size[id] != 1) {
+      if (used < errsz) used += (size_t)snprintf(err + used, errsz - used, " %s", t[i].name);
+      bad++;
+      continue;
+    }
+    mmc_param_set(p, i, m->numeric_data[m->numeric_adr[id]]);
+  }
+  mj_deleteModel(m);
+  return bad ? -1 : 0;
+}
+
+/* ---------------- JSON ---------------- */
+
+static void jnum(cJSON* o, const char* k, double v) {
+  if (isfinite(v))
+    cJSON_AddNumberToObject(o, k, v);
+  else
+    cJSON_AddNullToObject(o, k);
+}
+
+static cJSON* jpoly(const ana_poly* p) {
+  cJSON* a = cJSON_CreateArray();
+  for (int i = 0; i < p->n; i++) cJSON_AddItemToArray(a, cJSON_CreateNumber(p->c[i]));
+  return a;
+}
+
+static cJSON* jtf(const ana_tf* g) {
+  cJSON* o = cJSON_CreateObject();
+  cJSON_AddItemToObject(o, "num", jpoly(&g->num));
+  cJSON_AddItemToObject(o, "den", jpoly(&g->den));
+  if (g->T_s > 0) cJSON_AddNumberToObject(o, "T_s", g->T_s);
+  return o;
+}
+
+static cJSON* jtriple(double mmc, double pt1, double rotor) {
+  cJSON* o = cJSON_CreateObject();
+  jnum(o, "mmc", mmc);
+  jnum(o, "mmc_pt1", pt1);
+  jnum(o, "rotor", rotor);
+  return o;
+}
+
+static cJSON* jstep(const ana_step_info* s) {
+  cJSON* o = cJSON_CreateObject();
+  jnum(o, "rise_s", s->rise_s);
+  jnum(o, "overshoot_pct", s->overshoot_pct);
+  jnum(o, "settling_s", s->settling_s);
+  jnum(o, "undershoot", s->undershoot);
+  return o;
+}
+
+/* The paper's published values (MODEL.md section 6). */
+static const double k_paper_39_num[3] = {-0.03377, 0.06832, -0.03379};
+static const double k_paper_39_den[4] = {1.0, -2.724, 2.473, -0.749};
+static const double k_paper_61_num[3] = {-0.0002364, 0.0004782, -0.0002365};
+static const double k_paper_61_den[5] = {1.0, -3.748, 5.268, -3.293, 0.7727};
+#define PAPER_CROSSOVER_MMC 2.68
+#define PAPER_CROSSOVER_ROTOR 0.12
+#define PAPER_MAX_ANG_ACC 0.93
+#define PAPER_OPT_ARM 0.84
+#define PAPER_OMEGA_MM_MIN 12.0
+#define PAPER_OUTER_CRIT 8.2
+#define PAPER_OUTER_CRIT_SIM 7.5
+#define PAPER_RISE_SIM 1.0
+
+static cJSON* jarr(const double* v, int n) {
+  cJSON* a = cJSON_CreateArray();
+  for (int i = 0; i < n; i++) cJSON_AddItemToArray(a, cJSON_CreateNumber(v[i]));
+  return a;
+}
+
+/* The testbed's plant with its gravity stiffness (ana_g_testbed): what (47) drops, for --gimbal. */
+typedef struct {
+  ana_testbed tb;
+  ana_tf g;              /* G_tb, continuous */
+  double gc_rad_s;       /* its crossover |G_tb| = 1 */
+  double ratio_1_rad_s;  /* |G_tb| / |G_gb (47)| at 1 rad/s */
+} testbed_plant;
+
+static int testbed_compute(const ana_results* r, testbed_plant* t) {
+  ana_margins m;
+  ana_testbed_from_params(&r->p, ANA_GIMBAL_RING_I_KGM2, &t->tb);
+  if (ana_g_testbed(&r->p, &t->tb, &t->g) || ana_margins_compute(&t->g, &m)) return -1;
+  t->gc_rad_s = m.gc_rad_s;
+  t->ratio_1_rad_s = cabs(ana_tf_freq(&t->g, 1.0)) / cabs(ana_tf_freq(&r->plant_c, 1.0));
+  return 0;
+}
+
+static cJSON* build_json(const ana_results* r) {
+  cJSON* o = cJSON_CreateObject();
+  cJSON* pj = cJSON_AddObjectToObject(o, "params");
+  for (int i = 0; i < mmc_param_count(); i++) jnum(pj, mmc_param_table()[i].name, mmc_param_get(&r->p, i));
+  cJSON_AddBoolToObject(o, "gimbal", r->gimbal);
+  cJSON* pl = cJSON_AddObjectToObject(o, "plant");
+  cJSON_AddStringToObject(pl, "model", r->gimbal ? "G_gb (47)" : "G_mm (38)");
+  cJSON_AddItemToObject(pl, "continuous", jtf(&r->plant_c));
+  cJSON_AddItemToObject(pl, "zoh", jtf(&r->plant_d));
+  testbed_plant tp;
+  if (r->gimbal && testbed_compute(r, &tp) == 0) {
+    cJSON* pt = cJSON_AddObjectToObject(o, "plant_testbed");
+    cJSON_AddStringToObject(pt, "model", "G_tb: (47) with the testbed's gravity stiffness (analysis/ana_vehicle.h)");
+    cJSON* c = jtf(&tp.g);
+    cJSON_AddItemToObject(pt, "num", cJSON_DetachItemFromObject(c, "num"));
+    cJSON_AddItemToObject(pt, "den", cJSON_DetachItemFromObject(c, "den"));
+    cJSON_Delete(c);
+    jnum(pt, "stiffness_nm_rad", tp.tb.k_nm_rad);
+    jnum(pt, "inertia_kgm2", tp.tb.I_p_kgm2);
+    jnum(pt, "mass_height_m", tp.tb.z_arm_m);
+    jnum(pt, "crossover_rad_s", tp.gc_rad_s);
+    jnum(pt, "mag_ratio_to_47_at_1_rad_s", tp.ratio_1_rad_s);
+  }
+  cJSON_AddItemToObject(o, "crossover_rad_s", jtriple(r->m_mmc.gc_rad_s, r->m_pt1.gc_rad_s, r->m_rotor.gc_rad_s));
+  cJSON_AddItemToObject(o, "phase_margin_deg", jtriple(r->m_mmc.pm_deg, r->m_pt1.pm_deg, r->m_rotor.pm_deg));
+  cJSON_AddItemToObject(o, "gain_margin", jtriple(r->m_mmc.gm, r->m_pt1.gm, r->m_rotor.gm));
+  cJSON_AddItemToObject(o, "gain_margin_db", jtriple(r->m_mmc.gm_db, r->m_pt1.gm_db, r->m_rotor.gm_db));
+  cJSON_AddItemToObject(o, "phase_crossover_rad_s",
+                        jtriple(r->m_mmc.pc_rad_s, r->m_pt1.pc_rad_s, r->m_rotor.pc_rad_s));
+  cJSON* c = cJSON_AddObjectToObject(o, "continuous");
+  cJSON_AddItemToObject(c, "crossover_rad_s", jtriple(r->mc_mmc.gc_rad_s, r->mc_pt1.gc_rad_s, r->mc_rotor.gc_rad_s));
+  cJSON_AddItemToObject(c, "phase_margin_deg", jtriple(r->mc_mmc.pm_deg, r->mc_pt1.pm_deg, r->mc_rotor.pm_deg));
+  cJSON_AddItemToObject(c, "gain_margin", jtriple(r->mc_mmc.gm, r->mc_pt1.gm, r->mc_rotor.gm));
+  cJSON_AddItemToObject(c, "gain_margin_db", jtriple(r->mc_mmc.gm_db, r->mc_pt1.gm_db, r->mc_rotor.gm_db));
+  cJSON_AddItemToObject(c, "phase_crossover_rad_s",
+                        jtriple(r->mc_mmc.pc_rad_s, r->mc_pt1.pc_rad_s, r->mc_rotor.pc_rad_s));
+  jnum(o, "inner_critical_gain", r->inner_critical_gain);
+  cJSON_AddItemToObject(o, "outer_plant", jtf(&r->outer));
+  jnum(o, "outer_critical_gain", r->outer_critical_gain);
+  jnum(o, "outer_critical_gain_exact", r->outer_critical_gain_exact);
+  cJSON_AddItemToObject(o, "cascade_step", jstep(&r->cascade_step));
+  cJSON_AddItemToObject(o, "cascade_step_exact", jstep(&r->cascade_step_exact));
+  jnum(o, "I_b_yy_kgm2", r->I_b_yy);
+  jnum(o, "max_ang_acc_rad_s2", r->max_ang_acc_rad_s2);
+  jnum(o, "optimal_arm_length_m", r->optimal_arm_length_m);
+  jnum(o, "omega_mm_min_rad_s", r->omega_mm_min_rad_s);
+  jnum(o, "omega_mm_min_zm0_rad_s", r->omega_mm_min_zm0_rad_s);
+  jnum(o, "servo_peak_torque_nm", r->servo.peak_torque_nm);
+  jnum(o, "servo_peak_speed_rad_s", r->servo.peak_speed_rad_s);
+  cJSON_AddBoolToObject(o, "servo_inside_curve", r->servo.inside);
+  cJSON* a7 = cJSON_AddArrayToObject(o, "rate_loop_critical_gain_vs_z_m");
+  for (int i = 0; i < ANA_A7_NZ; i++) {
+    cJSON* e = cJSON_CreateObject();
+    jnum(e, "z_m", r->a7_z_m[i]);
+    jnum(e, "critical_gain", r->a7_critical_gain[i]);
+    jnum(e, "critical_gain_continuous", r->a7_critical_gain_continuous[i]);
+    cJSON_AddItemToArray(a7, e);
+  }
+  cJSON* a6 = cJSON_AddArrayToObject(o, "sensitivity_peak_vs_z_m");
+  for (int i = 0; i < ANA_A6_NZ; i++) {
+    cJSON* e = cJSON_CreateObject();
+    jnum(e, "z_m", r->a6_z_m[i]);
+    jnum(e, "peak_rad_s", r->a6_peak_rad_s[i]);
+    cJSON_AddItemToArray(a6, e);
+  }
+  cJSON* a8 = cJSON_AddArrayToObject(o, "rate_steps");
+  for (int i = 0; i < ANA_A8_NZ; i++) {
+    cJSON* e = jstep(&r->a8_step[i]);
+    jnum(e, "z_m", r->a8_z_m[i]);
+    jnum(e, "Kp", ANA_A8_KP);
+    jnum(e, "critical_gain", r->a8_critical_gain[i]);
+    cJSON_AddItemToArray(a8, e);
+  }
+  cJSON* pp = cJSON_AddObjectToObject(o, "paper");
+  cJSON* p39 = cJSON_AddObjectToObject(pp, "plant_zoh");
+  cJSON_AddItemToObject(p39, "num", jarr(k_paper_39_num, 3));
+  cJSON_AddItemToObject(p39, "den", jarr(k_paper_39_den, 4));
+  cJSON* p61 = cJSON_AddObjectToObject(pp, "outer_plant");
+  cJSON_AddItemToObject(p61, "num", jarr(k_paper_61_num, 3));
+  cJSON_AddItemToObject(p61, "den", jarr(k_paper_61_den, 5));
+  cJSON* pc = cJSON_AddObjectToObject(pp, "crossover_rad_s");
+  jnum(pc, "mmc", PAPER_CROSSOVER_MMC);
+  jnum(pc, "rotor", PAPER_CROSSOVER_ROTOR);
+  jnum(pp, "max_ang_acc_rad_s2", PAPER_MAX_ANG_ACC);
+  jnum(pp, "optimal_arm_length_m", PAPER_OPT_ARM);
+  jnum(pp, "omega_mm_min_rad_s", PAPER_OMEGA_MM_MIN);
+  jnum(pp, "outer_critical_gain", PAPER_OUTER_CRIT);
+  jnum(pp, "outer_critical_gain_simulation", PAPER_OUTER_CRIT_SIM);
+  jnum(pp, "cascade_rise_s_simulation", PAPER_RISE_SIM);
+  cJSON_AddStringToObject(pp, "gain_margin_mmc_pt1_continuous", "infinite");
+  return o;
+}
+
+/* ---------------- table ---------------- */
+
+static int g_differs; /* rows differing by more than 1 % (counted for the footer) */
+
+static void fmt(char* b, size_t n, double v) {
+  if (isnan(v))
+    snprintf(b, n, "-");
+  else if (isinf(v))
+    snprintf(b, n, v > 0 ? "inf" : "-inf");
+  else
+    snprintf(b, n, "%.5g", v);
+}
+
+static void row(const char* what, double paper, double ours, const char* note) {
+  char a[32], b[32], d[32] = "";
+  fmt(a, sizeof a, paper);
+  fmt(b, sizeof b, ours);
+  const char* flag = "";
+  if (isfinite(paper) && isfinite(ours) && paper != 0.0) {
+    double rel = (ours - paper) / fabs(paper);
+    snprintf(d, sizeof d, "%+.2f%%", 100.0 * rel);
+    if (fabs(rel) > 0.01) {
+      flag = "  DIFFERS by more than 1%";
+      g_differs++;
+    }
+  } else if (isinf(paper) && isinf(ours)) {
+    snprintf(d, sizeof d, "same");
+  } else if (!isnan(paper) && !isnan(ours)) {
+    snprintf(d, sizeof d, "n/a");
+  }
+  printf("  %-44s %11s %11s %9s%s\n", what, a, b, d, flag);
+  if (note && *note) printf("  %-44s   %s\n", "", note);
+}
+
+static void print_table(const ana_results* r, int changed) {
+  const mmc_params* p = &r->p;
+  char buf[160];
+  printf("mmcsim analyze: the paper's linear analysis (Haus, Orsag, Bogdan 2017), %s\n",
+         r->gimbal ? "gimbal testbed G_gb (47)" : "free flight G_mm (38)");
+  if (changed)
+    printf("NOTE: parameters were changed (--set/--gimbal); the paper column is for Table 1 in free flight.\n");
+  printf("  %-44s %11s %11s %9s\n", "quantity", "paper", "ours", "rel.diff");
+  printf("A1  ZOH of the rate plant at T_s = %g s, (39)\n", p->T_s);
+  const char* cn[3] = {"num z^2", "num z^1", "num z^0"};
+  for (int i = 0; i < 3; i++) {
+    snprintf(buf, sizeof buf, "(39) %s", cn[i]);
+    row(buf, k_paper_39_num[i], i < r->plant_d.num.n ? r->plant_d.num.c[r->plant_d.num.n - 3 + i] : NAN, NULL);
+  }
+  for (int i = 1; i < 4; i++) {
+    snprintf(buf, sizeof buf, "(39) den z^%d", 3 - i);
+    row(buf, k_paper_39_den[i], r->plant_d.den.n == 4 ? r->plant_d.den.c[i] : NAN, NULL);
+  }
+  printf("A2  open loops with unit gain: crossover, margins\n");
+  row("crossover MMC (38), continuous [rad/s]", PAPER_CROSSOVER_MMC, r->mc_mmc.gc_rad_s,
+      "reason not found: (38) with Table 1 crosses where |G| = 1 near 2 m g / I_yy = 3.02 rad/s");
+  row("crossover MMC, ZOH loop [rad/s]", NAN, r->m_mmc.gc_rad_s, NULL);
+  row("crossover MMC with PT1 servo, continuous", NAN, r->mc_pt1.gc_rad_s, "paper: similar to PT2S");
+  row("crossover MMC with PT1 servo, ZOH loop", NAN, r->m_pt1.gc_rad_s, NULL);
+  row("crossover rotor (48), continuous [rad/s]", PAPER_CROSSOVER_ROTOR, r->mc_rotor.gc_rad_s,
+      "not found for sure: (48) with Table 1 is an integrator of 0.1095 1/s; a second factor 1/nu would give 0.119 (a guess)");
+  row("crossover rotor (48), ZOH loop [rad/s]", NAN, r->m_rotor.gc_rad_s, NULL);
+  row("phase margin MMC, continuous [deg]", NAN, r->mc_mmc.pm_deg, NULL);
+  row("phase margin MMC, ZOH [deg]", NAN, r->m_mmc.pm_deg, NULL);
+  row("phase margin MMC PT1, continuous [deg]", NAN, r->mc_pt1.pm_deg, "paper: PT2S has the lower one");
+  row("phase margin MMC PT1, ZOH [deg]", NAN, r->m_pt1.pm_deg, NULL);
+  row("phase margin rotor, continuous [deg]", NAN, r->mc_rotor.pm_deg, NULL);
+  row("gain margin MMC, continuous [abs]", NAN, r->mc_mmc.gm, "paper: finite for PT2S");
+  row("gain margin MMC, ZOH [abs]", NAN, r->m_mmc.gm, NULL);
+  row("gain margin MMC PT1, continuous [abs]", INFINITY, r->mc_pt1.gm,
+      "the phase tends to -180 deg only as w -> inf");
+  row("gain margin MMC PT1, ZOH [abs]", NAN, r->m_pt1.gm, "finite once sampled: phase -180 at pi/T_s");
+  row("gain margin rotor, continuous [abs]", NAN, r->mc_rotor.gm, NULL);
+  row("gain margin rotor, ZOH [abs]", NAN, r->m_rotor.gm, NULL);
+  testbed_plant tp;
+  if (r->gimbal && testbed_compute(r, &tp) == 0) {
+    printf("A2t the testbed's plant with its gravity stiffness, G_tb = s (2 m g - 2 m (z_m + z_b) s^2) / "
+           "((I_p s^2 - k) PT2S)\n");
+    row("stiffness k [N m/rad]", NAN, tp.tb.k_nm_rad, "g (4 m z_m + M z_b) + 2 m g^2 / omega_mm^2; (47) has k = 0");
+    row("inertia about the point I_p [kg m^2]", NAN, tp.tb.I_p_kgm2, NULL);
+    row("crossover G_tb, continuous [rad/s]", NAN, tp.gc_rad_s, NULL);
+    row("crossover G_gb (47), continuous [rad/s]", NAN, r->mc_mmc.gc_rad_s, NULL);
+    row("|G_tb| / |G_gb| at 1 rad/s", NAN, tp.ratio_1_rad_s, "the simulated testbed follows G_tb (tests/exp/exp_gimbal_freq_test.c)");
+  }
+  printf("A3  maximum angular acceleration (our stated metric, analysis/README.md)\n");
+  row("I_b,yy = nu I_yy [kg m^2]", NAN, r->I_b_yy, NULL);
+  snprintf(buf, sizeof buf, "check: I_yy minus point masses at mid-arm gives %.4g (nu = %.4g)", r->I_b_yy_points,
+           r->I_b_yy_points / p->I_yy);
+  row("I_b,yy from point masses [kg m^2]", NAN, r->I_b_yy_points, buf);
+  row("max angular acceleration at (m, L) [rad/s^2]", PAPER_MAX_ANG_ACC, r->max_ang_acc_rad_s2,
+      "the paper's (50)-(56) are not in our spec: our own metric, not the paper's");
+  row("optimal arm length for m [m]", PAPER_OPT_ARM, r->optimal_arm_length_m,
+      "ours holds the rigid body's inertia fixed in L; the paper's model evidently does not");
+  printf("A4  minimum omega_mm (I = %g, zeta = %g, GM >= %g, PM >= %g deg, continuous (38))\n", ANA_A4_I_YY,
+         ANA_A4_ZETA, ANA_A4_GM_MIN, ANA_A4_PM_MIN_DEG);
+  snprintf(buf, sizeof buf, "omega_mm_min at z_m = %g [rad/s]", p->z_m);
+  row(buf, PAPER_OMEGA_MM_MIN, r->omega_mm_min_rad_s,
+      isnan(r->omega_mm_min_rad_s) ? "never met: with z_m > 0 the gain margin peaks below 5 (Fig. 7 must have z_m = 0)"
+                                   : NULL);
+  row("omega_mm_min at z_m = 0 [rad/s]", PAPER_OMEGA_MM_MIN, r->omega_mm_min_zm0_rad_s,
+      "exact limit 5 m g / (zeta I) with z_m = 0; the paper rounds it up to 12");
+  printf("A5  servo demand of a %g m step through the PT2S (58)-(59)\n", p->dl);
+  row("peak torque m a r [N m]", NAN, r->servo.peak_torque_nm, NULL);
+  row("peak speed v / r [rad/s]", NAN, r->servo.peak_speed_rad_s, NULL);
+  snprintf(buf, sizeof buf, "paper: inside the stepper's curve; ours: %s (stall %g N m, no-load %g rad/s)",
+           r->servo.inside ? "inside" : "NOT inside", p->servo_torque_max, p->servo_speed_max);
+  row("inside the speed-torque curve [1 = yes]", 1.0, r->servo.inside, buf);
+  printf("A6  sensitivity S_z (60): |S_z| is infinite where S_z has poles on s = jw (G_mm's zeros there)\n");
+  for (int i = 0; i < ANA_A6_NZ; i++) {
+    snprintf(buf, sizeof buf, "|S_z| peak at z_m = %+g [rad/s]", r->a6_z_m[i]);
+    row(buf, NAN, r->a6_peak_rad_s[i], r->a6_z_m[i] > 0 ? "no peak: |S_z| rises monotonically to 1" : NULL);
+  }
+  printf("A7  critical gain of the rate loop vs z_m, ZOH and continuous (paper: finite in every case;\n"
+         "    for z_m < 0 only because of the discretisation)\n");
+  for (int i = 0; i < ANA_A7_NZ; i++) {
+    char note[96];
+    snprintf(buf, sizeof buf, "critical Kp_in at z_m = %+g (ZOH)", r->a7_z_m[i]);
+    snprintf(note, sizeof note, "without sampling: %.5g", r->a7_critical_gain_continuous[i]);
+    row(buf, NAN, r->a7_critical_gain[i], note);
+  }
+  printf("A8  rate-loop steps with Kp = %g (paper: -0.2 stable, +0.2 at the stability boundary)\n", ANA_A8_KP);
+  for (int i = 0; i < ANA_A8_NZ; i++) {
+    snprintf(buf, sizeof buf, "critical Kp_in at z_m = %+g", r->a8_z_m[i]);
+    char note[160];
+    snprintf(note, sizeof note, "Kp %g is %s; overshoot %.3g %%, undershoot %.3g, settling %.3g s",
+             ANA_A8_KP, ANA_A8_KP < r->a8_critical_gain[i] ? "stable" : "UNSTABLE", r->a8_step[i].overshoot_pct,
+             r->a8_step[i].undershoot, r->a8_step[i].settling_s);
+    row(buf, NAN, r->a8_critical_gain[i], note);
+  }
+  printf("A9  outer plant (61) = Kp_in G/(1 + Kp_in G) * T_s/(z - 1), Kp_in = %g\n", p->Kp_in);
+  for (int i = 0; i < 3; i++) {
+    snprintf(buf, sizeof buf, "(61) num z^%d", 2 - i);
+    row(buf, k_paper_61_num[i], r->outer.num.n == 3 ? r->outer.num.c[i] : NAN, NULL);
+  }
+  for (int i = 1; i < 5; i++) {
+    snprintf(buf, sizeof buf, "(61) den z^%d", 4 - i);
+    row(buf, k_paper_61_den[i], r->outer.den.n == 5 ? r->outer.den.c[i] : NAN, NULL);
+  }
+  printf("A10 critical gains\n");
+  row("inner (rate) loop critical Kp_in", NAN, r->inner_critical_gain, NULL);
+  row("outer critical Kp_out, (61) convention", PAPER_OUTER_CRIT, r->outer_critical_gain,
+      "the paper reads 8.2 off its root-locus plot; ours is the exact root of (61)");
+  row("outer critical Kp_out, exact sampled cascade", PAPER_OUTER_CRIT_SIM, r->outer_critical_gain_exact,
+      "paper: ~7.5 in a nonlinear simulation (gain ramp +1 per 10 s, masses saturating): not a linear quantity");
+  printf("A11 angle step, cascade Kp_out = %g, Kp_in = %g\n", p->Kp_out, p->Kp_in);
+  row("rise time 10-90 %, (61) loop [s]", PAPER_RISE_SIM, r->cascade_step.rise_s,
+      "paper: ~1 s read off the nonlinear simulation (Figs. 15, 16)");
+  row("rise time 10-90 %, exact cascade [s]", PAPER_RISE_SIM, r->cascade_step_exact.rise_s, NULL);
+  row("overshoot, (61) loop [%]", NAN, r->cascade_step.overshoot_pct, NULL);
+  row("settling time (2 %), (61) loop [s]", NAN, r->cascade_step.settling_s, NULL);
+  row("wrong-way undershoot, (61) loop [fraction]", NAN, r->cascade_step.undershoot, "paper: small wrong-way start");
+  row("wrong-way undershoot, exact cascade [fraction]", NAN, r->cascade_step_exact.undershoot, NULL);
+  printf("%d quantities differ from the paper's printed value by more than 1%% (see the notes).\n", g_differs);
+}
+
+int cli_cmd_analyze(int argc, char** argv) {
+  char model_buf[1024];
+  const char* model = NULL;
+  const char* plot_dir = NULL;
+  int json = 0, gimbal = 0, nset = 0;
+  const char* sets[256];
+  for (int i = 1; i < argc; i++) {
+    const char* a = argv[i];
+    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+      usage(stdout);
+      return CLI_EXIT_OK;
+    } else if (!strcmp(a, "--json")) {
+      json = 1;
+    } else if (!strcmp(a, "--gimbal")) {
+      gimbal = 1;
+    } else if (!strcmp(a, "--set") || !strcmp(a, "--model") || !strcmp(a, "--plot-data")) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, "mmcsim analyze: %s needs a value\n", a);
+        return CLI_EXIT_USAGE;
+      }
+      const char* v = argv[++i];
+      if (!strcmp(a, "--set")) {
+        if (nset == (int)(sizeof(sets) / sizeof(sets[0]))) {
+          fprintf(stderr, "mmcsim analyze: too many --set\n");
+          return CLI_EXIT_USAGE;
+        }
+        sets[nset++] = v;
+      } else if (!strcmp(a, "--model")) {
+        if (model) { /* [issue 7] conflicting options */
+          fprintf(stderr, "mmcsim analyze: --model given twice ('%s' and '%s')\n", model, v);
+          return CLI_EXIT_USAGE;
+        }
+        model = v;
+      } else {
+        if (plot_dir) { /* [issue 7] */
+          fprintf(stderr, "mmcsim analyze: --plot-data given twice ('%s' and '%s')\n", plot_dir, v);
+          return CLI_EXIT_USAGE;
+        }
+        plot_dir = v;
+      }
+    } else if (!strncmp(a, "--set=", 6)) {
+      if (nset == (int)(sizeof(sets) / sizeof(sets[0]))) { /* [issue 7] was dropped silently */
+        fprintf(stderr, "mmcsim analyze: too many --set\n");
+        return CLI_EXIT_USAGE;
+      }
+      sets[nset++] = a + 6;
+    } else {
+      fprintf(stderr, "mmcsim analyze: unknown option '%s'\n", a);
+      usage(stderr);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (!model) model = default_model(model_buf, sizeof(model_buf));
+  char err[4096];
+  mmc_params p;
+  memset(&p, 0, sizeof(p));
+  if (params_from_file(model, &p, err, sizeof err)) {
+    fprintf(stderr, "mmcsim analyze: %s\n", err);
+    return CLI_EXIT_USAGE;
+  }
+  for (int i = 0; i < nset; i++) {
+    if (mmc_params_set_assignment(&p, sets[i], err, sizeof err)) {
+      fprintf(stderr, "mmcsim analyze: %s\n", err);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (mmc_params_validate(&p, err, sizeof err)) {
+    fprintf(stderr, "mmcsim analyze: %s\n", err);
+    return CLI_EXIT_USAGE;
+  }
+  ana_results r;
+  if (ana_results_compute(&p, gimbal, &r, err, sizeof err)) {
+    fprintf(stderr, "mmcsim analyze: %s\n", err);
+    return CLI_EXIT_FAIL;
+  }
+  if (plot_dir && ana_plot_data_write(&r, plot_dir, err, sizeof err)) {
+    fprintf(stderr, "mmcsim analyze: %s\n", err);
+    return CLI_EXIT_FAIL;
+  }
+  if (json) {
+    cJSON* o = build_json(&r);
+    char* s = cJSON_Print(o);
+    if (!s) {
+      cJSON_Delete(o);
+      fprintf(stderr, "mmcsim analyze: JSON output failed\n");
+      return CLI_EXIT_FAIL;
+    }
+    puts(s);
+    free(s);
+    cJSON_Delete(o);
+  } else {
+    print_table(&r, nset > 0 || gimbal);
+  }
+  return CLI_EXIT_OK;
+}

@@ -1,0 +1,82 @@
+/* mmcsim: simulator and design toolkit for moving-mass-controlled multirotors. */
+#include <mujoco/mujoco.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "mmc_params.h"
+#include "cli.h"
+
+static void usage(FILE* f) {
+  fprintf(f,
+          "usage: mmcsim COMMAND [options]\n"
+          "\n"
+          "Simulator and design toolkit, built on MuJoCo, for multirotors whose roll and pitch\n"
+          "are controlled by moving masses (the MORUS vehicle of Haus, Orsag, Bogdan, 2017).\n"
+          "\n"
+          "commands:\n"
+          "  run SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--json]\n"
+          "                      simulate a scenario headless; CSV log (DIR/log.csv, default\n"
+          "                      out/<scenario name>) and a summary per reference step\n"
+          "  analyze             the paper's linear analysis (transfer functions, margins, gains)\n"
+          "  bench [SCENARIO]    speed of the full pipeline against bare mj_step (steps/s, ratio,\n"
+          "                      real-time factor; default scenarios/flight_steps.yaml)\n"
+          "  sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] | --merge SHARD.csv...\n"
+          "                      parameter sweep / Monte Carlo in threads: one CSV row per case\n"
+          "  params              list the canonical parameters, units and allowed ranges\n"
+          "  check-model MODEL.xml [--set NAME=VALUE]... [--json]\n"
+          "                      what the plugin needs, mass properties vs Table 1, usable mass\n"
+          "                      travel against the hub, stops, engines, gimbal frame (libccd)\n"
+          "  report [--out DIR] [--quick]\n"
+          "                      run the experiments, draw the paper's figures (gnuplot), write\n"
+          "                      DIR/index.html with tables, figures and rendered frames\n"
+          "\n"
+          "'mmcsim COMMAND --help' explains each command.\n");
+}
+
+int cli_cmd_params(int argc, char** argv) {
+  (void)argv;
+  if (argc > 1) {
+    fprintf(stderr, "usage: mmcsim params\n");
+    return CLI_EXIT_USAGE;
+  }
+  const mmc_param_info* t = mmc_param_table();
+  char range[64];
+  printf("%-18s %-18s %-22s %s\n", "name", "unit", "allowed", "meaning");
+  for (int i = 0; i < mmc_param_count(); i++) {
+    printf("%-18s %-18s %-22s %s\n", t[i].name, t[i].unit, mmc_param_range_str(i, range, sizeof(range)),
+           t[i].desc);
+  }
+  return CLI_EXIT_OK;
+}
+
+/* [issue 7] MuJoCo's default warning handler also appends to MUJOCO_LOG.TXT in the
+ * current directory: a file nobody asked for.  Warnings go to stderr only; the
+ * runs see them anyway through d->warning and stop with a message. */
+static void warning_to_stderr(const char* msg) { fprintf(stderr, "mmcsim: MuJoCo warning: %s\n", msg); }
+
+int main(int argc, char** argv) {
+  mju_user_warning = warning_to_stderr; /* [issue 7] */
+  if (argc < 2) {
+    usage(stderr);
+    return CLI_EXIT_USAGE;
+  }
+  const char* cmd = argv[1];
+  if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+    usage(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (!strcmp(cmd, "--version")) {
+    printf("mmcsim %s\n", MMC_VERSION);
+    return CLI_EXIT_OK;
+  }
+  if (!strcmp(cmd, "run")) return cli_cmd_run(argc - 1, argv + 1);
+  if (!strcmp(cmd, "analyze")) return cli_cmd_analyze(argc - 1, argv + 1);
+  if (!strcmp(cmd, "bench")) return cli_cmd_bench(argc - 1, argv + 1);
+  if (!strcmp(cmd, "sweep")) return cli_cmd_sweep(argc - 1, argv + 1);
+  if (!strcmp(cmd, "params")) return cli_cmd_params(argc - 1, argv + 1);
+  if (!strcmp(cmd, "report")) return cli_cmd_report(argc - 1, argv + 1); /* [issue 6] */
+  if (!strcmp(cmd, "check-model")) return cli_cmd_check_model(argc - 1, argv + 1); /* [issue 5] */
+  fprintf(stderr, "mmcsim: unknown command '%s'\n\n", cmd);
+  usage(stderr);
+  return CLI_EXIT_USAGE;
+}

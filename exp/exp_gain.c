@@ -1,0 +1,389 @@
+/* Critical outer gain on the nonlinear simulation (A10, Figs. 17, 18).
+ *
+ * gain_ramp (the paper's experiment): Kp_out of one axis starts at k_start and
+ * rises by k_step every period_s; at the start of each level the angle
+ * reference steps to +-ref_deg (alternating), which excites the loop.  A level
+ * shows *sustained oscillation* when the oscillation does not halve within 5 s:
+ * peak-to-peak of the angle over the last quarter of the level >= 0.5 times
+ * that over the second quarter (both after the step's rise).  The onset gain is
+ * the first such level.  Its linear counterpart: the first level at which the
+ * exact sampled-data cascade's slowest closed-loop mode decays by less than
+ * half in period_s / 2 (the windows' distance), i.e. rho^(period_s / (2 T_s)) >= 0.5
+ * (rho its spectral radius).
+ * The ramp continues to the end of duration_s, so the masses reach their stops
+ * (Fig. 18); the CSV gain_ramp.csv holds t, Kp_out, angle, reference, masses.
+ *
+ * critical_gain (accurate): fixed-gain runs of window_s with a reference step of
+ * ref_deg at t = 0, classified by the envelope: peak-to-peak of the angle over
+ * the last third / over the middle third (the well-damped modes are gone by
+ * then) < 1: stable.  A small step keeps the masses far from their stops, so
+ * the loop stays linear and growth shows as growth.  Bisection on Kp_out in
+ * [k_lo, k_hi] until (hi - lo) / lo < rel_tol.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ana_report.h"
+#include "ana_vehicle.h"
+#include "mmc_fs.h"
+#include "exp.h"
+
+static const double k_deg = 57.29577951308232;
+
+typedef struct gain_ctx {
+  int axis;
+  int ramp;
+  double k_fixed;          /* critical_gain: the trial's gain */
+  const exp_gain_cfg* g;
+  double dl;
+  /* per-tick record (allocated before the run) */
+  long cap;
+  float* angle_deg;
+  float* ref_deg;
+  float* gain;
+  float* mass_a;           /* the axis' first mass (x1 or y2) */
+  float* mass_b;           /* the second (x3 or y4) */
+} gain_ctx;
+
+static double level_gain(const exp_gain_cfg* g, double t_s, int* level) {
+  int l = (int)floor(t_s / g->period_s + 1e-9);
+  if (level) *level = l;
+  return g->k_start + l * g->k_step;
+}
+
+static void gain_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* in) {
+  gain_ctx* c = vctx;
+  (void)k;
+  double K, ref;
+  if (c->ramp) {
+    int l;
+    K = level_gain(c->g, t_s, &l);
+    ref = (l % 2 ? -1.0 : 1.0) * c->g->ref_deg;
+  } else {
+    K = c->k_fixed;
+    ref = c->g->ref_deg;
+  }
+  s->ctl.att[c->axis].outer.cfg.Kp = K;
+  in->ref_euler_rad[c->axis] = ref / k_deg;
+  in->u_att_add[0] = in->u_att_add[1] = 0.0;
+}
+
+static void gain_post(void* vctx, const sim* s, long k, double t_s, const mmc_state* st,
+                      const ctl_flight_output* out) {
+  gain_ctx* c = vctx;
+  (void)out;
+  if (k >= c->cap) return;
+  c->angle_deg[k] = (float)(st->euler_rad[c->axis] * k_deg);
+  c->gain[k] = (float)s->ctl.att[c->axis].outer.cfg.Kp;
+  c->ref_deg[k] = (float)(c->ramp ? ((int)floor(t_s / c->g->period_s + 1e-9) % 2 ? -1.0 : 1.0) * c->g->ref_deg
+                                   : c->g->ref_deg);
+  int a = c->axis == SIM_AXIS_ROLL ? 1 : 0;
+  c->mass_a[k] = (float)st->mass_pos_m[a];
+  c->mass_b[k] = (float)st->mass_pos_m[a + 2];
+}
+
+static int ctx_alloc(gain_ctx* c, long n) {
+  c->cap = n;
+  c->angle_deg = calloc((size_t)n, sizeof(float));
+  c->ref_deg = calloc((size_t)n, sizeof(float));
+  c->gain = calloc((size_t)n, sizeof(float));
+  c->mass_a = calloc((size_t)n, sizeof(float));
+  c->mass_b = calloc((size_t)n, sizeof(float));
+  return (c->angle_deg && c->ref_deg && c->gain && c->mass_a && c->mass_b) ? 0 : -1;
+}
+
+static void ctx_free(gain_ctx* c) {
+  free(c->angle_deg);
+  free(c->ref_deg);
+  free(c->gain);
+  free(c->mass_a);
+  free(c->mass_b);
+}
+
+/* Peak-to-peak of x over ticks [a, b). */
+static double p2p(const float* x, long a, long b) {
+  if (b <= a) return 0.0;
+  double lo = x[a], hi = x[a];
+  for (long i = a; i < b; i++) {
+    if (x[i] < lo) lo = x[i];
+    if (x[i] > hi) hi = x[i];
+  }
+  return hi - lo;
+}
+
+/* Linear prediction of the ramp onset (see the header comment). */
+static double predicted_onset(const mmc_params* p, const exp_gain_cfg* g, int axis, int n_levels) {
+  mmc_params q = *p;
+  if (axis == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
+  ana_tf gc;
+  if (ana_g_mm(&q, 0, &gc) != 0) return NAN;
+  double n_q = 0.5 * g->period_s / p->T_s; /* the two windows' starts are half a level apart */
+  for (int l = 0; l < n_levels; l++) {
+    double K = g->k_start + l * g->k_step;
+    ana_ss cl;
+    if (ana_cascade_exact(&gc, p->T_s, p->Kp_in, K, &cl) != 0) return NAN;
+    double rho = ana_spectral_radius(cl.n, (const double(*)[ANA_SS_CAP])cl.A);
+    if (pow(rho, n_q) >= 0.5) return K;
+  }
+  return NAN;
+}
+
+static int analytical(const mmc_params* p, int axis, exp_gain_result* r, char* err, size_t errsz) {
+  mmc_params q = *p;
+  if (axis == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
+  ana_results* a = malloc(sizeof *a);
+  if (!a) {
+    snprintf(err, errsz, "out of memory");
+    return -1;
+  }
+  int rc = ana_results_compute(&q, 0, a, err, errsz);
+  if (rc == 0) {
+    r->analytical_exact = a->outer_critical_gain_exact;
+    r->analytical_paper_conv = a->outer_critical_gain;
+  }
+  free(a);
+  r->paper_root_locus = 8.2; /* A10 */
+  r->paper_sim = 7.5;
+  return rc;
+}
+
+/* One fixed-gain trial: 1 stable, 0 unstable, -1 error. */
+static int trial(sim* s, const exp_gain_cfg* g, int axis, double K, double* ratio, char* err, size_t errsz) {
+  gain_ctx c = {.axis = axis, .ramp = 0, .k_fixed = K, .g = g, .dl = s->p.dl};
+  long n = (long)floor(g->window_s / s->p.T_s + 1e-9);
+  if (ctx_alloc(&c, n + 1) != 0) {
+    ctx_free(&c);
+    snprintf(err, errsz, "out of memory");
+    return -1;
+  }
+  exp_hook hook = {.ctx = &c, .pre = gain_pre, .post = gain_post};
+  s->exp_hook = &hook;
+  s->n_ticks = n;
+  sim_result res;
+  int rc = sim_run(s, NULL, &res, err, errsz);
+  s->exp_hook = NULL;
+  if (rc != 0) {
+    ctx_free(&c);
+    return -1;
+  }
+  int stable;
+  if (res.diverged) {
+    stable = 0;
+    *ratio = INFINITY;
+  } else {
+    long t1 = n / 3, t2 = 2 * n / 3;
+    double a_mid = p2p(c.angle_deg, t1, t2), a_end = p2p(c.angle_deg, t2, n + 1);
+    *ratio = a_mid > 0 ? a_end / a_mid : 0.0;
+    stable = *ratio < 1.0;
+  }
+  sim_result_free(&res);
+  ctx_free(&c);
+  return stable;
+}
+
+int exp_gain(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir,
+                 exp_gain_result* r, char* err, size_t errsz) {
+  memset(r, 0, sizeof *r);
+  const exp_gain_cfg* g = &sc->gain;
+  r->axis = g->axis;
+  r->ramp = sc->kind == SIM_KIND_GAIN_RAMP;
+  r->onset_gain = r->critical_gain = r->onset_t_s = r->predicted_onset_gain = NAN;
+  r->bracket_lo = r->bracket_hi = NAN;
+  sim s;
+  if (sim_open(&s, sc, sets, n_sets, err, errsz) != 0) return -1;
+  r->p = s.p;
+  if (analytical(&s.p, g->axis, r, err, errsz) != 0) {
+    sim_close(&s);
+    return -1;
+  }
+  /* third column: the exact sampled-data cascade around the MuJoCo linearisation */
+  r->linearised_exact = NAN;
+  {
+    exp_lin_result* lin = malloc(sizeof *lin);
+    char lerr[256];
+    if (lin && exp_linearize_sim(&s, g->axis, 1e-4, lin, lerr, sizeof lerr) == 0) {
+      double k;
+      if (ana_cascade_exact_critical_gain(&lin->g_lin, s.p.T_s, s.p.Kp_in, &k) == 0) r->linearised_exact = k;
+    }
+    free(lin);
+  }
+  int rc = 0;
+  if (r->ramp) {
+    gain_ctx c = {.axis = g->axis, .ramp = 1, .g = g, .dl = s.p.dl};
+    if (ctx_alloc(&c, s.n_ticks + 1) != 0) {
+      ctx_free(&c);
+      sim_close(&s);
+      snprintf(err, errsz, "out of memory");
+      return -1;
+    }
+    exp_hook hook = {.ctx = &c, .pre = gain_pre, .post = gain_post};
+    s.exp_hook = &hook;
+    sim_result res;
+    rc = sim_run(&s, out_dir, &res, err, errsz);
+    s.exp_hook = NULL;
+    if (rc == 0) {
+      long n = (long)res.n_rows;
+      long per = (long)floor(g->period_s / s.p.T_s + 0.5);
+      for (int l = 0; l < EXP_GAIN_LEVELS_MAX && (long)l * per + per / 2 < n; l++) { /* levels run at least half */
+        exp_gain_level* L = &r->level[r->n_levels++];
+        long a = (long)l * per;
+        long b = a + per < n ? a + per : n;
+        L->Kp_out = g->k_start + l * g->k_step;
+        L->t0_s = (double)a * s.p.T_s;
+        double a1 = p2p(c.angle_deg, a + per / 4, a + per / 2);
+        double a2 = p2p(c.angle_deg, a + 3 * per / 4, b);
+        L->amp_deg = a2;
+        L->decay = a1 > 0.01 * fabs(g->ref_deg) ? a2 / a1 : 0.0;
+        for (long i = a; i < b; i++)
+          if (fabs(c.mass_a[i]) >= s.p.dl - 1e-3 || fabs(c.mass_b[i]) >= s.p.dl - 1e-3) L->mass_at_stop = 1;
+        if (!isfinite(r->onset_gain) && b - a == per && (L->decay >= 0.5 || L->mass_at_stop)) {
+          r->onset_gain = L->Kp_out;
+          r->onset_t_s = L->t0_s;
+        }
+        if (isfinite(r->onset_gain) && L->mass_at_stop) r->onset_mass_at_stop = 1;
+      }
+      r->predicted_onset_gain = predicted_onset(&s.p, g, g->axis, r->n_levels);
+      if (out_dir) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/gain_ramp.csv", out_dir);
+        mmc_fs_file a; /* through a temporary: the CSV is whole or absent */
+        FILE* f = mmc_fs_open(&a, path, err, errsz);
+        if (!f) {
+          rc = -1;
+        } else {
+          fprintf(f, "t_s,Kp_out,angle_deg,ref_deg,mass_a_m,mass_b_m\n");
+          for (long i = 0; i < n; i++)
+            fprintf(f, "%.4f,%.4g,%.7g,%.4g,%.7g,%.7g\n", (double)i * s.p.T_s, c.gain[i], c.angle_deg[i],
+                    c.ref_deg[i], c.mass_a[i], c.mass_b[i]);
+          if (mmc_fs_commit(&a, err, errsz) != 0) rc = -1;
+        }
+      }
+      sim_result_free(&res);
+    }
+    ctx_free(&c);
+    r->rel_diff = (r->onset_gain - r->analytical_exact) / r->analytical_exact;
+  } else {
+    double lo = g->k_lo, hi = g->k_hi, ratio;
+    int st_lo = trial(&s, g, g->axis, lo, &ratio, err, errsz);
+    if (st_lo >= 0) r->trial[r->n_trials++] = (exp_gain_trial){lo, st_lo, ratio};
+    int st_hi = st_lo >= 0 ? trial(&s, g, g->axis, hi, &ratio, err, errsz) : -1;
+    if (st_hi >= 0) r->trial[r->n_trials++] = (exp_gain_trial){hi, st_hi, ratio};
+    if (st_lo < 0 || st_hi < 0) {
+      rc = -1;
+    } else if (st_lo != 1 || st_hi != 0) {
+      snprintf(err, errsz, "%s: critical_gain: [k_lo, k_hi] = [%g, %g] does not bracket the critical gain (%s at k_lo, %s at k_hi)",
+               sc->path, lo, hi, st_lo ? "stable" : "unstable", st_hi ? "stable" : "unstable");
+      rc = -1;
+    } else {
+      while ((hi - lo) / lo >= g->rel_tol && r->n_trials < EXP_GAIN_TRIALS_MAX) {
+        double mid = 0.5 * (lo + hi);
+        int st = trial(&s, g, g->axis, mid, &ratio, err, errsz);
+        if (st < 0) {
+          rc = -1;
+          break;
+        }
+        r->trial[r->n_trials++] = (exp_gain_trial){mid, st, ratio};
+        if (st) lo = mid;
+        else hi = mid;
+      }
+      r->bracket_lo = lo;
+      r->bracket_hi = hi;
+      r->critical_gain = 0.5 * (lo + hi);
+      r->rel_diff = (r->critical_gain - r->analytical_exact) / r->analytical_exact;
+    }
+  }
+  r->wall_s = 0.0;
+  sim_close(&s);
+  return rc;
+}
+
+static double rel(double a, double b) { return (a - b) / b; }
+
+void exp_gain_print(FILE* f, const exp_gain_result* r) {
+  const char* ax = r->axis == SIM_AXIS_ROLL ? "roll" : "pitch";
+  if (r->ramp) {
+    fprintf(f, "gain ramp (Fig. 17), %s axis: Kp_out per level, oscillation decay (last / second quarter), masses\n", ax);
+    fprintf(f, "  %8s %8s %10s %12s %6s\n", "t0 s", "Kp_out", "decay", "p2p deg", "stop");
+    for (int i = 0; i < r->n_levels; i++)
+      fprintf(f, "  %8.1f %8.3g %10.4g %12.4g %6s\n", r->level[i].t0_s, r->level[i].Kp_out, r->level[i].decay,
+              r->level[i].amp_deg, r->level[i].mass_at_stop ? "yes" : "");
+  } else {
+    fprintf(f, "critical gain by bisection, %s axis: trials (Kp_out, envelope ratio last / middle third)\n", ax);
+    for (int i = 0; i < r->n_trials; i++)
+      fprintf(f, "  Kp_out %9.5g  ratio %9.5g  %s\n", r->trial[i].Kp_out, r->trial[i].ratio,
+              r->trial[i].stable ? "stable" : "unstable");
+  }
+  fprintf(f, "\n  %-34s %10s %12s %12s %12s\n", "quantity", "paper", "analytical", "simulated", "sim vs ana");
+  if (r->ramp) {
+    fprintf(f, "  %-34s %10.3g %12.5g %12.5g %+12.3e\n", "ramp onset gain vs exact critical", r->paper_sim,
+            r->analytical_exact, r->onset_gain, r->rel_diff);
+    fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e\n", "ramp onset, linear prediction", "", r->predicted_onset_gain,
+            r->onset_gain, rel(r->onset_gain, r->predicted_onset_gain));
+    fprintf(f, "  masses at their stops at or after the onset: %s\n", r->onset_mass_at_stop ? "yes" : "no");
+  } else {
+    fprintf(f, "  %-34s %10.3g %12.5g %12.5g %+12.3e\n", "critical gain, exact sampled", r->paper_root_locus,
+            r->analytical_exact, r->critical_gain, r->rel_diff);
+    fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   (exact cascade on the MuJoCo linearisation)\n",
+            "critical gain, linearised", "", r->linearised_exact, r->critical_gain,
+            rel(r->critical_gain, r->linearised_exact));
+  }
+  fprintf(f, "  %-34s %10.3g %12.5g %12s %+12.3e\n", "critical gain, (61) convention", r->paper_root_locus,
+          r->analytical_paper_conv, "", rel(r->analytical_paper_conv, r->analytical_exact));
+  fprintf(f, "  (last column of the (61) row: (61) vs exact.  Paper 8.2 vs our (61) value: %+.2f %%%s)\n",
+          100.0 * rel(r->paper_root_locus, r->analytical_paper_conv),
+          fabs(rel(r->paper_root_locus, r->analytical_paper_conv)) > 0.01 ? ", DIFFERS: read off a root-locus plot" : "");
+  if (r->ramp)
+    fprintf(f, "  (paper's ramp ~7.5 vs our onset: %+.2f %%; its onset criterion is not stated, ours: decay >= 0.5 in 5 s)\n",
+            100.0 * rel(r->paper_sim, r->onset_gain));
+}
+
+static void add_num(cJSON* o, const char* k, double v) {
+  if (isfinite(v)) cJSON_AddNumberToObject(o, k, v);
+  else cJSON_AddNullToObject(o, k);
+}
+
+cJSON* exp_gain_json(const exp_gain_result* r) {
+  cJSON* o = cJSON_CreateObject();
+  if (!o) return NULL;
+  cJSON_AddStringToObject(o, "kind", r->ramp ? "gain_ramp" : "critical_gain");
+  cJSON_AddStringToObject(o, "axis", r->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
+  if (r->ramp) {
+    add_num(o, "onset_gain", r->onset_gain);
+    add_num(o, "onset_t_s", r->onset_t_s);
+    add_num(o, "predicted_onset_gain", r->predicted_onset_gain);
+    cJSON_AddBoolToObject(o, "masses_at_stops", r->onset_mass_at_stop);
+    cJSON* lv = cJSON_AddArrayToObject(o, "levels");
+    for (int i = 0; lv && i < r->n_levels; i++) {
+      cJSON* q = cJSON_CreateObject();
+      if (!q) break;
+      add_num(q, "Kp_out", r->level[i].Kp_out);
+      add_num(q, "t0_s", r->level[i].t0_s);
+      add_num(q, "decay", r->level[i].decay);
+      add_num(q, "p2p_deg", r->level[i].amp_deg);
+      cJSON_AddBoolToObject(q, "mass_at_stop", r->level[i].mass_at_stop);
+      cJSON_AddItemToArray(lv, q);
+    }
+  } else {
+    add_num(o, "critical_gain", r->critical_gain);
+    add_num(o, "bracket_lo", r->bracket_lo);
+    add_num(o, "bracket_hi", r->bracket_hi);
+    cJSON* tr = cJSON_AddArrayToObject(o, "trials");
+    for (int i = 0; tr && i < r->n_trials; i++) {
+      cJSON* q = cJSON_CreateObject();
+      if (!q) break;
+      add_num(q, "Kp_out", r->trial[i].Kp_out);
+      add_num(q, "ratio", r->trial[i].ratio);
+      cJSON_AddBoolToObject(q, "stable", r->trial[i].stable);
+      cJSON_AddItemToArray(tr, q);
+    }
+  }
+  add_num(o, "analytical_critical_gain", r->analytical_exact);
+  add_num(o, "linearised_critical_gain", r->linearised_exact);
+  add_num(o, "paper_convention_critical_gain", r->analytical_paper_conv);
+  add_num(o, "paper_root_locus_gain", r->paper_root_locus);
+  add_num(o, "paper_simulated_gain", r->paper_sim);
+  add_num(o, "rel_diff", r->rel_diff);
+  add_num(o, "rel_diff_paper_convention", rel(r->analytical_paper_conv, r->analytical_exact));
+  return o;
+}

@@ -1,0 +1,223 @@
+/* Rate-loop steps over z_m (A8, Fig. 13) on the nonlinear simulation.
+ *
+ * The angle loop is opened (Kp_out = 0) and the rate loop runs with the P gain
+ * Kp_rate (1.5, designed for z_m = 0): u = Kp_rate (r - omega), the step r
+ * entering as u_add = Kp_rate r.  One run per z_m (--set z_m=...), duration_s
+ * long.  The rate step is small (default 1 deg/s) so that the attitude, which
+ * integrates the rate with no angle loop, stays within a few degrees.
+ * The same metrics are computed on the analytical discrete step response of
+ * the rate loop Kp gd / (1 + Kp gd), gd the ZOH of (38) at the same z_m:
+ * wrong-way start (undershoot, fraction of the final value r), overshoot, and
+ * the oscillation envelope growth (peak-to-peak of the rate over the last third
+ * / middle third: < 1 decaying, ~1 at the stability edge, > 1 growing).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ana_vehicle.h"
+#include "mmc_fs.h"
+#include "exp.h"
+
+static const double k_deg = 57.29577951308232;
+
+typedef struct rate_ctx {
+  int axis;
+  double Kp, r_rad_s;
+  long cap;
+  double* y;   /* rate per tick */
+} rate_ctx;
+
+static void rate_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* in) {
+  rate_ctx* c = vctx;
+  (void)k;
+  (void)t_s;
+  s->ctl.att[c->axis].outer.cfg.Kp = 0.0;
+  s->ctl.att[c->axis].cfg.Kp_in = c->Kp;
+  in->ref_euler_rad[c->axis] = 0.0;
+  in->u_att_add[0] = in->u_att_add[1] = 0.0;
+  in->u_att_add[c->axis] = c->Kp * c->r_rad_s;
+}
+
+static void rate_post(void* vctx, const sim* s, long k, double t_s, const mmc_state* st,
+                      const ctl_flight_output* out) {
+  rate_ctx* c = vctx;
+  (void)s;
+  (void)t_s;
+  (void)out;
+  if (k < c->cap) c->y[k] = st->rate_b_rad_s[c->axis];
+}
+
+/* Metrics of a unit-normalised response y[0..n-1] (final value 1). */
+static void metrics(const double* y, long n, double* under, double* over_pct, double* growth) {
+  double mn = 0.0, mx = 0.0;
+  for (long i = 0; i < n; i++) {
+    if (y[i] < mn) mn = y[i];
+    if (y[i] > mx) mx = y[i];
+  }
+  *under = mn < 0.0 ? -mn : 0.0;
+  *over_pct = 100.0 * (mx - 1.0 > 0 ? mx - 1.0 : 0.0);
+  long a = n / 3, b = 2 * n / 3;
+  double lo1 = y[a], hi1 = y[a], lo2 = y[b], hi2 = y[b];
+  for (long i = a; i < b; i++) {
+    if (y[i] < lo1) lo1 = y[i];
+    if (y[i] > hi1) hi1 = y[i];
+  }
+  for (long i = b; i < n; i++) {
+    if (y[i] < lo2) lo2 = y[i];
+    if (y[i] > hi2) hi2 = y[i];
+  }
+  *growth = (hi1 - lo1) > 1e-12 ? (hi2 - lo2) / (hi1 - lo1) : 0.0;
+}
+
+int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir,
+                 exp_rate_result* r, char* err, size_t errsz) {
+  memset(r, 0, sizeof *r);
+  const exp_rate_cfg* rc = &sc->rate;
+  enum { k_sets_max = 70 };
+  if (n_sets > k_sets_max - 1) {
+    snprintf(err, errsz, "too many --set");
+    return -1;
+  }
+  const char* all[k_sets_max];
+  for (int i = 0; i < n_sets; i++) all[i] = sets[i];
+  char zset[64];
+  all[n_sets] = zset;
+  FILE* csv = NULL;
+  mmc_fs_file csv_file; /* rate_steps.csv through a temporary: whole or absent */
+  double* yana = NULL;
+  rate_ctx c = {.axis = rc->axis, .Kp = rc->Kp_rate, .r_rad_s = rc->rate_deg_s / k_deg};
+  int ret = 0;
+  for (int j = 0; j < rc->n_z && ret == 0; j++) {
+    snprintf(zset, sizeof zset, "z_m=%.17g", rc->z_m[j]);
+    sim s;
+    if (sim_open(&s, sc, all, n_sets + 1, err, errsz) != 0) {
+      ret = -1;
+      break;
+    }
+    if (j == 0) r->p = s.p;
+    long n = s.n_ticks + 1;
+    if (!c.y) {
+      c.cap = n;
+      c.y = calloc((size_t)n, sizeof(double));
+      yana = calloc((size_t)n, sizeof(double));
+      if (!c.y || !yana) {
+        snprintf(err, errsz, "out of memory");
+        sim_close(&s);
+        ret = -1;
+        break;
+      }
+    }
+    exp_hook hook = {.ctx = &c, .pre = rate_pre, .post = rate_post};
+    s.exp_hook = &hook;
+    sim_result res;
+    if (sim_run(&s, NULL, &res, err, errsz) != 0) {
+      sim_close(&s);
+      ret = -1;
+      break;
+    }
+    exp_rate_case* k = &r->c[r->n++];
+    k->z_m = rc->z_m[j];
+    k->diverged = res.diverged;
+    long got = (long)res.n_rows < n ? (long)res.n_rows : n;
+    sim_result_free(&res);
+    for (long i = 0; i < got; i++) c.y[i] /= c.r_rad_s;
+    metrics(c.y, got, &k->undershoot_sim, &k->overshoot_sim_pct, &k->growth_sim);
+    /* analytical: ZOH of (38) at this z_m, rate loop closed with Kp */
+    mmc_params q = s.p;
+    if (rc->axis == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
+    ana_tf gcnt, gd, L, cl;
+    ana_tf one;
+    double onec = 1.0;
+    ana_tf_set(&one, 1, &onec, 1, &onec, q.T_s);
+    if (ana_g_mm(&q, 0, &gcnt) || ana_tf_c2d_zoh(&gcnt, q.T_s, &gd) || ana_tf_scale(&gd, rc->Kp_rate, &L) ||
+        ana_tf_feedback(&L, &one, &cl) || ana_step_response(&cl, (int)n, yana) ||
+        ana_critical_gain(&gd, &k->critical_gain_ana)) {
+      snprintf(err, errsz, "analysis of the rate loop failed at z_m = %g", k->z_m);
+      sim_close(&s);
+      ret = -1;
+      break;
+    }
+    metrics(yana, n, &k->undershoot_ana, &k->overshoot_ana_pct, &k->growth_ana);
+    /* third column: the same loop around the MuJoCo linearisation at this z_m */
+    k->growth_lin = k->undershoot_lin = k->critical_gain_lin = NAN;
+    {
+      exp_lin_result* lin = malloc(sizeof *lin);
+      char lerr[256];
+      ana_tf gdl, Ll, cll;
+      if (lin && exp_linearize_sim(&s, rc->axis, 1e-4, lin, lerr, sizeof lerr) == 0 &&
+          ana_tf_c2d_zoh(&lin->g_lin, q.T_s, &gdl) == 0 && ana_tf_scale(&gdl, rc->Kp_rate, &Ll) == 0 &&
+          ana_tf_feedback(&Ll, &one, &cll) == 0 && ana_step_response(&cll, (int)n, yana) == 0 &&
+          ana_critical_gain(&gdl, &k->critical_gain_lin) == 0) {
+        double over;
+        metrics(yana, n, &k->undershoot_lin, &over, &k->growth_lin);
+      }
+      free(lin);
+    }
+    if (out_dir) {
+      if (!csv) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/rate_steps.csv", out_dir);
+        csv = mmc_fs_open(&csv_file, path, err, errsz);
+        if (!csv) {
+          sim_close(&s);
+          ret = -1;
+          break;
+        }
+        fprintf(csv, "z_m,t_s,rate_sim_norm,rate_ana_norm\n");
+      }
+      for (long i = 0; i < got; i++)
+        fprintf(csv, "%g,%.4f,%.9g,%.9g\n", k->z_m, (double)i * q.T_s, c.y[i], yana[i]);
+    }
+    sim_close(&s);
+  }
+  if (csv && ret == 0) {
+    if (mmc_fs_commit(&csv_file, err, errsz) != 0) ret = -1;
+  } else if (csv) {
+    mmc_fs_abort(&csv_file); /* a failed run leaves no partial CSV */
+  }
+  free(c.y);
+  free(yana);
+  return ret;
+}
+
+void exp_rate_print(FILE* f, const exp_rate_result* r) {
+  fprintf(f, "rate-loop steps (Fig. 13): outer loop open, P on the rate; values relative to the step\n");
+  fprintf(f, "  %7s %10s %10s %10s %10s %10s %9s %9s %9s %9s %9s  %s\n", "z_m", "under sim", "under ana",
+          "under lin", "over% sim", "over% ana", "grow sim", "grow ana", "grow lin", "Kcrit ana", "Kcrit lin", "");
+  for (int i = 0; i < r->n; i++) {
+    const exp_rate_case* k = &r->c[i];
+    fprintf(f, "  %7.3g %10.4g %10.4g %10.4g %10.4g %10.4g %9.4g %9.4g %9.4g %9.4g %9.4g  %s\n", k->z_m,
+            k->undershoot_sim, k->undershoot_ana, k->undershoot_lin, k->overshoot_sim_pct, k->overshoot_ana_pct,
+            k->growth_sim, k->growth_ana, k->growth_lin, k->critical_gain_ana, k->critical_gain_lin,
+            k->diverged ? "diverged" : "");
+  }
+  fprintf(f, "  paper (Fig. 13): z_m = -0.2 stable; +0.2 oscillating at the stability edge with a wrong-way start\n"
+             "  (sim: MuJoCo; ana: ZOH of (38); lin: ZOH of the MuJoCo linearisation; grow: envelope last / middle third)\n");
+}
+
+cJSON* exp_rate_json(const exp_rate_result* r) {
+  cJSON* o = cJSON_CreateObject();
+  if (!o) return NULL;
+  cJSON_AddStringToObject(o, "kind", "rate_steps");
+  cJSON* a = cJSON_AddArrayToObject(o, "cases");
+  for (int i = 0; a && i < r->n; i++) {
+    const exp_rate_case* k = &r->c[i];
+    cJSON* q = cJSON_CreateObject();
+    if (!q) break;
+    cJSON_AddNumberToObject(q, "z_m", k->z_m);
+    cJSON_AddNumberToObject(q, "undershoot_sim", k->undershoot_sim);
+    cJSON_AddNumberToObject(q, "undershoot_analytical", k->undershoot_ana);
+    cJSON_AddNumberToObject(q, "overshoot_pct_sim", k->overshoot_sim_pct);
+    cJSON_AddNumberToObject(q, "overshoot_pct_analytical", k->overshoot_ana_pct);
+    cJSON_AddNumberToObject(q, "growth_sim", k->growth_sim);
+    cJSON_AddNumberToObject(q, "growth_analytical", k->growth_ana);
+    cJSON_AddNumberToObject(q, "critical_gain_analytical", k->critical_gain_ana);
+    if (isfinite(k->growth_lin)) cJSON_AddNumberToObject(q, "growth_linearised", k->growth_lin);
+    if (isfinite(k->undershoot_lin)) cJSON_AddNumberToObject(q, "undershoot_linearised", k->undershoot_lin);
+    if (isfinite(k->critical_gain_lin)) cJSON_AddNumberToObject(q, "critical_gain_linearised", k->critical_gain_lin);
+    cJSON_AddBoolToObject(q, "diverged", k->diverged);
+    cJSON_AddItemToArray(a, q);
+  }
+  return o;
+}

@@ -1,0 +1,326 @@
+#include "report_figs.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "mmc_fs.h"
+#include "mmc_png.h"
+
+/* Data files, relative to the report folder (cmd_report.c writes them there). */
+#define AN "data/analyze/"
+#define FLIGHT "data/flight_steps/log.csv"
+
+/* Unit circle of the z-plane, for the discrete root loci. */
+#define UNIT_CIRCLE "set object 1 circle at 0,0 size 1 fc rgb 'gray40' lw 1 dt 2 front\n"
+
+static const report_fig k_figs[] = {
+    {"fig4", "Fig. 4",
+     "Bode plots of the rate plants: MMC with the PT2S servo (38), MMC with a PT1 servo, classic rotor-speed "
+     "control (48); continuous (solid) and ZOH at T_s (dashed)",
+     "mmcsim analyze --plot-data (A2)", AN "fig4_bode.csv", 900, 700,
+     "set multiplot layout 2,1 title 'Fig. 4: Bode of omega_y / u (unit gain)'\n"
+     "set logscale x\nset format x '10^{%L}'\n"
+     "set ylabel 'magnitude [dB]'\nset key top right\n"
+     "plot f using 'w_rad_s':'mmc_db' w l lw 2 lc 1 t 'MMC, PT2S servo (38)', "
+     "f using 'w_rad_s':'mmc_pt1_db' w l lw 2 lc 2 t 'MMC, PT1 servo', "
+     "f using 'w_rad_s':'rotor_db' w l lw 2 lc 3 t 'rotor speed (48)', "
+     "f using 'w_rad_s':'mmc_zoh_db' w l dt 2 lc 1 t 'MMC, ZOH', "
+     "0 w l lc rgb 'black' dt 3 notitle\n"
+     "set xlabel 'frequency [rad/s]'\nset ylabel 'phase [deg]'\nset key bottom left\n"
+     "plot f using 'w_rad_s':'mmc_deg' w l lw 2 lc 1 t 'MMC, PT2S', "
+     "f using 'w_rad_s':'mmc_pt1_deg' w l lw 2 lc 2 t 'MMC, PT1', "
+     "f using 'w_rad_s':'rotor_deg' w l lw 2 lc 3 t 'rotor', "
+     "f using 'w_rad_s':'mmc_zoh_deg' w l dt 2 lc 1 t 'MMC, ZOH', "
+     "-180 w l lc rgb 'black' dt 3 notitle\n"
+     "unset multiplot\n"},
+    {"fig5", "Fig. 5",
+     "Maximum angular acceleration over moving mass m and arm length L (our metric, analysis/README.md), "
+     "with the chosen point (m, L) of the parameter set",
+     "mmcsim analyze --plot-data (A3)", AN "fig5_surface.csv", 800, 600,
+     "set title 'Fig. 5: maximum angular acceleration [rad/s^2]'\n"
+     "set xlabel 'arm length L [m]'\nset ylabel 'moving mass m [kg]'\nset cblabel 'max. angular acceleration [rad/s^2]'\n"
+     "set palette rgbformulae 33,13,10\nset key bottom right opaque\nset autoscale xfix\nset autoscale yfix\n"
+     "plot f using 'L_m':'m_kg':'max_ang_acc_rad_s2' with image notitle, "
+     "'+' using (L_m):(m_kg) every ::0::0 w p pt 6 ps 3 lw 3 lc rgb 'black' t sprintf('chosen: m = %g kg, L = %g m', m_kg, L_m)\n"},
+    {"fig7", "Fig. 7",
+     "Gain margin, phase margin and crossover of (38) vs the servo's natural frequency omega_mm (zeta 0.7, z_m = 0) "
+     "for several I_yy, with the limits GM 5 and PM 60 deg",
+     "mmcsim analyze --plot-data (A4)", AN "fig7_sweep.csv", 900, 900,
+     "set multiplot layout 3,1 title 'Fig. 7: margins and crossover vs omega_{mm} (z_m = 0, zeta_{mm} = 0.7)'\n"
+     "set key bottom right\nIs = '2 4 6 8 10'\n"
+     "set ylabel 'gain margin [dB]'\n"
+     "plot for [I in Is] f using 'omega_mm_rad_s':(($1 == 0 && $2 == I + 0) ? $5 : NaN) w l lw 2 "
+     "t sprintf('I = %s kg m^2', I), 20*log10(5) w l dt 2 lc rgb 'black' t 'GM = 5'\n"
+     "set ylabel 'phase margin [deg]'\n"
+     "plot for [I in Is] f using 'omega_mm_rad_s':(($1 == 0 && $2 == I + 0) ? $6 : NaN) w l lw 2 "
+     "t sprintf('I = %s kg m^2', I), 60 w l dt 2 lc rgb 'black' t 'PM = 60 deg'\n"
+     "set ylabel 'crossover [rad/s]'\nset xlabel 'omega_{mm} [rad/s]'\n"
+     "plot for [I in Is] f using 'omega_mm_rad_s':(($1 == 0 && $2 == I + 0) ? $7 : NaN) w l lw 2 "
+     "t sprintf('I = %s kg m^2', I)\n"
+     "unset multiplot\n"},
+    {"fig8", "Fig. 8", "Servo speed-torque demand of a 0.25 m mass step through the PT2S (58)-(59), inside the stepper's curve",
+     "mmcsim analyze --plot-data (A5)", AN "fig8_speed_torque.csv", 800, 600,
+     "set title 'Fig. 8: servo demand of a 0.25 m step'\n"
+     "set xlabel 'pinion speed [rad/s]'\nset ylabel 'torque [N m]'\nset key top right\n"
+     "plot f using 'speed_rad_s':'torque_nm' w l lw 2 t 'demand: torque m a r vs speed v / r', "
+     "f using 'speed_rad_s':'curve_torque_nm_at_speed' w l lw 2 dt 2 t 'stepper speed-torque curve'\n"},
+    {"fig9", "Fig. 9", "Sensitivity |S_z| (60) of G_mm to z_m, for z_m = +-0.05, +-0.1, +-0.2 m",
+     "mmcsim analyze --plot-data (A6)", AN "fig9_sensitivity.csv", 800, 600,
+     "set title 'Fig. 9: sensitivity of G_{mm} to z_m'\n"
+     "set logscale x\nset format x '10^{%L}'\nset xlabel 'frequency [rad/s]'\nset ylabel '|S_z| [dB]'\n"
+     "set key bottom right\n"
+     "plot f using 1:2 w l lw 2 t 'z_m = -0.2 m', f using 1:3 w l lw 2 t 'z_m = -0.1 m', "
+     "f using 1:4 w l lw 2 t 'z_m = -0.05 m', f using 1:5 w l lw 2 dt 2 t 'z_m = +0.05 m', "
+     "f using 1:6 w l lw 2 dt 2 t 'z_m = +0.1 m', f using 1:7 w l lw 2 dt 2 t 'z_m = +0.2 m'\n"},
+    {"fig10_12", "Figs. 10-12",
+     "Discrete root loci of the rate loop (ZOH of (38), P gain 0 to the critical region) for z_m < 0, z_m = 0, z_m > 0; "
+     "unit circle dashed",
+     "mmcsim analyze --plot-data (A7)", AN "fig10_12_root_loci.csv", 1350, 500,
+     "set multiplot layout 1,3 title 'Figs. 10-12: rate-loop root loci in the z-plane'\n"
+     "set size ratio -1\nset xrange [-1.5:1.5]\nset yrange [-1.5:1.5]\n" UNIT_CIRCLE
+     "set xlabel 'Re z'\nset ylabel 'Im z'\nset cblabel 'z_m [m]'\nset palette rgbformulae 22,13,-31\n"
+     "set title 'Fig. 10: z_m < 0'\nset cbrange [-0.2:0]\n"
+     "plot f using 5:(strcol(1) eq 'rate' && $2 < 0 ? $6 : NaN):2 w p pt 7 ps 0.3 lc palette notitle\n"
+     "set xrange [0.4:1.4]\nset yrange [-0.5:0.5]\n"
+     "set title 'Fig. 11: z_m = 0 (zoom)'\n"
+     "plot f using 5:(strcol(1) eq 'rate' && $2 == 0 ? $6 : NaN) w p pt 7 ps 0.3 lc 1 notitle\n"
+     "set title 'Fig. 12: z_m > 0 (zoom)'\n"
+     "set cbrange [0:0.2]\nplot f using 5:(strcol(1) eq 'rate' && $2 > 0 ? $6 : NaN):2 w p pt 7 ps 0.3 lc palette notitle\n"
+     "unset multiplot\n"},
+    {"fig13", "Fig. 13", "Rate-loop steps with the P gain 1.5 designed for z_m = 0, run at z_m = -0.2, 0, +0.2 m",
+     "mmcsim analyze --plot-data (A8)", AN "fig13_rate_steps.csv", 800, 600,
+     "set title 'Fig. 13: rate-loop unit steps, Kp = 1.5'\n"
+     "set xlabel 'time [s]'\nset ylabel 'omega_y / reference'\nset key bottom right\n"
+     "plot f using 1:2 w l lw 2 t 'z_m = -0.2 m', f using 1:3 w l lw 2 t 'z_m = 0', "
+     "f using 1:4 w l lw 2 t 'z_m = +0.2 m', 1 w l dt 2 lc rgb 'black' notitle\n"},
+    {"fig13_sim", "Fig. 13, simulated",
+     "Rate-loop steps (angle loop open, P gain 1.5 on the pitch rate) on the nonlinear simulation (solid) against "
+     "the ZOH of (38) (dashed), z_m = -0.2, 0, +0.2 m",
+     "a rate-steps experiment, scenarios/rate_steps_zm.yaml (issue 4)", "data/rate_steps_zm/rate_steps.csv", 900, 600,
+     "set title 'Fig. 13 on the simulation: rate-loop steps, Kp = 1.5'\n"
+     "set xlabel 'time [s]'\nset ylabel 'omega_y / reference'\nset key bottom right\nset xrange [0:5]\n"
+     "zs = '-0.2 0 0.2'\n"
+     "plot for [i=1:3] f using 't_s':(abs($1 - (word(zs, i) + 0)) < 1e-9 ? column('rate_sim_norm') : NaN) "
+     "w l lw 2 lc i t sprintf('z_m = %s m, MuJoCo', word(zs, i)), "
+     "for [i=1:3] f using 't_s':(abs($1 - (word(zs, i) + 0)) < 1e-9 ? column('rate_ana_norm') : NaN) "
+     "w l lw 1 dt 2 lc i t sprintf('z_m = %s m, ZOH of (38)', word(zs, i)), "
+     "1 w l dt 3 lc rgb 'black' notitle\n"},
+    {"fig14", "Fig. 14",
+     "Design root loci at the parameter set's z_m: inner (rate) loop, and the outer (angle) loop (61) with Kp_in",
+     "mmcsim analyze --plot-data (A9)", AN "fig14_root_loci_design.csv", 1100, 550,
+     "set multiplot layout 1,2 title sprintf('Fig. 14: design root loci (z_m = %g m), zoom on z = 1', z_m)\n"
+     "set size ratio -1\nset xrange [0.3:1.5]\nset yrange [-0.6:0.6]\n" UNIT_CIRCLE
+     "set xlabel 'Re z'\nset ylabel 'Im z'\n"
+     "set title 'inner loop: ZOH of (38), gain Kp_{in}'\n"
+     "plot f using 5:(strcol(1) eq 'inner' ? $6 : NaN) w p pt 7 ps 0.3 lc 1 notitle\n"
+     "set title sprintf('outer loop (61), Kp_{in} = %g, gain Kp_{out}', Kp_in)\n"
+     "plot f using 5:(strcol(1) eq 'outer' ? $6 : NaN) w p pt 7 ps 0.3 lc 2 notitle\n"
+     "unset multiplot\n"},
+    {"fig15", "Fig. 15",
+     "Free flight (scenarios/flight_steps.yaml): roll angle and reference, and the roll masses' positions y2, y4",
+     "mmcsim run scenarios/flight_steps.yaml", FLIGHT, 900, 600,
+     "set title sprintf('Fig. 15: roll steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
+     "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
+     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
+     "f using 't_s':'roll_deg' w l lw 2 lc 1 t 'roll', "
+     "f using 't_s':'pitch_deg' w l lw 1 lc 3 t 'pitch (other axis)', "
+     "f using 't_s':(100*column('mass4_m')) axes x1y2 w l lw 5 lc rgb '#f0c080' t 'mass y_4 (right axis)', "
+     "f using 't_s':(100*column('mass2_m')) axes x1y2 w l lw 1 lc 2 t 'mass y_2 (right axis)'\n"},
+    {"fig16", "Fig. 16",
+     "Free flight (scenarios/flight_steps.yaml): pitch angle and reference, and the pitch masses' positions x1, x3",
+     "mmcsim run scenarios/flight_steps.yaml", FLIGHT, 900, 600,
+     "set title sprintf('Fig. 16: pitch steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
+     "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
+     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
+     "f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
+     "f using 't_s':'roll_deg' w l lw 1 lc 3 t 'roll (other axis)', "
+     "f using 't_s':(100*column('mass3_m')) axes x1y2 w l lw 5 lc rgb '#f0c080' t 'mass x_3 (right axis)', "
+     "f using 't_s':(100*column('mass1_m')) axes x1y2 w l lw 1 lc 2 t 'mass x_1 (right axis)'\n"},
+    {"fig17_18", "Figs. 17-18",
+     "Gain ramp on the simulation: the outer gain Kp_out rises step by step until the angle oscillates and the "
+     "masses reach their stops; angle, reference and gain (Fig. 17), mass positions (Fig. 18)",
+     "a gain-ramp experiment, scenarios/gain_ramp.yaml (issue 4, kind gain_ramp)", "data/gain_ramp/gain_ramp.csv",
+     900, 800,
+     "set multiplot layout 2,1 title 'Figs. 17-18: outer-gain ramp on the nonlinear simulation'\n"
+     "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'Kp_{out} [1/s]'\nset ytics nomirror\nset y2tics\n"
+     "set key top left\n"
+     "plot f using 't_s':'ref_deg' w l dt 2 lc rgb 'black' t 'reference', f using 't_s':'angle_deg' w l lw 1.5 lc 1 "
+     "t 'angle', f using 't_s':'Kp_out' axes x1y2 w l lw 2 lc 7 t 'Kp_{out} (right axis)'\n"
+     "unset y2label\nunset y2tics\nset ytics mirror\nset ylabel 'mass position [m]'\n"
+     "plot f using 't_s':'mass_a_m' w l lw 1.5 lc 2 t 'mass a', f using 't_s':'mass_b_m' w l lw 1 dt 2 lc 4 "
+     "t 'mass b', dl_m w l dt 3 lc rgb 'black' t 'stops +-dl', -dl_m w l dt 3 lc rgb 'black' notitle\n"
+     "unset multiplot\n"},
+    {"fig20", "Fig. 20",
+     "Identification of I_xx (roll) and I_yy (pitch), A12: the masses held at full displacement, the vehicle "
+     "released from level on the gimbal; the measured angle of every run (points, seeded attitude noise), the "
+     "double integrator (62) fitted by Nelder-Mead (lines) and the bias model's exact linear response with the "
+     "model's own moment, pendulum stiffness and friction (dashed); below, what the fit leaves: measured minus "
+     "fit (points) and bias model minus fit (lines), the systematic part the bias model explains",
+     "the identification scenario scenarios/identify_inertia.yaml (issue 5, kind identify_inertia)",
+     "data/identify_inertia/fit.csv", 900, 1100,
+     "deg = 180 / pi\n"
+     "set multiplot layout 3,1 title 'Fig. 20: identification of the moments of inertia (62)'\n"
+     "set xlabel 'time after the release [s]'\nset ylabel 'angle [deg]'\nset key top left\n"
+     "do for [a=0:1] {\n"
+     "  set title (a == 0 ? 'roll: I_{xx}' : 'pitch: I_{yy}')\n"
+     "  plot f using (column('axis') == a ? column('t_s') : 1/0):(deg*column('theta_meas_rad')) w p pt 7 ps 0.4 "
+     "lc 1 t 'measured (every run, sign-corrected)', "
+     "for [k=1:16] f using (column('axis') == a && column('run') == k ? column('t_s') : 1/0):"
+     "(deg*column('theta_fit_rad')) w l lw 1.5 lc 2 t (k == 1 ? 'fit (62), per run' : ''), "
+     "for [k=1:2] f using (column('axis') == a && column('run') == k ? column('t_s') : 1/0):"
+     "(deg*column('theta_bias_model_rad')) w l lw 2 dt 2 lc rgb 'black' t (k == 1 ? 'bias model' : '')\n"
+     "}\n"
+     "set title 'what the fit leaves (run 1 of each axis)'\nset ylabel 'angle - fit (62) [mdeg]'\n"
+     "plot f using (column('run') == 1 && column('axis') == 0 ? column('t_s') : 1/0):"
+     "(1000*deg*(column('theta_meas_rad') - column('theta_fit_rad'))) w p pt 7 ps 0.4 lc 1 t 'roll, measured', "
+     "f using (column('run') == 1 && column('axis') == 0 ? column('t_s') : 1/0):"
+     "(1000*deg*(column('theta_bias_model_rad') - column('theta_fit_rad'))) w l lw 2 lc 1 t 'roll, bias model', "
+     "f using (column('run') == 1 && column('axis') == 1 ? column('t_s') : 1/0):"
+     "(1000*deg*(column('theta_meas_rad') - column('theta_fit_rad'))) w p pt 5 ps 0.4 lc 7 t 'pitch, measured', "
+     "f using (column('run') == 1 && column('axis') == 1 ? column('t_s') : 1/0):"
+     "(1000*deg*(column('theta_bias_model_rad') - column('theta_fit_rad'))) w l lw 2 lc 7 t 'pitch, bias model', "
+     "0 w l lc rgb 'black' dt 3 notitle\n"
+     "unset multiplot\n"},
+    {"fig21", "Fig. 21",
+     "Identification of the mass servo, A13: a step of the reference of each mass with the vehicle held; the "
+     "measured position (points), the PT2S (29) fitted by Nelder-Mead (lines) and the PT2S with the configured "
+     "omega_mm, zeta_mm (dashed)",
+     "the identification scenario scenarios/identify_servo.yaml (issue 5, kind identify_servo)",
+     "data/identify_servo/fit.csv", 900, 600,
+     "set title 'Fig. 21: identification of the mass servo, PT2S (29)'\n"
+     "set xlabel 'time after the step [s]'\nset ylabel 'mass displacement [cm]'\nset key bottom right\n"
+     "plot for [j=1:4] f using (column('mass') == j ? column('t_s') : 1/0):(100*column('x_meas_m')) every 10 "
+     "w p pt 7 ps 0.5 lc j t (j == 1 ? 'measured, masses 1-4 (colours)' : ''), "
+     "for [j=1:4] f using (column('mass') == j ? column('t_s') : 1/0):(100*column('x_fit_m')) w l lw 1.5 lc j "
+     "t (j == 1 ? 'fit (29), per mass' : ''), "
+     "f using (column('mass') == 1 ? column('t_s') : 1/0):(100*column('x_config_m')) w l lw 2 dt 2 "
+     "lc rgb 'black' t 'configured omega_{mm}, zeta_{mm}'\n"},
+    {"fig22_23", "Figs. 22-23",
+     "Gimbal testbed (scenarios/gimbal_steps.yaml): roll (Fig. 22) and pitch (Fig. 23) steps with the PI-P cascade, "
+     "rate low-pass, hinge friction, CoG offset and noisy sensors; references and mass positions",
+     "the gimbal scenario scenarios/gimbal_steps.yaml (issue 5)", "data/gimbal_steps/log.csv", 900, 900,
+     "set multiplot layout 2,1 title 'Figs. 22-23: steps on the gimbal testbed'\n"
+     "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
+     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "set title 'Fig. 22: roll'\n"
+     "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
+     "f using 't_s':'roll_deg' w l lw 1.5 lc 1 t 'roll', "
+     "f using 't_s':(100*column('mass2_m')) axes x1y2 w l lw 1 lc 2 t 'mass y_2 (right axis)'\n"
+     "set title 'Fig. 23: pitch'\n"
+     "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
+     "f using 't_s':'pitch_deg' w l lw 1.5 lc 1 t 'pitch', "
+     "f using 't_s':(100*column('mass1_m')) axes x1y2 w l lw 1 lc 2 t 'mass x_1 (right axis)'\n"
+     "unset multiplot\n"},
+    {"bode_sim", "Bode, simulated vs analytical",
+     "Frequency response of the pitch plant measured on the nonlinear simulation (sinusoids of the mass reference "
+     "in hover, DFT over whole periods) and from the MuJoCo linearisation, against the analytical (38)",
+     "a frequency-response experiment, scenarios/crossover_mmc.yaml (issue 4)",
+     "data/crossover_mmc/frequency_response.csv", 900, 700,
+     "a = '" AN "fig4_bode.csv'\n"
+     "set multiplot layout 2,1 title 'Simulated vs analytical frequency response, omega_y / u (pitch, MMC)'\n"
+     "set logscale x\nset format x '10^{%L}'\nset xrange [0.1:100]\n"
+     "set ylabel 'magnitude [dB]'\nset key top right\n"
+     "plot a using 'w_rad_s':'mmc_db' w l lw 2 lc 1 t 'analytical (38)', "
+     "f using 'w_rad_s':(20*log10(column('mag_sim'))) w p pt 7 ps 1.5 lc 2 t 'simulated (MuJoCo)', "
+     "f using 'w_rad_s':(20*log10(column('mag_lin'))) w p pt 6 ps 2.2 lw 2 lc 3 t 'linearised (mjd_transitionFD)' noenhanced, "
+     "0 w l lc rgb 'black' dt 3 notitle\n"
+     "set xlabel 'frequency [rad/s]'\nset ylabel 'phase [deg]'\nset key bottom left\n"
+     "plot a using 'w_rad_s':'mmc_deg' w l lw 2 lc 1 t 'analytical (38)', "
+     "f using 'w_rad_s':'phase_sim_deg' w p pt 7 ps 1.5 lc 2 t 'simulated'\n"
+     "unset multiplot\n"},
+};
+
+const report_fig* report_figs(int* count) {
+  *count = (int)(sizeof k_figs / sizeof k_figs[0]);
+  return k_figs;
+}
+
+int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, char* err, size_t errsz) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/gp/%s.gp", dir, f->id);
+  mmc_fs_file a; /* whole or not at all: a half-written script is never run by a later redraw */
+  FILE* o = mmc_fs_open(&a, path, err, errsz);
+  if (!o) return -1;
+  fprintf(o,
+          "# %s: %s\n# data: %s (made by: %s)\n# run from the report folder: gnuplot gp/%s.gp\n"
+          "set terminal pngcairo size %d,%d enhanced font 'DejaVu Sans,10'\n"
+          "set output 'fig/%s.png'\n"
+          "set datafile separator ','\nset datafile commentschars '#'\nset grid\n"
+          "f = '%s'\n"
+          "m_kg = %.9g\nL_m = %.9g\nz_m = %.9g\ndl_m = %.9g\nKp_in = %.9g\nKp_out = %.9g\n",
+          f->label, f->caption, f->data, f->needs, f->id, f->width_px, f->height_px, f->id, f->data, p->m, p->L,
+          p->z_m, p->dl, p->Kp_in, p->Kp_out);
+  fputs(f->script ? f->script : "", o);
+  if (mmc_fs_commit(&a, err, errsz) != 0) {
+    char why[512];
+    snprintf(why, sizeof why, "%s", err);
+    snprintf(err, errsz, "report: %s", why);
+    return -1;
+  }
+  return 0;
+}
+
+static int redirect(const char* path, int fd, int flags) {
+  int t = open(path, flags, 0644);
+  if (t < 0) return -1;
+  if (dup2(t, fd) < 0) return -1;
+  close(t);
+  return 0;
+}
+
+int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path,
+                    char* err, size_t errsz) {
+  fflush(stdout);
+  fflush(stderr);
+  pid_t pid = fork();
+  if (pid < 0) {
+    snprintf(err, errsz, "report: fork: %s", strerror(errno));
+    return -1;
+  }
+  if (pid == 0) {
+    /* the output paths are relative to the caller's directory: open them before chdir */
+    if (redirect("/dev/null", 0, O_RDONLY) != 0) _exit(127);
+    if (stdout_path && redirect(stdout_path, 1, O_WRONLY | O_CREAT | O_TRUNC) != 0) _exit(127);
+    if (stderr_path && redirect(stderr_path, 2, O_WRONLY | O_CREAT | O_TRUNC) != 0) _exit(127);
+    if (cwd && chdir(cwd) != 0) _exit(127);
+    execvp(argv[0], argv);
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      snprintf(err, errsz, "report: waitpid: %s", strerror(errno));
+      return -1;
+    }
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  snprintf(err, errsz, "report: '%s' was killed by signal %d", argv[0], WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return -1;
+}
+
+int report_have_pngcairo(void) {
+  char* argv[] = {"gnuplot", "-e", "set terminal pngcairo", NULL};
+  char err[256];
+  return report_exec(argv, NULL, "/dev/null", "/dev/null", err, sizeof err) == 0;
+}
+
+int report_png_ok(const char* path, double min_variance, double* variance) {
+  unsigned char* rgb = NULL;
+  int w = 0, h = 0;
+  char err[512];
+  if (variance) *variance = 0.0;
+  if (mmc_png_read_rgb(path, &rgb, &w, &h, err, sizeof err) != 0) return 0;
+  double v = mmc_png_luma_variance(rgb, w, h);
+  free(rgb);
+  if (variance) *variance = v;
+  return v > min_variance;
+}

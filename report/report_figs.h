@@ -1,0 +1,52 @@
+/* report_figs: the figures of `mmcsim report`, as one table.
+ *
+ * Each entry is one PNG: figure id, the paper's figure number, a one-line
+ * caption, what produces its CSV (an experiment of `mmcsim analyze --plot-data`
+ * or `mmcsim run`), the CSV's path inside the report folder, and the gnuplot
+ * script (pngcairo) that draws it.  A figure whose CSV is absent is listed in
+ * the report as "not yet available: needs <kind>", never drawn from made-up data.
+ *
+ * The scripts are written to DIR/gp/<id>.gp and run with the report folder as
+ * working directory, so `cd DIR && gnuplot gp/fig4.gp` redraws a figure.  Each
+ * script begins with a preamble that sets the terminal, the output
+ * fig/<id>.png, the CSV separator and gnuplot variables of the parameter set
+ * (m_kg, L_m, z_m, dl_m, Kp_in, Kp_out). */
+#ifndef REPORT_FIGS_H
+#define REPORT_FIGS_H
+
+#include <stddef.h>
+
+#include "mmc_params.h"
+
+typedef struct report_fig {
+  const char* id;      /* file stem: fig/<id>.png, gp/<id>.gp */
+  const char* label;   /* "Fig. 4" */
+  const char* caption; /* one line */
+  const char* needs;   /* what produces the data (shown when it is missing) */
+  const char* data;    /* CSV path relative to the report folder */
+  int width_px, height_px;
+  const char* script;  /* gnuplot commands after the preamble */
+} report_fig;
+
+/* The table (every figure the report knows, present or not). */
+const report_fig* report_figs(int* count);
+
+/* Write DIR/gp/<id>.gp for figure f with parameters p.  0 or -1 and err. */
+int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, char* err, size_t errsz);
+
+/* Run argv[0] (searched on PATH unless it contains '/') with argv, in
+ * directory cwd (NULL: unchanged), stdout to stdout_path (NULL: inherited),
+ * stderr to stderr_path (NULL: inherited), stdin from /dev/null.  The two
+ * paths are relative to the caller's directory, not to cwd.
+ * Returns the exit status (0..255), 127 if it could not be started, -1 and err
+ * on a system failure. */
+int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path,
+                    char* err, size_t errsz);
+
+/* 1 if gnuplot is on PATH and has the pngcairo terminal, else 0. */
+int report_have_pngcairo(void);
+
+/* 1 if path is a readable PNG with luminance variance > min_variance (not blank). */
+int report_png_ok(const char* path, double min_variance, double* variance);
+
+#endif

@@ -1,0 +1,68 @@
+/* run_report_html: DIR/index.html of `mmcsim report`, self-contained (relative
+ * links only; no script, style sheet or font from the network: the style is
+ * inline).
+ *
+ * Sections: how it was made (command, versions, date); the parameter table;
+ * the table of analysed quantities (paper, analytical, simulated, linearised,
+ * differences), with the full `mmcsim analyze` table beneath; every figure of
+ * report_figs with its caption, or "not yet available: needs <kind>";
+ * strips of rendered frames. */
+#ifndef REPORT_HTML_H
+#define REPORT_HTML_H
+
+#include <cjson/cJSON.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "mmc_params.h"
+#include "report_figs.h"
+
+enum { REPORT_STRIP_MAX = 12, REPORT_STRIPS_MAX = 4, REPORT_EXPS_MAX = 16 };
+
+typedef enum { REPORT_FIG_DRAWN = 1, REPORT_FIG_NO_DATA = 0, REPORT_FIG_FAILED = -1 } report_fig_status;
+
+typedef struct report_item {
+  const report_fig* fig;
+  report_fig_status status;
+  char note[512]; /* why it failed, if it did */
+} report_item;
+
+typedef struct report_strip {
+  char title[160];                  /* e.g. "flight_steps, chase camera" */
+  char dir_rel[256];                /* frames folder relative to the report */
+  char file[REPORT_STRIP_MAX][32];
+  double t_s[REPORT_STRIP_MAX]; /* simulated time of each frame */
+  int n;
+  char missing[256];                /* when n == 0: what is needed */
+  char video_rel[64];               /* its video relative to the report, "" if none */
+} report_strip;
+
+typedef struct report_doc {
+  const char* command;     /* the command line that made the report */
+  const char* version;     /* mmcsim's */
+  int mujoco_version;      /* mj_version(): 222 = 2.2.2 */
+  const char* gnuplot_version; /* `gnuplot --version` */
+  char date_utc[32];
+  int quick;
+  mmc_params params;
+  const cJSON* analyze;    /* `mmcsim analyze --json` */
+  const char* analyze_txt; /* path (absolute or cwd-relative) of the analyze table text, or NULL */
+  report_item figs[32];
+  int n_figs;
+  report_strip strips[REPORT_STRIPS_MAX];
+  int n_strips;
+  /* the experiments' `mmcsim run --json` outputs, by scenario name
+   * ("flight_steps", "crossover_mmc", "gain_ramp", "identify_inertia", ...) */
+  const char* exp_name[REPORT_EXPS_MAX];
+  const cJSON* exp_json[REPORT_EXPS_MAX];
+  const char* exp_txt[REPORT_EXPS_MAX]; /* its table (the run's stderr), a file path */
+  int n_exps;
+} report_doc;
+
+/* Write the page to `path` (temporary file renamed into place). 0, or -1 and err. */
+int report_html_write(const char* path, const report_doc* doc, char* err, size_t errsz);
+
+/* HTML-escape text into f. */
+void report_html_escape(FILE* f, const char* text);
+
+#endif

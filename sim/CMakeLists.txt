@@ -1,0 +1,17 @@
+# mmc_sim: the simulation core. A scenario file, one setup path (model numerics ->
+# params: -> overrides), the tick loop with its hook table, sensors, the log, the
+# stop request, metrics, the summary, frames, and the model checks of check-model.
+pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+add_library(mmc_sim STATIC
+  sim_scenario.c
+  sim.c
+  sim_sensors.c
+  sim_log.c
+  sim_stop.c
+  sim_metrics.c
+  sim_summary.c
+  sim_frames.c
+  sim_check_model.c)
+target_include_directories(mmc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mmc_sim PUBLIC mmc_util mmc_params mmc_plugin mmc_controllers mmc_render
+  mujoco::mujoco PkgConfig::CYAML PkgConfig::CJSON PkgConfig::CCD ${MATH_LIB})

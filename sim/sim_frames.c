@@ -1,0 +1,98 @@
+#include "sim_frames.h"
+
+#include <string.h>
+
+void sim_frames_cfg_default(sim_frames_cfg* c, const char* dir) {
+  memset(c, 0, sizeof *c);
+  c->dir = dir;
+  c->fps_hz = SIM_FRAMES_DEFAULT_FPS;
+  c->width_px = SIM_FRAMES_DEFAULT_W;
+  c->height_px = SIM_FRAMES_DEFAULT_H;
+  c->camera = "chase";
+  c->overlay = 1;
+}
+
+int sim_frames_init(sim_frames* f, const sim_frames_cfg* cfg, char* err, size_t errsz) {
+  memset(f, 0, sizeof *f);
+  f->cfg = *cfg;
+  if (!f->cfg.camera || !f->cfg.camera[0]) f->cfg.camera = "chase";
+  if (!cfg->dir || !cfg->dir[0]) {
+    snprintf(err, errsz, "frames: no output directory");
+    return -1;
+  }
+  if (cfg->width_px < MMC_RENDER_MIN_PX || cfg->width_px > MMC_RENDER_MAX_PX || cfg->height_px < MMC_RENDER_MIN_PX ||
+      cfg->height_px > MMC_RENDER_MAX_PX) {
+    snprintf(err, errsz, "frames: size %dx%d out of range (each side %d to %d pixels)", cfg->width_px,
+             cfg->height_px, MMC_RENDER_MIN_PX, MMC_RENDER_MAX_PX);
+    return -1;
+  }
+  /* mmc_frames_init checks fps and creates the directory */
+  if (mmc_frames_init(&f->fc, cfg->dir, cfg->fps_hz, 0.0, err, errsz) != 0) return -1;
+  char path[4200];
+  snprintf(path, sizeof path, "%s/frames.csv", cfg->dir);
+  char ferr[2400];
+  if (!mmc_fs_open(&f->index, path, ferr, sizeof ferr)) {
+    snprintf(err, errsz, "frames: %s", ferr);
+    return -1;
+  }
+  fprintf(f->index.f, "file,t_s,camera\n");
+  return 0;
+}
+
+int sim_frames_hook(void* ctx, sim* s, double t_s, char* err, size_t errsz) {
+  sim_frames* f = ctx;
+  (void)t_s; /* the clock reads d->time, which is t_s up to rounding */
+  if (!f->r) {
+    if (!mmc_frames_due(&f->fc, s->d->time)) return 0;
+    f->r = mmc_render_create(s->m, f->cfg.width_px, f->cfg.height_px, err, errsz);
+    if (!f->r) return -1;
+    if (mmc_render_camera_check(f->r, s->m, f->cfg.camera, err, errsz) != 0) return -1;
+    mmc_render_set_overlay(f->r, f->cfg.overlay);
+  }
+  char path[4200];
+  if (mmc_frames_due(&f->fc, s->d->time) && mmc_frames_path(&f->fc, path, sizeof path) != 0) {
+    snprintf(err, errsz, "frames: path too long in '%s'", f->cfg.dir);
+    return -1;
+  }
+  int rc = mmc_frames_step(&f->fc, f->r, s->m, s->d, f->cfg.camera, err, errsz);
+  if (rc < 0) return -1;
+  if (rc == 1) {
+    const char* base = strrchr(path, '/');
+    fprintf(f->index.f, "%s,%.6f,%s\n", base ? base + 1 : path, s->d->time, f->cfg.camera);
+    f->n_frames++;
+  }
+  return 0;
+}
+
+int sim_frames_finish(sim_frames* f, char* note, size_t notesz, char* err, size_t errsz) {
+  if (notesz) note[0] = '\0';
+  if (f->index.f) {
+    char ferr[2400];
+    if (mmc_fs_commit(&f->index, ferr, sizeof ferr) != 0) {
+      snprintf(err, errsz, "frames: %s", ferr);
+      return -1;
+    }
+  }
+  if (f->cfg.video) {
+    if (f->n_frames == 0) {
+      snprintf(note, notesz, "no frames were written, so no video");
+      return 0;
+    }
+    int fps = (int)(f->cfg.fps_hz + 0.5);
+    if (fps < 1) fps = 1;
+    int rc = mmc_video_encode(f->cfg.dir, fps, f->cfg.video, err, errsz);
+    if (rc == MMC_VIDEO_NO_FFMPEG) {
+      snprintf(note, notesz, "%s", err);
+      err[0] = '\0';
+      return 0;
+    }
+    if (rc != MMC_VIDEO_OK) return -1;
+  }
+  return 0;
+}
+
+void sim_frames_free(sim_frames* f) {
+  mmc_fs_abort(&f->index); /* nothing after finish; else the unfinished index goes */
+  mmc_render_free(f->r);
+  f->r = NULL;
+}

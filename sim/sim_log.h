@@ -1,0 +1,106 @@
+/* sim_log: the simulation log, one row per controller tick.
+ *
+ * One list (SIM_LOG_FIELDS) generates the row struct, the CSV header, the row
+ * writer and the column help text, so they cannot drift.  The log is written to
+ * DIR/.log.csv.tmp and renamed to DIR/log.csv when closed; the last line is a
+ * comment "# status: ok" or "# status: diverged ..." (an early stop keeps every
+ * row written so far).
+ *
+ * X(name, unit, meaning).  Angles in degrees for reading; the simulation's own
+ * state is in radians.  Masses: x1, y2, x3, y4 are the slide displacements of
+ * masses 1..4 from mid-arm (body frame), rotors 1..4 as in MODEL.md section 1.
+ */
+#ifndef SIM_LOG_H
+#define SIM_LOG_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "mmc_fs.h"
+
+#define SIM_LOG_FIELDS(X)                                                         \
+  X(t_s, "s", "time")                                                             \
+  X(roll_deg, "deg", "roll phi (ZYX Euler)")                                      \
+  X(pitch_deg, "deg", "pitch theta")                                              \
+  X(yaw_deg, "deg", "yaw psi")                                                    \
+  X(p_deg_s, "deg/s", "body roll rate")                                           \
+  X(q_deg_s, "deg/s", "body pitch rate")                                          \
+  X(r_deg_s, "deg/s", "body yaw rate")                                            \
+  X(roll_ref_deg, "deg", "roll reference")                                        \
+  X(pitch_ref_deg, "deg", "pitch reference")                                      \
+  X(yaw_ref_deg, "deg", "yaw reference")                                          \
+  X(height_ref_m, "m", "height reference")                                        \
+  X(p_ref_deg_s, "deg/s", "roll rate reference (angle loop output)")              \
+  X(q_ref_deg_s, "deg/s", "pitch rate reference")                                 \
+  X(pos_x_m, "m", "vehicle origin position, world x")                             \
+  X(pos_y_m, "m", "vehicle origin position, world y")                             \
+  X(pos_z_m, "m", "vehicle origin position, world z (height)")                    \
+  X(vel_z_m_s, "m/s", "climb rate, world z")                                      \
+  X(mass1_m, "m", "mass 1 displacement x1 (arm +x)")                              \
+  X(mass2_m, "m", "mass 2 displacement y2 (arm +y)")                              \
+  X(mass3_m, "m", "mass 3 displacement x3 (arm -x)")                              \
+  X(mass4_m, "m", "mass 4 displacement y4 (arm -y)")                              \
+  X(mass1_ref_m, "m", "mass 1 position reference")                                \
+  X(mass2_ref_m, "m", "mass 2 position reference")                                \
+  X(mass3_ref_m, "m", "mass 3 position reference")                                \
+  X(mass4_ref_m, "m", "mass 4 position reference")                                \
+  X(omega1_rad_s, "rad/s", "rotor 1 speed")                                       \
+  X(omega2_rad_s, "rad/s", "rotor 2 speed")                                       \
+  X(omega3_rad_s, "rad/s", "rotor 3 speed")                                       \
+  X(omega4_rad_s, "rad/s", "rotor 4 speed")                                       \
+  X(omega1_ref_rad_s, "rad/s", "rotor 1 speed reference")                         \
+  X(omega2_ref_rad_s, "rad/s", "rotor 2 speed reference")                         \
+  X(omega3_ref_rad_s, "rad/s", "rotor 3 speed reference")                         \
+  X(omega4_ref_rad_s, "rad/s", "rotor 4 speed reference")                         \
+  X(thrust1_n, "N", "rotor 1 thrust b_f Omega^2")                                 \
+  X(thrust2_n, "N", "rotor 2 thrust")                                             \
+  X(thrust3_n, "N", "rotor 3 thrust")                                             \
+  X(thrust4_n, "N", "rotor 4 thrust")
+
+typedef struct sim_log_row {
+#define SIM_LOG_X(name, unit, desc) double name; /* unit, desc */
+  SIM_LOG_FIELDS(SIM_LOG_X)
+#undef SIM_LOG_X
+} sim_log_row;
+
+/* Column count and per-column name / unit / meaning / offset in sim_log_row. */
+typedef struct sim_log_column {
+  const char* name;
+  const char* unit;
+  const char* desc;
+  size_t offset;
+} sim_log_column;
+
+int sim_log_column_count(void);
+const sim_log_column* sim_log_columns(void);
+
+/* Index of a column by name, or -1. */
+int sim_log_column_find(const char* name);
+
+/* Value of column i of a row. */
+double sim_log_get(const sim_log_row* row, int column);
+
+/* CSV header line (names joined by ',', with '\n'); row as CSV with '\n'
+ * (9 significant digits, like %.9g). Return the fprintf result. */
+int sim_log_write_header(FILE* f);
+int sim_log_write_row(FILE* f, const sim_log_row* row);
+
+/* One value as the row writer prints it: 9 significant digits like "%.9g"
+ * (buf >= 32 bytes); returns the length. */
+int sim_log_format_g9(char* buf, double v);
+
+/* The log file: opened in dir as a temporary, renamed into place on close. */
+typedef struct sim_log {
+  mmc_fs_file file; /* file.f open on file.tmp = DIR/.log.csv.tmp, renamed to file.path = DIR/log.csv */
+  long rows;        /* rows written */
+  char buf[1 << 16];     /* stdio buffer, so writing a row never allocates */
+} sim_log;
+
+/* Create dir and its parents if needed (mmc_fs_mkdir_p), open the
+ * temporary file and write the header.  Returns 0 or -1 with err. */
+int sim_log_open(sim_log* log, const char* dir, char* err, size_t errsz);
+int sim_log_append(sim_log* log, const sim_log_row* row);
+/* Write "# status: STATUS" and rename into place.  Returns 0 or -1 with err. */
+int sim_log_close(sim_log* log, const char* status, char* err, size_t errsz);
+
+#endif

@@ -1,0 +1,53 @@
+/* sim_sensors: the measured attitude and body rates the controller sees, seeded.
+ *
+ * Per controller tick (every T_s), for each axis a (roll, pitch, yaw):
+ *   attitude_meas[a] = attitude[a] + att_bias[a] + att_noise * n1
+ *   rate_meas[a]     = rate[a] + gyro_bias[a] + gyro_noise * n2 + vib[a]
+ *   vib[a]           = vib_gain * A_a * sin(2 pi vib_freq t + phase_a)
+ * n1, n2 independent standard normal samples (splitmix64 + Box-Muller, so a seed gives the same
+ * sequence on every machine: same seed, same log); phase_a uniform in [0, 2 pi), drawn at reset.
+ * A_a is the magnitude of the acceleration of the masses that drive axis a, estimated from their
+ * speeds tick to tick: roll |a_2| + |a_4|, pitch |a_1| + |a_3|, yaw the mean of both.  So a testbed
+ * whose masses move hard reads a vibrating gyro (the paper's noisy rate signal, MODEL.md section 4)
+ * and the rate low-pass T_f has something real to remove; masses at rest add no vibration.
+ * All zero: the sensors pass the truth through.  Pure C, no allocation. */
+#ifndef SIM_SENSORS_H
+#define SIM_SENSORS_H
+
+#include <stdint.h>
+
+typedef struct sim_sensors_cfg {
+  double T_s;                     /* sample time (controller tick), s, > 0 */
+  double gyro_noise_rad_s;        /* white-noise standard deviation of each rate sample, rad/s */
+  double gyro_bias_rad_s[3];      /* constant rate bias per axis, rad/s */
+  double att_noise_rad;           /* white-noise standard deviation of each attitude sample, rad */
+  double att_bias_rad[3];         /* constant attitude bias per axis, rad */
+  double vib_gain_rad_s_per_m_s2; /* vibration amplitude per unit mass acceleration, (rad/s)/(m/s^2) */
+  double vib_freq_hz;             /* vibration frequency, Hz (keep below 1 / (2 T_s)) */
+  uint64_t seed;                  /* noise seed */
+} sim_sensors_cfg;
+
+typedef struct sim_sensors {
+  sim_sensors_cfg cfg;
+  uint64_t rng;             /* splitmix64 state */
+  double phase_rad[3];      /* vibration phase per axis */
+  double mass_vel_prev[4];  /* mass speeds at the previous tick, m/s */
+  double mass_acc[4];       /* their estimated accelerations, m/s^2 */
+  double t_s;               /* time of the next sample */
+  int primed;               /* 0 until the first sample (no acceleration estimate yet) */
+  double spare;             /* the second Box-Muller sample */
+  int has_spare;
+} sim_sensors;
+
+void sim_sensors_init(sim_sensors* s, const sim_sensors_cfg* cfg); /* reset included */
+void sim_sensors_reset(sim_sensors* s);                            /* reseeds, keeps cfg */
+
+/* One sample.  euler_rad / rate_b_rad_s: truth (roll, pitch, yaw); mass_vel_m_s: x1', y2', x3', y4'
+ * (may be NULL: no vibration).  Writes the measurements (may alias the inputs). */
+void sim_sensors_step(sim_sensors* s, const double euler_rad[3], const double rate_b_rad_s[3],
+                      const double mass_vel_m_s[4], double euler_meas_rad[3], double rate_meas_rad_s[3]);
+
+/* A standard normal sample from the sensors' generator (exposed for tests and experiments). */
+double sim_sensors_gauss(sim_sensors* s);
+
+#endif

@@ -1,0 +1,126 @@
+#include "sim_summary.h"
+
+#include <math.h>
+#include <string.h>
+
+static void fmt(char* buf, size_t n, const char* f, double v) {
+  if (isnan(v))
+    snprintf(buf, n, "-");
+  else
+    snprintf(buf, n, f, v);
+}
+
+void sim_summary_print(FILE* f, const sim_summary* s) {
+  fprintf(f, "scenario %s (%s controller, %s): %s\n", s->sc->name, sim_controller_name(s->sc->controller),
+          s->sc->path, s->status);
+  fprintf(f, "%4s %7s %-6s %15s %7s %7s %7s %8s %8s %7s %6s %9s %7s %6s\n", "step", "t_s", "axis", "from -> to",
+          "rise_s", "over_%", "settl_s", "ss_err", "wrongway", "wrong_%", "cross", "cross_dev", "alt_dev", "stop");
+  for (int i = 0; i < s->n_steps; i++) {
+    const sim_step_metrics* m = &s->steps[i];
+    const char* unit = m->axis == SIM_AXIS_HEIGHT ? "m" : "deg";
+    char ft[80], rise[16], os[16], st[16], ss[16], uw[16], uwp[16], cd[16], alt[16], stop[16];
+    snprintf(ft, sizeof ft, "%g -> %g %s", m->ref_from, m->ref_to, unit);
+    fmt(rise, sizeof rise, "%.3f", m->resp.rise_time_s);
+    fmt(os, sizeof os, "%.2f", m->resp.overshoot_pct);
+    fmt(st, sizeof st, "%.3f", m->resp.settling_time_s);
+    fmt(ss, sizeof ss, "%.4f", m->resp.ss_error);
+    fmt(uw, sizeof uw, "%.4f", m->resp.undershoot);
+    fmt(uwp, sizeof uwp, "%.2f", m->resp.undershoot_pct);
+    fmt(cd, sizeof cd, "%.4f", m->cross_dev_deg);
+    fmt(alt, sizeof alt, "%.4f", m->altitude_dev_m);
+    if (m->mass_at_stop)
+      snprintf(stop, sizeof stop, "%.2f", m->mass_stop_t_s);
+    else
+      snprintf(stop, sizeof stop, "no");
+    fprintf(f, "%4d %7.2f %-6s %15s %7s %7s %7s %8s %8s %7s %6s %9s %7s %6s\n", i + 1, m->t_step_s,
+            sim_axis_name(m->axis), ft, rise, os, st, ss, uw, uwp,
+            m->cross_axis >= 0 ? sim_axis_name(m->cross_axis) : "-", cd, alt, stop);
+  }
+  fprintf(f,
+          "hold (whole run): altitude %.4f m, roll %.4f deg, pitch %.4f deg, yaw %.4f deg, horizontal drift %.4f m, "
+          "largest mass displacement %.4f m (stop at %g m)\n",
+          s->hold.altitude_dev_m, s->hold.roll_dev_deg, s->hold.pitch_dev_deg, s->hold.yaw_dev_deg,
+          s->hold.horiz_drift_m, s->hold.mass_max_m, s->params.dl);
+  fprintf(f, "columns: rise 10-90 %%, overshoot %% of the step, settling 2 %%, ss_err = ref - final, wrongway = "
+             "largest excursion opposite to the step (unit of the axis) and %% of the step, cross_dev = peak "
+             "|angle - ref| of the held axis (deg), alt_dev = peak |height - ref| (m), stop = time a mass reached "
+             "its stop\n");
+  double sim_s = s->physics_steps * s->sc->timestep_s;
+  if (s->wall_s > 0)
+    fprintf(f, "%ld physics steps in %.3f s wall: %.0f steps/s, %.1fx real time\n", s->physics_steps, s->wall_s,
+            s->physics_steps / s->wall_s, sim_s / s->wall_s);
+  if (s->log_path[0]) fprintf(f, "log: %s\n", s->log_path);
+}
+
+static cJSON* num(double v) { return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull(); }
+
+cJSON* sim_summary_json(const sim_summary* s) {
+  cJSON* o = cJSON_CreateObject();
+  if (!o) return NULL;
+  cJSON_AddStringToObject(o, "scenario", s->sc->name);
+  cJSON_AddStringToObject(o, "file", s->sc->path);
+  cJSON_AddStringToObject(o, "model", s->sc->model_path);
+  cJSON_AddStringToObject(o, "kind", sim_kind_name(s->sc->kind));
+  cJSON_AddStringToObject(o, "controller", sim_controller_name(s->sc->controller));
+  cJSON_AddStringToObject(o, "status", s->status);
+  cJSON_AddBoolToObject(o, "diverged", s->diverged);
+  cJSON_AddItemToObject(o, "t_end_s", num(s->t_end_s));
+  cJSON_AddItemToObject(o, "duration_s", num(s->sc->duration_s));
+  cJSON_AddItemToObject(o, "timestep_s", num(s->sc->timestep_s));
+  if (s->log_path[0])
+    cJSON_AddStringToObject(o, "log", s->log_path);
+  else
+    cJSON_AddNullToObject(o, "log");
+
+  cJSON* p = cJSON_AddObjectToObject(o, "params");
+  for (int i = 0; p && i < mmc_param_count(); i++)
+    cJSON_AddItemToObject(p, mmc_param_table()[i].name, num(mmc_param_get(&s->params, i)));
+
+  cJSON* steps = cJSON_AddArrayToObject(o, "steps");
+  for (int i = 0; steps && i < s->n_steps; i++) {
+    const sim_step_metrics* m = &s->steps[i];
+    cJSON* e = cJSON_CreateObject();
+    if (!e) break;
+    cJSON_AddStringToObject(e, "axis", sim_axis_name(m->axis));
+    cJSON_AddNumberToObject(e, "entry", m->entry);
+    cJSON_AddItemToObject(e, "t_s", num(m->t_step_s));
+    cJSON_AddItemToObject(e, "t_end_s", num(m->t_end_s));
+    cJSON_AddItemToObject(e, "from", num(m->ref_from));
+    cJSON_AddItemToObject(e, "to", num(m->ref_to));
+    cJSON_AddItemToObject(e, "rise_time_s", num(m->resp.rise_time_s));
+    cJSON_AddItemToObject(e, "overshoot_pct", num(m->resp.overshoot_pct));
+    cJSON_AddItemToObject(e, "peak_time_s", num(m->resp.peak_time_s));
+    cJSON_AddItemToObject(e, "settling_time_s", num(m->resp.settling_time_s));
+    cJSON_AddItemToObject(e, "ss_error", num(m->resp.ss_error));
+    cJSON_AddItemToObject(e, "undershoot", num(m->resp.undershoot));
+    cJSON_AddItemToObject(e, "undershoot_pct", num(m->resp.undershoot_pct));
+    if (m->cross_axis >= 0)
+      cJSON_AddStringToObject(e, "cross_axis", sim_axis_name(m->cross_axis));
+    else
+      cJSON_AddNullToObject(e, "cross_axis");
+    cJSON_AddItemToObject(e, "cross_dev_deg", num(m->cross_dev_deg));
+    cJSON_AddItemToObject(e, "altitude_dev_m", num(m->altitude_dev_m));
+    cJSON_AddBoolToObject(e, "mass_at_stop", m->mass_at_stop);
+    cJSON_AddItemToObject(e, "mass_stop_t_s", num(m->mass_stop_t_s));
+    cJSON_AddItemToArray(steps, e);
+  }
+
+  cJSON* h = cJSON_AddObjectToObject(o, "hold");
+  if (h) {
+    cJSON_AddItemToObject(h, "altitude_dev_m", num(s->hold.altitude_dev_m));
+    cJSON_AddItemToObject(h, "roll_dev_deg", num(s->hold.roll_dev_deg));
+    cJSON_AddItemToObject(h, "pitch_dev_deg", num(s->hold.pitch_dev_deg));
+    cJSON_AddItemToObject(h, "yaw_dev_deg", num(s->hold.yaw_dev_deg));
+    cJSON_AddItemToObject(h, "horiz_drift_m", num(s->hold.horiz_drift_m));
+    cJSON_AddItemToObject(h, "mass_max_m", num(s->hold.mass_max_m));
+  }
+  cJSON* perf = cJSON_AddObjectToObject(o, "performance");
+  if (perf) {
+    cJSON_AddNumberToObject(perf, "physics_steps", (double)s->physics_steps);
+    cJSON_AddItemToObject(perf, "wall_s", num(s->wall_s));
+    cJSON_AddItemToObject(perf, "steps_per_s", num(s->wall_s > 0 ? s->physics_steps / s->wall_s : NAN));
+    cJSON_AddItemToObject(perf, "realtime_factor",
+                          num(s->wall_s > 0 ? s->physics_steps * s->sc->timestep_s / s->wall_s : NAN));
+  }
+  return o;
+}

@@ -1,0 +1,35 @@
+/* sim_summary: the per-step summary of a run, as a table and as JSON (cJSON).
+ * The JSON carries the same numbers as the table (NaN -> null), plus the final
+ * parameters, the whole-run hold metrics, the status and the log's path. */
+#ifndef SIM_SUMMARY_H
+#define SIM_SUMMARY_H
+
+#include <cjson/cJSON.h>
+#include <stdio.h>
+
+#include "mmc_params.h"
+#include "sim_metrics.h"
+#include "sim_scenario.h"
+
+enum { SIM_STEPS_MAX = 4 * SIM_SCHEDULE_MAX };
+
+typedef struct sim_summary {
+  const sim_scenario* sc;
+  mmc_params params;          /* the run's final parameters */
+  char status[320];           /* "ok" or the divergence message */
+  int diverged;
+  double t_end_s;             /* last logged time, s */
+  char log_path[1100];        /* "" when no log was written */
+  double wall_s;              /* wall-clock time of the loop, s */
+  long physics_steps;
+  sim_hold_metrics hold;
+  int n_steps;
+  sim_step_metrics steps[SIM_STEPS_MAX];
+} sim_summary;
+
+void sim_summary_print(FILE* f, const sim_summary* s);
+
+/* A new cJSON object (caller frees with cJSON_Delete), or NULL on OOM. */
+cJSON* sim_summary_json(const sim_summary* s);
+
+#endif

@@ -1,0 +1,163 @@
+/* sweep_spec: parameter sweeps and Monte Carlo over a base scenario, in threads.
+ *
+ * Sweep file (YAML; every number parsed with full strtod checks):
+ *
+ *   name: stability_map            # optional; default: the file name without .yaml
+ *   base: sweep_base_pitch1.yaml   # the scenario every case starts from (relative to this file)
+ *   seed: 7                        # Monte Carlo seed (default 0)
+ *   samples: 50                    # Monte Carlo draws per grid point (default 1; needs a distribution)
+ *   vary:                          # canonical parameters ('mmcsim params'), at most SWEEP_VARY_MAX
+ *     - {param: Kp_in, values: [0.5, 0.7, 1.0]}     # a list
+ *     - {param: Kp_out, linspace: [1, 15, 15]}      # first, last, count
+ *     - {param: I_yy, logspace: [4, 9, 5]}          # first, last, count (geometric)
+ *     - {param: z_m, uniform: [-0.1, 0.1]}          # Monte Carlo: uniform on [lo, hi]
+ *     - {param: I_yy, normal: [6.5, 0.5]}           # Monte Carlo: mean, standard deviation
+ *   metrics:                       # columns: a dotted path into the case's JSON document
+ *     - {column: rise_s, path: steps.0.rise_time_s}
+ *     - {path: response.stable}                     # column defaults to the path
+ *   compare:                       # optional: boolean columns whose agreement the summary counts
+ *     - {a: stable, b: analysis.stable}
+ *
+ * Cases: the grid entries' cartesian product in file order (the first `vary`
+ * entry varies slowest), times `samples` draws (innermost).  A draw depends only
+ * on (seed, case index, vary index) (splitmix64 + Box-Muller), so the rows do not
+ * depend on threads, shards or scheduling: same seed, same rows.
+ *
+ * Base kinds: flight, and the experiment kinds of run_exp.h (frequency_response,
+ * gain_ramp, critical_gain, rate_steps, linearize), whose case document is the
+ * kind's own JSON (`mmcsim run --json` of it), the case's values passed as --set
+ * (each experiment opens and runs its own simulations).
+ *
+ * The case document (what a metric path addresses) of kind flight is
+ * sim_summary_json of the run (scenario, status, diverged, params.*, steps[i].*,
+ * hold.*) plus two objects of ours:
+ *   response.*  of the last reference step (the stability verdict): err_mid, err_late
+ *               = peak |y - ref| of the stepped axis in the third and fourth quarter
+ *               of its window; decay_ratio = err_late / err_mid; stable = not diverged
+ *               and (decay_ratio < 0.95 or err_late < 1e-3 |step|).  A stable loop's
+ *               error envelope shrinks from one quarter to the next; a loop beyond its
+ *               critical gain grows until the masses saturate and then holds a limit
+ *               cycle (ratio ~1), so the 5 % margin separates the two.
+ *   analysis.*  the linear prediction for the same parameters (computed only when a
+ *               metric asks for it): kp_out_crit = critical Kp_out of the exact sampled
+ *               cascade (ana_cascade_exact_critical_gain) at the case's Kp_in, its
+ *               spectral_radius at (Kp_in, Kp_out) and stable = spectral_radius < 1.
+ * Path segments: an object key, an array index (negative counts from the end), or
+ * KEY=VALUE (the first array element whose KEY is that string or number), e.g.
+ * steps.axis=pitch.overshoot_pct.  true/false become 1/0 in the CSV, null and a
+ * missing field an empty cell.
+ *
+ * Output in DIR: cases.csv (or cases.shard-I-of-N.csv), one row per case in case
+ * order: case, the varied parameters, status (ok | diverged | failed), the metrics,
+ * message (the divergence or failure text).  Written to a temp file and renamed.
+ * summary.json and the printed summary: counts, per-metric n/min/mean/max over the
+ * rows with a number, the comparisons, wall time and per-case cost.
+ */
+#ifndef SWEEP_H
+#define SWEEP_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "sim_scenario.h"
+
+enum {
+  SWEEP_VARY_MAX = 8,
+  SWEEP_METRICS_MAX = 32,
+  SWEEP_COMPARE_MAX = 8,
+  SWEEP_COLUMN_MAX = 64,
+  SWEEP_PATHLEN_MAX = 160,
+  SWEEP_GRID_MAX = 100000, /* values of one grid entry */
+  SWEEP_CASES_MAX = 10000000
+};
+
+typedef enum sweep_vary_kind { SWEEP_VARY_GRID = 0, SWEEP_VARY_UNIFORM, SWEEP_VARY_NORMAL } sweep_vary_kind;
+
+typedef struct sweep_vary {
+  int param;          /* index into mmc_param_table() */
+  sweep_vary_kind kind;
+  int n_values;       /* grid: number of values */
+  double* values;     /* grid: the values (owned) */
+  double a, b;        /* uniform: [a, b]; normal: mean a, standard deviation b */
+} sweep_vary;
+
+typedef struct sweep_metric {
+  char column[SWEEP_COLUMN_MAX]; /* CSV column name */
+  char path[SWEEP_PATHLEN_MAX];  /* dotted path into the case document */
+} sweep_metric;
+
+typedef struct sweep_compare {
+  int a, b; /* metric indices */
+} sweep_compare;
+
+typedef struct sweep_spec {
+  char path[SIM_PATH_MAX];   /* the sweep file as given */
+  char name[SIM_NAME_MAX];
+  sim_scenario base;         /* the base scenario, loaded and validated */
+  unsigned long long seed;
+  int samples;               /* draws per grid point (1 without distributions) */
+  int n_vary;
+  sweep_vary vary[SWEEP_VARY_MAX];
+  int n_metrics;
+  sweep_metric metrics[SWEEP_METRICS_MAX];
+  int n_compare;
+  sweep_compare compare[SWEEP_COMPARE_MAX];
+  long n_cases;              /* grid product times samples */
+  int needs_analysis;        /* a metric path starts with "analysis." */
+} sweep_spec;
+
+/* Load and validate a sweep file and its base scenario.  Returns 0, or -1 with a
+ * message naming the file and the field.  Free with sweep_free. */
+int sweep_load(const char* path, sweep_spec* sw, char* err, size_t errsz);
+void sweep_free(sweep_spec* sw);
+
+/* The varied parameters' values of case idx (0 <= idx < n_cases), vals[n_vary]. */
+void sweep_case_values(const sweep_spec* sw, long idx, double* vals);
+
+typedef struct sweep_opts {
+  int jobs;            /* threads (>= 1) */
+  int shard_i, shard_n; /* run the cases idx with idx % shard_n == shard_i (0 <= i < n) */
+  const char* out_dir; /* created if missing */
+  int progress;        /* 1: progress bar on stderr */
+  int quiet;           /* 1: no printed summary */
+} sweep_opts;
+
+typedef struct sweep_stats {
+  long n_run, n_ok, n_diverged, n_failed;
+  double wall_s;        /* whole sweep, threads running */
+  double setup_s;       /* sum over cases: model copy + edit + attach + controller init */
+  double sim_s;         /* sum over cases: the simulation loop itself */
+  double post_s;        /* sum over cases: metrics, JSON document, row text */
+  double case_s;        /* sum over cases: everything a case costs (setup, log rows, loop, post) */
+  double physics_steps; /* sum over cases */
+  char csv_path[SIM_PATH_MAX + 64];
+  /* Stop request (SIGINT / SIGTERM, run_stop.h): the signal (0: none), the
+   * first case of the shard with no row, the rows written. */
+  int stop_signal;
+  long stop_case;
+  long n_written;
+} sweep_stats;
+
+/* Run the (shard's) cases in o->jobs threads, write the CSV and summary.json,
+ * print the summary on stdout (unless quiet).  A failed or diverging case is a
+ * row, not an error.  Returns 0, or -1 with err on an I/O or setup failure.
+ * On a stop request (sim_stop_requested(), with the handlers of
+ * sim_stop_on_signals) the workers take no further case; a case running then
+ * is dropped (its loop stops at the next tick, so it is not whole); the rows of
+ * the cases finished are kept, in case order, and the CSV is still committed,
+ * its last line "# status: interrupted by SIG... at case K (N of M rows)", K the
+ * first case without a row; summary.json covers the rows written and says the
+ * same ("interrupted"); st->stop_signal tells the caller (exit 128 + sig).
+ * Returns 0 then too. */
+int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, char* err,
+                      size_t errsz);
+
+/* Join shard CSVs (same header) into DIR/cases.csv in case order and write
+ * DIR/summary.json and the printed summary.  sw (may be NULL): the sweep they
+ * came from, to check that every case is there exactly once and the columns
+ * match, and for its comparisons.  Returns 0, or -1 with err (different
+ * headers, a case twice or missing, I/O). */
+int sweep_merge(const sweep_spec* sw, const char* const* files, int n_files, const char* out_dir, int quiet,
+                    char* err, size_t errsz);
+
+#endif

@@ -1,0 +1,104 @@
+/* Interruption (issue 7): SIGINT and SIGTERM stop `mmcsim run` at the next
+ * controller tick; the log is flushed and renamed into place with every row up
+ * to that tick and a final line "# status: interrupted by SIG... at t = T s";
+ * the JSON summary is complete and says the same; the exit code is 128 + the
+ * signal (the shell's convention); no temporary file is left.
+ * argv[1]: the mmcsim executable. */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "test_util.h"
+
+static char g_dir[] = "/tmp/mmc_signal_XXXXXX";
+
+static void sleep_ms(long ms) {
+  struct timespec ts = {ms / 1000, (ms % 1000) * 1000000L};
+  nanosleep(&ts, NULL);
+}
+
+static void one(const char* exe, int sig, const char* name) {
+  char scen[512], out[700], tmp[800], logp[800], jsonp[800];
+  snprintf(scen, sizeof scen, "%s/tests/data/long_hover.yaml", MMC_SOURCE_DIR);
+  snprintf(out, sizeof out, "%s/%s", g_dir, name);
+  snprintf(tmp, sizeof tmp, "%s/.log.csv.tmp", out);
+  snprintf(logp, sizeof logp, "%s/log.csv", out);
+  snprintf(jsonp, sizeof jsonp, "%s/summary.json", out);
+  pid_t pid = fork();
+  if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
+    execl(exe, exe, "run", scen, "--out", out, (char*)NULL);
+    _exit(127);
+  }
+  CHECK(pid > 0);
+  /* wait until the loop is writing (the temporary log exists), then a little more */
+  int waited = 0;
+  while (access(tmp, F_OK) != 0 && waited < 20000) {
+    sleep_ms(1);
+    waited++;
+  }
+  CHECK(access(tmp, F_OK) == 0);
+  sleep_ms(50);
+  kill(pid, sig);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 128 + sig);
+  CHECK(access(tmp, F_OK) != 0); /* renamed, not left behind */
+
+  char* log = test_slurp(logp);
+  CHECK(log != NULL);
+  size_t n = log ? strlen(log) : 0;
+  CHECK(n > 0 && log[n - 1] == '\n');
+  if (n > 0) {
+    /* last line: the status; the line before: the last row, at the time it names */
+    log[n - 1] = '\0';
+    char* last = strrchr(log, '\n');
+    CHECK(last != NULL);
+    if (last) {
+      *last = '\0';
+      char* status = last + 1;
+      char want[64];
+      snprintf(want, sizeof want, "# status: interrupted by %s at t = ", name);
+      CHECK(strncmp(status, want, strlen(want)) == 0);
+      double t_stop = atof(status + strlen(want));
+      char* row = strrchr(log, '\n');
+      double t_row = row ? atof(row + 1) : -1.0;
+      CHECK(t_stop > 0.0 && t_stop < 600.0); /* stopped early, after it started */
+      CHECK_NEAR(t_row, t_stop, 0.0005);     /* status printed with %.3f: half its last digit */
+      long rows = -1;                        /* header */
+      for (char* p = log; p; p = strchr(p, '\n') ? strchr(p, '\n') + 1 : NULL) rows++;
+      /* one row per tick T_s = 0.01 s from t = 0: none lost before the stop */
+      CHECK(rows == lround(t_row / 0.01) + 1);
+    }
+  }
+  free(log);
+  char* js = test_slurp(jsonp);
+  cJSON* o = js ? cJSON_Parse(js) : NULL;
+  CHECK(o != NULL);
+  const cJSON* s = cJSON_GetObjectItemCaseSensitive(o, "status");
+  CHECK(cJSON_IsString(s) && strstr(s->valuestring, "interrupted by") && strstr(s->valuestring, name));
+  cJSON_Delete(o);
+  free(js);
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    fprintf(stderr, "usage: run_signal_test MMCSIM\n");
+    return 2;
+  }
+  if (!mkdtemp(g_dir)) return 2;
+  one(argv[1], SIGINT, "SIGINT");
+  one(argv[1], SIGTERM, "SIGTERM");
+  if (test_failures == 0) {
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+  }
+  return TEST_SUMMARY();
+}

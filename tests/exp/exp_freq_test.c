@@ -1,0 +1,106 @@
+/* Issue 4, experiment 1: the crossover measured on the nonlinear simulation
+ * (scenarios/crossover_mmc.yaml, crossover_rotor.yaml) against the continuous
+ * analytical crossover of the same loop (analysis/, same parameters), at the
+ * nominal parameters and two others (z_m = -0.1: minimum-phase zeros; I_yy = 4:
+ * a lighter vehicle, crossover moved up).  The expected values are computed by
+ * analysis/ (ana_g_mm (38), ana_g_r (48), ana_margins_compute), not by the code
+ * under test.
+ *
+ * Tolerance 5 % (the issue's): what separates the two is (a) the terms (38)
+ * leaves out (reaction of the accelerated masses, mu, CoG motion: the MuJoCo
+ * linearisation differs from (38) by 0.2-0.6 % at the crossover), (b) the
+ * ZOH's magnitude error O((wT)^2) ~ 1e-4 and its aliases, (c) the secant
+ * interpolation (< 1e-3 after two runs near |G| = 1).  Measured: 0.03-0.8 %.
+ * A sign or factor-2 error anywhere (mixer, u, rate, DFT) breaks 5 % by far. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ana_vehicle.h"
+#include "exp.h"
+#include "test_util.h"
+
+static sim_scenario sc;
+
+static int load(const char* rel) {
+  char path[512], err[1024];
+  snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
+  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
+    fprintf(stderr, "%s\n", err);
+    return -1;
+  }
+  return 0;
+}
+
+/* The matching analytical crossover, built here from the parameters of the run. */
+static double ana_crossover(const mmc_params* p, int rotor) {
+  ana_tf g;
+  if (rotor) {
+    mmc_params q = *p;
+    q.nu = 1.0;                              /* the simulated vehicle: overall inertia I_yy */
+    q.omega_0 = sqrt(q.M * q.g / (4.0 * q.b_f)); /* its hover speed */
+    ana_g_r(&q, &g);
+  } else {
+    ana_g_mm(p, 0, &g);
+  }
+  ana_margins m;
+  ana_margins_compute(&g, &m);
+  return m.gc_rad_s;
+}
+
+int main(void) {
+  static exp_freq_result r;
+  char err[1024];
+  const char* sets_list[3][1] = {{NULL}, {"z_m=-0.1"}, {"I_yy=4"}};
+  double wc_nominal[2] = {NAN, NAN};
+  for (int rotor = 0; rotor < 2; rotor++) {
+    if (load(rotor ? "scenarios/crossover_rotor.yaml" : "scenarios/crossover_mmc.yaml") != 0) return 1;
+    CHECK(sc.kind == SIM_KIND_FREQUENCY_RESPONSE);
+    for (int k = 0; k < 3; k++) {
+      int n = k == 0 ? 0 : 1;
+      int rc = exp_freq(&sc, (const char* const*)sets_list[k], n, &r, err, sizeof err);
+      CHECK(rc == 0);
+      if (rc != 0) {
+        fprintf(stderr, "%s\n", err);
+        continue;
+      }
+      double wa = ana_crossover(&r.p, rotor);
+      printf("%s %s: simulated %.5g, linearised %.5g, analytical %.5g rad/s (%+.3f %%)\n", rotor ? "rotor" : "mmc",
+             k ? sets_list[k][0] : "nominal", r.crossover_rad_s, r.crossover_lin_rad_s, wa,
+             100.0 * (r.crossover_rad_s - wa) / wa);
+      CHECK_REL(r.crossover_rad_s, wa, 0.05);     /* the issue's 5 %, see the header */
+      CHECK_REL(r.crossover_ana_rad_s, wa, 1e-9); /* the runner used the same model and parameters */
+      CHECK_REL(r.crossover_lin_rad_s, wa, 0.05); /* the MuJoCo linearisation, the same reasons */
+      /* the measured points follow the model's magnitude within 5 % wherever the
+       * excitation was (grid from 1/3 to 3x the crossover) */
+      for (int i = 0; i < r.n; i++) CHECK_REL(r.pt[i].mag, r.pt[i].mag_ana, 0.05);
+      /* linear regime: the plant input stayed far below the mass travel (mmc) or
+       * the differential bound of 100 rad/s (rotor) */
+      CHECK(r.max_u < (rotor ? 1.0 : 0.05 * r.p.dl));
+      if (k == 0) wc_nominal[rotor] = r.crossover_rad_s;
+    }
+  }
+  /* roll: the same experiment on the other axis, (38) with I_xx; checks the roll
+   * mixer's sign (y2 = y4 = -u) end to end: a wrong sign would make the loop
+   * positive feedback and the vehicle diverge */
+  if (load("scenarios/crossover_mmc.yaml") == 0) {
+    sc.freq.axis = SIM_AXIS_ROLL;
+    int rc = exp_freq(&sc, NULL, 0, &r, err, sizeof err);
+    CHECK(rc == 0);
+    if (rc == 0) {
+      mmc_params q = r.p;
+      q.I_yy = q.I_xx;
+      double wa = ana_crossover(&q, 0);
+      printf("mmc roll: simulated %.5g, analytical %.5g rad/s\n", r.crossover_rad_s, wa);
+      CHECK_REL(r.crossover_rad_s, wa, 0.05); /* as for pitch */
+      CHECK(wa < wc_nominal[0]);              /* I_xx > I_yy: roll crosses lower */
+    } else {
+      fprintf(stderr, "%s\n", err);
+    }
+  }
+  /* the paper's main claim (section 3, (49)): MMC crosses over more than 10x higher */
+  printf("mmc / rotor crossover: %.4g\n", wc_nominal[0] / wc_nominal[1]);
+  CHECK(wc_nominal[0] > 10.0 * wc_nominal[1]);
+  return TEST_SUMMARY();
+}

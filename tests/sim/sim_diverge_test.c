@@ -1,0 +1,157 @@
+/* Divergence (issue 7): NaN in the state, a MuJoCo warning and a body rate
+ * beyond SIM_DIVERGE_RATE_DEG_S each stop the run within one control step with
+ * a message naming the quantity and the time, and the log keeps every row to
+ * there with the status as its last line.  The faults are injected through the
+ * per-tick hook at t = 1 s (after mj_step1, before the checks of that tick):
+ *   - qvel[0] = NaN: caught at the same tick, "qvel[0] = nan";
+ *   - qpos[0] = 1e11 (beyond mjMAXVAL = 1e10): MuJoCo's mj_checkPos raises
+ *     mjWARN_BADQPOS in the next mj_step and resets the state; the warning is
+ *     seen at the next tick, t = 1.01 s (T_s = 0.01);
+ *   - the free joint's yaw rate set to 30 rad/s = 1719 deg/s (> 1000): caught at
+ *     the same tick, "yaw rate r". */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim.h"
+#include "test_util.h"
+
+typedef enum { FAULT_NAN, FAULT_QPOS, FAULT_SPIN } fault;
+
+typedef struct inject {
+  fault kind;
+  int done;
+} inject;
+
+static int hook(void* ctx, sim* s, double t_s, char* err, size_t errsz) {
+  inject* in = ctx;
+  (void)err;
+  (void)errsz;
+  if (in->done || t_s < 1.0 - 1e-9) return 0;
+  in->done = 1;
+  int qv = s->m->jnt_dofadr[s->v.jnt_free];
+  if (in->kind == FAULT_NAN) s->d->qvel[qv] = NAN;
+  if (in->kind == FAULT_QPOS) s->d->qpos[s->free_qpos] = 1e11;
+  if (in->kind == FAULT_SPIN) {
+    s->d->qvel[qv + 5] = 30.0; /* free joint: 3 linear, then 3 angular (body frame) */
+    mj_forward(s->m, s->d);
+  }
+  return 0;
+}
+
+/* MuJoCo's default handler would also write MUJOCO_LOG.TXT into the cwd. */
+static int g_mj_warnings = 0;
+static void count_warning(const char* msg) {
+  (void)msg;
+  g_mj_warnings++;
+}
+
+static char g_dir[] = "/tmp/mmc_diverge_XXXXXX";
+static sim_scenario g_sc;
+static sim_summary g_sum;
+
+static void last_two_lines(const char* path, char* status, size_t n1, double* t_last_row) {
+  FILE* f = fopen(path, "r");
+  status[0] = '\0';
+  *t_last_row = -1.0;
+  if (!f) return;
+  char line[8192], prev[8192] = "", cur[8192] = "";
+  while (fgets(line, sizeof line, f)) {
+    snprintf(prev, sizeof prev, "%s", cur);
+    snprintf(cur, sizeof cur, "%s", line);
+  }
+  fclose(f);
+  snprintf(status, n1, "%s", cur);
+  *t_last_row = atof(prev);
+}
+
+static void one(fault kind, const char* name, const char* what, double t_expect) {
+  char out[700], logp[800], err[1024], status[512];
+  snprintf(out, sizeof out, "%s/%s", g_dir, name);
+  snprintf(logp, sizeof logp, "%s/log.csv", out);
+  inject in = {kind, 0};
+  int rc = sim_fly_hooked(&g_sc, NULL, 0, out, hook, &in, &g_sum, err, sizeof err);
+  CHECK(rc == 0);
+  if (rc) fprintf(stderr, "%s\n", err);
+  CHECK(g_sum.diverged);
+  CHECK(strstr(g_sum.status, what) != NULL);
+  char when[64];
+  snprintf(when, sizeof when, "diverged at t = %.3f s", t_expect);
+  CHECK(strstr(g_sum.status, when) != NULL);
+  if (!strstr(g_sum.status, what) || !strstr(g_sum.status, when)) fprintf(stderr, "status: %s\n", g_sum.status);
+  /* t_end is the tick of the stop: exactly at the injection tick or the next one */
+  CHECK_NEAR(g_sum.t_end_s, t_expect, 1e-9); /* tick times are k * T_s, exact to rounding */
+  double t_row;
+  last_two_lines(logp, status, sizeof status, &t_row);
+  CHECK(strncmp(status, "# status: diverged at t = ", 26) == 0);
+  CHECK_NEAR(t_row, t_expect, 1e-9); /* the log's last row is the tick that stopped the run */
+}
+
+/* Stiff cases without any injection (whether MuJoCo's checks are live in this
+ * build, and the servo's step limit):
+ *   - T_r = 1e-5 s with timestep 1 ms: the rotor lag under the explicit step has
+ *     the factor 1 - dt / T_r = -99 per step, so the rotor speeds blow up within
+ *     a few steps after the roll step at 1 s; MuJoCo's mj_checkAcc raises
+ *     mjWARN_BADQACC (its non-finite checks are on) and the run stops diverged
+ *     before the end (5 s);
+ *   - the mass servo under MuJoCo's Euler step is stable iff omega_mm dt <
+ *     2 (sqrt(zeta^2 + 1) - zeta) (sim.c): 2 % above the limit the run is
+ *     refused at open (before: at omega_mm dt = 10 it ran "ok" with the masses
+ *     chattering between their rails and the pitch wandering by 4 deg with no
+ *     pitch step); 2 % below it opens and flies.  (Whether the flight is
+ *     sensible there is the controller's business: with a servo that fast the
+ *     sampled rate loop limit-cycles on the rails from omega_mm ~ 200 rad/s on,
+ *     bounded, and the sweep's response.stable says so.) */
+static void stiff(void) {
+  char err[1024] = "";
+  const char* rotor[] = {"T_r=1e-5"};
+  int rc = sim_fly(&g_sc, rotor, 1, NULL, &g_sum, err, sizeof err);
+  CHECK(rc == 0);
+  CHECK(g_sum.diverged && strstr(g_sum.status, "mjWARN_BADQACC") && g_sum.t_end_s < 5.0 - 1e-9);
+  if (!strstr(g_sum.status, "mjWARN_BADQACC")) fprintf(stderr, "status: %s\n", g_sum.status);
+
+  double z = 0.85, dt = 0.001; /* models/vehicle_defs.xml zeta_mm, short_step.yaml timestep_s */
+  double h_max = 2.0 * (sqrt(z * z + 1.0) - z);
+  char over[64], under[64];
+  snprintf(over, sizeof over, "omega_mm=%.6g", 1.02 * h_max / dt);
+  snprintf(under, sizeof under, "omega_mm=%.6g", 0.98 * h_max / dt);
+  const char* so[] = {over};
+  err[0] = '\0';
+  CHECK(sim_fly(&g_sc, so, 1, NULL, &g_sum, err, sizeof err) == -1);
+  CHECK(strstr(err, "too coarse for the mass servo") != NULL);
+  if (!strstr(err, "too coarse")) fprintf(stderr, "err: %s\n", err);
+
+  sim s;
+  const char* su[] = {under};
+  rc = sim_open(&s, &g_sc, su, 1, err, sizeof err);
+  CHECK(rc == 0);
+  if (rc) {
+    fprintf(stderr, "%s\n", err);
+    return;
+  }
+  sim_result r;
+  CHECK(sim_run(&s, NULL, &r, err, sizeof err) == 0);
+  CHECK(!r.diverged && r.n_rows == 501); /* 5 s at T_s = 0.01 s, t = 0 included */
+  sim_result_free(&r);
+  sim_close(&s);
+}
+
+int main(void) {
+  if (!mkdtemp(g_dir)) return 2;
+  mju_user_warning = count_warning;
+  char scen[512], err[1024];
+  snprintf(scen, sizeof scen, "%s/tests/data/short_step.yaml", MMC_SOURCE_DIR);
+  CHECK(sim_scenario_load(scen, &g_sc, err, sizeof err) == 0);
+  one(FAULT_NAN, "nan", "qvel[0] = nan", 1.0);
+  one(FAULT_QPOS, "qpos", "mjWARN_BADQPOS", 1.01);
+  CHECK(g_mj_warnings >= 1); /* MuJoCo itself reported the bad qpos */
+  one(FAULT_SPIN, "spin", "yaw rate r = 1719 deg/s beyond +-1000 deg/s", 1.0);
+  stiff();
+  if (test_failures == 0) {
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+  }
+  return TEST_SUMMARY();
+}

@@ -1,0 +1,184 @@
+/* Tests of runner/run_metrics: synthetic step responses whose metrics follow
+ * analytically (first-order lag, second-order underdamped, non-minimum phase). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim_metrics.h"
+#include "test_util.h"
+
+enum { N = 10001 };
+static double t[N], y[N];
+static const double k_pi = 3.14159265358979323846;
+static const double dt = 1e-3; /* 1 ms sampling, 10 s window */
+
+/* Sampling error bound for times from interpolated crossings: linear
+ * interpolation of a smooth signal over dt = 1 ms errs by ~ y'' dt^2 / (8 y'),
+ * far below dt / 10 = 1e-4 s, which is the tolerance used for crossing times.
+ * Times of a sampled extremum are exact only to dt / 2. */
+static const double tol_cross_s = 1e-4;
+static const double tol_peak_s = 0.5e-3;
+
+static double pt2(double tt, double z, double wn) {
+  double wd = wn * sqrt(1.0 - z * z);
+  return 1.0 - exp(-z * wn * tt) * (cos(wd * tt) + z / sqrt(1.0 - z * z) * sin(wd * tt));
+}
+
+/* First time pt2 reaches level, by bisection on the analytic formula within
+ * [0, t_peak] where it is monotonic; independent of the metric's sampling. */
+static double pt2_cross(double level, double z, double wn) {
+  double lo = 0.0, hi = k_pi / (wn * sqrt(1.0 - z * z));
+  for (int i = 0; i < 200; i++) {
+    double mid = 0.5 * (lo + hi);
+    if (pt2(mid, z, wn) < level) lo = mid; else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+static void test_first_order(void) {
+  /* y = y0 + A (1 - exp(-t/tau)): rise tau ln 9, settling (2 %) tau ln 50, no overshoot. */
+  const double tau = 0.5, y0 = 2.0, A = 5.0;
+  for (int i = 0; i < N; i++) {
+    t[i] = 3.0 + i * dt; /* the window starts at the step time, 3 s */
+    y[i] = y0 + A * (1.0 - exp(-(t[i] - 3.0) / tau));
+  }
+  sim_step_response r;
+  CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), N, y0 + A, &r) == 0);
+  CHECK_NEAR(r.amplitude, A, 1e-12);                     /* exact */
+  CHECK_NEAR(r.t10_s, tau * log(1.0 / 0.9), tol_cross_s); /* 1 - e^{-t/tau} = 0.1 */
+  CHECK_NEAR(r.t90_s, tau * log(10.0), tol_cross_s);
+  CHECK_NEAR(r.rise_time_s, tau * log(9.0), 2 * tol_cross_s);
+  CHECK_NEAR(r.settling_time_s, tau * log(50.0), tol_cross_s);
+  CHECK_NEAR(r.overshoot_pct, 0.0, 1e-12); /* monotonic: exactly none */
+  CHECK_NEAR(r.undershoot, 0.0, 1e-12);
+  CHECK_NEAR(r.ss_error, A * exp(-10.0 / tau), 1e-12); /* A e^{-T/tau} ~ 1e-8 */
+
+  /* The same response downwards: metrics are sign-independent. */
+  for (int i = 0; i < N; i++) y[i] = y0 - A * (1.0 - exp(-(t[i] - 3.0) / tau));
+  CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), N, y0 - A, &r) == 0);
+  CHECK_NEAR(r.rise_time_s, tau * log(9.0), 2 * tol_cross_s);
+  CHECK_NEAR(r.settling_time_s, tau * log(50.0), tol_cross_s);
+  CHECK_NEAR(r.undershoot, 0.0, 1e-12);
+
+  /* A window too short to settle or reach 90 %: NaN, not a made-up number. */
+  CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), 500, y0 - A, &r) == 0); /* 0.5 s = tau */
+  CHECK(isnan(r.t90_s) && isnan(r.rise_time_s) && isnan(r.settling_time_s));
+  CHECK(!isnan(r.t10_s));
+  /* no step at all */
+  CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), N, y[0], &r) == -1);
+  CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), 1, 0.0, &r) == -1);
+}
+
+static void test_pt2(void) {
+  /* zeta 0.5, wn 2: overshoot exp(-pi z / sqrt(1-z^2)) = 16.3 %, peak at pi / wd. */
+  const double z = 0.5, wn = 2.0, A = -10.0; /* a -10 deg step */
+  for (int i = 0; i < N; i++) {
+    t[i] = i * dt;
+    y[i] = A * pt2(t[i], z, wn);
+  }
+  sim_step_response r;
+  CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), N, A, &r) == 0);
+  double os = 100.0 * exp(-k_pi * z / sqrt(1.0 - z * z));
+  double tp = k_pi / (wn * sqrt(1.0 - z * z));
+  /* the sampled peak lies within dt/2 of tp, where y' = 0: the value errs by
+   * ~ y'' (dt/2)^2 / 2 ~ 1e-6 of the step, so 1e-3 percentage points is ample */
+  CHECK_NEAR(r.overshoot_pct, os, 1e-3);
+  CHECK_NEAR(r.peak_time_s, tp, tol_peak_s);
+  CHECK_NEAR(r.t10_s, pt2_cross(0.1, z, wn), tol_cross_s);
+  CHECK_NEAR(r.t90_s, pt2_cross(0.9, z, wn), tol_cross_s);
+  CHECK_NEAR(r.rise_time_s, pt2_cross(0.9, z, wn) - pt2_cross(0.1, z, wn), 2 * tol_cross_s);
+  /* Settling: after the peak (16 % > 2 % outside the band) and no later than the
+   * envelope bound exp(-z wn t) / sqrt(1-z^2) = 0.02. */
+  double t_env = -log(0.02 * sqrt(1.0 - z * z)) / (z * wn);
+  CHECK(r.settling_time_s > tp && r.settling_time_s <= t_env + tol_cross_s);
+  CHECK_NEAR(r.undershoot, 0.0, 1e-12); /* a PT2 never starts the wrong way */
+  /* at 10 s the response lies within its envelope e^{-z wn t} / sqrt(1-z^2) of the target */
+  CHECK(fabs(r.ss_error) <= fabs(A) * exp(-z * wn * 10.0) / sqrt(1.0 - z * z));
+}
+
+static void test_wrong_way(void) {
+  /* G = (1 - a s) / (s + 1)^2: y = 1 - e^{-t} (1 + t) - a t e^{-t}, minimum at
+   * t* = a / (1 + a) with y(t*) = 1 - e^{-t*} (1 + t* + a t*); a = 0.5 gives
+   * t* = 1/3, y* = 1 - 1.5 e^{-1/3} = -0.0748: a 7.48 % wrong-way start. */
+  const double a = 0.5, A = 5.0;
+  for (int i = 0; i < N; i++) {
+    t[i] = i * dt;
+    y[i] = A * (1.0 - exp(-t[i]) * (1.0 + t[i]) - a * t[i] * exp(-t[i]));
+  }
+  sim_step_response r;
+  CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), N, A, &r) == 0);
+  double ts = a / (1.0 + a);
+  double ys = 1.0 - exp(-ts) * (1.0 + ts + a * ts);
+  /* at a sampled minimum the value errs by ~ y'' (dt/2)^2 / 2 ~ 1e-7 of the step */
+  CHECK_NEAR(r.undershoot_pct, -100.0 * ys, 1e-4);
+  CHECK_NEAR(r.undershoot, -ys * A, 1e-5);
+  CHECK_NEAR(r.overshoot_pct, 0.0, 1e-12); /* y < 1 for all t > 0 */
+}
+
+/* A synthetic log and scenario: roll step at 1 s to 5 deg (first order), pitch
+ * held with a 0.3 deg bump, height held with a 2 cm bump, mass 2 reaching its
+ * stop at 2.5 s; then at 4 s a pitch step to -10 deg. */
+static void test_log_steps(void) {
+  static sim_scenario sc;
+  memset(&sc, 0, sizeof sc);
+  sc.duration_s = 7.0;
+  sc.init_height_m = 5.0;
+  sc.n_schedule = 2;
+  sc.schedule[0].t_s = 1.0;
+  sc.schedule[0].ref[SIM_AXIS_ROLL] = 5.0;
+  sc.schedule[0].ref[SIM_AXIS_HEIGHT] = 5.0;
+  sc.schedule[0].set_mask = SIM_REF_ROLL;
+  sc.schedule[1] = sc.schedule[0];
+  sc.schedule[1].t_s = 4.0;
+  sc.schedule[1].ref[SIM_AXIS_PITCH] = -10.0;
+  sc.schedule[1].set_mask = SIM_REF_PITCH;
+  const double Ts = 0.01, dl = 0.25, tau = 0.3;
+  enum { NR = 701 };
+  static sim_log_row rows[NR];
+  memset(rows, 0, sizeof rows);
+  for (int i = 0; i < NR; i++) {
+    sim_log_row* r = &rows[i];
+    double tt = i * Ts;
+    r->t_s = tt;
+    double ref[SIM_AXIS_COUNT];
+    sim_scenario_refs_at(&sc, tt, ref);
+    r->roll_ref_deg = ref[0];
+    r->pitch_ref_deg = ref[1];
+    r->height_ref_m = ref[3];
+    r->roll_deg = tt < 1.0 ? 0.0 : 5.0 * (1.0 - exp(-(tt - 1.0) / tau));
+    r->pitch_deg = tt < 4.0 ? 0.3 * exp(-pow((tt - 2.0) / 0.2, 2)) : -10.0 * (1.0 - exp(-(tt - 4.0) / tau));
+    r->pos_z_m = 5.0 + 0.02 * exp(-pow((tt - 2.0) / 0.2, 2));
+    r->mass2_m = (tt >= 2.5 && tt < 3.0) ? -dl : 0.0;
+  }
+  sim_step_metrics m[8];
+  int n = sim_metrics_steps(&sc, rows, NR, dl, m, 8);
+  CHECK(n == 2);
+  CHECK(m[0].axis == SIM_AXIS_ROLL && m[0].entry == 0);
+  CHECK_NEAR(m[0].ref_from, 0.0, 0);
+  CHECK_NEAR(m[0].ref_to, 5.0, 0);
+  /* sampled at 10 ms: crossings within ~ y'' Ts^2 / (8 y') ~ 4e-5 s (tau 0.3) */
+  CHECK_NEAR(m[0].resp.rise_time_s, tau * log(9.0), 1e-3);
+  CHECK(m[0].cross_axis == SIM_AXIS_PITCH);
+  CHECK_NEAR(m[0].cross_dev_deg, 0.3, 1e-9);  /* the bump's peak lies on a sample (t = 2.00) */
+  CHECK_NEAR(m[0].altitude_dev_m, 0.02, 1e-9);
+  CHECK(m[0].mass_at_stop == 1);
+  CHECK_NEAR(m[0].mass_stop_t_s, 2.5, 1e-9);
+  CHECK(m[1].axis == SIM_AXIS_PITCH && m[1].cross_axis == SIM_AXIS_ROLL);
+  CHECK_NEAR(m[1].resp.rise_time_s, tau * log(9.0), 1e-3);
+  /* the roll holds at 5 (1 - e^{-3/0.3}) ~ 5 - 2.3e-4 deg during the pitch step */
+  CHECK_NEAR(m[1].cross_dev_deg, 5.0 * exp(-3.0 / tau), 1e-6);
+  CHECK(m[1].mass_at_stop == 0 && isnan(m[1].mass_stop_t_s));
+
+  sim_hold_metrics h;
+  sim_metrics_hold(rows, NR, &h);
+  CHECK_NEAR(h.altitude_dev_m, 0.02, 1e-9);
+  CHECK_NEAR(h.mass_max_m, dl, 0);
+}
+
+int main(void) {
+  test_first_order();
+  test_pt2();
+  test_wrong_way();
+  test_log_steps();
+  return TEST_SUMMARY();
+}

@@ -1,0 +1,133 @@
+/* The seeded sensor model (sim/sim_sensors.h).
+ *  - same seed, same samples; another seed, other samples;
+ *  - zero configuration passes the truth through exactly;
+ *  - white noise: sample mean and standard deviation of 20000 samples within their statistical
+ *    tolerances (mean: 5 sigma / sqrt(n); std: 5 sigma / sqrt(2 n));
+ *  - bias adds exactly;
+ *  - vibration: zero while the masses do not accelerate; with mass 1 and 3 accelerating at a m/s^2 the
+ *    pitch rate's vibration has amplitude vib_gain * 2a (its RMS = amplitude / sqrt 2 over whole
+ *    periods) and the roll rate (masses 2, 4) none;
+ *  - the scenario's sensors: and identify: blocks: values parsed, bad ones rejected naming the field. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sim_scenario.h"
+#include "sim_sensors.h"
+#include "test_util.h"
+
+int main(void) {
+  sim_sensors_cfg c;
+  memset(&c, 0, sizeof c);
+  c.T_s = 0.01;
+  sim_sensors s, s2;
+  double e0[3] = {0.1, -0.2, 0.3}, w0[3] = {1, 2, 3}, e[3], w[3], mv[4] = {0, 0, 0, 0};
+  sim_sensors_init(&s, &c);
+  sim_sensors_step(&s, e0, w0, mv, e, w);
+  for (int a = 0; a < 3; a++) CHECK(e[a] == e0[a] && w[a] == w0[a]);
+
+  c.gyro_noise_rad_s = 0.05;
+  c.att_noise_rad = 0.01;
+  c.seed = 42;
+  sim_sensors_init(&s, &c);
+  sim_sensors_init(&s2, &c);
+  int same = 1;
+  const int n = 20000;
+  double sum = 0, sq = 0, suma = 0, sqa = 0;
+  for (int k = 0; k < n; k++) {
+    double ea[3], wa[3];
+    sim_sensors_step(&s, e0, w0, mv, e, w);
+    sim_sensors_step(&s2, e0, w0, mv, ea, wa);
+    for (int a = 0; a < 3; a++) same &= e[a] == ea[a] && w[a] == wa[a];
+    sum += w[1] - w0[1];
+    sq += (w[1] - w0[1]) * (w[1] - w0[1]);
+    suma += e[0] - e0[0];
+    sqa += (e[0] - e0[0]) * (e[0] - e0[0]);
+  }
+  CHECK(same);
+  CHECK_NEAR(sum / n, 0.0, 5 * 0.05 / sqrt(n));
+  CHECK_NEAR(sqrt(sq / n), 0.05, 5 * 0.05 / sqrt(2.0 * n));
+  CHECK_NEAR(suma / n, 0.0, 5 * 0.01 / sqrt(n));
+  CHECK_NEAR(sqrt(sqa / n), 0.01, 5 * 0.01 / sqrt(2.0 * n));
+  /* another seed: another sequence */
+  c.seed = 43;
+  sim_sensors_init(&s2, &c);
+  sim_sensors_reset(&s);
+  s.cfg.seed = 42;
+  sim_sensors_reset(&s);
+  double ea[3], wa[3];
+  sim_sensors_step(&s, e0, w0, mv, e, w);
+  sim_sensors_step(&s2, e0, w0, mv, ea, wa);
+  CHECK(e[0] != ea[0]);
+
+  /* bias */
+  memset(&c, 0, sizeof c);
+  c.T_s = 0.01;
+  c.gyro_bias_rad_s[2] = 0.02;
+  c.att_bias_rad[1] = -0.01;
+  sim_sensors_init(&s, &c);
+  sim_sensors_step(&s, e0, w0, mv, e, w);
+  CHECK(w[2] == w0[2] + 0.02 && e[1] == e0[1] - 0.01 && w[0] == w0[0]);
+
+  /* vibration: masses 1, 3 accelerate at 3 m/s^2 (speed + 0.03 m/s per tick) */
+  memset(&c, 0, sizeof c);
+  c.T_s = 0.01;
+  c.vib_gain_rad_s_per_m_s2 = 0.01;
+  c.vib_freq_hz = 12.5; /* 8 samples per period */
+  c.seed = 3;
+  sim_sensors_init(&s, &c);
+  sim_sensors_step(&s, e0, w0, mv, e, w);
+  CHECK(w[0] == w0[0] && w[1] == w0[1]); /* at rest: nothing */
+  double rms = 0, roll = 0;
+  const int np = 800; /* 100 whole periods */
+  for (int k = 0; k < np; k++) {
+    mv[0] += 0.03;
+    mv[2] += 0.03;
+    sim_sensors_step(&s, e0, w0, mv, e, w);
+    rms += (w[1] - w0[1]) * (w[1] - w0[1]);
+    roll += fabs(w[0] - w0[0]);
+  }
+  /* amplitude 0.01 * (3 + 3) = 0.06 rad/s; RMS of a sinusoid sampled 8 times per period over whole
+   * periods is exactly amplitude / sqrt 2 (up to rounding) */
+  CHECK_NEAR(sqrt(rms / np), 0.06 / sqrt(2.0), 1e-6); /* the speed sums round at 1e-15 */
+  CHECK(roll == 0.0);
+
+  /* the scenario blocks */
+  char path[] = "/tmp/mmc_sensors_scn_XXXXXX";
+  int fd = mkstemp(path);
+  CHECK(fd >= 0);
+  close(fd);
+  static sim_scenario sc;
+  char err[1024];
+  const char* head = "kind: gimbal_steps\nmodel: m.xml\nduration_s: 1\ntimestep_s: 0.001\ncontroller: mmc\nseed: 9\n";
+  struct { const char* block; int ok; const char* needle; } cases[] = {
+      {"sensors: {att_noise_rad: 0.001, gyro_bias_rad_s: [0.1, 0.2, 0.3], vib_gain: 0.5, vib_freq_hz: 20}\n"
+       "identify: {runs: 3, window_s: 0.5, step_m: 0.05}\n", 1, NULL},
+      {"sensors: {gyro_bias_rad_s: [0.1, 0.2]}\n", 0, "lists of 3"},
+      {"sensors: {att_noise_rad: -1}\n", 0, "att_noise_rad"},
+      {"sensors: {vib_freq_hz: 3x}\n", 0, "vib_freq_hz"},
+      {"identify: {runs: 0}\n", 0, "identify.runs"},
+      {"sensors: {gyro_nosie_rad_s: 1}\n", 0, "gyro_noise_rad_s"},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    FILE* f = fopen(path, "w");
+    fprintf(f, "%s%s", head, cases[i].block);
+    fclose(f);
+    int rc = sim_scenario_load(path, &sc, err, sizeof err);
+    if (cases[i].ok) {
+      if (rc) fprintf(stderr, "%s\n", err);
+      CHECK(rc == 0 && sc.sensors_on == 1 && sc.kind == SIM_KIND_GIMBAL_STEPS);
+      CHECK(sc.sensors.att_noise_rad == 0.001 && sc.sensors.gyro_bias_rad_s[2] == 0.3);
+      CHECK(sc.sensors.vib_gain_rad_s_per_m_s2 == 0.5 && sc.sensors.vib_freq_hz == 20 && sc.sensors.seed == 9);
+      CHECK(sc.ident.runs == 3 && sc.ident.window_s == 0.5 && sc.ident.step_m == 0.05 && sc.ident.hold_s == 1.0);
+    } else {
+      CHECK(rc != 0);
+      if (rc && !strstr(err, cases[i].needle)) fprintf(stderr, "case %zu: '%s' lacks '%s'\n", i, err, cases[i].needle);
+      CHECK(rc != 0 && strstr(err, cases[i].needle) != NULL);
+    }
+  }
+  remove(path);
+  return TEST_SUMMARY();
+}

@@ -1,0 +1,4 @@
+# Tests of sweep/ (loading and case values; running: threads, shards, merge; signals).
+mmc_test(sweep_cases LIBS mmc_sweep)
+mmc_test(sweep_run LIBS mmc_sweep MMCSIM)
+mmc_test(sweep_signal LIBS PkgConfig::CJSON MMCSIM)
