@@ -1,4 +1,4 @@
-/* The canonical parameter list of mmcsim (spec/MODEL.md, Table 1 and section 8).
+/* The canonical parameter list of mmcsim (docs/MODEL.md section 7: Table 1 and our own values).
  *
  * One list generates the struct, the name table, the range checks, the YAML
  * schema of a scenario's `params:` block and the JSON output, so they cannot
