@@ -51,7 +51,9 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
 }
 
 void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg) {
-  c->cfg = *cfg;
+  c->mode = cfg->mode;
+  c->height_enabled = cfg->height_enabled != 0;
+  c->yaw_enabled = cfg->yaw_enabled != 0;
   const int rotor = cfg->mode == CTL_ATT_ROTOR;
   ctl_attitude_cfg ac = {.Kp_out = cfg->Kp_out,
                          .Ki_out = cfg->Ki_out,
@@ -90,7 +92,6 @@ void ctl_flight_reset(ctl_flight* c) {
 }
 
 void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_output* out) {
-  const ctl_flight_cfg* k = &c->cfg;
   ctl_mixer_input mi;
   for (int ax = 0; ax < 2; ax++) {
     out->u_att[ax] = ctl_attitude_step(&c->att[ax], in->ref_euler_rad[ax], in->euler_rad[ax],
@@ -100,16 +101,16 @@ void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_outpu
   mi.u_phi = out->u_att[0];
   mi.u_theta = out->u_att[1];
 
-  if (k->height_enabled) {
+  if (c->height_enabled) {
     mi.collective_rad_s = ctl_height_step(&c->height, in->ref_height_m, in->height_m, in->vz_m_s,
                                           in->euler_rad[0], in->euler_rad[1]);
     out->vz_ref_m_s = c->height.vz_ref_m_s;
   } else {
-    mi.collective_rad_s = k->omega_hover_rad_s;
+    mi.collective_rad_s = c->height.cfg.omega_hover_rad_s;
     out->vz_ref_m_s = 0.0;
   }
 
-  if (k->yaw_enabled) {
+  if (c->yaw_enabled) {
     mi.domega_yaw_rad_s =
         ctl_yaw_step(&c->yaw, in->ref_euler_rad[2], in->euler_rad[2], in->rate_b_rad_s[2]);
     out->yaw_rate_ref_rad_s = c->yaw.rate_ref_rad_s;
@@ -128,3 +129,60 @@ void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_outpu
   out->domega_yaw_rad_s = mi.domega_yaw_rad_s;
   out->n_rotor_clamped = mo.n_clamped;
 }
+
+static int axis_ok(int axis) { return axis == CTL_AXIS_ROLL || axis == CTL_AXIS_PITCH; }
+
+int ctl_flight_set_Kp_out(ctl_flight* c, int axis, double Kp_out) {
+  return axis_ok(axis) ? ctl_attitude_set_Kp_out(&c->att[axis], Kp_out) : -1;
+}
+
+int ctl_flight_set_Ki_out(ctl_flight* c, int axis, double Ki_out) {
+  return axis_ok(axis) ? ctl_attitude_set_Ki_out(&c->att[axis], Ki_out) : -1;
+}
+
+int ctl_flight_set_Kp_in(ctl_flight* c, int axis, double Kp_in) {
+  return axis_ok(axis) ? ctl_attitude_set_Kp_in(&c->att[axis], Kp_in) : -1;
+}
+
+/* the getters read the owners, the fields ctl_flight_step uses */
+double ctl_flight_Kp_out(const ctl_flight* c, int axis) {
+  return axis_ok(axis) ? c->att[axis].outer.cfg.Kp : NAN;
+}
+
+double ctl_flight_Ki_out(const ctl_flight* c, int axis) {
+  return axis_ok(axis) ? c->att[axis].outer.cfg.Ki : NAN;
+}
+
+double ctl_flight_Kp_in(const ctl_flight* c, int axis) {
+  return axis_ok(axis) ? c->att[axis].cfg.Kp_in : NAN;
+}
+
+int ctl_flight_set_angle_loop_open(ctl_flight* c, int axis, int open) {
+  if (!axis_ok(axis)) return -1;
+  ctl_attitude_set_outer_open(&c->att[axis], open);
+  return 0;
+}
+
+int ctl_flight_angle_loop_open(const ctl_flight* c, int axis) {
+  return axis_ok(axis) ? c->att[axis].outer_open : -1;
+}
+
+double ctl_flight_u_add_for_rate(const ctl_flight* c, int axis, double rate_ref_rad_s) {
+  return axis_ok(axis) ? c->att[axis].cfg.Kp_in * rate_ref_rad_s : NAN;
+}
+
+void ctl_flight_set_height_enabled(ctl_flight* c, int enabled) {
+  enabled = enabled != 0;
+  if (enabled && !c->height_enabled) ctl_height_reset(&c->height);
+  c->height_enabled = enabled;
+}
+
+void ctl_flight_set_yaw_enabled(ctl_flight* c, int enabled) {
+  enabled = enabled != 0;
+  if (enabled && !c->yaw_enabled) ctl_yaw_reset(&c->yaw);
+  c->yaw_enabled = enabled;
+}
+
+int ctl_flight_height_enabled(const ctl_flight* c) { return c->height_enabled; }
+
+int ctl_flight_yaw_enabled(const ctl_flight* c) { return c->yaw_enabled; }

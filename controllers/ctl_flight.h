@@ -19,7 +19,11 @@
  *   Kp_in_rotor commanding differential rotor speeds:
  *   pitch Omega_1 = w - dO_theta, Omega_3 = w + dO_theta;
  *   roll  Omega_2 = w + dO_phi,   Omega_4 = w - dO_phi; masses held at mid-arm.
- * Each loop can be opened for experiments (see ctl_flight_cfg).
+ * Each loop can be opened for experiments: the angle loop of roll or pitch
+ * (ctl_flight_set_angle_loop_open), the height and yaw loops
+ * (ctl_flight_set_height_enabled / _yaw_enabled, or cfg.height_enabled /
+ * cfg.yaw_enabled before ctl_flight_init).  Gains change at run time only through
+ * the setters (GAINS AT RUN TIME, below the struct).
  *
  * Bounds chosen here (ctl_flight_cfg_from_params), hover w_h = 427.62 rad/s,
  * omega_max = 655.9 rad/s (20 kg per rotor):
@@ -64,6 +68,9 @@ typedef enum ctl_att_mode {
   CTL_ATT_ROTOR = 1, /* roll/pitch by differential rotor speed (classic) */
 } ctl_att_mode;
 
+/* The configuration, read once by ctl_flight_init; the controller keeps no copy
+ * of it.  One set of attitude gains for both axes: per-axis gains are set after
+ * init with the setters. */
 typedef struct ctl_flight_cfg {
   ctl_att_mode mode;
   double T_s;                  /* controller sample time, s */
@@ -113,17 +120,97 @@ typedef struct ctl_flight_output {
   int n_rotor_clamped;        /* rotor references clamped by the mixer this tick */
 } ctl_flight_output;
 
-/* The controller: cfg plus the state of every loop (caller-owned, no allocation). */
+/* Attitude axes of ctl_flight (the index of att[], u_att[], euler_rad[]). */
+enum { CTL_AXIS_ROLL = 0, CTL_AXIS_PITCH = 1 };
+
+/* The controller: the sub-controllers, which own the gains and the state of every
+ * loop, and the loop switches (caller-owned, no allocation).  Read the fields
+ * freely (logs); write them only through the functions below. */
 typedef struct ctl_flight {
-  ctl_flight_cfg cfg;
+  ctl_att_mode mode;   /* from cfg at init */
+  int height_enabled;  /* 0: collective held at hover, no tilt compensation */
+  int yaw_enabled;     /* 0: no yaw differential */
   ctl_attitude att[2]; /* roll, pitch */
   ctl_height height;
   ctl_yaw yaw;
   ctl_mixer mixer;
 } ctl_flight;
 
-void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg); /* reset included */
-void ctl_flight_reset(ctl_flight* c);                           /* state cleared, gains kept */
+/* Copies cfg into the sub-controllers (both attitude axes get cfg's gains), takes
+ * the loop switches and the mode from it, closes both angle loops, and resets. */
+void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg);
+/* State cleared (integrators, filters, last outputs); gains, the angle-loop
+ * open/closed modes and the height/yaw switches kept. */
+void ctl_flight_reset(ctl_flight* c);
 void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_output* out);
+
+/* ---- GAINS AT RUN TIME ----
+ * Each gain has one owner, the field that ctl_flight_step reads; a setter writes
+ * the owner and the owner's mirror if it has one, so after any setter no copy of a
+ * gain disagrees with it.  The owners (axis = CTL_AXIS_ROLL or CTL_AXIS_PITCH):
+ *   Kp_out              att[axis].outer.cfg.Kp   (mirror att[axis].cfg.Kp_out)
+ *   Ki_out              att[axis].outer.cfg.Ki   (mirror att[axis].cfg.Ki_out)
+ *   Kp_in               att[axis].cfg.Kp_in
+ *   Kp_z                height.cfg.Kp_z
+ *   Kp_vz, Ki_vz, Kd_vz height.vz_pid.cfg.Kp, .Ki, .Kd  (mirrors height.cfg.*_vz)
+ *   Kp_yaw, Kp_yaw_rate yaw.cfg.Kp_yaw, .Kp_yaw_rate
+ *   angle loop open     att[axis].outer_open
+ *   height / yaw loop   height_enabled / yaw_enabled
+ * The height and yaw gains are set with ctl_height_set_* (&c->height, ...) and
+ * ctl_yaw_set_* (&c->yaw, ...) (ctl_height.h, ctl_yaw.h).  A ctl_flight_cfg given
+ * to ctl_flight_init (also the runner's own copy) is the initial configuration, not
+ * a live value.
+ *
+ * Common rules: no allocation; a setter takes effect from the next ctl_flight_step;
+ * a gain must be finite and >= 0 and axis 0 or 1, otherwise nothing changes and the
+ * setter returns -1 (0 on success); getters return NAN for a bad axis.  Setting a
+ * gain to the value it has changes no number: ctl_flight_step gives bit-identical
+ * outputs for gains set by the setters and for the same gains given in cfg.
+ */
+
+/* Angle-loop P gain Kp_out (1/s) of one axis.  State kept: the angle integrator,
+ * the rate filter.  Also accepted while the loop is open (acts when it closes). */
+int ctl_flight_set_Kp_out(ctl_flight* c, int axis, double Kp_out);
+/* Angle-loop I gain Ki_out (1/s^2) of one axis.  State kept: the integrator is in
+ * rad/s, so the rate reference does not jump; only later increments change. */
+int ctl_flight_set_Ki_out(ctl_flight* c, int axis, double Ki_out);
+/* Rate-loop P gain Kp_in of one axis (m per rad/s in MMC mode, rad/s per rad/s in
+ * rotor mode).  State kept: the rate filter, the angle integrator. */
+int ctl_flight_set_Kp_in(ctl_flight* c, int axis, double Kp_in);
+double ctl_flight_Kp_out(const ctl_flight* c, int axis);
+double ctl_flight_Ki_out(const ctl_flight* c, int axis);
+double ctl_flight_Kp_in(const ctl_flight* c, int axis);
+
+/* Open (open != 0) or close (open == 0) the angle loop of one axis.  Open: the
+ * angle PI is not run and contributes nothing: the rate reference is 0
+ * (out->rate_ref_rad_s[axis] = 0) and u = sat( Kp_in (0 - PT1(rate)) + u_att_add ),
+ * so the rate follows what the caller adds; for a rate reference r add
+ * u_att_add[axis] = ctl_flight_u_add_for_rate(c, axis, r) = Kp_in r.  With Ki_out = 0
+ * these are bit-identically the numbers of the old "Kp_out = 0" way of opening the
+ * loop; with Ki_out > 0 the old way still integrated the angle error, the open mode
+ * does not.  Kp_out and Ki_out are kept (not zeroed) and act again on closing.
+ * State kept: while open the angle integrator is frozen (not run, not cleared) and
+ * the rate filter runs; closing resumes from the frozen integrator (the trim against
+ * a constant disturbance torque); ctl_flight_reset clears it.  After init both
+ * angle loops are closed; reset keeps the mode. */
+int ctl_flight_set_angle_loop_open(ctl_flight* c, int axis, int open);
+int ctl_flight_angle_loop_open(const ctl_flight* c, int axis); /* 1 open, 0 closed, -1 bad axis */
+/* The u_att_add that asks an open axis for the rate reference rate_ref_rad_s:
+ * Kp_in rate_ref_rad_s with the Kp_in of the moment (so set Kp_in first; NAN for a
+ * bad axis).  Changes nothing. */
+double ctl_flight_u_add_for_rate(const ctl_flight* c, int axis, double rate_ref_rad_s);
+
+/* Switch the height / yaw loop on (enabled != 0) or off.  Off: the height loop is
+ * not run, the collective is the hover speed (no tilt compensation) and
+ * out->vz_ref_m_s = 0; the yaw loop is not run, the differential is 0 and
+ * out->yaw_rate_ref_rad_s = 0.  Gains kept.  State: switching off keeps the loop's
+ * state (unused while off); switching an off loop on clears it (ctl_height_reset /
+ * ctl_yaw_reset: no integrator from an earlier phase, no derivative kick from an
+ * old climb rate), so the loop starts as after init.  Switching to the current
+ * setting changes nothing.  Same as cfg.height_enabled / cfg.yaw_enabled at init. */
+void ctl_flight_set_height_enabled(ctl_flight* c, int enabled);
+void ctl_flight_set_yaw_enabled(ctl_flight* c, int enabled);
+int ctl_flight_height_enabled(const ctl_flight* c); /* 1 on, 0 off */
+int ctl_flight_yaw_enabled(const ctl_flight* c);
 
 #endif

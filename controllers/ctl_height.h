@@ -8,6 +8,11 @@
  * divides the collective thrust (prop. to w^2) by cos(phi) cos(theta), so that its
  * vertical part stays the same when the vehicle tilts.  c_min bounds the
  * compensation (c_min = 0.5: at most a factor sqrt(2) on the speed).
+ *
+ * Who owns which gain (the field the tick reads):
+ *   Kp_z  cfg.Kp_z     Kp_vz, Ki_vz, Kd_vz  vz_pid.cfg.Kp, .Ki, .Kd
+ * cfg.Kp_vz, cfg.Ki_vz and cfg.Kd_vz are mirrors, kept equal by the setters below.
+ * Change gains only through the setters.
  */
 #ifndef CTL_HEIGHT_H
 #define CTL_HEIGHT_H
@@ -41,6 +46,16 @@ void ctl_height_reset(ctl_height* h);                           /* state cleared
 /* One tick: returns the collective rotor speed w, rad/s. */
 double ctl_height_step(ctl_height* h, double ref_height_m, double height_m, double vz_m_s,
                        double roll_rad, double pitch_rad);
+
+/* Gain setters: each writes the owner of its gain (and its mirror in cfg) and
+ * keeps the state (the climb-rate integrator, in rad/s, so a new Ki_vz does not
+ * make the collective jump; the D filter and the previous climb rate; the last
+ * outputs).  Effective from the next tick.  A gain must be finite and >= 0:
+ * otherwise nothing changes and -1 is returned; 0 on success.  No allocation. */
+int ctl_height_set_Kp_z(ctl_height* h, double Kp_z);   /* height P, 1/s */
+int ctl_height_set_Kp_vz(ctl_height* h, double Kp_vz); /* climb-rate P, (rad/s)/(m/s) */
+int ctl_height_set_Ki_vz(ctl_height* h, double Ki_vz); /* climb-rate I, (rad/s)/m */
+int ctl_height_set_Kd_vz(ctl_height* h, double Kd_vz); /* climb-rate D, (rad/s)/(m/s^2) */
 
 /* 1 / sqrt(max(cos(roll) cos(pitch), c_min)): the speed factor of tilt compensation. */
 double ctl_tilt_factor(double roll_rad, double pitch_rad, double c_min);

@@ -22,6 +22,8 @@
 #ifndef CTL_PID_H
 #define CTL_PID_H
 
+#include <math.h>
+
 #include "ctl_pt1.h"
 
 typedef struct ctl_pid_cfg {
@@ -57,6 +59,20 @@ double ctl_pid_output(ctl_pid* c, double ref, double meas);
 /* Phase 2: integrate this tick's error.  downstream_sat: -1 / +1 when a stage
  * after the PID (driven with positive gain) sits at its lower / upper bound. */
 void ctl_pid_integrate(ctl_pid* c, int downstream_sat);
+
+/* Gain setters.  Each writes the one field that the tick reads (cfg.Kp, cfg.Ki,
+ * cfg.Kd: the PID is the owner of its gains) and keeps the state: the integral
+ * term integ is stored in output units (the sum of Ki T_s e), so a new Ki changes
+ * only future increments and the output does not jump; the D filter and the
+ * previous measurement are kept.  A gain must be finite and >= 0 (the
+ * anti-windup assumes Ki >= 0): otherwise nothing changes and -1 is returned;
+ * 0 on success.  No allocation. */
+int ctl_pid_set_Kp(ctl_pid* c, double Kp);
+int ctl_pid_set_Ki(ctl_pid* c, double Ki);
+int ctl_pid_set_Kd(ctl_pid* c, double Kd);
+
+/* 1 when g is a usable gain (finite, >= 0), else 0; shared by the setters. */
+static inline int ctl_gain_ok(double g) { return g >= 0.0 && isfinite(g); }
 
 /* Clamp helper shared by the controllers. */
 static inline double ctl_clamp(double x, double lo, double hi) {

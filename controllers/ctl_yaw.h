@@ -5,6 +5,9 @@
  *   dO_psi   = sat( Kp_yaw_rate (r_ref - r), +-domega_max )
  *
  * dO_psi > 0 speeds rotors 1, 3 (drag sign +1) and slows 2, 4: positive yaw moment.
+ * Both loops are P, so the controller has no state beyond its last outputs.
+ * Gains: cfg.Kp_yaw and cfg.Kp_yaw_rate are the only copies (the tick reads them);
+ * change them only through the setters below.
  */
 #ifndef CTL_YAW_H
 #define CTL_YAW_H
@@ -27,6 +30,12 @@ void ctl_yaw_reset(ctl_yaw* y);                        /* state cleared, cfg kep
 
 /* One tick: returns the differential dO_psi, rad/s. */
 double ctl_yaw_step(ctl_yaw* y, double ref_rad, double yaw_rad, double yaw_rate_rad_s);
+
+/* Gain setters: write cfg.Kp_yaw / cfg.Kp_yaw_rate, effective from the next tick;
+ * the last outputs are kept (there is no other state).  A gain must be finite and
+ * >= 0: otherwise nothing changes and -1 is returned; 0 on success.  No allocation. */
+int ctl_yaw_set_Kp_yaw(ctl_yaw* y, double Kp_yaw);           /* yaw angle P, 1/s */
+int ctl_yaw_set_Kp_yaw_rate(ctl_yaw* y, double Kp_yaw_rate); /* yaw rate P, (rad/s)/(rad/s) */
 
 /* An angle wrapped to [-pi, pi]. */
 double ctl_wrap_pi(double a_rad);

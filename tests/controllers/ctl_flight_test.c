@@ -314,9 +314,15 @@ int main(void) {
   in.rate_b_rad_s[1] = 0.2;
   for (int k = 0; k < 200; k++) ctl_flight_step(&c, &in, &o);
   CHECK(c.height.vz_pid.integ != 0.0 && c.att[0].outer.integ != 0.0);
-  ctl_flight_cfg before = c.cfg;
+  ctl_attitude_cfg before_att = c.att[1].cfg;
+  ctl_height_cfg before_h = c.height.cfg;
+  ctl_yaw_cfg before_y = c.yaw.cfg;
   ctl_flight_reset(&c);
-  CHECK(memcmp(&before, &c.cfg, sizeof(before)) == 0);
+  CHECK(memcmp(&before_att, &c.att[1].cfg, sizeof(before_att)) == 0);
+  CHECK(memcmp(&before_h, &c.height.cfg, sizeof(before_h)) == 0);
+  CHECK(memcmp(&before_y, &c.yaw.cfg, sizeof(before_y)) == 0);
+  CHECK(ctl_flight_Kp_out(&c, 1) == p.Kp_out && ctl_flight_Ki_out(&c, 1) == p.Ki_out);
+  CHECK(ctl_flight_height_enabled(&c) && ctl_flight_yaw_enabled(&c));
   CHECK(c.height.vz_pid.integ == 0.0 && c.att[0].outer.integ == 0.0 && c.att[1].rate_filter.y == 0.0);
   CHECK(c.att[1].cfg.Kp_in == p.Kp_in && c.height.vz_pid.cfg.Ki == p.Ki_vz);
   in = level_at(0.0);
