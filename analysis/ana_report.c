@@ -1,3 +1,4 @@
+#include "mmc_units.h"
 #include "ana_report.h"
 
 #include <errno.h>
@@ -150,7 +151,7 @@ static double mag_db(double complex z) { return 20.0 * log10(cabs(z)); }
 
 /* phase in degrees, unwrapped against the previous value */
 static double unwrap_deg(double complex z, double prev) {
-  double ph = carg(z) * 180.0 / ANA_PI;
+  double ph = carg(z) * 180.0 / MMC_PI;
   if (isnan(prev)) return ph;
   while (ph - prev > 180.0) ph -= 360.0;
   while (ph - prev < -180.0) ph += 360.0;
@@ -166,7 +167,7 @@ static int write_bode(const ana_results* r, const char* dir, char* err, size_t e
   const ana_tf* g[6] = {&r->plant_c, &r->pt1_c, &r->rotor_c, &r->plant_d, &r->pt1_d, &r->rotor_d};
   double prev[6];
   for (int j = 0; j < 6; j++) prev[j] = NAN;
-  double w_nyq = ANA_PI / r->p.T_s;
+  double w_nyq = MMC_PI / r->p.T_s;
   for (int i = 0; i <= 600; i++) {
     double w = 1e-3 * pow(10.0, i / 100.0); /* 1e-3 .. 1e3 rad/s */
     fprintf(f, "%.6g", w);

@@ -1,3 +1,4 @@
+#include "mmc_units.h"
 #include "ana_tf.h"
 
 #include <gsl/gsl_eigen.h>
@@ -264,7 +265,7 @@ static int brent(double (*f)(double, void*), void* ctx, double lo, double hi, do
 static void freq_range(const ana_tf* L, double* lo, double* hi) {
   if (L->T_s > 0.0) {
     *lo = 1e-6 / L->T_s;
-    *hi = ANA_PI / L->T_s;
+    *hi = MMC_PI / L->T_s;
     return;
   }
   double re[ANA_POLY_CAP], im[ANA_POLY_CAP];
@@ -322,7 +323,7 @@ int ana_margins_compute(const ana_tf* L, ana_margins* m) {
       double wc = w;
       if (f != 0.0) brent(f_logmag, &ctx, w_prev, w, &wc);
       double complex z = ana_tf_freq(L, wc);
-      double pm = 180.0 + carg(z) * 180.0 / ANA_PI;
+      double pm = 180.0 + carg(z) * 180.0 / MMC_PI;
       while (pm > 180.0) pm -= 360.0;
       while (pm <= -180.0) pm += 360.0;
       m->n_gc++;

@@ -11,7 +11,6 @@
 
 #include "ana_poly.h"
 
-#define ANA_PI 3.14159265358979323846
 
 typedef struct ana_tf {
   ana_poly num, den;

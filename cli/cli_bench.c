@@ -32,15 +32,12 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "mmc_time.h"
+#include "mmc_units.h"
 #include "cli.h"
 #include "sim.h"
 #include "sweep.h"
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void usage(FILE* f) {
   fprintf(f,
@@ -155,7 +152,7 @@ static int bare_replay(const sim_scenario* sc, int repeat, long* steps, double* 
   *steps = (c.hdr->n - 1) * spt;
   for (int k = 0; k < repeat; k++) {
     mj_resetData(m, d);
-    double t0 = now_s();
+    double t0 = mmc_now_s();
     for (long i = 0; i + 1 < c.hdr->n; i++) {
       const double* o = c.buf + i * width;
       memcpy(d->qpos, o, sizeof(double) * (size_t)m->nq);
@@ -163,7 +160,7 @@ static int bare_replay(const sim_scenario* sc, int repeat, long* steps, double* 
       memcpy(d->act, o + m->nq + m->nv, sizeof(double) * (size_t)m->na);
       for (int j = 0; j < spt; j++) mj_step(m, d);
     }
-    double w = now_s() - t0;
+    double w = mmc_now_s() - t0;
     if (w < *wall_s) *wall_s = w;
   }
   mj_deleteData(d);
@@ -186,7 +183,7 @@ static double time_child(char* const* args, int* code) {
   *code = -1;
   if (n <= 0) return NAN;
   exe[n] = '\0';
-  double t0 = now_s();
+  double t0 = mmc_now_s();
   pid_t pid = fork();
   if (pid < 0) return NAN;
   if (pid == 0) {
@@ -198,7 +195,7 @@ static double time_child(char* const* args, int* code) {
   }
   int st;
   if (waitpid(pid, &st, 0) != pid) return NAN;
-  double w = now_s() - t0;
+  double w = mmc_now_s() - t0;
   *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return w;
 }
@@ -279,7 +276,7 @@ static int bare_run(const sim_scenario* sc, double tilt_deg, long* steps, double
   mjData* d = mj_makeData(m);
   double* q = d->qpos + m->jnt_qposadr[v.jnt_free];
   q[2] = 1.0e4; /* free fall, never reaching the ground */
-  double h = 0.5 * tilt_deg * 3.14159265358979323846 / 180.0; /* roll = pitch = tilt (small-angle quat) */
+  double h = 0.5 * tilt_deg * MMC_PI / 180.0; /* roll = pitch = tilt (small-angle quat) */
   q[3] = cos(h) * cos(h);
   q[4] = sin(h) * cos(h);
   q[5] = cos(h) * sin(h);
@@ -287,9 +284,9 @@ static int bare_run(const sim_scenario* sc, double tilt_deg, long* steps, double
   mmc_state_set_rotors(d, &v, mmc_params_hover_omega(&p));
   mj_forward(m, d);
   *steps = (long)floor(sc->duration_s / p.T_s + 1e-9) * (long)floor(p.T_s / sc->timestep_s + 0.5);
-  double t0 = now_s();
+  double t0 = mmc_now_s();
   for (long i = 0; i < *steps; i++) mj_step(m, d);
-  *wall_s = now_s() - t0;
+  *wall_s = mmc_now_s() - t0;
   mj_deleteData(d);
   mj_deleteModel(m);
   return 0;

@@ -82,27 +82,9 @@ static int mkdir_p(const char* path, char* err, size_t errsz) {
   return -1;
 }
 
-static int exists(const char* path) {
-  struct stat st;
-  return stat(path, &st) == 0;
-}
-
 static cJSON* read_json(const char* path) {
-  FILE* f = fopen(path, "rb");
-  if (!f) return NULL;
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  if (n <= 0) {
-    fclose(f);
-    return NULL;
-  }
-  char* text = malloc((size_t)n + 1);
-  size_t got = text ? fread(text, 1, (size_t)n, f) : 0;
-  fclose(f);
-  if (!text) return NULL;
-  text[got] = '\0';
-  cJSON* o = cJSON_Parse(text);
+  char* text = mmc_fs_read_text(path, NULL);
+  cJSON* o = text ? cJSON_Parse(text) : NULL;
   free(text);
   return o;
 }
@@ -280,7 +262,7 @@ int cli_cmd_report(int argc, char** argv) {
       spf(strip->title, sizeof strip->title, "%s", x->strip_title);
       spf(strip->dir_rel, sizeof strip->dir_rel, "frames/%s", x->name);
     }
-    if (!exists(scen)) {
+    if (!mmc_fs_exists(scen)) {
       if (strip) spf(strip->missing, sizeof strip->missing, "needs scenarios/%s.yaml", x->name);
       fprintf(stderr, "mmcsim report: no %s: left out\n", scen);
       continue;
@@ -334,7 +316,7 @@ int cli_cmd_report(int argc, char** argv) {
       load_strip(strip, ef);
       if (strip->n == 0) spf(strip->missing, sizeof strip->missing, "the run wrote no frames (see data/%s.stderr.txt)", x->name);
     }
-    if (strip && !quick && exists(video)) spf(strip->video_rel, sizeof strip->video_rel, "%s.mp4", x->name);
+    if (strip && !quick && mmc_fs_exists(video)) spf(strip->video_rel, sizeof strip->video_rel, "%s.mp4", x->name);
   }
 
   /* 4. figures */
@@ -364,7 +346,7 @@ int cli_cmd_report(int argc, char** argv) {
     it->fig = &figs[i];
     char data[PATH_MAX + 64];
     spf(data, sizeof data, "%s/%s", out, figs[i].data);
-    if (!figs[i].script || !exists(data)) {
+    if (!figs[i].script || !mmc_fs_exists(data)) {
       it->status = REPORT_FIG_NO_DATA;
       for (int k = 0; k < n_skipped; k++) {
         char pre[128];

@@ -32,7 +32,7 @@ double ctl_tilt_factor(double roll_rad, double pitch_rad, double c_min) {
 double ctl_height_step(ctl_height* h, double ref_height_m, double height_m, double vz_m_s,
                        double roll_rad, double pitch_rad) {
   const ctl_height_cfg* k = &h->cfg;
-  h->vz_ref_m_s = ctl_clamp(k->Kp_z * (ref_height_m - height_m), -k->vz_max_m_s, k->vz_max_m_s);
+  h->vz_ref_m_s = mmc_clamp(k->Kp_z * (ref_height_m - height_m), -k->vz_max_m_s, k->vz_max_m_s);
   h->domega_rad_s = ctl_pid_step(&h->vz_pid, h->vz_ref_m_s, vz_m_s);
   h->tilt_factor = ctl_tilt_factor(roll_rad, pitch_rad, k->tilt_cos_min);
   return (k->omega_hover_rad_s + h->domega_rad_s) * h->tilt_factor;

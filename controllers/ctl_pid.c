@@ -52,7 +52,7 @@ void ctl_pid_integrate(ctl_pid* c, int downstream_sat) {
     if ((push_up && (c->sat > 0 || downstream_sat > 0)) ||
         (push_down && (c->sat < 0 || downstream_sat < 0)))
       di = 0.0;
-    c->integ = ctl_clamp(c->integ + di, k->out_min, k->out_max);
+    c->integ = mmc_clamp(c->integ + di, k->out_min, k->out_max);
   } else {
     c->integ += di;
   }

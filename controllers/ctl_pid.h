@@ -25,6 +25,7 @@
 #include <math.h>
 
 #include "ctl_pt1.h"
+#include "mmc_units.h" /* mmc_clamp */
 
 typedef struct ctl_pid_cfg {
   double Kp;        /* proportional gain, output units per error unit */
@@ -74,9 +75,5 @@ int ctl_pid_set_Kd(ctl_pid* c, double Kd);
 /* 1 when g is a usable gain (finite, >= 0), else 0; shared by the setters. */
 static inline int ctl_gain_ok(double g) { return g >= 0.0 && isfinite(g); }
 
-/* Clamp helper shared by the controllers. */
-static inline double ctl_clamp(double x, double lo, double hi) {
-  return x < lo ? lo : (x > hi ? hi : x);
-}
 
 #endif

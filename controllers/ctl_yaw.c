@@ -3,8 +3,7 @@
 #include <math.h>
 
 #include "ctl_pid.h"
-
-static const double CTL_PI = 3.14159265358979323846;
+#include "mmc_units.h"
 
 void ctl_yaw_init(ctl_yaw* y, const ctl_yaw_cfg* cfg) {
   y->cfg = *cfg;
@@ -19,14 +18,14 @@ void ctl_yaw_reset(ctl_yaw* y) {
 
 double ctl_wrap_pi(double a_rad) {
   /* remainder() rounds to nearest, so the result is in [-pi, pi] */
-  return remainder(a_rad, 2.0 * CTL_PI);
+  return remainder(a_rad, MMC_TWO_PI);
 }
 
 double ctl_yaw_step(ctl_yaw* y, double ref_rad, double yaw_rad, double yaw_rate_rad_s) {
   const ctl_yaw_cfg* k = &y->cfg;
   y->err_rad = ctl_wrap_pi(ref_rad - yaw_rad);
   y->rate_ref_rad_s = k->Kp_yaw * y->err_rad;
-  y->domega_rad_s = ctl_clamp(k->Kp_yaw_rate * (y->rate_ref_rad_s - yaw_rate_rad_s),
+  y->domega_rad_s = mmc_clamp(k->Kp_yaw_rate * (y->rate_ref_rad_s - yaw_rate_rad_s),
                               -k->domega_max_rad_s, k->domega_max_rad_s);
   return y->domega_rad_s;
 }

@@ -24,6 +24,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
 #include "exp.h"
@@ -84,10 +85,10 @@ static double crossover_of(const ana_tf* g) {
 static int measure(sim* s, const exp_freq_cfg* f, int axis, double w, exp_freq_point* pt, double* max_u,
                    char* err, size_t errsz) {
   const double T = s->p.T_s;
-  long N = (long)floor(f->periods * 2.0 * ANA_PI / (w * T) + 0.5);
+  long N = (long)floor(f->periods * 2.0 * MMC_PI / (w * T) + 0.5);
   if (N < 8) N = 8;
   freq_ctx c = {.axis = axis, .amp = f->amplitude};
-  c.w = f->periods * 2.0 * ANA_PI / ((double)N * T);
+  c.w = f->periods * 2.0 * MMC_PI / ((double)N * T);
   c.k0 = (long)ceil(f->settle_s / T - 1e-9);
   c.k1 = c.k0 + N;
   exp_hook hook = {.ctx = &c, .pre = freq_pre, .post = freq_post};
@@ -106,7 +107,7 @@ static int measure(sim* s, const exp_freq_cfg* f, int axis, double w, exp_freq_p
   G *= cexp(I * x); /* undo the hold's half-sample delay */
   pt->w_rad_s = c.w;
   pt->mag = cabs(G);
-  pt->phase_deg = carg(G) * 180.0 / ANA_PI;
+  pt->phase_deg = carg(G) * 180.0 / MMC_PI;
   if (c.max_u > *max_u) *max_u = c.max_u;
   return 0;
 }
@@ -220,11 +221,11 @@ int exp_freq(const sim_scenario* sc, const char* const* sets, int n_sets, exp_fr
   for (int i = 0; i < r->n; i++) {
     double complex ga = ana_tf_freq(&g, r->pt[i].w_rad_s);
     r->pt[i].mag_ana = cabs(ga);
-    r->pt[i].phase_ana_deg = carg(ga) * 180.0 / ANA_PI;
+    r->pt[i].phase_ana_deg = carg(ga) * 180.0 / MMC_PI;
     r->pt[i].mag_lin = NAN;
     double complex gt = r->gimbal ? ana_tf_freq(&gtb, r->pt[i].w_rad_s) : NAN;
     r->pt[i].mag_tb = cabs(gt);
-    r->pt[i].phase_tb_deg = carg(gt) * 180.0 / ANA_PI;
+    r->pt[i].phase_tb_deg = carg(gt) * 180.0 / MMC_PI;
   }
   r->crossover_rad_s = rc == 0 ? interp_crossover(r->pt, r->n) : NAN;
   r->rel_diff = (r->crossover_rad_s - r->crossover_ana_rad_s) / r->crossover_ana_rad_s;

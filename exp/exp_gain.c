@@ -24,12 +24,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "ana_report.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
 #include "exp.h"
 
-static const double k_deg = 57.29577951308232;
 
 typedef struct gain_ctx {
   int axis;
@@ -64,8 +64,8 @@ static void gain_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* i
     K = c->k_fixed;
     ref = c->g->ref_deg;
   }
-  s->ctl.att[c->axis].outer.cfg.Kp = K;
-  in->ref_euler_rad[c->axis] = ref / k_deg;
+  ctl_flight_set_Kp_out(&s->ctl, c->axis, K);
+  in->ref_euler_rad[c->axis] = ref / MMC_DEG_PER_RAD;
   in->u_att_add[0] = in->u_att_add[1] = 0.0;
 }
 
@@ -74,8 +74,8 @@ static void gain_post(void* vctx, const sim* s, long k, double t_s, const mmc_st
   gain_ctx* c = vctx;
   (void)out;
   if (k >= c->cap) return;
-  c->angle_deg[k] = (float)(st->euler_rad[c->axis] * k_deg);
-  c->gain[k] = (float)s->ctl.att[c->axis].outer.cfg.Kp;
+  c->angle_deg[k] = (float)(st->euler_rad[c->axis] * MMC_DEG_PER_RAD);
+  c->gain[k] = (float)ctl_flight_Kp_out(&s->ctl, c->axis);
   c->ref_deg[k] = (float)(c->ramp ? ((int)floor(t_s / c->g->period_s + 1e-9) % 2 ? -1.0 : 1.0) * c->g->ref_deg
                                    : c->g->ref_deg);
   int a = c->axis == SIM_AXIS_ROLL ? 1 : 0;

@@ -1,3 +1,4 @@
+#include "mmc_units.h"
 #include "exp_gimbal.h"
 
 #include <math.h>
@@ -7,7 +8,6 @@
 #include "ana_vehicle.h"
 #include "sim.h"
 
-static const double k_deg = 57.29577951308232;
 
 /* The testbed's gravity stiffness k (N m/rad), from the analysis' testbed model (same about both
  * axes: the masses' plane and the body's offset are symmetric in roll and pitch). */
@@ -21,8 +21,8 @@ void exp_gimbal_static_error(const mmc_params* p, int axis, double r_deg, double
   double K = 2 * p->m * p->g * p->Kp_in * p->Kp_out;
   double k = pendulum_stiffness(p);
   double tau = axis == SIM_AXIS_PITCH ? p->M * p->g * p->x_b : -p->M * p->g * p->y_b;
-  *e_deg = -(k * r_deg / k_deg + tau) / (K - k) * k_deg;
-  *band_deg = p->gimbal_friction / (K - k) * k_deg;
+  *e_deg = -(k * r_deg / MMC_DEG_PER_RAD + tau) / (K - k) * MMC_DEG_PER_RAD;
+  *band_deg = p->gimbal_friction / (K - k) * MMC_DEG_PER_RAD;
 }
 
 cJSON* exp_gimbal_compare(const sim_scenario* sc, const char* const* sets, int n_sets, const sim_summary* sum,

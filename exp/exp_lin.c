@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "ana_vehicle.h"
 #include "exp.h"
 
@@ -148,7 +149,7 @@ int exp_lin_freq(sim* s, int axis, int rotor_input, double h_s, int n_w, const d
       return -1;
     }
     mag[i] = cabs(G);
-    phase_deg[i] = carg(G) * 180.0 / ANA_PI;
+    phase_deg[i] = carg(G) * 180.0 / MMC_PI;
   }
   lin_free(&L);
   return 0;

@@ -15,11 +15,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
 #include "exp.h"
 
-static const double k_deg = 57.29577951308232;
 
 typedef struct rate_ctx {
   int axis;
@@ -32,11 +32,11 @@ static void rate_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* i
   rate_ctx* c = vctx;
   (void)k;
   (void)t_s;
-  s->ctl.att[c->axis].outer.cfg.Kp = 0.0;
-  s->ctl.att[c->axis].cfg.Kp_in = c->Kp;
+  ctl_flight_set_angle_loop_open(&s->ctl, c->axis, 1);
+  ctl_flight_set_Kp_in(&s->ctl, c->axis, c->Kp);
   in->ref_euler_rad[c->axis] = 0.0;
   in->u_att_add[0] = in->u_att_add[1] = 0.0;
-  in->u_att_add[c->axis] = c->Kp * c->r_rad_s;
+  in->u_att_add[c->axis] = ctl_flight_u_add_for_rate(&s->ctl, c->axis, c->r_rad_s);
 }
 
 static void rate_post(void* vctx, const sim* s, long k, double t_s, const mmc_state* st,
@@ -86,7 +86,7 @@ int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const 
   FILE* csv = NULL;
   mmc_fs_file csv_file; /* rate_steps.csv through a temporary: whole or absent */
   double* yana = NULL;
-  rate_ctx c = {.axis = rc->axis, .Kp = rc->Kp_rate, .r_rad_s = rc->rate_deg_s / k_deg};
+  rate_ctx c = {.axis = rc->axis, .Kp = rc->Kp_rate, .r_rad_s = rc->rate_deg_s / MMC_DEG_PER_RAD};
   int ret = 0;
   for (int j = 0; j < rc->n_z && ret == 0; j++) {
     snprintf(zset, sizeof zset, "z_m=%.17g", rc->z_m[j]);

@@ -1,3 +1,5 @@
+#include "mmc_time.h"
+#include "mmc_units.h"
 #include "sim.h"
 
 #include "sim_stop.h" /* [issue 7] stop on SIGINT / SIGTERM */
@@ -8,13 +10,7 @@
 #include <string.h>
 #include <time.h>
 
-static const double k_deg = 57.29577951308232; /* 180 / pi */
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* ZYX Euler angles (roll about x, pitch about y, yaw about z) to a quaternion
  * (w, x, y, z): q = q_z(yaw) q_y(pitch) q_x(roll). */
@@ -184,10 +180,10 @@ void sim_reset(sim* s) {
   if (s->free_qpos >= 0) {
     double* q = s->d->qpos + s->free_qpos;
     q[2] = sc->init_height_m; /* x, y as in the model */
-    euler_to_quat(sc->init_euler_deg[0] / k_deg, sc->init_euler_deg[1] / k_deg, sc->init_euler_deg[2] / k_deg, q + 3);
+    euler_to_quat(sc->init_euler_deg[0] / MMC_DEG_PER_RAD, sc->init_euler_deg[1] / MMC_DEG_PER_RAD, sc->init_euler_deg[2] / MMC_DEG_PER_RAD, q + 3);
   } else if (s->gimbal) { /* [issue 5] the hinge angles are the Euler pitch and roll; yaw is locked at 0 */
-    s->d->qpos[s->g.qpos_roll] = sc->init_euler_deg[0] / k_deg;
-    s->d->qpos[s->g.qpos_pitch] = sc->init_euler_deg[1] / k_deg;
+    s->d->qpos[s->g.qpos_roll] = sc->init_euler_deg[0] / MMC_DEG_PER_RAD;
+    s->d->qpos[s->g.qpos_pitch] = sc->init_euler_deg[1] / MMC_DEG_PER_RAD;
   }
   sim_sensors_reset(&s->sensors); /* [issue 5] same seed, same noise */
   mmc_state_set_rotors(s->d, &s->v, mmc_params_hover_omega(&s->p));
@@ -235,15 +231,15 @@ static int diverged(const sim* s, const mmc_state* st, const int warn0[mjNWARNIN
              1;
   static const char* const axis[2] = {"roll", "pitch"};
   for (i = 0; i < 2; i++)
-    if (!(fabs(st->euler_rad[i]) * k_deg <= SIM_DIVERGE_ANGLE_DEG))
+    if (!(fabs(st->euler_rad[i]) * MMC_DEG_PER_RAD <= SIM_DIVERGE_ANGLE_DEG))
       return snprintf(msg, msgsz, "diverged at t = %.3f s: %s = %.1f deg beyond +-%g deg", t, axis[i],
-                      st->euler_rad[i] * k_deg, SIM_DIVERGE_ANGLE_DEG),
+                      st->euler_rad[i] * MMC_DEG_PER_RAD, SIM_DIVERGE_ANGLE_DEG),
              1;
   static const char* const rate[3] = {"roll rate p", "pitch rate q", "yaw rate r"}; /* [issue 7] */
   for (i = 0; i < 3; i++)
-    if (!(fabs(st->rate_b_rad_s[i]) * k_deg <= SIM_DIVERGE_RATE_DEG_S))
+    if (!(fabs(st->rate_b_rad_s[i]) * MMC_DEG_PER_RAD <= SIM_DIVERGE_RATE_DEG_S))
       return snprintf(msg, msgsz, "diverged at t = %.3f s: %s = %.0f deg/s beyond +-%g deg/s", t, rate[i],
-                      st->rate_b_rad_s[i] * k_deg, SIM_DIVERGE_RATE_DEG_S),
+                      st->rate_b_rad_s[i] * MMC_DEG_PER_RAD, SIM_DIVERGE_RATE_DEG_S),
              1;
   return 0;
 }
@@ -251,18 +247,18 @@ static int diverged(const sim* s, const mmc_state* st, const int warn0[mjNWARNIN
 static void fill_row(sim_log_row* r, double t, const mmc_state* st, const double ref[SIM_AXIS_COUNT],
                      const ctl_flight_output* out) {
   r->t_s = t;
-  r->roll_deg = st->euler_rad[0] * k_deg;
-  r->pitch_deg = st->euler_rad[1] * k_deg;
-  r->yaw_deg = st->euler_rad[2] * k_deg;
-  r->p_deg_s = st->rate_b_rad_s[0] * k_deg;
-  r->q_deg_s = st->rate_b_rad_s[1] * k_deg;
-  r->r_deg_s = st->rate_b_rad_s[2] * k_deg;
+  r->roll_deg = st->euler_rad[0] * MMC_DEG_PER_RAD;
+  r->pitch_deg = st->euler_rad[1] * MMC_DEG_PER_RAD;
+  r->yaw_deg = st->euler_rad[2] * MMC_DEG_PER_RAD;
+  r->p_deg_s = st->rate_b_rad_s[0] * MMC_DEG_PER_RAD;
+  r->q_deg_s = st->rate_b_rad_s[1] * MMC_DEG_PER_RAD;
+  r->r_deg_s = st->rate_b_rad_s[2] * MMC_DEG_PER_RAD;
   r->roll_ref_deg = ref[SIM_AXIS_ROLL];
   r->pitch_ref_deg = ref[SIM_AXIS_PITCH];
   r->yaw_ref_deg = ref[SIM_AXIS_YAW];
   r->height_ref_m = ref[SIM_AXIS_HEIGHT];
-  r->p_ref_deg_s = out->rate_ref_rad_s[0] * k_deg;
-  r->q_ref_deg_s = out->rate_ref_rad_s[1] * k_deg;
+  r->p_ref_deg_s = out->rate_ref_rad_s[0] * MMC_DEG_PER_RAD;
+  r->q_ref_deg_s = out->rate_ref_rad_s[1] * MMC_DEG_PER_RAD;
   r->pos_x_m = st->pos_w_m[0];
   r->pos_y_m = st->pos_w_m[1];
   r->pos_z_m = st->pos_w_m[2];
@@ -323,7 +319,7 @@ int sim_run(sim* s, const char* out_dir, sim_result* r, char* err, size_t errsz)
   double ref[SIM_AXIS_COUNT];
   snprintf(r->status, sizeof r->status, "ok");
 
-  double t0 = now_s();
+  double t0 = mmc_now_s();
   int io_error = 0, hook_error = 0;
   for (long k = 0; k <= s->n_ticks; k++) {
     double t = (double)k * s->p.T_s;
@@ -337,7 +333,7 @@ int sim_run(sim* s, const char* out_dir, sim_result* r, char* err, size_t errsz)
     for (int a = 0; a < 3; a++) {
       in.euler_rad[a] = st.euler_rad[a];
       in.rate_b_rad_s[a] = st.rate_b_rad_s[a];
-      in.ref_euler_rad[a] = ref[a] / k_deg;
+      in.ref_euler_rad[a] = ref[a] / MMC_DEG_PER_RAD;
     }
     if (sc->sensors_on) /* [issue 5] the controller sees the measurements (the log keeps the truth) */
       sim_sensors_step(&s->sensors, st.euler_rad, st.rate_b_rad_s, st.mass_vel_m_s, in.euler_rad, in.rate_b_rad_s);
@@ -368,7 +364,7 @@ int sim_run(sim* s, const char* out_dir, sim_result* r, char* err, size_t errsz)
     for (int j = 1; j < s->steps_per_tick; j++) mj_step(m, d);
     r->physics_steps += s->steps_per_tick;
   }
-  r->wall_s = now_s() - t0;
+  r->wall_s = mmc_now_s() - t0;
 
   if (hook_error) { /* [issue 6] err holds the hook's message */
     if (log) {

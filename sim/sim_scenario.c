@@ -11,7 +11,9 @@
 #include <sys/stat.h>
 
 #include "mmc_parse.h"
+#include "mmc_fs.h"
 #include "mmc_suggest.h"
+#include "mmc_yaml.h"
 
 /* ---- the raw schema: every scalar is loaded as text and parsed here ---- */
 
@@ -206,82 +208,16 @@ static const cyaml_schema_value_t k_top_value = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, yaml_scenario, k_top_fields),
 };
 
-/* ---- error context: libcyaml's log captured, lines located ---- */
+/* ---- error context: the file's path and text (for lines), libcyaml's log (util/mmc_yaml.h) ---- */
 
 typedef struct load_ctx {
-  const char* path;
-  char log[2048]; /* libcyaml's messages, concatenated */
-  size_t log_len;
-  char* text;     /* the file's contents, for locating keys */
+  mmc_yaml_doc doc; /* doc.text: the file's contents, for locating keys */
+  mmc_yaml_log log;
+  char* text;
 } load_ctx;
 
-static void capture_log(cyaml_log_t level, void* vctx, const char* fmt, va_list args) {
-  load_ctx* c = vctx;
-  (void)level;
-  if (c->log_len + 1 >= sizeof c->log) return;
-  int n = vsnprintf(c->log + c->log_len, sizeof c->log - c->log_len, fmt, args);
-  if (n > 0) c->log_len += (size_t)n;
-  if (c->log_len >= sizeof c->log) c->log_len = sizeof c->log - 1;
-}
-
-static char* read_text(const char* path) {
-  FILE* f = fopen(path, "rb");
-  if (!f) return NULL;
-  struct stat st; /* [issue 7] a directory opens, then reads as garbage */
-  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-    fclose(f);
-    errno = S_ISDIR(st.st_mode) ? EISDIR : EINVAL;
-    return NULL;
-  }
-  if (fseek(f, 0, SEEK_END) != 0) {
-    fclose(f);
-    return NULL;
-  }
-  long n = ftell(f);
-  rewind(f);
-  char* s = n >= 0 ? malloc((size_t)n + 1) : NULL;
-  if (s) {
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = '\0';
-  }
-  fclose(f);
-  return s;
-}
-
-static int is_key_char(char ch) {
-  return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
-}
-
-/* Line (1-based) of the occurrence-th (0-based) appearance of "key:" outside
- * comments, counted from the line `from_line` on; 0 if not found.  libcyaml
- * gives no positions after loading, so semantic errors are located this way. */
-static int find_key_line(const char* text, const char* key, int occurrence, int from_line) {
-  if (!text) return 0;
-  size_t kl = strlen(key);
-  int line = 1, seen = 0;
-  const char* p = text;
-  while (*p) {
-    const char* eol = strchr(p, '\n');
-    const char* end = eol ? eol : p + strlen(p);
-    if (line >= from_line) {
-      for (const char* q = p; q + kl <= end; q++) {
-        if (*q == '#') break;
-        if (strncmp(q, key, kl) == 0 && (q == p || !is_key_char(q[-1]))) {
-          const char* r = q + kl;
-          while (r < end && (*r == ' ' || *r == '\t')) r++;
-          if (r < end && *r == ':') {
-            if (seen == occurrence) return line;
-            seen++;
-          }
-        }
-      }
-    }
-    if (!eol) break;
-    p = eol + 1;
-    line++;
-  }
-  return 0;
-}
+#define fail(c, line, err, errsz, ...) mmc_yaml_fail(&(c)->doc, line, err, errsz, __VA_ARGS__)
+#define find_key_line mmc_yaml_key_line
 
 /* Line of schedule entry i (0-based): the (i)-th "t_s:" after "schedule:". */
 static int schedule_line(const load_ctx* c, int i) {
@@ -289,81 +225,11 @@ static int schedule_line(const load_ctx* c, int i) {
   return find_key_line(c->text, "t_s", i, s ? s : 1);
 }
 
-static int fail(const load_ctx* c, int line, char* err, size_t errsz, const char* fmt, ...) {
-  char msg[512];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
-  va_end(ap);
-  if (line > 0)
-    snprintf(err, errsz, "%s:%d: %s", c->path, line, msg);
-  else
-    snprintf(err, errsz, "%s: %s", c->path, msg);
-  return -1;
-}
-
-
-/* A number field with a closed range [lo, hi] (open ends by lo_open/hi_open). */
-typedef struct num_rule {
-  double lo, hi;
-  int lo_open, hi_open;
-  const char* unit;
-} num_rule;
-
-static int in_rule(double v, const num_rule* r) {
-  if (r->lo_open ? !(v > r->lo) : !(v >= r->lo)) return 0;
-  if (r->hi_open ? !(v < r->hi) : !(v <= r->hi)) return 0;
-  return 1;
-}
+typedef mmc_num_rule num_rule;
 
 static int get_number(const load_ctx* c, int line, const char* field, const char* text, const num_rule* r,
                       double* out, char* err, size_t errsz) {
-  double v;
-  if (mmc_parse_double(text, &v) != MMC_PARSE_OK)
-    return fail(c, line, err, errsz, "%s: '%s' is not a finite number (allowed %c%g, %g%c %s)", field, text,
-                r->lo_open ? '(' : '[', r->lo, r->hi, r->hi_open ? ')' : ']', r->unit);
-  if (!in_rule(v, r))
-    return fail(c, line, err, errsz, "%s = %g is out of range (allowed %c%g, %g%c %s)", field, v,
-                r->lo_open ? '(' : '[', r->lo, r->hi, r->hi_open ? ')' : ']', r->unit);
-  *out = v;
-  return 0;
-}
-
-/* The innermost "(line: N" of libcyaml's backtrace, or 0. */
-static int log_line(const char* log) {
-  const char* p = strstr(log, "(line: ");
-  return p ? atoi(p + 7) : 0;
-}
-
-/* The field path of libcyaml's backtrace, outermost first, e.g.
- * "schedule[1].roll_deg", or "" when there is none. */
-static void log_field_path(const char* log, char* out, size_t outsz) {
-  const char* items[16];
-  int n = 0;
-  for (const char* p = strstr(log, "  in "); p && n < 16; p = strstr(p + 1, "  in ")) items[n++] = p + 5;
-  out[0] = '\0';
-  size_t len = 0;
-  for (int i = n - 1; i >= 0; i--) {
-    const char* q = strchr(items[i], '\'');
-    const char* r = q ? strchr(q + 1, '\'') : NULL;
-    if (!q || !r) continue;
-    int w = (int)(r - q - 1);
-    int is_entry = strncmp(items[i], "sequence entry", 14) == 0;
-    /* [issue 7] libcyaml counts sequence entries from 1; our messages index from 0 */
-    int k = is_entry ? (atoi(q + 1) > 0 ? snprintf(out + len, outsz - len, "[%d]", atoi(q + 1) - 1) : 0)
-                     : snprintf(out + len, outsz - len, "%s%.*s", len ? "." : "", w, q + 1);
-    if (k < 0 || (size_t)k >= outsz - len) break;
-    len += (size_t)k;
-  }
-}
-
-static void log_first_message(const char* log, char* out, size_t outsz) {
-  const char* p = log;
-  if (strncmp(p, "Load: ", 6) == 0) p += 6;
-  size_t n = strcspn(p, "\n");
-  if (n >= outsz) n = outsz - 1;
-  memcpy(out, p, n);
-  out[n] = '\0';
+  return mmc_yaml_number(&c->doc, line, field, text, r, out, err, errsz);
 }
 
 /* ---- ranges of the scenario's own fields ---- */
@@ -408,28 +274,8 @@ static int get_axis(const load_ctx* c, int line, const char* field, const char* 
   return 0;
 }
 
-/* An optional number of a block: absent keeps *out (the default). */
-static int opt_number(const load_ctx* c, const char* block, const char* key, const char* text, const num_rule* r,
-                      double* out, char* err, size_t errsz) {
-  if (!text) return 0;
-  char field[96];
-  snprintf(field, sizeof field, "%s.%s", block, key);
-  int line = find_key_line(c->text, key, 0, find_key_line(c->text, block, 0, 1));
-  return get_number(c, line, field, text, r, out, err, errsz);
-}
-
-static int opt_list(const load_ctx* c, const char* block, const char* key, char* const* text, unsigned n,
-                    const num_rule* r, double* out, int* n_out, char* err, size_t errsz) {
-  if (!text) return 0;
-  char field[96];
-  int line = find_key_line(c->text, key, 0, find_key_line(c->text, block, 0, 1));
-  for (unsigned i = 0; i < n; i++) {
-    snprintf(field, sizeof field, "%s.%s[%u]", block, key, i);
-    if (get_number(c, line, field, text[i], r, &out[i], err, errsz)) return -1;
-  }
-  *n_out = (int)n;
-  return 0;
-}
+#define opt_number(c, ...) mmc_yaml_opt_number(&(c)->doc, __VA_ARGS__)
+#define opt_list(c, ...) mmc_yaml_opt_list(&(c)->doc, __VA_ARGS__)
 
 static void exp_defaults(sim_scenario* sc) {
   exp_freq_cfg* f = &sc->freq;
@@ -598,7 +444,7 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
                   "name: '%s' must be 1 to %d characters without '/'", y->name, SIM_NAME_MAX - 1);
     snprintf(sc->name, sizeof sc->name, "%s", y->name);
   } else {
-    default_name(c->path, sc->name, sizeof sc->name);
+    default_name(c->doc.path, sc->name, sizeof sc->name);
   }
 
   {
@@ -615,7 +461,7 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
   }
 
   if (!y->model[0]) return fail(c, find_key_line(c->text, "model", 0, 1), err, errsz, "model: empty path");
-  resolve_model_path(c->path, y->model, sc->model_path, sizeof sc->model_path);
+  resolve_model_path(c->doc.path, y->model, sc->model_path, sizeof sc->model_path);
 
   if (strcmp(y->controller, "mmc") == 0)
     sc->controller = SIM_CTL_MMC;
@@ -725,19 +571,10 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
  * at most 2 and less than half the key's length (MMC_SUGGEST_HALF). */
 /* The closest key of the schema, walked through every mapping and sequence
  * (so keys added to the schema are suggested without a list to keep). */
-static void suggest_walk(const cyaml_schema_field_t* f, int depth, mmc_suggester* sg) {
-  for (; f && f->key && depth < 6; f++) {
-    mmc_suggest_offer(sg, f->key);
-    const cyaml_schema_value_t* v = &f->value;
-    if ((v->type == CYAML_SEQUENCE || v->type == CYAML_SEQUENCE_FIXED) && v->sequence.entry) v = v->sequence.entry;
-    if (v->type == CYAML_MAPPING) suggest_walk(v->mapping.fields, depth + 1, sg);
-  }
-}
-
 static const char* suggest_key(const char* key) {
   mmc_suggester sg;
   mmc_suggest_init(&sg, key, 2, MMC_SUGGEST_HALF);
-  suggest_walk(k_top_fields, 0, &sg);
+  mmc_yaml_suggest_walk(k_top_fields, 6, &sg);
   if (sg.best) return sg.best;
   static const char* const k_keys[] = {"name",      "kind",      "model",    "duration_s", "timestep_s",
                                        "controller", "seed",     "params",   "initial",    "schedule",
@@ -753,19 +590,21 @@ int sim_scenario_load(const char* path, sim_scenario* sc, char* err, size_t errs
   _Static_assert(sizeof(((sim_scenario*)0)->param_set) / sizeof(int) >= sizeof(yaml_params) / sizeof(char*),
                  "sim_scenario.param_set too small for the canonical parameter list");
   memset(sc, 0, sizeof *sc);
-  load_ctx c = {.path = path, .log_len = 0};
-  c.log[0] = '\0';
+  load_ctx c;
+  memset(&c, 0, sizeof c);
+  c.doc.path = path;
   if (strlen(path) >= SIM_PATH_MAX) return fail(&c, 0, err, errsz, "path too long");
   snprintf(sc->path, sizeof sc->path, "%s", path);
-  c.text = read_text(path);
+  c.text = mmc_fs_read_text(path, NULL);
+  c.doc.text = c.text;
   if (!c.text) {
     snprintf(err, errsz, "%s: cannot read the scenario file: %s", path, strerror(errno));
     return -1;
   }
 
   cyaml_config_t cfg = {
-      .log_fn = capture_log,
-      .log_ctx = &c,
+      .log_fn = mmc_yaml_log_fn,
+      .log_ctx = &c.log,
       .mem_fn = cyaml_mem,
       .log_level = CYAML_LOG_WARNING,
       .flags = CYAML_CFG_NO_ALIAS,
@@ -775,13 +614,13 @@ int sim_scenario_load(const char* path, sim_scenario* sc, char* err, size_t errs
   int rc = 0;
   if (e != CYAML_OK) {
     char msg[256];
-    log_first_message(c.log, msg, sizeof msg);
+    mmc_yaml_log_first_message(c.log.text, msg, sizeof msg);
     const char* unk = strstr(msg, "Unexpected key: ");
     if (unk) {
       const char* key = unk + strlen("Unexpected key: ");
       const char* hint = suggest_key(key); /* [issue 7] scenario keys too */
-      int kl = find_key_line(c.text, key, 0, log_line(c.log));
-      rc = fail(&c, kl ? kl : log_line(c.log), err, errsz, "unknown key '%s'%s%s%s (%s)", key, hint ? " (did you mean '" : "",
+      int kl = find_key_line(c.text, key, 0, mmc_yaml_log_line(c.log.text));
+      rc = fail(&c, kl ? kl : mmc_yaml_log_line(c.log.text), err, errsz, "unknown key '%s'%s%s%s (%s)", key, hint ? " (did you mean '" : "",
                 hint ? hint : "", hint ? "'?)" : "",
                 "allowed: name kind model duration_s timestep_s controller seed params initial schedule "
                 "frequency_response gain_ramp critical_gain rate_steps sensors identify; "
@@ -791,20 +630,20 @@ int sim_scenario_load(const char* path, sim_scenario* sc, char* err, size_t errs
       /* [issue 7] name the missing key and its mapping (libcyaml's path ends at the last key seen) */
       const char* key = strstr(msg, "Missing required mapping field: ") + strlen("Missing required mapping field: ");
       char fpath[128];
-      log_field_path(c.log, fpath, sizeof fpath);
+      mmc_yaml_log_field_path(c.log.text, fpath, sizeof fpath);
       char* dot = strrchr(fpath, '.');
       char* br = strrchr(fpath, '[');
       if (dot && (!br || dot > br))
         *dot = '\0';
       else if (!br)
         fpath[0] = '\0';
-      rc = fail(&c, log_line(c.log), err, errsz, "%s%sMissing required key '%s' (required: %s)", fpath,
+      rc = fail(&c, mmc_yaml_log_line(c.log.text), err, errsz, "%s%sMissing required key '%s' (required: %s)", fpath,
                 fpath[0] ? ": " : "", key,
                 fpath[0] ? "t_s in every schedule entry" : "kind model duration_s timestep_s controller");
     } else {
       char fpath[128];
-      log_field_path(c.log, fpath, sizeof fpath);
-      rc = fail(&c, log_line(c.log), err, errsz, "%s%s%s (%s)", fpath[0] ? fpath : "", fpath[0] ? ": " : "",
+      mmc_yaml_log_field_path(c.log.text, fpath, sizeof fpath);
+      rc = fail(&c, mmc_yaml_log_line(c.log.text), err, errsz, "%s%s%s (%s)", fpath[0] ? fpath : "", fpath[0] ? ": " : "",
                 msg[0] ? msg : cyaml_strerror(e), cyaml_strerror(e));
     }
   } else if (!y) { /* [issue 7] an empty document loads as NULL */
@@ -847,7 +686,7 @@ int sim_scenario_check_timing(const sim_scenario* sc, double T_s, char* err, siz
 }
 
 int sim_scenario_key_line(const sim_scenario* sc, const char* under, const char* key) { /* [issue 7] */
-  char* text = read_text(sc->path);
+  char* text = mmc_fs_read_text(sc->path, NULL);
   if (!text) return 0;
   int from = under ? find_key_line(text, under, 0, 1) : 1;
   int line = from > 0 ? find_key_line(text, key, 0, from) : 0;

@@ -3,30 +3,9 @@
 #include <math.h>
 #include <string.h>
 
-static const double k_two_pi = 6.283185307179586;
+#include "mmc_units.h"
 
-/* splitmix64 (Steele, Lea, Flood 2014): a full-period 64-bit generator, portable and seedable. */
-static uint64_t next_u64(uint64_t* x) {
-  uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-/* Uniform in (0, 1): 53 random bits, never 0. */
-static double uniform01(uint64_t* x) { return ((double)(next_u64(x) >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
-
-double sim_sensors_gauss(sim_sensors* s) {
-  if (s->has_spare) {
-    s->has_spare = 0;
-    return s->spare;
-  }
-  double u1 = uniform01(&s->rng), u2 = uniform01(&s->rng);
-  double r = sqrt(-2.0 * log(u1));
-  s->spare = r * sin(k_two_pi * u2);
-  s->has_spare = 1;
-  return r * cos(k_two_pi * u2);
-}
+double sim_sensors_gauss(sim_sensors* s) { return mmc_rng_gauss(&s->rng); }
 
 void sim_sensors_init(sim_sensors* s, const sim_sensors_cfg* cfg) {
   s->cfg = *cfg;
@@ -34,10 +13,8 @@ void sim_sensors_init(sim_sensors* s, const sim_sensors_cfg* cfg) {
 }
 
 void sim_sensors_reset(sim_sensors* s) {
-  s->rng = s->cfg.seed;
-  s->has_spare = 0;
-  s->spare = 0.0;
-  for (int a = 0; a < 3; a++) s->phase_rad[a] = k_two_pi * uniform01(&s->rng);
+  mmc_rng_seed(&s->rng, s->cfg.seed);
+  for (int a = 0; a < 3; a++) s->phase_rad[a] = MMC_TWO_PI * mmc_rng_uniform(&s->rng);
   memset(s->mass_vel_prev, 0, sizeof s->mass_vel_prev);
   memset(s->mass_acc, 0, sizeof s->mass_acc);
   s->t_s = 0.0;
@@ -62,7 +39,7 @@ void sim_sensors_step(sim_sensors* s, const double euler_rad[3], const double ra
     /* draw both samples every tick whatever the gains, so one noise source never shifts another's
      * sequence (a scenario that turns gyro noise off keeps its attitude noise) */
     double n_att = sim_sensors_gauss(s), n_gyro = sim_sensors_gauss(s);
-    double vib = c->vib_gain_rad_s_per_m_s2 * drive[a] * sin(k_two_pi * c->vib_freq_hz * s->t_s + s->phase_rad[a]);
+    double vib = c->vib_gain_rad_s_per_m_s2 * drive[a] * sin(MMC_TWO_PI * c->vib_freq_hz * s->t_s + s->phase_rad[a]);
     double e = euler_rad[a], r = rate_b_rad_s[a];
     euler_meas_rad[a] = e + c->att_bias_rad[a] + c->att_noise_rad * n_att;
     rate_meas_rad_s[a] = r + c->gyro_bias_rad_s[a] + c->gyro_noise_rad_s * n_gyro + vib;

@@ -16,6 +16,8 @@
 
 #include <stdint.h>
 
+#include "mmc_rng.h"
+
 typedef struct sim_sensors_cfg {
   double T_s;                     /* sample time (controller tick), s, > 0 */
   double gyro_noise_rad_s;        /* white-noise standard deviation of each rate sample, rad/s */
@@ -29,14 +31,12 @@ typedef struct sim_sensors_cfg {
 
 typedef struct sim_sensors {
   sim_sensors_cfg cfg;
-  uint64_t rng;             /* splitmix64 state */
+  mmc_rng rng;              /* the noise generator (util/mmc_rng.h), seeded by cfg.seed */
   double phase_rad[3];      /* vibration phase per axis */
   double mass_vel_prev[4];  /* mass speeds at the previous tick, m/s */
   double mass_acc[4];       /* their estimated accelerations, m/s^2 */
   double t_s;               /* time of the next sample */
   int primed;               /* 0 until the first sample (no acceleration estimate yet) */
-  double spare;             /* the second Box-Muller sample */
-  int has_spare;
 } sim_sensors;
 
 void sim_sensors_init(sim_sensors* s, const sim_sensors_cfg* cfg); /* reset included */

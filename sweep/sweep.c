@@ -18,15 +18,13 @@
 #include "exp.h"
 #include "mmc_parse.h"
 #include "mmc_fs.h"
+#include "mmc_rng.h"
 #include "mmc_suggest.h"
+#include "mmc_time.h"
+#include "mmc_units.h"
+#include "mmc_yaml.h"
 #include "sim.h"
 #include "sim_stop.h" /* stop requests: SIGINT / SIGTERM */
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* ------------------------------------------------------------------ loading */
 
@@ -112,62 +110,14 @@ static const cyaml_schema_value_t k_top_value = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, ysw_top, k_top_fields),
 };
 
-typedef struct sw_log {
-  char text[1024];
-  size_t len;
-} sw_log;
-
-static void sw_capture(cyaml_log_t level, void* vctx, const char* fmt, va_list args) {
-  sw_log* c = vctx;
-  (void)level;
-  if (c->len + 1 >= sizeof c->text) return;
-  int n = vsnprintf(c->text + c->len, sizeof c->text - c->len, fmt, args);
-  if (n > 0) c->len += (size_t)n;
-  if (c->len >= sizeof c->text) c->len = sizeof c->text - 1;
-}
-
-static int sw_key_char(char ch) {
-  return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
-}
-
-/* Line (1-based) of the occurrence-th (0-based) "key:" outside comments from line
- * from_line on, 0 if none (libcyaml keeps no positions after loading). */
-static int sw_key_line(const char* text, const char* key, int occurrence, int from_line) {
-  size_t kl = strlen(key);
-  int line = 1, seen = 0;
-  for (const char* p = text; *p;) {
-    const char* eol = strchr(p, '\n');
-    const char* end = eol ? eol : p + strlen(p);
-    if (line >= from_line)
-      for (const char* q = p; q + kl <= end && *q != '#'; q++) {
-        if (strncmp(q, key, kl) || (q > p && sw_key_char(q[-1]))) continue;
-        const char* r = q + kl;
-        while (r < end && (*r == ' ' || *r == '\t')) r++;
-        if (r < end && *r == ':' && seen++ == occurrence) return line;
-      }
-    if (!eol) break;
-    p = eol + 1;
-    line++;
-  }
-  return 0;
-}
+#define sw_key_line mmc_yaml_key_line
 
 /* The line a message is about, from its leading field: "vary[i]..." is the i-th
  * "param:" after "vary:", "metrics[i]" the i-th "path:" after "metrics:",
  * "compare[i]" the i-th "a:" after "compare:", "seed:" etc. that key. */
-/* The first MiB of a file, NUL-terminated (owned), or NULL. */
-static char* sw_read_text(const char* path) {
-  FILE* f = fopen(path, "rb");
-  if (!f) return NULL;
-  char* text = calloc(1, 1 << 20);
-  size_t n = text ? fread(text, 1, (1 << 20) - 1, f) : 0;
-  fclose(f);
-  if (text) text[n] = '\0';
-  return text;
-}
 
 static int sw_msg_line(const char* path, const char* msg) {
-  char* text = sw_read_text(path);
+  char* text = mmc_fs_read_text(path, NULL);
   if (!text) return 0;
   static const char* const lists[][2] = {{"vary", "param"}, {"metrics", "path"}, {"compare", "a"}};
   int line = 0;
@@ -294,28 +244,19 @@ static int load_vary(const char* path, int i, const ysw_vary* y, sweep_vary* v, 
  * schema, walked through its mappings and sequences (keys added to the schema
  * are suggested without a list to keep), with util/mmc_suggest.h's rule of the
  * scenario files: at most 2 edits and fewer than half the key's length. */
-static void sw_suggest_walk(const cyaml_schema_field_t* f, int depth, mmc_suggester* sg) {
-  for (; f && f->key && depth < 4; f++) {
-    mmc_suggest_offer(sg, f->key);
-    const cyaml_schema_value_t* v = &f->value;
-    if ((v->type == CYAML_SEQUENCE || v->type == CYAML_SEQUENCE_FIXED) && v->sequence.entry) v = v->sequence.entry;
-    if (v->type == CYAML_MAPPING) sw_suggest_walk(v->mapping.fields, depth + 1, sg);
-  }
-}
-
 static const char* sw_suggest_key(const char* key) {
   mmc_suggester sg;
   mmc_suggest_init(&sg, key, 2, MMC_SUGGEST_HALF);
-  sw_suggest_walk(k_top_fields, 0, &sg);
+  mmc_yaml_suggest_walk(k_top_fields, 4, &sg);
   return sg.best;
 }
 
 int sweep_load(const char* path, sweep_spec* sw, char* err, size_t errsz) {
   memset(sw, 0, sizeof *sw);
   snprintf(sw->path, sizeof sw->path, "%s", path);
-  sw_log lg = {.len = 0};
-  lg.text[0] = '\0';
-  cyaml_config_t cfg = {.log_fn = sw_capture,
+  mmc_yaml_log lg;
+  memset(&lg, 0, sizeof lg);
+  cyaml_config_t cfg = {.log_fn = mmc_yaml_log_fn,
                         .log_ctx = &lg,
                         .mem_fn = cyaml_mem,
                         .log_level = CYAML_LOG_ERROR,
@@ -338,7 +279,7 @@ int sweep_load(const char* path, sweep_spec* sw, char* err, size_t errsz) {
       unk += strlen("Unexpected key: ");
       snprintf(key, sizeof key, "%.*s", (int)strcspn(unk, " \n"), unk);
       const char* hint = sw_suggest_key(key);
-      char* text = sw_read_text(path); /* libcyaml's line can be the mapping's: the key's own, from there on */
+      char* text = mmc_fs_read_text(path, NULL); /* libcyaml's line can be the mapping's: the key's own, from there on */
       int kl = text ? sw_key_line(text, key, 0, line > 0 ? line : 1) : 0;
       free(text);
       if (kl > 0) snprintf(lines, sizeof lines, ":%d", kl);
@@ -468,16 +409,6 @@ void sweep_free(sweep_spec* sw) {
 
 /* ------------------------------------------------------------ case values */
 
-static uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-/* Uniform on [0, 1) from 53 bits. */
-static double u01(uint64_t x) { return (double)(x >> 11) * (1.0 / 9007199254740992.0); }
-
 void sweep_case_values(const sweep_spec* sw, long idx, double* vals) {
   long g = idx / sw->samples;
   for (int j = sw->n_vary - 1; j >= 0; j--) {
@@ -490,14 +421,14 @@ void sweep_case_values(const sweep_spec* sw, long idx, double* vals) {
     const sweep_vary* v = &sw->vary[j];
     if (v->kind == SWEEP_VARY_GRID) continue;
     /* a stream of its own per (seed, case, vary entry) */
-    uint64_t h = splitmix64(splitmix64((uint64_t)sw->seed) ^ splitmix64((uint64_t)idx * 2654435761ull + 1) ^
-                            splitmix64(0x5EED0000ull + (uint64_t)j));
-    uint64_t r1 = splitmix64(h), r2 = splitmix64(r1);
+    uint64_t h = mmc_rng_hash(mmc_rng_hash((uint64_t)sw->seed) ^ mmc_rng_hash((uint64_t)idx * 2654435761ull + 1) ^
+                            mmc_rng_hash(0x5EED0000ull + (uint64_t)j));
+    uint64_t r1 = mmc_rng_hash(h), r2 = mmc_rng_hash(r1);
     if (v->kind == SWEEP_VARY_UNIFORM) {
-      vals[j] = v->a + (v->b - v->a) * u01(r1);
+      vals[j] = v->a + (v->b - v->a) * mmc_rng_u01(r1);
     } else {
-      double a = 1.0 - u01(r1), b = u01(r2); /* a in (0, 1] */
-      vals[j] = v->a + v->b * sqrt(-2.0 * log(a)) * cos(2.0 * 3.14159265358979323846 * b);
+      double a = 1.0 - mmc_rng_u01(r1), b = mmc_rng_u01(r2); /* a in (0, 1] */
+      vals[j] = v->a + v->b * sqrt(-2.0 * log(a)) * cos(MMC_TWO_PI * b);
     }
   }
 }
@@ -771,7 +702,7 @@ static void run_case(sweep_worker* w, long idx, case_result* r) {
   char msg[1024] = "";
   cJSON* doc = NULL;
 
-  double t0 = now_s();
+  double t0 = mmc_now_s();
   sim s;
   memset(&s, 0, sizeof s);
   int open_rc = -1;
@@ -786,12 +717,12 @@ static void run_case(sweep_worker* w, long idx, case_result* r) {
     doc = exp_case_doc(&sw->base, sets, sw->n_vary, msg, sizeof msg);
     const cJSON* dv = doc ? cJSON_GetObjectItemCaseSensitive(doc, "diverged") : NULL;
     r->status = !doc ? CASE_FAILED : cJSON_IsTrue(dv) ? CASE_DIVERGED : CASE_OK;
-    w->sim_s += now_s() - t0;
+    w->sim_s += mmc_now_s() - t0;
     open_rc = 1; /* handled */
   } else {
     open_rc = case_open(w, &s, vals, msg, sizeof msg);
   }
-  double t_post = now_s();
+  double t_post = mmc_now_s();
   if (sw->base.kind == SIM_KIND_FLIGHT) w->setup_s += t_post - t0;
   if (open_rc == 1) {
     /* the experiment's document is ready */
@@ -804,7 +735,7 @@ static void run_case(sweep_worker* w, long idx, case_result* r) {
     } else {
       w->sim_s += res.wall_s;
       w->steps += (double)res.physics_steps;
-      t_post = now_s();
+      t_post = mmc_now_s();
       sim_summary* sum = w->sum;
       sim_summary_from_result(sum, &sw->base, &s.p, &res, NULL); /* as sim_fly */
       doc = sim_summary_json(sum);
@@ -848,7 +779,7 @@ static void run_case(sweep_worker* w, long idx, case_result* r) {
   sb_cell(&b, msg);
   cJSON_Delete(doc);
   r->row = b.s;
-  double t_end = now_s();
+  double t_end = mmc_now_s();
   w->post_s += t_end - t_post;
   w->case_s += t_end - t0;
 }
@@ -1171,7 +1102,7 @@ int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, ch
   header_line(sw, f);
   pthread_mutex_init(&sh.lock, NULL);
   pthread_cond_init(&sh.cond, NULL);
-  double t0 = now_s();
+  double t0 = mmc_now_s();
   for (int j = 0; j < jobs; j++) {
     pthread_mutex_lock(&sh.lock);
     sh.n_running++;
@@ -1206,11 +1137,11 @@ int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, ch
         ts.tv_nsec -= 1000000000L;
       }
       pthread_cond_timedwait(&sh.cond, &sh.lock, &ts);
-      if (o->progress && now_s() - last_bar > 0.2) {
+      if (o->progress && mmc_now_s() - last_bar > 0.2) {
         long d = sh.n_done;
         pthread_mutex_unlock(&sh.lock);
-        progress(stderr, d, sh.n_local, now_s() - t0);
-        last_bar = now_s();
+        progress(stderr, d, sh.n_local, mmc_now_s() - t0);
+        last_bar = mmc_now_s();
         pthread_mutex_lock(&sh.lock);
       }
     }
@@ -1227,12 +1158,12 @@ int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, ch
     }
     fflush(f); /* rows reach the temporary as cases finish (one write per batch: what a watcher sees) */
     if (o->progress) {
-      progress(stderr, d, sh.n_local, now_s() - t0);
-      last_bar = now_s();
+      progress(stderr, d, sh.n_local, mmc_now_s() - t0);
+      last_bar = mmc_now_s();
     }
   }
   for (int j = 0; j < started; j++) pthread_join(th[j], NULL);
-  st->wall_s = now_s() - t0;
+  st->wall_s = mmc_now_s() - t0;
   if (o->progress) fprintf(stderr, "\n");
   pthread_mutex_destroy(&sh.lock);
   pthread_cond_destroy(&sh.cond);

@@ -9,6 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "mmc_fs.h"
+
 static int test_failures = 0;
 static int test_checks = 0;
 
@@ -45,25 +47,9 @@ static int test_checks = 0;
     }                                                                                      \
   } while (0)
 
-/* The whole file at path, NUL-terminated, malloc'd (free it); NULL when it cannot be read whole.
- * *len (when not NULL) gets its length in bytes. */
-static inline char* test_slurp_len(const char* path, size_t* len) {
-  FILE* f = fopen(path, "rb");
-  if (!f) return NULL;
-  char* b = NULL;
-  long n = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
-  if (n >= 0 && fseek(f, 0, SEEK_SET) == 0 && (b = malloc((size_t)n + 1)) != NULL) {
-    if (fread(b, 1, (size_t)n, f) == (size_t)n) {
-      b[n] = '\0';
-      if (len) *len = (size_t)n;
-    } else {
-      free(b);
-      b = NULL;
-    }
-  }
-  fclose(f);
-  return b;
-}
+/* The whole file at path, NUL-terminated, malloc'd (free it); NULL when it cannot be read whole
+ * (util/mmc_fs.h's reader: every test links mmc_util). *len (when not NULL) gets its length. */
+static inline char* test_slurp_len(const char* path, size_t* len) { return mmc_fs_read_text(path, len); }
 
 static inline char* test_slurp(const char* path) { return test_slurp_len(path, NULL); }
 

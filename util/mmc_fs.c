@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -146,4 +147,28 @@ int mmc_fs_remove_tree(const char* path) {
     return rc == 0 ? rmdir(path) : -1;
   }
   return unlink(path);
+}
+
+char* mmc_fs_read_text(const char* path, size_t* len) {
+  FILE* f = fopen(path, "rb");
+  if (!f) return NULL;
+  struct stat st; /* a directory opens, then reads as garbage */
+  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+    int e = S_ISDIR(st.st_mode) ? EISDIR : EINVAL;
+    fclose(f);
+    errno = e;
+    return NULL;
+  }
+  char* s = malloc((size_t)st.st_size + 1);
+  size_t got = s ? fread(s, 1, (size_t)st.st_size, f) : 0;
+  int e = s ? (ferror(f) ? EIO : 0) : ENOMEM;
+  fclose(f);
+  if (!s || e) {
+    free(s);
+    errno = e;
+    return NULL;
+  }
+  s[got] = '\0';
+  if (len) *len = got;
+  return s;
 }

@@ -43,6 +43,11 @@ void mmc_fs_abort(mmc_fs_file* a);
  * -1 with err naming the file and the system's reason. */
 int mmc_fs_write_file(const char* path, const char* data, size_t len, char* err, size_t errsz);
 
+/* The whole regular file at path, NUL-terminated, malloc'd (the caller frees it); *len (when not
+ * NULL) gets its length.  NULL with errno set when it cannot be read whole (EISDIR for a directory,
+ * EINVAL for another kind of file that is not a regular one). */
+char* mmc_fs_read_text(const char* path, size_t* len);
+
 /* 1 if path exists (any kind of file, a dangling symbolic link too), else 0. */
 int mmc_fs_exists(const char* path);
 

@@ -3,6 +3,7 @@
 #include <gsl/gsl_poly.h>
 #include <math.h>
 
+#include "mmc_units.h"
 #include "ana_tf.h"
 #include "test_util.h"
 
@@ -124,7 +125,7 @@ static void test_margins_continuous(void) {
   double x = nr == 1 ? x0 : x2; /* the one positive root */
   double wc = sqrt(x);
   CHECK_REL(m.gc_rad_s, wc, 1e-9);
-  CHECK_NEAR(m.pm_deg, 90 - (atan(wc) + atan(wc / 2)) * 180 / ANA_PI, 1e-7);
+  CHECK_NEAR(m.pm_deg, 90 - (atan(wc) + atan(wc / 2)) * 180 / MMC_PI, 1e-7);
   double kc;
   CHECK(ana_critical_gain(&L, &kc) == 0);
   CHECK_REL(kc * K, 6.0, 1e-6); /* the requirement: 1e-6 relative */
@@ -162,7 +163,7 @@ static void test_margins_discrete(void) {
   ana_critical_gain(&L, &kc);
   CHECK_REL(kc, 2.0 / T, 1e-6);
   ana_margins_compute(&L, &m);
-  CHECK_REL(m.pc_rad_s, ANA_PI / T, 1e-12);
+  CHECK_REL(m.pc_rad_s, MMC_PI / T, 1e-12);
   CHECK_REL(m.gm, 2.0 / T, 1e-9);
   /* zero gain: no crossover at all */
   ana_tf_scale(&L, 0.0, &L);
@@ -198,7 +199,7 @@ static void test_step(void) {
   ana_tf_c2d_zoh(&g, T, &d);
   ana_step_response(&d, 5000, y);
   ana_step_metrics(y, 5000, T, ana_tf_dc_gain(&d), &si);
-  CHECK_NEAR(si.overshoot_pct, 100 * exp(-ANA_PI * z / sqrt(1 - z * z)), 1e-3);
+  CHECK_NEAR(si.overshoot_pct, 100 * exp(-MMC_PI * z / sqrt(1 - z * z)), 1e-3);
   CHECK_NEAR(si.undershoot, 0.0, 0.0);
   /* non-minimum phase (1 - s)/(s + 1)^2: y = 1 - e^{-t}(1 + 2t), minimum at t = 0.5
    * of 1 - 2 e^{-0.5}; t = 0.5 is a sample, so only round-off remains. */

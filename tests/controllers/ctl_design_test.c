@@ -10,11 +10,11 @@
 #include <complex.h>
 #include <math.h>
 
+#include "mmc_units.h"
 #include "ctl_flight.h"
 #include "ctl_test_params.h"
 #include "test_util.h"
 
-static const double PI = 3.14159265358979323846;
 
 typedef struct loop {
   double K, T;        /* plant K / (s (T s + 1)) */
@@ -50,8 +50,8 @@ static void margins(const loop* l, int outer, double* wc, double* pm_deg) {
   }
   *wc = 0.5 * (lo + hi);
   double ph = carg(open_L(l, *wc, outer));
-  if (ph > 0.0) ph -= 2.0 * PI; /* phase below -180 deg */
-  *pm_deg = 180.0 + ph * 180.0 / PI;
+  if (ph > 0.0) ph -= 2.0 * MMC_PI; /* phase below -180 deg */
+  *pm_deg = 180.0 + ph * 180.0 / MMC_PI;
 }
 
 /* Closed form for K Kp / (s (T s + 1)): w^2 (1 + T^2 w^2) = (K Kp)^2. */
@@ -94,7 +94,7 @@ int main(void) {
       /* P loop: the numeric search agrees with the closed form (bisection to 1e-9) */
       double w = p_loop_crossover(L[i].K * L[i].Kp, L[i].T);
       CHECK_REL(wi, w, 1e-9);
-      CHECK_NEAR(pmi, 90.0 - atan(L[i].T * w) * 180.0 / PI, 1e-6);
+      CHECK_NEAR(pmi, 90.0 - atan(L[i].T * w) * 180.0 / MMC_PI, 1e-6);
     }
     /* design criteria: PM >= 45 deg in each loop, the inner loop faster */
     CHECK(pmi >= 45.0);
@@ -102,7 +102,7 @@ int main(void) {
     CHECK(wi > wo);
     /* the controller runs at T_s with ZOH: about 1.5 T_s of delay (half a sample of
      * hold, one of computation), which costs w_c 1.5 T_s rad of phase: < 3 deg here */
-    CHECK(wi * 1.5 * p.T_s * 180.0 / PI < 3.0);
+    CHECK(wi * 1.5 * p.T_s * 180.0 / MMC_PI < 3.0);
   }
   return TEST_SUMMARY();
 }

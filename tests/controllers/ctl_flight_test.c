@@ -4,12 +4,12 @@
 #include <math.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "ctl_flight.h"
 #include "ctl_test_params.h"
 #include "test_util.h"
 
-static const double PI = 3.14159265358979323846;
-static const double DEG = 3.14159265358979323846 / 180.0;
+static const double DEG = MMC_PI / 180.0;
 
 static ctl_flight_input level_at(double h_m) {
   ctl_flight_input in;
@@ -283,7 +283,7 @@ int main(void) {
   ctl_flight_step(&c, &in, &o);
   CHECK_NEAR(c.yaw.err_rad, -2.0 * DEG, 1e-12);
   CHECK(o.domega_yaw_rad_s < 0.0);
-  CHECK_NEAR(ctl_wrap_pi(3.0 * PI + 0.1), -PI + 0.1, 1e-12);
+  CHECK_NEAR(ctl_wrap_pi(3.0 * MMC_PI + 0.1), -MMC_PI + 0.1, 1e-12);
   CHECK_NEAR(ctl_wrap_pi(-0.3), -0.3, 0.0);
   /* yaw differential bound */
   in.ref_euler_rad[2] = 3.0;

@@ -4,13 +4,13 @@
 #include <math.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "ctl_flight.h"
 #include "ctl_test_params.h"
 #include "ctl_yaw.h"
 #include "test_util.h"
 
-static const double PI = 3.14159265358979323846;
-static const double DEG = 3.14159265358979323846 / 180.0;
+static const double DEG = MMC_PI / 180.0;
 
 static ctl_yaw_cfg nominal(const mmc_params* p) {
   ctl_flight_cfg f;
@@ -78,14 +78,14 @@ int main(void) {
   for (int k = -10; k <= 10; k++) {
     for (int j = 0; j <= 20; j++) {
       double a = -3.1 + 0.31 * j;
-      double w = ctl_wrap_pi(a + 2.0 * PI * k);
-      CHECK(w >= -PI && w <= PI);
+      double w = ctl_wrap_pi(a + 2.0 * MMC_PI * k);
+      CHECK(w >= -MMC_PI && w <= MMC_PI);
       CHECK_NEAR(w, a, 3e-14);
     }
   }
   /* just past +-pi the wrapped angle jumps to the other end */
-  CHECK_NEAR(ctl_wrap_pi(PI + 0.01), -PI + 0.01, 1e-15); /* rounding of pi + 0.01: 4.4e-16 */
-  CHECK_NEAR(ctl_wrap_pi(-PI - 0.01), PI - 0.01, 1e-15);
+  CHECK_NEAR(ctl_wrap_pi(MMC_PI + 0.01), -MMC_PI + 0.01, 1e-15); /* rounding of pi + 0.01: 4.4e-16 */
+  CHECK_NEAR(ctl_wrap_pi(-MMC_PI - 0.01), MMC_PI - 0.01, 1e-15);
 
   /* ---- the yaw error is taken the short way round.  ref 179 deg, yaw -179 deg: the
    * raw difference is +358 deg, the short way -2 deg (through 180 deg); ref -179,
@@ -102,8 +102,8 @@ int main(void) {
   ctl_yaw_step(&y, 10.0 * DEG, -20.0 * DEG, 0.0);
   CHECK_NEAR(y.err_rad, 30.0 * DEG, 1e-15);
   /* a reference given as 3 pi / 2 (= -pi / 2) is the same heading */
-  ctl_yaw_step(&y, 1.5 * PI, 0.0, 0.0);
-  CHECK_NEAR(y.err_rad, -0.5 * PI, 1e-15);
+  ctl_yaw_step(&y, 1.5 * MMC_PI, 0.0, 0.0);
+  CHECK_NEAR(y.err_rad, -0.5 * MMC_PI, 1e-15);
 
   /* ---- P-P cascade: r_ref = Kp_yaw e, dO = Kp_yaw_rate (r_ref - r).
    * e = 0.05 rad, r = 0.004 rad/s: r_ref = 0.2 * 0.05 = 0.01 rad/s,

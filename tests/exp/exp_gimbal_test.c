@@ -19,6 +19,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "mmc_units.h"
 #include "sim.h"
 #include "test_util.h"
 
@@ -43,8 +44,8 @@ static double predicted(const mmc_params* p, int pitch, double r_deg) {
   double K = 2 * p->m * p->g * p->Kp_in * p->Kp_out;
   double k = p->g * (4 * p->m * p->z_m + p->M * p->z_b) + 2 * p->m * p->g * p->g / (p->omega_mm * p->omega_mm);
   double tau_off = pitch ? p->M * p->g * p->x_b : -p->M * p->g * p->y_b;
-  double r = r_deg * 3.141592653589793 / 180.0;
-  return -(k * r + tau_off) / (K - k) * 180.0 / 3.141592653589793;
+  double r = r_deg * MMC_PI / 180.0;
+  return -(k * r + tau_off) / (K - k) * 180.0 / MMC_PI;
 }
 
 static long file_size_cmp(const char* a, const char* b) {
@@ -89,7 +90,7 @@ int main(void) {
   fly(k_scn, pf, 5, e, &p);
   double K = 2 * p.m * p.g * p.Kp_in * p.Kp_out;
   double k = p.g * (4 * p.m * p.z_m + p.M * p.z_b) + 2 * p.m * p.g * p.g / (p.omega_mm * p.omega_mm);
-  double band = 0.3 / (K - k) * 180.0 / 3.141592653589793;
+  double band = 0.3 / (K - k) * 180.0 / MMC_PI;
   printf("P only, friction: pitch %.4f roll %.4f (band %.4f +- %.4f, %.4f +- %.4f)\n", e[0], e[1], pe, band, re, band);
   CHECK(fabs(e[0] - pe) <= 1.02 * band);
   CHECK(fabs(e[1] - re) <= 1.02 * band);

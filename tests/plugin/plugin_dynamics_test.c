@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "mmc_plugin.h"
 #include "plugin_test_util.h"
 #include "test_util.h"
@@ -133,7 +134,6 @@ static void hover(void) {
   mj_deleteModel(m);
 }
 
-static const double PI = 3.14159265358979323846;
 
 /* Closed-form PT2S unit step (z < 1). */
 static double pt2s(double t, double w, double z) {
@@ -143,7 +143,7 @@ static double pt2s(double t, double w, double z) {
 
 /* First time the closed-form response reaches level y (bisection on [0, first peak], where it rises). */
 static double pt2s_time_to(double y, double w, double z) {
-  double lo = 0.0, hi = PI / (w * sqrt(1.0 - z * z));
+  double lo = 0.0, hi = MMC_PI / (w * sqrt(1.0 - z * z));
   for (int i = 0; i < 200; i++) {
     double mid = 0.5 * (lo + hi);
     if (pt2s(mid, w, z) < y) lo = mid;
@@ -163,7 +163,7 @@ static void servo_step(void) {
   mjData* d = mj_makeData(m);
   const double w = p.omega_mm, z = p.zeta_mm, step = 0.1;
   double tr_exact = pt2s_time_to(0.9, w, z) - pt2s_time_to(0.1, w, z);
-  double os_exact = exp(-PI * z / sqrt(1.0 - z * z)); /* 0.00629 */
+  double os_exact = exp(-MMC_PI * z / sqrt(1.0 - z * z)); /* 0.00629 */
   CHECK_NEAR(os_exact, 0.0063, 0.00005); /* the brief's 0.63% for zeta 0.85 */
   mmc_state_set_rotors(d, &v, 0.0);
   double ref[4] = {step, step, -step, -step};

@@ -4,12 +4,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_units.h"
 #include "sim_metrics.h"
 #include "test_util.h"
 
 enum { N = 10001 };
 static double t[N], y[N];
-static const double k_pi = 3.14159265358979323846;
 static const double dt = 1e-3; /* 1 ms sampling, 10 s window */
 
 /* Sampling error bound for times from interpolated crossings: linear
@@ -27,7 +27,7 @@ static double pt2(double tt, double z, double wn) {
 /* First time pt2 reaches level, by bisection on the analytic formula within
  * [0, t_peak] where it is monotonic; independent of the metric's sampling. */
 static double pt2_cross(double level, double z, double wn) {
-  double lo = 0.0, hi = k_pi / (wn * sqrt(1.0 - z * z));
+  double lo = 0.0, hi = MMC_PI / (wn * sqrt(1.0 - z * z));
   for (int i = 0; i < 200; i++) {
     double mid = 0.5 * (lo + hi);
     if (pt2(mid, z, wn) < level) lo = mid; else hi = mid;
@@ -78,8 +78,8 @@ static void test_pt2(void) {
   }
   sim_step_response r;
   CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), N, A, &r) == 0);
-  double os = 100.0 * exp(-k_pi * z / sqrt(1.0 - z * z));
-  double tp = k_pi / (wn * sqrt(1.0 - z * z));
+  double os = 100.0 * exp(-MMC_PI * z / sqrt(1.0 - z * z));
+  double tp = MMC_PI / (wn * sqrt(1.0 - z * z));
   /* the sampled peak lies within dt/2 of tp, where y' = 0: the value errs by
    * ~ y'' (dt/2)^2 / 2 ~ 1e-6 of the step, so 1e-3 percentage points is ample */
   CHECK_NEAR(r.overshoot_pct, os, 1e-3);

@@ -1,0 +1,9 @@
+#include "mmc_time.h"
+
+#include <time.h>
+
+double mmc_now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}

@@ -1,0 +1,142 @@
+#include "mmc_yaml.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mmc_parse.h"
+
+void mmc_yaml_log_fn(cyaml_log_t level, void* ctx, const char* fmt, va_list args) {
+  mmc_yaml_log* c = ctx;
+  (void)level;
+  if (c->len + 1 >= sizeof c->text) return;
+  int n = vsnprintf(c->text + c->len, sizeof c->text - c->len, fmt, args);
+  if (n > 0) c->len += (size_t)n;
+  if (c->len >= sizeof c->text) c->len = sizeof c->text - 1;
+}
+
+int mmc_yaml_log_line(const char* log) {
+  const char* p = strstr(log, "(line: ");
+  return p ? atoi(p + 7) : 0;
+}
+
+void mmc_yaml_log_field_path(const char* log, char* out, size_t outsz) {
+  const char* items[16];
+  int n = 0;
+  for (const char* p = strstr(log, "  in "); p && n < 16; p = strstr(p + 1, "  in ")) items[n++] = p + 5;
+  out[0] = '\0';
+  size_t len = 0;
+  for (int i = n - 1; i >= 0; i--) {
+    const char* q = strchr(items[i], '\'');
+    const char* r = q ? strchr(q + 1, '\'') : NULL;
+    if (!q || !r) continue;
+    int w = (int)(r - q - 1);
+    int is_entry = strncmp(items[i], "sequence entry", 14) == 0;
+    /* libcyaml counts sequence entries from 1; our messages index from 0 */
+    int k = is_entry ? (atoi(q + 1) > 0 ? snprintf(out + len, outsz - len, "[%d]", atoi(q + 1) - 1) : 0)
+                     : snprintf(out + len, outsz - len, "%s%.*s", len ? "." : "", w, q + 1);
+    if (k < 0 || (size_t)k >= outsz - len) break;
+    len += (size_t)k;
+  }
+}
+
+void mmc_yaml_log_first_message(const char* log, char* out, size_t outsz) {
+  const char* p = log;
+  if (strncmp(p, "Load: ", 6) == 0) p += 6;
+  size_t n = strcspn(p, "\n");
+  if (n >= outsz) n = outsz - 1;
+  memcpy(out, p, n);
+  out[n] = '\0';
+}
+
+static int is_key_char(char ch) {
+  return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
+}
+
+int mmc_yaml_key_line(const char* text, const char* key, int occurrence, int from_line) {
+  if (!text) return 0;
+  size_t kl = strlen(key);
+  int line = 1, seen = 0;
+  for (const char* p = text; *p;) {
+    const char* eol = strchr(p, '\n');
+    const char* end = eol ? eol : p + strlen(p);
+    if (line >= from_line)
+      for (const char* q = p; q + kl <= end && *q != '#'; q++) {
+        if (strncmp(q, key, kl) != 0 || (q > p && is_key_char(q[-1]))) continue;
+        const char* r = q + kl;
+        while (r < end && (*r == ' ' || *r == '\t')) r++;
+        if (r < end && *r == ':' && seen++ == occurrence) return line;
+      }
+    if (!eol) break;
+    p = eol + 1;
+    line++;
+  }
+  return 0;
+}
+
+static void walk(const cyaml_schema_field_t* f, int depth, int max_depth, mmc_suggester* sg) {
+  for (; f && f->key && depth < max_depth; f++) {
+    mmc_suggest_offer(sg, f->key);
+    const cyaml_schema_value_t* v = &f->value;
+    if ((v->type == CYAML_SEQUENCE || v->type == CYAML_SEQUENCE_FIXED) && v->sequence.entry) v = v->sequence.entry;
+    if (v->type == CYAML_MAPPING) walk(v->mapping.fields, depth + 1, max_depth, sg);
+  }
+}
+
+void mmc_yaml_suggest_walk(const cyaml_schema_field_t* fields, int max_depth, mmc_suggester* sg) {
+  walk(fields, 0, max_depth, sg);
+}
+
+int mmc_yaml_fail(const mmc_yaml_doc* d, int line, char* err, size_t errsz, const char* fmt, ...) {
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  if (line > 0)
+    snprintf(err, errsz, "%s:%d: %s", d->path, line, msg);
+  else
+    snprintf(err, errsz, "%s: %s", d->path, msg);
+  return -1;
+}
+
+int mmc_num_rule_ok(const mmc_num_rule* r, double v) {
+  if (r->lo_open ? !(v > r->lo) : !(v >= r->lo)) return 0;
+  if (r->hi_open ? !(v < r->hi) : !(v <= r->hi)) return 0;
+  return 1;
+}
+
+int mmc_yaml_number(const mmc_yaml_doc* d, int line, const char* field, const char* text, const mmc_num_rule* r,
+                    double* out, char* err, size_t errsz) {
+  double v;
+  if (mmc_parse_double(text, &v) != MMC_PARSE_OK)
+    return mmc_yaml_fail(d, line, err, errsz, "%s: '%s' is not a finite number (allowed %c%g, %g%c %s)", field, text,
+                         r->lo_open ? '(' : '[', r->lo, r->hi, r->hi_open ? ')' : ']', r->unit);
+  if (!mmc_num_rule_ok(r, v))
+    return mmc_yaml_fail(d, line, err, errsz, "%s = %g is out of range (allowed %c%g, %g%c %s)", field, v,
+                         r->lo_open ? '(' : '[', r->lo, r->hi, r->hi_open ? ')' : ']', r->unit);
+  *out = v;
+  return 0;
+}
+
+int mmc_yaml_opt_number(const mmc_yaml_doc* d, const char* block, const char* key, const char* text,
+                        const mmc_num_rule* r, double* out, char* err, size_t errsz) {
+  if (!text) return 0;
+  char field[96];
+  snprintf(field, sizeof field, "%s.%s", block, key);
+  int line = mmc_yaml_key_line(d->text, key, 0, mmc_yaml_key_line(d->text, block, 0, 1));
+  return mmc_yaml_number(d, line, field, text, r, out, err, errsz);
+}
+
+int mmc_yaml_opt_list(const mmc_yaml_doc* d, const char* block, const char* key, char* const* text, unsigned n,
+                      const mmc_num_rule* r, double* out, int* n_out, char* err, size_t errsz) {
+  if (!text) return 0;
+  char field[96];
+  int line = mmc_yaml_key_line(d->text, key, 0, mmc_yaml_key_line(d->text, block, 0, 1));
+  for (unsigned i = 0; i < n; i++) {
+    snprintf(field, sizeof field, "%s.%s[%u]", block, key, i);
+    if (mmc_yaml_number(d, line, field, text[i], r, &out[i], err, errsz)) return -1;
+  }
+  *n_out = (int)n;
+  return 0;
+}
