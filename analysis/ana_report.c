@@ -30,6 +30,21 @@ static int horizon_samples(double T_s) {
   return n > 100000.0 ? 100000 : (int)n;
 }
 
+enum { LOCI_NZ = 11 };
+
+/* The z_m of the rate-loop root loci (A7, Figs. 10-12): the paper's extremes and its smallest
+ * nonzero |z_m| (params/mmc_paper.h), with our own points between them.  wide: the plot data's
+ * LOCI_NZ (with +-0.15), else A7's ANA_A7_NZ.  Returns their number. */
+static int root_locus_z_m(int wide, double z[LOCI_NZ]) {
+  double lo = mmc_paper(MMC_PAPER_A7_Z_M_LO_M), hi = mmc_paper(MMC_PAPER_A7_Z_M_HI_M);
+  double e = mmc_paper(MMC_PAPER_A7_Z_M_ABS_MIN_M);
+  const double all[LOCI_NZ] = {lo, -0.15, -0.1, -0.05, -e, 0.0, e, 0.05, 0.1, 0.15, hi};
+  int n = 0;
+  for (int i = 0; i < LOCI_NZ; i++)
+    if (wide || fabs(all[i]) != 0.15) z[n++] = all[i];
+  return n;
+}
+
 static int step_of(const ana_tf* cl, ana_step_info* s) {
   int n = horizon_samples(cl->T_s);
   double* y = malloc(sizeof(double) * (size_t)n);
@@ -38,10 +53,8 @@ static int step_of(const ana_tf* cl, ana_step_info* s) {
   return st ? -1 : 0;
 }
 
-int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* err, size_t errsz) {
-  memset(r, 0, sizeof(*r));
-  r->p = *p;
-  r->gimbal = gimbal;
+/* A1, A2, A9, A10, A11: the plants, their ZOH, the margins, the critical gains, the cascade steps. */
+static int compute_loops(const mmc_params* p, int gimbal, ana_results* r, char* err, size_t errsz) {
   double T = p->T_s;
   if (ana_g_mm(p, gimbal, &r->plant_c) || ana_tf_c2d_zoh(&r->plant_c, T, &r->plant_d))
     return fail(err, errsz, "G_mm and its ZOH");
@@ -71,6 +84,11 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
     free(y);
     if (st) return fail(err, errsz, "exact cascade step");
   }
+  return 0;
+}
+
+/* A3, A4, A5: the arm-length metric, the minimum omega_mm, the servo demand. */
+static int compute_design(const mmc_params* p, ana_results* r, char* err, size_t errsz) {
   r->I_b_yy = ana_rigid_inertia_yy(p);
   r->I_b_yy_points = ana_rigid_inertia_yy_points(p);
   r->max_ang_acc_rad_s2 = ana_max_ang_acc(p, p->m, p->L);
@@ -82,10 +100,19 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
       ana_omega_mm_min(&q, ANA_A4_I_YY, ANA_A4_ZETA, ANA_A4_GM_MIN, ANA_A4_PM_MIN_DEG, ANA_A4_W_LO,
                        ANA_A4_W_HI, &r->omega_mm_min_zm0_rad_s))
     return fail(err, errsz, "omega_mm study (A4)");
-  /* A5: 0.25 m (= dl) step, 1 s at 10 us (the speed peaks after ~acos(zeta)/w_d) */
+  /* A5: a step of dl (the paper's step equals Table 1's dl), 1 s at 10 us (the speed peaks after
+   * ~acos(zeta)/w_d) */
   if (ana_servo_demand_compute(p, p->dl, 100000, 1e-5, NULL, NULL, NULL, &r->servo))
     return fail(err, errsz, "servo demand (A5)");
-  const double zs[ANA_A7_NZ] = {-0.2, -0.1, -0.05, -0.01, 0.0, 0.01, 0.05, 0.1, 0.2};
+  return 0;
+}
+
+/* A6, A7, A8: the studies over z_m. */
+static int compute_z_m_studies(const mmc_params* p, int gimbal, ana_results* r, char* err, size_t errsz) {
+  double T = p->T_s;
+  mmc_params q;
+  double zs[LOCI_NZ];
+  if (root_locus_z_m(0, zs) != ANA_A7_NZ) return fail(err, errsz, "root-locus study (A7): z_m list");
   for (int i = 0; i < ANA_A7_NZ; i++) {
     q = *p;
     q.z_m = zs[i];
@@ -95,6 +122,7 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
         ana_critical_gain(&g, &r->a7_critical_gain_continuous[i]))
       return fail(err, errsz, "root-locus study (A7)");
   }
+  /* A6: our own z_m points (the paper's table states no condition for (60)) */
   const double z6[ANA_A6_NZ] = {-0.2, -0.05, 0.05, 0.2};
   for (int i = 0; i < ANA_A6_NZ; i++) {
     q = *p;
@@ -108,7 +136,9 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
     for (int k = 0; k < np; k++)
       if (fabs(re[k]) < 1e-9 * fmax(1.0, fabs(im[k])) && im[k] > 0) r->a6_peak_rad_s[i] = im[k];
   }
-  const double z8[ANA_A8_NZ] = {-0.2, 0.0, 0.2};
+  /* A8: the paper's stable z_m, its design z_m, its stability boundary */
+  const double z8[ANA_A8_NZ] = {mmc_paper(MMC_PAPER_A8_Z_M_STABLE_M), mmc_paper(MMC_PAPER_A8_Z_M_DESIGN_M),
+                                mmc_paper(MMC_PAPER_A8_Z_M_BOUNDARY_M)};
   for (int i = 0; i < ANA_A8_NZ; i++) {
     q = *p;
     q.z_m = z8[i];
@@ -125,6 +155,16 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
       r->a8_step[i].overshoot_pct = r->a8_step[i].undershoot = NAN;
     }
   }
+  return 0;
+}
+
+int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* err, size_t errsz) {
+  memset(r, 0, sizeof(*r));
+  r->p = *p;
+  r->gimbal = gimbal;
+  if (compute_loops(p, gimbal, r, err, errsz) || compute_design(p, r, err, errsz) ||
+      compute_z_m_studies(p, gimbal, r, err, errsz))
+    return -1;
   return 0;
 }
 
@@ -205,13 +245,18 @@ static int write_sweep(const ana_results* r, const char* dir, char* err, size_t 
   /* the parameter set's z_m and z_m = 0 (what the paper's Fig. 7 evidently used, README A4) */
   fprintf(f, "z_m,I_yy_kgm2,omega_mm_rad_s,gain_margin,gain_margin_db,phase_margin_deg,crossover_rad_s\n");
   double zs[2] = {r->p.z_m, 0.0};
+  /* the paper's inertias and omega_mm range (ANA_A4_*), our grid: NI curves, omega_mm every W_STEP */
+  enum { NI = 5 };
+  const double W_STEP = 0.5;
+  const double I_step = (ANA_A4_I_HI - ANA_A4_I_LO) / (NI - 1);
+  const int nw = (int)floor((ANA_A4_W_HI - ANA_A4_W_LO) / W_STEP + 0.5);
   for (int iz = 0; iz < (r->p.z_m == 0.0 ? 1 : 2); iz++) {
     mmc_params q = r->p;
     q.z_m = zs[iz];
-    for (int k = 0; k < 5; k++) {
-      double I_kgm2 = 2.0 + 2.0 * k;
-      for (int i = 0; i <= 98; i++) {
-        double w = ANA_A4_W_LO + i * 0.5;
+    for (int k = 0; k < NI; k++) {
+      double I_kgm2 = ANA_A4_I_LO + I_step * k;
+      for (int i = 0; i <= nw; i++) {
+        double w = ANA_A4_W_LO + i * W_STEP;
         ana_sweep_point s;
         if (ana_omega_mm_point(&q, I_kgm2, w, ANA_A4_ZETA, &s)) continue;
         fprintf(f, "%g,%g,%g,%.6g,%.6g,%.6g,%.6g\n", q.z_m, I_kgm2, w, s.gm, 20 * log10(s.gm), s.pm_deg,
@@ -280,8 +325,9 @@ static int write_loci(const ana_results* r, const char* dir, char* err, size_t e
   FILE* f = open_csv(&a, dir, "fig10_12_root_loci.csv", err, errsz);
   if (!f) return -1;
   fprintf(f, "loop,z_m,k,pole,re,im\n");
-  const double zs[] = {-0.2, -0.15, -0.1, -0.05, -0.01, 0.0, 0.01, 0.05, 0.1, 0.15, 0.2};
-  for (size_t i = 0; i < sizeof(zs) / sizeof(zs[0]); i++) {
+  double zs[LOCI_NZ];
+  int nz = root_locus_z_m(1, zs);
+  for (int i = 0; i < nz; i++) {
     mmc_params q = r->p;
     q.z_m = zs[i];
     ana_tf g, gd;

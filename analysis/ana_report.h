@@ -6,18 +6,23 @@
 #include "ana_design.h"
 #include "ana_tf.h"
 #include "ana_vehicle.h"
+#include "mmc_paper.h"
 #include "mmc_params.h"
 
-/* Study conditions the paper states for Fig. 7 (A4): zeta 0.7, I = 6 kg m^2,
- * gain margin >= 5, phase margin >= 60 deg, omega_mm in [1, 50] rad/s. */
-#define ANA_A4_ZETA 0.7
-#define ANA_A4_I_YY 6.0
-#define ANA_A4_GM_MIN 5.0
-#define ANA_A4_PM_MIN_DEG 60.0
-#define ANA_A4_W_LO 1.0
-#define ANA_A4_W_HI 50.0
-/* A8: the rate-loop P gain designed for z_m = 0, run at z_m = -0.2, 0, 0.2. */
-#define ANA_A8_KP 1.5
+/* Study conditions the paper states, from its table (params/mmc_paper.h; none is copied here).
+ * A4, Fig. 7: the servo damping, the inertia at which the minimum omega_mm is read, the gain- and
+ * phase-margin limits, the omega_mm range of the sweep, and the inertias of its family of curves. */
+#define ANA_A4_ZETA (mmc_paper(MMC_PAPER_A4_ZETA_MM))
+#define ANA_A4_I_YY (mmc_paper(MMC_PAPER_A4_I_YY_KGM2))
+#define ANA_A4_GM_MIN (mmc_paper(MMC_PAPER_A4_GAIN_MARGIN_MIN))
+#define ANA_A4_PM_MIN_DEG (mmc_paper(MMC_PAPER_A4_PHASE_MARGIN_MIN_DEG))
+#define ANA_A4_W_LO (mmc_paper(MMC_PAPER_A4_OMEGA_MM_LO_RAD_S))
+#define ANA_A4_W_HI (mmc_paper(MMC_PAPER_A4_OMEGA_MM_HI_RAD_S))
+#define ANA_A4_I_LO (mmc_paper(MMC_PAPER_A4_I_YY_LO_KGM2))
+#define ANA_A4_I_HI (mmc_paper(MMC_PAPER_A4_I_YY_HI_KGM2))
+/* A8, Fig. 13: the rate-loop P gain designed for z_m = MMC_PAPER_A8_Z_M_DESIGN_M, run at the z_m where
+ * the paper finds it stable, at that design z_m, and at its stability boundary (ana_results.a8_z_m). */
+#define ANA_A8_KP (mmc_paper(MMC_PAPER_A8_RATE_KP))
 enum { ANA_A6_NZ = 4, ANA_A7_NZ = 9, ANA_A8_NZ = 3 };
 /* Step-response horizon of the cascade and rate-loop steps, s. */
 #define ANA_STEP_HORIZON_S 10.0
@@ -41,12 +46,13 @@ typedef struct ana_results {
   double omega_mm_min_rad_s;                /* A4 with the parameter set's z_m (NAN: never met) */
   double omega_mm_min_zm0_rad_s;            /* A4 with z_m = 0 */
   ana_servo_demand servo;                   /* A5, step of dl */
-  double a7_z_m[ANA_A7_NZ], a7_critical_gain[ANA_A7_NZ]; /* A7: rate-loop critical gain vs z_m (ZOH) */
+  double a7_z_m[ANA_A7_NZ], a7_critical_gain[ANA_A7_NZ]; /* A7: rate-loop critical gain vs z_m (ZOH);
+                                                            z_m over the paper's range of Figs. 10-12 */
   double a7_critical_gain_continuous[ANA_A7_NZ];         /* the same loop without sampling */
   double a6_z_m[ANA_A6_NZ], a6_peak_rad_s[ANA_A6_NZ];    /* A6: frequency of the |S_z| peak (its poles
                                                             on s = jw; NAN when S_z has none) */
   double a8_z_m[ANA_A8_NZ];
-  ana_step_info a8_step[ANA_A8_NZ];         /* A8: rate-loop steps with Kp = 1.5 */
+  ana_step_info a8_step[ANA_A8_NZ];         /* A8: rate-loop steps with Kp = ANA_A8_KP */
   double a8_critical_gain[ANA_A8_NZ];
 } ana_results;
 

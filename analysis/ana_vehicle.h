@@ -19,7 +19,7 @@ int ana_g_r(const mmc_params* p, ana_tf* g);
 /* (60) S_z(s) = -(1 - 4 mu) z_m s^2 / (g - (1 - 4 mu) z_m s^2), sensitivity of G_mm to z_m. */
 int ana_s_z(const mmc_params* p, int gimbal, ana_tf* s);
 
-/* The gimbal testbed's linear rate plant WITH its gravity stiffness, which (47) drops (issue 5's
+/* The gimbal testbed's linear rate plant WITH its gravity stiffness, which (47) drops (the
  * finding: (47) is 29 % high at 1 rad/s on the testbed, this model within 0.5 % at 1..8 rad/s).
  * Linearised about the level attitude with (45) holding the point (x_b = 0):
  *     I_p theta'' = (2 m g - 2 m (z_m + z_b) s^2) u + k theta,

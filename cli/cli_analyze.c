@@ -12,8 +12,10 @@
 
 #include "ana_report.h"
 #include "ana_vehicle.h"
+#include "mmc_paper.h"
 #include "mmc_params.h"
 #include "cli.h"
+#include "sim_setup.h"
 
 #ifndef MMC_SOURCE_DIR
 #define MMC_SOURCE_DIR "."
@@ -66,34 +68,6 @@ static const char* default_model(char* buf, size_t bufsz) {
   return src; /* the error message then names the source-tree path */
 }
 
-/* TODO(integrator): switch to mmc_params_from_model (plugin/mmc_plugin.h) once the
- * plugin library is linked into mmcsim; this reader does the same job with the
- * same rule (every canonical name, one scalar numeric each). */
-static int params_from_file(const char* path, mmc_params* p, char* err, size_t errsz) {
-  char lerr[1024] = "";
-  mjModel* m = mj_loadXML(path, NULL, lerr, sizeof(lerr));
-  if (!m) {
-    for (char* c = lerr; *c; c++) /* [issue 7] MuJoCo's message spans lines: one line */
-      if (*c == '\n') *c = (c[1] == '\0') ? '\0' : ' ';
-    snprintf(err, errsz, "cannot load model %s: %s", path, lerr);
-    return -1;
-  }
-  const mmc_param_info* t = mmc_param_table();
-  int bad = 0;
-  size_t used = (size_t)snprintf(err, errsz, "model %s lacks a scalar <custom><numeric> for:", path);
-  for (int i = 0; i < mmc_param_count(); i++) {
-    int id = mj_name2id(m, mjOBJ_NUMERIC, t[i].name);
-    if (id < 0 || m->numeric_size[id] != 1) {
-      if (used < errsz) used += (size_t)snprintf(err + used, errsz - used, " %s", t[i].name);
-      bad++;
-      continue;
-    }
-    mmc_param_set(p, i, m->numeric_data[m->numeric_adr[id]]);
-  }
-  mj_deleteModel(m);
-  return bad ? -1 : 0;
-}
-
 /* ---------------- JSON ---------------- */
 
 static void jnum(cJSON* o, const char* k, double v) {
@@ -134,19 +108,13 @@ static cJSON* jstep(const ana_step_info* s) {
   return o;
 }
 
-/* The paper's published values (MODEL.md section 6). */
-static const double k_paper_39_num[3] = {-0.03377, 0.06832, -0.03379};
-static const double k_paper_39_den[4] = {1.0, -2.724, 2.473, -0.749};
-static const double k_paper_61_num[3] = {-0.0002364, 0.0004782, -0.0002365};
-static const double k_paper_61_den[5] = {1.0, -3.748, 5.268, -3.293, 0.7727};
-#define PAPER_CROSSOVER_MMC 2.68
-#define PAPER_CROSSOVER_ROTOR 0.12
-#define PAPER_MAX_ANG_ACC 0.93
-#define PAPER_OPT_ARM 0.84
-#define PAPER_OMEGA_MM_MIN 12.0
-#define PAPER_OUTER_CRIT 8.2
-#define PAPER_OUTER_CRIT_SIM 7.5
-#define PAPER_RISE_SIM 1.0
+/* The paper's printed values come from params/mmc_paper.h only; this file copies none of them. */
+static double paper(mmc_paper_id id) { return mmc_paper(id); }
+
+/* The printed polynomial poly ((39) or (61)) into c, highest power first; its length. */
+static int paper_poly(mmc_paper_poly_id poly, double c[MMC_PAPER_POLY_MAX]) {
+  return mmc_paper_poly(poly, c, MMC_PAPER_POLY_MAX);
+}
 
 static cJSON* jarr(const double* v, int n) {
   cJSON* a = cJSON_CreateArray();
@@ -169,6 +137,36 @@ static int testbed_compute(const ana_results* r, testbed_plant* t) {
   t->gc_rad_s = m.gc_rad_s;
   t->ratio_1_rad_s = cabs(ana_tf_freq(&t->g, 1.0)) / cabs(ana_tf_freq(&r->plant_c, 1.0));
   return 0;
+}
+
+/* The "paper" object: the printed values beside which the table puts ours. */
+static void json_paper(cJSON* pp) {
+  double c[MMC_PAPER_POLY_MAX];
+  int n;
+  cJSON* p39 = cJSON_AddObjectToObject(pp, "plant_zoh");
+  n = paper_poly(MMC_PAPER_POLY_EQ39_NUM, c);
+  cJSON_AddItemToObject(p39, "num", jarr(c, n));
+  n = paper_poly(MMC_PAPER_POLY_EQ39_DEN, c);
+  cJSON_AddItemToObject(p39, "den", jarr(c, n));
+  cJSON* p61 = cJSON_AddObjectToObject(pp, "outer_plant");
+  n = paper_poly(MMC_PAPER_POLY_EQ61_NUM, c);
+  cJSON_AddItemToObject(p61, "num", jarr(c, n));
+  n = paper_poly(MMC_PAPER_POLY_EQ61_DEN, c);
+  cJSON_AddItemToObject(p61, "den", jarr(c, n));
+  cJSON* pc = cJSON_AddObjectToObject(pp, "crossover_rad_s");
+  jnum(pc, "mmc", paper(MMC_PAPER_CROSSOVER_MMC_RAD_S));
+  jnum(pc, "rotor", paper(MMC_PAPER_CROSSOVER_ROTOR_RAD_S));
+  jnum(pp, "max_ang_acc_rad_s2", paper(MMC_PAPER_MAX_ANG_ACC_RAD_S2));
+  jnum(pp, "optimal_arm_length_m", paper(MMC_PAPER_OPTIMAL_ARM_LENGTH_M));
+  jnum(pp, "omega_mm_min_rad_s", paper(MMC_PAPER_OMEGA_MM_MIN_RAD_S));
+  jnum(pp, "outer_critical_gain", paper(MMC_PAPER_OUTER_CRITICAL_GAIN));
+  jnum(pp, "outer_critical_gain_simulation", paper(MMC_PAPER_OUTER_CRITICAL_GAIN_SIMULATION));
+  jnum(pp, "cascade_rise_s_simulation", paper(MMC_PAPER_CASCADE_RISE_S_SIMULATION));
+  double gm_pt1 = paper(MMC_PAPER_GAIN_MARGIN_MMC_PT1); /* a claim: infinite */
+  if (isinf(gm_pt1))
+    cJSON_AddStringToObject(pp, "gain_margin_mmc_pt1_continuous", "infinite");
+  else
+    jnum(pp, "gain_margin_mmc_pt1_continuous", gm_pt1);
 }
 
 static cJSON* build_json(const ana_results* r) {
@@ -244,23 +242,7 @@ static cJSON* build_json(const ana_results* r) {
     jnum(e, "critical_gain", r->a8_critical_gain[i]);
     cJSON_AddItemToArray(a8, e);
   }
-  cJSON* pp = cJSON_AddObjectToObject(o, "paper");
-  cJSON* p39 = cJSON_AddObjectToObject(pp, "plant_zoh");
-  cJSON_AddItemToObject(p39, "num", jarr(k_paper_39_num, 3));
-  cJSON_AddItemToObject(p39, "den", jarr(k_paper_39_den, 4));
-  cJSON* p61 = cJSON_AddObjectToObject(pp, "outer_plant");
-  cJSON_AddItemToObject(p61, "num", jarr(k_paper_61_num, 3));
-  cJSON_AddItemToObject(p61, "den", jarr(k_paper_61_den, 5));
-  cJSON* pc = cJSON_AddObjectToObject(pp, "crossover_rad_s");
-  jnum(pc, "mmc", PAPER_CROSSOVER_MMC);
-  jnum(pc, "rotor", PAPER_CROSSOVER_ROTOR);
-  jnum(pp, "max_ang_acc_rad_s2", PAPER_MAX_ANG_ACC);
-  jnum(pp, "optimal_arm_length_m", PAPER_OPT_ARM);
-  jnum(pp, "omega_mm_min_rad_s", PAPER_OMEGA_MM_MIN);
-  jnum(pp, "outer_critical_gain", PAPER_OUTER_CRIT);
-  jnum(pp, "outer_critical_gain_simulation", PAPER_OUTER_CRIT_SIM);
-  jnum(pp, "cascade_rise_s_simulation", PAPER_RISE_SIM);
-  cJSON_AddStringToObject(pp, "gain_margin_mmc_pt1_continuous", "infinite");
+  json_paper(cJSON_AddObjectToObject(o, "paper"));
   return o;
 }
 
@@ -298,31 +280,33 @@ static void row(const char* what, double paper, double ours, const char* note) {
   if (note && *note) printf("  %-44s   %s\n", "", note);
 }
 
-static void print_table(const ana_results* r, int changed) {
-  const mmc_params* p = &r->p;
+/* A1: the ZOH rate plant against (39). */
+static void table_a1(const ana_results* r) {
   char buf[160];
-  printf("mmcsim analyze: the paper's linear analysis (Haus, Orsag, Bogdan 2017), %s\n",
-         r->gimbal ? "gimbal testbed G_gb (47)" : "free flight G_mm (38)");
-  if (changed)
-    printf("NOTE: parameters were changed (--set/--gimbal); the paper column is for Table 1 in free flight.\n");
-  printf("  %-44s %11s %11s %9s\n", "quantity", "paper", "ours", "rel.diff");
-  printf("A1  ZOH of the rate plant at T_s = %g s, (39)\n", p->T_s);
+  double num[MMC_PAPER_POLY_MAX], den[MMC_PAPER_POLY_MAX];
+  paper_poly(MMC_PAPER_POLY_EQ39_NUM, num);
+  paper_poly(MMC_PAPER_POLY_EQ39_DEN, den);
+  printf("A1  ZOH of the rate plant at T_s = %g s, (39)\n", r->p.T_s);
   const char* cn[3] = {"num z^2", "num z^1", "num z^0"};
   for (int i = 0; i < 3; i++) {
     snprintf(buf, sizeof buf, "(39) %s", cn[i]);
-    row(buf, k_paper_39_num[i], i < r->plant_d.num.n ? r->plant_d.num.c[r->plant_d.num.n - 3 + i] : NAN, NULL);
+    row(buf, num[i], i < r->plant_d.num.n ? r->plant_d.num.c[r->plant_d.num.n - 3 + i] : NAN, NULL);
   }
   for (int i = 1; i < 4; i++) {
     snprintf(buf, sizeof buf, "(39) den z^%d", 3 - i);
-    row(buf, k_paper_39_den[i], r->plant_d.den.n == 4 ? r->plant_d.den.c[i] : NAN, NULL);
+    row(buf, den[i], r->plant_d.den.n == 4 ? r->plant_d.den.c[i] : NAN, NULL);
   }
+}
+
+/* A2: crossovers and margins of the open loops; with --gimbal, the testbed's plant (A2t). */
+static void table_a2(const ana_results* r) {
   printf("A2  open loops with unit gain: crossover, margins\n");
-  row("crossover MMC (38), continuous [rad/s]", PAPER_CROSSOVER_MMC, r->mc_mmc.gc_rad_s,
+  row("crossover MMC (38), continuous [rad/s]", paper(MMC_PAPER_CROSSOVER_MMC_RAD_S), r->mc_mmc.gc_rad_s,
       "reason not found: (38) with Table 1 crosses where |G| = 1 near 2 m g / I_yy = 3.02 rad/s");
   row("crossover MMC, ZOH loop [rad/s]", NAN, r->m_mmc.gc_rad_s, NULL);
   row("crossover MMC with PT1 servo, continuous", NAN, r->mc_pt1.gc_rad_s, "paper: similar to PT2S");
   row("crossover MMC with PT1 servo, ZOH loop", NAN, r->m_pt1.gc_rad_s, NULL);
-  row("crossover rotor (48), continuous [rad/s]", PAPER_CROSSOVER_ROTOR, r->mc_rotor.gc_rad_s,
+  row("crossover rotor (48), continuous [rad/s]", paper(MMC_PAPER_CROSSOVER_ROTOR_RAD_S), r->mc_rotor.gc_rad_s,
       "not found for sure: (48) with Table 1 is an integrator of 0.1095 1/s; a second factor 1/nu would give 0.119 (a guess)");
   row("crossover rotor (48), ZOH loop [rad/s]", NAN, r->m_rotor.gc_rad_s, NULL);
   row("phase margin MMC, continuous [deg]", NAN, r->mc_mmc.pm_deg, NULL);
@@ -332,7 +316,7 @@ static void print_table(const ana_results* r, int changed) {
   row("phase margin rotor, continuous [deg]", NAN, r->mc_rotor.pm_deg, NULL);
   row("gain margin MMC, continuous [abs]", NAN, r->mc_mmc.gm, "paper: finite for PT2S");
   row("gain margin MMC, ZOH [abs]", NAN, r->m_mmc.gm, NULL);
-  row("gain margin MMC PT1, continuous [abs]", INFINITY, r->mc_pt1.gm,
+  row("gain margin MMC PT1, continuous [abs]", paper(MMC_PAPER_GAIN_MARGIN_MMC_PT1), r->mc_pt1.gm,
       "the phase tends to -180 deg only as w -> inf");
   row("gain margin MMC PT1, ZOH [abs]", NAN, r->m_pt1.gm, "finite once sampled: phase -180 at pi/T_s");
   row("gain margin rotor, continuous [abs]", NAN, r->mc_rotor.gm, NULL);
@@ -347,157 +331,217 @@ static void print_table(const ana_results* r, int changed) {
     row("crossover G_gb (47), continuous [rad/s]", NAN, r->mc_mmc.gc_rad_s, NULL);
     row("|G_tb| / |G_gb| at 1 rad/s", NAN, tp.ratio_1_rad_s, "the simulated testbed follows G_tb (tests/exp/exp_gimbal_freq_test.c)");
   }
+}
+
+/* A3: our angular-acceleration metric and the arm length; A4: the minimum omega_mm. */
+static void table_a3_a4(const ana_results* r) {
+  const mmc_params* p = &r->p;
+  char buf[160], note[160];
   printf("A3  maximum angular acceleration (our stated metric, analysis/README.md)\n");
   row("I_b,yy = nu I_yy [kg m^2]", NAN, r->I_b_yy, NULL);
   snprintf(buf, sizeof buf, "check: I_yy minus point masses at mid-arm gives %.4g (nu = %.4g)", r->I_b_yy_points,
            r->I_b_yy_points / p->I_yy);
   row("I_b,yy from point masses [kg m^2]", NAN, r->I_b_yy_points, buf);
-  row("max angular acceleration at (m, L) [rad/s^2]", PAPER_MAX_ANG_ACC, r->max_ang_acc_rad_s2,
+  row("max angular acceleration at (m, L) [rad/s^2]", paper(MMC_PAPER_MAX_ANG_ACC_RAD_S2), r->max_ang_acc_rad_s2,
       "the paper's (50)-(56) are not in our spec: our own metric, not the paper's");
-  row("optimal arm length for m [m]", PAPER_OPT_ARM, r->optimal_arm_length_m,
+  row("optimal arm length for m [m]", paper(MMC_PAPER_OPTIMAL_ARM_LENGTH_M), r->optimal_arm_length_m,
       "ours holds the rigid body's inertia fixed in L; the paper's model evidently does not");
   printf("A4  minimum omega_mm (I = %g, zeta = %g, GM >= %g, PM >= %g deg, continuous (38))\n", ANA_A4_I_YY,
          ANA_A4_ZETA, ANA_A4_GM_MIN, ANA_A4_PM_MIN_DEG);
   snprintf(buf, sizeof buf, "omega_mm_min at z_m = %g [rad/s]", p->z_m);
-  row(buf, PAPER_OMEGA_MM_MIN, r->omega_mm_min_rad_s,
-      isnan(r->omega_mm_min_rad_s) ? "never met: with z_m > 0 the gain margin peaks below 5 (Fig. 7 must have z_m = 0)"
-                                   : NULL);
-  row("omega_mm_min at z_m = 0 [rad/s]", PAPER_OMEGA_MM_MIN, r->omega_mm_min_zm0_rad_s,
-      "exact limit 5 m g / (zeta I) with z_m = 0; the paper rounds it up to 12");
+  snprintf(note, sizeof note, "never met: with z_m > 0 the gain margin peaks below %g (Fig. 7 must have z_m = 0)",
+           ANA_A4_GM_MIN);
+  row(buf, paper(MMC_PAPER_OMEGA_MM_MIN_RAD_S), r->omega_mm_min_rad_s, isnan(r->omega_mm_min_rad_s) ? note : NULL);
+  snprintf(note, sizeof note, "exact limit %g m g / (zeta I) with z_m = 0; the paper rounds it up to %g",
+           ANA_A4_GM_MIN, paper(MMC_PAPER_OMEGA_MM_MIN_RAD_S));
+  row("omega_mm_min at z_m = 0 [rad/s]", paper(MMC_PAPER_OMEGA_MM_MIN_RAD_S), r->omega_mm_min_zm0_rad_s, note);
+}
+
+/* A5: the servo's speed-torque demand; A6: the sensitivity to z_m. */
+static void table_a5_a6(const ana_results* r) {
+  const mmc_params* p = &r->p;
+  char buf[160];
+  double inside = paper(MMC_PAPER_SERVO_INSIDE_CURVE); /* a claim: 1 = yes */
   printf("A5  servo demand of a %g m step through the PT2S (58)-(59)\n", p->dl);
   row("peak torque m a r [N m]", NAN, r->servo.peak_torque_nm, NULL);
   row("peak speed v / r [rad/s]", NAN, r->servo.peak_speed_rad_s, NULL);
-  snprintf(buf, sizeof buf, "paper: inside the stepper's curve; ours: %s (stall %g N m, no-load %g rad/s)",
-           r->servo.inside ? "inside" : "NOT inside", p->servo_torque_max, p->servo_speed_max);
-  row("inside the speed-torque curve [1 = yes]", 1.0, r->servo.inside, buf);
+  snprintf(buf, sizeof buf, "paper: %s the stepper's curve; ours: %s (stall %g N m, no-load %g rad/s)",
+           inside == 1.0 ? "inside" : "NOT inside", r->servo.inside ? "inside" : "NOT inside", p->servo_torque_max,
+           p->servo_speed_max);
+  row("inside the speed-torque curve [1 = yes]", inside, r->servo.inside, buf);
   printf("A6  sensitivity S_z (60): |S_z| is infinite where S_z has poles on s = jw (G_mm's zeros there)\n");
   for (int i = 0; i < ANA_A6_NZ; i++) {
     snprintf(buf, sizeof buf, "|S_z| peak at z_m = %+g [rad/s]", r->a6_z_m[i]);
     row(buf, NAN, r->a6_peak_rad_s[i], r->a6_z_m[i] > 0 ? "no peak: |S_z| rises monotonically to 1" : NULL);
   }
+}
+
+/* A7: the rate loop's critical gain vs z_m; A8: its steps with the paper's gain. */
+static void table_a7_a8(const ana_results* r) {
+  char buf[160], note[160];
   printf("A7  critical gain of the rate loop vs z_m, ZOH and continuous (paper: finite in every case;\n"
          "    for z_m < 0 only because of the discretisation)\n");
   for (int i = 0; i < ANA_A7_NZ; i++) {
-    char note[96];
     snprintf(buf, sizeof buf, "critical Kp_in at z_m = %+g (ZOH)", r->a7_z_m[i]);
     snprintf(note, sizeof note, "without sampling: %.5g", r->a7_critical_gain_continuous[i]);
     row(buf, NAN, r->a7_critical_gain[i], note);
   }
-  printf("A8  rate-loop steps with Kp = %g (paper: -0.2 stable, +0.2 at the stability boundary)\n", ANA_A8_KP);
+  printf("A8  rate-loop steps with Kp = %g (paper: %+g stable, %+g at the stability boundary)\n", ANA_A8_KP,
+         paper(MMC_PAPER_A8_Z_M_STABLE_M), paper(MMC_PAPER_A8_Z_M_BOUNDARY_M));
   for (int i = 0; i < ANA_A8_NZ; i++) {
     snprintf(buf, sizeof buf, "critical Kp_in at z_m = %+g", r->a8_z_m[i]);
-    char note[160];
     snprintf(note, sizeof note, "Kp %g is %s; overshoot %.3g %%, undershoot %.3g, settling %.3g s",
              ANA_A8_KP, ANA_A8_KP < r->a8_critical_gain[i] ? "stable" : "UNSTABLE", r->a8_step[i].overshoot_pct,
              r->a8_step[i].undershoot, r->a8_step[i].settling_s);
     row(buf, NAN, r->a8_critical_gain[i], note);
   }
-  printf("A9  outer plant (61) = Kp_in G/(1 + Kp_in G) * T_s/(z - 1), Kp_in = %g\n", p->Kp_in);
+}
+
+/* A9: the outer plant against (61). */
+static void table_a9(const ana_results* r) {
+  char buf[160];
+  double num[MMC_PAPER_POLY_MAX], den[MMC_PAPER_POLY_MAX];
+  paper_poly(MMC_PAPER_POLY_EQ61_NUM, num);
+  paper_poly(MMC_PAPER_POLY_EQ61_DEN, den);
+  printf("A9  outer plant (61) = Kp_in G/(1 + Kp_in G) * T_s/(z - 1), Kp_in = %g\n", r->p.Kp_in);
   for (int i = 0; i < 3; i++) {
     snprintf(buf, sizeof buf, "(61) num z^%d", 2 - i);
-    row(buf, k_paper_61_num[i], r->outer.num.n == 3 ? r->outer.num.c[i] : NAN, NULL);
+    row(buf, num[i], r->outer.num.n == 3 ? r->outer.num.c[i] : NAN, NULL);
   }
   for (int i = 1; i < 5; i++) {
     snprintf(buf, sizeof buf, "(61) den z^%d", 4 - i);
-    row(buf, k_paper_61_den[i], r->outer.den.n == 5 ? r->outer.den.c[i] : NAN, NULL);
+    row(buf, den[i], r->outer.den.n == 5 ? r->outer.den.c[i] : NAN, NULL);
   }
+}
+
+/* A10: the critical gains; A11: the cascade's angle step. */
+static void table_a10_a11(const ana_results* r) {
+  char note[160];
+  double crit = paper(MMC_PAPER_OUTER_CRITICAL_GAIN), crit_sim = paper(MMC_PAPER_OUTER_CRITICAL_GAIN_SIMULATION);
+  double rise = paper(MMC_PAPER_CASCADE_RISE_S_SIMULATION);
   printf("A10 critical gains\n");
   row("inner (rate) loop critical Kp_in", NAN, r->inner_critical_gain, NULL);
-  row("outer critical Kp_out, (61) convention", PAPER_OUTER_CRIT, r->outer_critical_gain,
-      "the paper reads 8.2 off its root-locus plot; ours is the exact root of (61)");
-  row("outer critical Kp_out, exact sampled cascade", PAPER_OUTER_CRIT_SIM, r->outer_critical_gain_exact,
-      "paper: ~7.5 in a nonlinear simulation (gain ramp +1 per 10 s, masses saturating): not a linear quantity");
-  printf("A11 angle step, cascade Kp_out = %g, Kp_in = %g\n", p->Kp_out, p->Kp_in);
-  row("rise time 10-90 %, (61) loop [s]", PAPER_RISE_SIM, r->cascade_step.rise_s,
-      "paper: ~1 s read off the nonlinear simulation (Figs. 15, 16)");
-  row("rise time 10-90 %, exact cascade [s]", PAPER_RISE_SIM, r->cascade_step_exact.rise_s, NULL);
+  snprintf(note, sizeof note, "the paper reads %g off its root-locus plot; ours is the exact root of (61)", crit);
+  row("outer critical Kp_out, (61) convention", crit, r->outer_critical_gain, note);
+  snprintf(note, sizeof note,
+           "paper: ~%g in a nonlinear simulation (gain ramp %+g per %g s, masses saturating): not a linear quantity",
+           crit_sim, paper(MMC_PAPER_A10_RAMP_STEP), paper(MMC_PAPER_A10_RAMP_PERIOD_S));
+  row("outer critical Kp_out, exact sampled cascade", crit_sim, r->outer_critical_gain_exact, note);
+  printf("A11 angle step, cascade Kp_out = %g, Kp_in = %g\n", r->p.Kp_out, r->p.Kp_in);
+  snprintf(note, sizeof note, "paper: ~%g s read off the nonlinear simulation (Figs. 15, 16)", rise);
+  row("rise time 10-90 %, (61) loop [s]", rise, r->cascade_step.rise_s, note);
+  row("rise time 10-90 %, exact cascade [s]", rise, r->cascade_step_exact.rise_s, NULL);
   row("overshoot, (61) loop [%]", NAN, r->cascade_step.overshoot_pct, NULL);
   row("settling time (2 %), (61) loop [s]", NAN, r->cascade_step.settling_s, NULL);
   row("wrong-way undershoot, (61) loop [fraction]", NAN, r->cascade_step.undershoot, "paper: small wrong-way start");
   row("wrong-way undershoot, exact cascade [fraction]", NAN, r->cascade_step_exact.undershoot, NULL);
+}
+
+static void print_table(const ana_results* r, int changed) {
+  printf("mmcsim analyze: the paper's linear analysis (Haus, Orsag, Bogdan 2017), %s\n",
+         r->gimbal ? "gimbal testbed G_gb (47)" : "free flight G_mm (38)");
+  if (changed)
+    printf("NOTE: parameters were changed (--set/--gimbal); the paper column is for Table 1 in free flight.\n");
+  printf("  %-44s %11s %11s %9s\n", "quantity", "paper", "ours", "rel.diff");
+  table_a1(r);
+  table_a2(r);
+  table_a3_a4(r);
+  table_a5_a6(r);
+  table_a7_a8(r);
+  table_a9(r);
+  table_a10_a11(r);
   printf("%d quantities differ from the paper's printed value by more than 1%% (see the notes).\n", g_differs);
 }
 
-int cli_cmd_analyze(int argc, char** argv) {
-  char model_buf[1024];
-  const char* model = NULL;
-  const char* plot_dir = NULL;
-  int json = 0, gimbal = 0, nset = 0;
+typedef struct analyze_args {
+  const char* model;    /* NULL: the default model */
+  const char* plot_dir; /* NULL: no plot data */
+  int json, gimbal, nset;
   const char* sets[256];
+} analyze_args;
+
+/* One more --set; 0, or -1 with the message printed (too many are refused, not dropped). */
+static int add_set(analyze_args* a, const char* v) {
+  if (a->nset == (int)(sizeof(a->sets) / sizeof(a->sets[0]))) {
+    fprintf(stderr, "mmcsim analyze: too many --set\n");
+    return -1;
+  }
+  a->sets[a->nset++] = v;
+  return 0;
+}
+
+/* The value of --model or --plot-data into *slot; given twice is a conflict.  0, or -1 printed. */
+static int set_once(const char** slot, const char* opt, const char* v) {
+  if (*slot) {
+    fprintf(stderr, "mmcsim analyze: %s given twice ('%s' and '%s')\n", opt, *slot, v);
+    return -1;
+  }
+  *slot = v;
+  return 0;
+}
+
+/* argv into a; 1 to go on, else 0 with *code the exit code (--help, bad usage). */
+static int analyze_parse(int argc, char** argv, analyze_args* a, int* code) {
+  memset(a, 0, sizeof *a);
+  *code = CLI_EXIT_USAGE;
   for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
-    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+    const char* o = argv[i];
+    if (!strcmp(o, "--help") || !strcmp(o, "-h")) {
       usage(stdout);
-      return CLI_EXIT_OK;
-    } else if (!strcmp(a, "--json")) {
-      json = 1;
-    } else if (!strcmp(a, "--gimbal")) {
-      gimbal = 1;
-    } else if (!strcmp(a, "--set") || !strcmp(a, "--model") || !strcmp(a, "--plot-data")) {
+      *code = CLI_EXIT_OK;
+      return 0;
+    } else if (!strcmp(o, "--json")) {
+      a->json = 1;
+    } else if (!strcmp(o, "--gimbal")) {
+      a->gimbal = 1;
+    } else if (!strcmp(o, "--set") || !strcmp(o, "--model") || !strcmp(o, "--plot-data")) {
       if (i + 1 >= argc) {
-        fprintf(stderr, "mmcsim analyze: %s needs a value\n", a);
-        return CLI_EXIT_USAGE;
+        fprintf(stderr, "mmcsim analyze: %s needs a value\n", o);
+        return 0;
       }
       const char* v = argv[++i];
-      if (!strcmp(a, "--set")) {
-        if (nset == (int)(sizeof(sets) / sizeof(sets[0]))) {
-          fprintf(stderr, "mmcsim analyze: too many --set\n");
-          return CLI_EXIT_USAGE;
-        }
-        sets[nset++] = v;
-      } else if (!strcmp(a, "--model")) {
-        if (model) { /* [issue 7] conflicting options */
-          fprintf(stderr, "mmcsim analyze: --model given twice ('%s' and '%s')\n", model, v);
-          return CLI_EXIT_USAGE;
-        }
-        model = v;
-      } else {
-        if (plot_dir) { /* [issue 7] */
-          fprintf(stderr, "mmcsim analyze: --plot-data given twice ('%s' and '%s')\n", plot_dir, v);
-          return CLI_EXIT_USAGE;
-        }
-        plot_dir = v;
-      }
-    } else if (!strncmp(a, "--set=", 6)) {
-      if (nset == (int)(sizeof(sets) / sizeof(sets[0]))) { /* [issue 7] was dropped silently */
-        fprintf(stderr, "mmcsim analyze: too many --set\n");
-        return CLI_EXIT_USAGE;
-      }
-      sets[nset++] = a + 6;
+      int rc = !strcmp(o, "--set")     ? add_set(a, v)
+               : !strcmp(o, "--model") ? set_once(&a->model, "--model", v)
+                                       : set_once(&a->plot_dir, "--plot-data", v);
+      if (rc != 0) return 0;
+    } else if (!strncmp(o, "--set=", 6)) {
+      if (add_set(a, o + 6) != 0) return 0;
     } else {
-      fprintf(stderr, "mmcsim analyze: unknown option '%s'\n", a);
+      fprintf(stderr, "mmcsim analyze: unknown option '%s'\n", o);
       usage(stderr);
-      return CLI_EXIT_USAGE;
+      return 0;
     }
   }
-  if (!model) model = default_model(model_buf, sizeof(model_buf));
+  return 1;
+}
+
+int cli_cmd_analyze(int argc, char** argv) {
+  analyze_args a;
+  int code;
+  if (!analyze_parse(argc, argv, &a, &code)) return code;
+  char model_buf[1024];
+  const char* model = a.model ? a.model : default_model(model_buf, sizeof(model_buf));
   char err[4096];
   mmc_params p;
-  memset(&p, 0, sizeof(p));
-  if (params_from_file(model, &p, err, sizeof err)) {
-    fprintf(stderr, "mmcsim analyze: %s\n", err);
-    return CLI_EXIT_USAGE;
-  }
-  for (int i = 0; i < nset; i++) {
-    if (mmc_params_set_assignment(&p, sets[i], err, sizeof err)) {
-      fprintf(stderr, "mmcsim analyze: %s\n", err);
-      return CLI_EXIT_USAGE;
-    }
-  }
-  if (mmc_params_validate(&p, err, sizeof err)) {
-    fprintf(stderr, "mmcsim analyze: %s\n", err);
-    return CLI_EXIT_USAGE;
-  }
+  mmc_err e;
+  sim_overrides ov; /* the setup path of every run: the model's numerics, then --set, validated */
+  sim_overrides_clear(&ov);
+  sim_model mdl;
+  if (sim_overrides_parse(&ov, a.sets, a.nset, &e) != 0 || sim_model_load(&mdl, model, NULL, &e) != 0)
+    return cli_fail("analyze", &e);
+  int prc = sim_params_resolve(&mdl.params, NULL, &ov, &p, &e);
+  sim_model_free(&mdl);
+  if (prc != 0) return cli_fail("analyze", &e);
   ana_results r;
-  if (ana_results_compute(&p, gimbal, &r, err, sizeof err)) {
+  if (ana_results_compute(&p, a.gimbal, &r, err, sizeof err)) {
     fprintf(stderr, "mmcsim analyze: %s\n", err);
     return CLI_EXIT_FAIL;
   }
-  if (plot_dir && ana_plot_data_write(&r, plot_dir, err, sizeof err)) {
+  if (a.plot_dir && ana_plot_data_write(&r, a.plot_dir, err, sizeof err)) {
     fprintf(stderr, "mmcsim analyze: %s\n", err);
     return CLI_EXIT_FAIL;
   }
-  if (json) {
+  if (a.json) {
     cJSON* o = build_json(&r);
     char* s = cJSON_Print(o);
     if (!s) {
@@ -509,7 +553,7 @@ int cli_cmd_analyze(int argc, char** argv) {
     free(s);
     cJSON_Delete(o);
   } else {
-    print_table(&r, nset > 0 || gimbal);
+    print_table(&r, a.nset > 0 || a.gimbal);
   }
   return CLI_EXIT_OK;
 }

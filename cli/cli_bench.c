@@ -7,11 +7,12 @@
  * 10 km up and falls freely, so that neither run touches the ground (no contacts
  * in either).  Two bare baselines: level (the vehicle as loaded) and tilted
  * by 1 deg in roll and pitch, because MuJoCo's broadphase does more work per
- * step once the attitude is not exactly level (the flight is not).  The bare runs come first, before any plugin is attached in this
- * process, so MuJoCo's callback pointers are still unset for them.  Best of N:
- * the least disturbed by other load on the machine.
+ * step once the attitude is not exactly level (the flight is not).  The bare
+ * runs come first, before any plugin is attached in this process, so MuJoCo's
+ * callback pointers are still unset for them.  Best of N: the least disturbed
+ * by other load on the machine.
  *
- * Then (issue 8): the sweep's throughput with --jobs N against --jobs 1 on the
+ * Then: the sweep's throughput with --jobs N against --jobs 1 on the
  * same sweep (default scenarios/sweep_bench.yaml, N = the online CPUs), the
  * per-case overhead of a sweep (model copy + edit + attach, the reset, and the
  * metrics and row text, against the case's own simulation loop), and the wall
@@ -35,6 +36,7 @@
 #include "mmc_time.h"
 #include "mmc_units.h"
 #include "cli.h"
+#include "exp_flight.h"
 #include "sim.h"
 #include "sweep.h"
 
@@ -60,7 +62,7 @@ static void usage(FILE* f) {
           "processes.  --no-sweep, --no-commands skip those parts.\n");
 }
 
-/* [issue 8] Bare mj_step on the pipeline's own states.  A child process (forked
+/* Bare mj_step on the pipeline's own states.  A child process (forked
  * before this process attaches any plugin, so the parent's MuJoCo callbacks stay
  * unset) flies the scenario and records qpos, qvel and act at every controller tick
  * (tick hook, after mj_step1) into shared memory.  The parent then, for each tick,
@@ -78,9 +80,9 @@ typedef struct rec_ctx {
   long cap;
 } rec_ctx;
 
-static int rec_hook(void* vctx, struct sim* s, double t_s, char* err, size_t errsz) {
+static int rec_hook(void* vctx, const sim* s, double t_s, mmc_err* e) {
   rec_ctx* c = vctx;
-  (void)t_s, (void)err, (void)errsz;
+  (void)t_s, (void)e;
   const mjModel* m = s->m;
   if (c->hdr->n >= c->cap || c->hdr->width != m->nq + m->nv + m->na) return 0;
   double* o = c->buf + c->hdr->n * c->hdr->width;
@@ -99,9 +101,13 @@ static mjModel* bench_model(const sim_scenario* sc, mmc_params* p, mmc_vehicle* 
   char lerr[1024];
   mjModel* m = sim_load_model(sc->model_path, err, errsz);
   if (!m) return NULL;
-  int rc = mmc_params_from_model(m, p, lerr, sizeof lerr);
-  if (rc == 0 && sim_params_resolve(sc, p, NULL, 0, lerr, sizeof lerr) != 0) rc = -1;
-  if (rc == 0 && sim_scenario_check_timing(sc, p->T_s, lerr, sizeof lerr) != 0) rc = -1;
+  mmc_params base;
+  mmc_err e;
+  int rc = mmc_params_from_model(m, &base, lerr, sizeof lerr);
+  if (rc == 0 && (sim_params_resolve(&base, sc, NULL, p, &e) != 0 || sim_scenario_check_timing(sc, p->T_s, &e) != 0)) {
+    snprintf(lerr, sizeof lerr, "%s", e.msg);
+    rc = -1;
+  }
   m->opt.timestep = sc->timestep_s;
   if (rc == 0) rc = mmc_model_apply(m, p, lerr, sizeof lerr);
   if (rc == 0) rc = mmc_vehicle_find(m, v, lerr, sizeof lerr);
@@ -135,10 +141,12 @@ static int bare_replay(const sim_scenario* sc, int repeat, long* steps, double* 
   fflush(NULL);
   pid_t pid = fork();
   if (pid == 0) {
-    static sim_summary sum;
-    char e2[512];
-    int r = sim_fly_hooked(sc, NULL, 0, NULL, rec_hook, &c, &sum, e2, sizeof e2);
-    _exit(r == 0 && !sum.diverged ? 0 : 1);
+    mmc_err e2;
+    sim_model mdl;
+    sim_hooks hook = {.name = "bench recorder", .ctx = &c, .after_kinematics = rec_hook};
+    exp_ctx x = {.sc = sc, .model = &mdl, .hooks = &hook, .n_hooks = 1};
+    void* r = sim_model_load(&mdl, sc->model_path, sc->path, &e2) == 0 ? exp_result_run(exp_kind_of(sc), &x, &e2) : NULL;
+    _exit(r && !((exp_flight_result*)r)->sum.diverged ? 0 : 1);
   }
   int st = 0;
   if (pid < 0 || waitpid(pid, &st, 0) != pid || !WIFEXITED(st) || WEXITSTATUS(st) != 0 || c.hdr->n < 2) {
@@ -207,11 +215,11 @@ typedef struct sweep_bench {
   double wall1_s, wallN_s;  /* best of the repeats */
   double coresN;            /* CPU time / wall of the best jobs-N run: the cores it really had */
   double cpu1_s, cpuN_s;    /* least CPU time of a jobs-1 and a jobs-N run (work done, whatever the load) */
-  sweep_stats st1;      /* the jobs-1 run with the best wall */
+  sweep_stats st1;          /* the jobs-1 run with the best wall */
   double steps;             /* physics steps of one sweep */
 } sweep_bench;
 
-/* The sweep with jobs 1 and jobs N, alternating, best of `repeat` each. */
+/* CPU time of this process so far (user + system), s. */
 static double cpu_s(void) {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
@@ -219,9 +227,14 @@ static double cpu_s(void) {
          1e-6 * (double)ru.ru_stime.tv_usec;
 }
 
+/* The sweep with jobs 1 and jobs N, alternating, best of `repeat` each. */
 static int bench_sweep(sweep_bench* b, int repeat, char* err, size_t errsz) {
   static sweep_spec sw;
-  if (sweep_load(b->path, &sw, err, errsz) != 0) return -1;
+  mmc_err e;
+  if (sweep_load(b->path, &sw, &e) != 0) {
+    snprintf(err, errsz, "%s", e.msg);
+    return -1;
+  }
   b->n_cases = sw.n_cases;
   char dir[] = "/tmp/mmcsim_bench_sweepXXXXXX";
   if (!mkdtemp(dir)) {
@@ -233,11 +246,11 @@ static int bench_sweep(sweep_bench* b, int repeat, char* err, size_t errsz) {
   int rc = 0;
   for (int k = 0; k < repeat && rc == 0; k++) {
     for (int pass = 0; pass < 2 && rc == 0; pass++) {
-      sweep_opts o = {.jobs = pass ? b->jobs : 1, .shard_i = 0, .shard_n = 1, .out_dir = dir, .progress = 0,
-                          .quiet = 1};
+      sweep_opts o = {.jobs = pass ? b->jobs : 1, .shard_i = 0, .shard_n = 1, .out_dir = dir};
       sweep_stats st;
       double c0 = cpu_s();
-      rc = sweep_execute(&sw, &o, &st, err, errsz);
+      rc = sweep_execute(&sw, &o, &st, &e);
+      if (rc) snprintf(err, errsz, "%s", e.msg);
       double cpu = cpu_s() - c0, cores = cpu / st.wall_s;
       if (!pass && cpu < b->cpu1_s) b->cpu1_s = cpu;
       if (pass && cpu < b->cpuN_s) b->cpuN_s = cpu;
@@ -292,63 +305,339 @@ static int bare_run(const sim_scenario* sc, double tilt_deg, long* steps, double
   return 0;
 }
 
-int cli_cmd_bench(int argc, char** argv) {
-  const char* path = NULL;
-  int repeat = 5, json = 0, do_sweep = 1, do_cmds = 1;
-  const char* sweep_path = NULL;
-  long jobs = sysconf(_SC_NPROCESSORS_ONLN);
-  if (jobs < 2) jobs = 2;
+/* ---------------- the command: options, measurements, output ---------------- */
+
+typedef struct bench_args {
+  const char* path;       /* the scenario (flown as the pipeline, and the bare runs' model) */
+  const char* sweep_path; /* NULL: the default sweep */
+  int repeat, json, do_sweep, do_cmds;
+  long jobs;              /* the sweep's jobs N */
+} bench_args;
+
+/* rel when it is readable from here, else the source tree's (buf). */
+static const char* default_file(const char* rel, char* buf, size_t bufsz) {
+  if (access(rel, R_OK) == 0) return rel;
+  snprintf(buf, bufsz, "%s/%s", MMC_SOURCE_DIR, rel);
+  return buf;
+}
+
+/* A number option in [lo, hi]; 0, or -1 with the message printed. */
+static int parse_count(const char* opt, const char* text, long lo, long hi, long* v) {
+  char* end;
+  *v = strtol(text, &end, 10);
+  if (*end || *v < lo || *v > hi) {
+    fprintf(stderr, "mmcsim bench: %s expects %ld..%ld, got '%s'\n", opt, lo, hi, text);
+    return -1;
+  }
+  return 0;
+}
+
+/* argv into a; 1 to go on, else 0 with *code the exit code (--help, bad usage). */
+static int bench_parse(int argc, char** argv, bench_args* a, int* code) {
+  static char def_path[1024];
+  *a = (bench_args){.repeat = 5, .do_sweep = 1, .do_cmds = 1, .jobs = sysconf(_SC_NPROCESSORS_ONLN)};
+  if (a->jobs < 2) a->jobs = 2;
+  *code = CLI_EXIT_USAGE;
   for (int i = 1; i < argc; i++) {
+    long n;
     if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
       usage(stdout);
-      return CLI_EXIT_OK;
+      *code = CLI_EXIT_OK;
+      return 0;
     } else if (!strcmp(argv[i], "--json")) {
-      json = 1;
+      a->json = 1;
     } else if (!strcmp(argv[i], "--no-sweep")) {
-      do_sweep = 0;
+      a->do_sweep = 0;
     } else if (!strcmp(argv[i], "--no-commands")) {
-      do_cmds = 0;
+      a->do_cmds = 0;
     } else if (!strcmp(argv[i], "--sweep") && i + 1 < argc) {
-      sweep_path = argv[++i];
+      a->sweep_path = argv[++i];
     } else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
-      char* end;
-      jobs = strtol(argv[++i], &end, 10);
-      if (*end || jobs < 2 || jobs > 1024) {
-        fprintf(stderr, "mmcsim bench: --jobs expects 2..1024, got '%s'\n", argv[i]);
-        return CLI_EXIT_USAGE;
-      }
+      if (parse_count("--jobs", argv[++i], 2, 1024, &a->jobs) != 0) return 0;
     } else if (!strcmp(argv[i], "--repeat") && i + 1 < argc) {
-      char* end;
-      long n = strtol(argv[++i], &end, 10);
-      if (*end || n < 1 || n > 100) {
-        fprintf(stderr, "mmcsim bench: --repeat expects 1..100, got '%s'\n", argv[i]);
-        return CLI_EXIT_USAGE;
-      }
-      repeat = (int)n;
+      if (parse_count("--repeat", argv[++i], 1, 100, &n) != 0) return 0;
+      a->repeat = (int)n;
     } else if (argv[i][0] == '-') {
       fprintf(stderr, "mmcsim bench: unknown option '%s'\n", argv[i]);
       usage(stderr);
-      return CLI_EXIT_USAGE;
-    } else if (!path) {
-      path = argv[i];
+      return 0;
+    } else if (!a->path) {
+      a->path = argv[i];
     } else {
       usage(stderr);
-      return CLI_EXIT_USAGE;
+      return 0;
     }
   }
-  static char def_path[1024];
-  if (!path) {
-    path = "scenarios/flight_steps.yaml";
-    if (access(path, R_OK) != 0) {
-      snprintf(def_path, sizeof def_path, "%s/scenarios/flight_steps.yaml", MMC_SOURCE_DIR);
-      path = def_path;
-    }
+  if (!a->path) a->path = default_file("scenarios/flight_steps.yaml", def_path, sizeof def_path);
+  return 1;
+}
+
+/* Everything the bench measured. */
+typedef struct bench_result {
+  long steps;              /* physics steps of one bare run (the pipeline's number, when all is well) */
+  double bare_s, tilted_s; /* best wall of the bare runs: level, tilted 1 deg */
+  long replay_steps;       /* mj_step calls of one replay */
+  double replay_s;         /* best wall of the replays (NAN: no replay baseline) */
+  double full_s;           /* best wall of the pipeline runs */
+  sim_summary sum;         /* the last pipeline run's summary */
+  int sweep_repeat;        /* best of this many sweeps each */
+  sweep_bench sb;          /* the sweep (zero when --no-sweep) */
+  double analyze_s, report_s; /* wall of the commands (NAN: not run) */
+  int analyze_rc, report_rc;  /* their exit codes (-1: not run, or did not exit) */
+  char loadavg[64];        /* /proc/loadavg at the end ("" if unreadable) */
+} bench_result;
+
+/* The bare runs, level and tilted, best of repeat each.  They come first: no plugin is attached
+ * in this process yet, so MuJoCo's callback pointers are unset for them. */
+static int measure_bare(const sim_scenario* sc, int repeat, bench_result* r, char* err, size_t errsz) {
+  r->bare_s = r->tilted_s = INFINITY;
+  for (int k = 0; k < repeat; k++) {
+    double w, wt;
+    if (bare_run(sc, 0.0, &r->steps, &w, err, errsz) != 0 || bare_run(sc, 1.0, &r->steps, &wt, err, errsz))
+      return -1;
+    if (w < r->bare_s) r->bare_s = w;
+    if (wt < r->tilted_s) r->tilted_s = wt;
   }
-  static sim_scenario sc;
-  static sim_summary sum;
+  return 0;
+}
+
+/* The replay baseline (a child process flies and records); without it, a note and NAN. */
+static void measure_replay(const sim_scenario* sc, int repeat, bench_result* r) {
   char err[1024];
-  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "mmcsim bench: %s\n", err);
+  r->replay_steps = 0;
+  r->replay_s = NAN;
+  if (bare_replay(sc, repeat, &r->replay_steps, &r->replay_s, err, sizeof err) != 0) {
+    fprintf(stderr, "mmcsim bench: note: no replay baseline: %s\n", err);
+    r->replay_s = NAN;
+  }
+}
+
+/* The full pipeline (plugin, controllers, the CSV log into dir), best of repeat. */
+static int measure_pipeline(const sim_scenario* sc, int repeat, const char* dir, bench_result* r, mmc_err* e) {
+  r->full_s = INFINITY;
+  for (int k = 0; k < repeat; k++) {
+    if (exp_fly(sc, NULL, 0, dir, &r->sum, e) != 0) return -1;
+    if (r->sum.diverged) fprintf(stderr, "mmcsim bench: note: the run %s\n", r->sum.status);
+    if (r->sum.wall_s < r->full_s) r->full_s = r->sum.wall_s;
+    if (r->sum.physics_steps != r->steps)
+      fprintf(stderr, "mmcsim bench: note: the pipeline took %ld steps, the bare run %ld\n", r->sum.physics_steps,
+              r->steps);
+  }
+  return 0;
+}
+
+/* The pipeline's log and its temporary directory. */
+static void remove_log_dir(const char* dir) {
+  char logp[1100];
+  snprintf(logp, sizeof logp, "%s/log.csv", dir);
+  remove(logp);
+  rmdir(dir);
+}
+
+/* The sweep: jobs N vs jobs 1, per-case overhead; best of min(repeat, 3). */
+static int measure_sweep(const bench_args* a, bench_result* r, char* err, size_t errsz) {
+  static char def_sweep[1024];
+  r->sweep_repeat = a->repeat < 3 ? a->repeat : 3;
+  r->sb.path = a->sweep_path ? a->sweep_path : default_file("scenarios/sweep_bench.yaml", def_sweep, sizeof def_sweep);
+  r->sb.jobs = (int)a->jobs;
+  return bench_sweep(&r->sb, r->sweep_repeat, err, errsz);
+}
+
+/* The commands end to end, as child processes of this executable. */
+static void measure_commands(bench_result* r) {
+  char* a_args[] = {"mmcsim", "analyze", NULL};
+  r->analyze_s = time_child(a_args, &r->analyze_rc);
+  char rdir[] = "/tmp/mmcsim_bench_reportXXXXXX";
+  if (mkdtemp(rdir)) {
+    char* r_args[] = {"mmcsim", "report", "--quick", "--out", rdir, NULL};
+    r->report_s = time_child(r_args, &r->report_rc);
+    nftw(rdir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+  }
+}
+
+/* Other load on the machine: the numbers mean little unless it is idle. */
+static void read_loadavg(char* buf, size_t n) {
+  buf[0] = '\0';
+  FILE* la = fopen("/proc/loadavg", "r");
+  if (la) {
+    if (!fgets(buf, (int)n, la)) buf[0] = '\0';
+    fclose(la);
+  }
+  buf[strcspn(buf, "\n")] = '\0';
+}
+
+/* The numbers the table and the JSON show, derived from a bench_result. */
+typedef struct bench_rates {
+  double sim_s;                             /* simulated time of one run */
+  double full_sps, bare_sps, tilted_sps;    /* steps/s */
+  double ratio, ratio_t;                    /* pipeline / bare, level and tilted */
+  int has_replay;
+  double replay_sps, ratio_replay;          /* when has_replay */
+  double sweep_ratio;                       /* wall jobs 1 / wall jobs N */
+  double n1;                                /* cases of the best jobs-1 run (at least 1) */
+  double ovh_setup, ovh_all;                /* overheads against the cases' own simulation loops */
+} bench_rates;
+
+static bench_rates bench_rates_of(const sim_scenario* sc, const bench_result* r) {
+  bench_rates q;
+  const sweep_bench* sb = &r->sb;
+  q.sim_s = r->steps * sc->timestep_s;
+  q.full_sps = r->sum.physics_steps / r->full_s;
+  q.bare_sps = r->steps / r->bare_s;
+  q.tilted_sps = r->steps / r->tilted_s;
+  q.ratio = q.full_sps / q.bare_sps;
+  q.ratio_t = q.full_sps / q.tilted_sps;
+  q.has_replay = isfinite(r->replay_s);
+  q.replay_sps = r->replay_steps / r->replay_s;
+  q.ratio_replay = q.full_sps / (r->replay_steps / r->replay_s);
+  q.sweep_ratio = sb->wall1_s / sb->wallN_s;
+  q.n1 = (double)(sb->st1.n_run > 0 ? sb->st1.n_run : 1);
+  q.ovh_setup = sb->st1.sim_s > 0 ? sb->st1.setup_s / sb->st1.sim_s : NAN;
+  q.ovh_all = sb->st1.sim_s > 0 ? (sb->st1.case_s - sb->st1.sim_s) / sb->st1.sim_s : NAN;
+  return q;
+}
+
+static void json_sweep(cJSON* o, const bench_result* r, const bench_rates* q) {
+  const sweep_bench* sb = &r->sb;
+  cJSON* w = cJSON_AddObjectToObject(o, "sweep");
+  cJSON_AddStringToObject(w, "file", sb->path);
+  cJSON_AddNumberToObject(w, "cases", (double)sb->n_cases);
+  cJSON_AddNumberToObject(w, "physics_steps", sb->steps);
+  cJSON_AddNumberToObject(w, "jobs", sb->jobs);
+  cJSON_AddNumberToObject(w, "wall_jobs1_s", sb->wall1_s);
+  cJSON_AddNumberToObject(w, "wall_jobsN_s", sb->wallN_s);
+  cJSON_AddNumberToObject(w, "speedup", q->sweep_ratio);
+  cJSON_AddNumberToObject(w, "cores_used_jobsN", sb->coresN);
+  cJSON_AddNumberToObject(w, "cpu_jobs1_s", sb->cpu1_s);
+  cJSON_AddNumberToObject(w, "cpu_jobsN_s", sb->cpuN_s);
+  cJSON_AddNumberToObject(w, "parallel_efficiency", sb->cpu1_s / sb->cpuN_s);
+  cJSON_AddNumberToObject(w, "setup_s_per_case", sb->st1.setup_s / q->n1);
+  cJSON_AddNumberToObject(w, "sim_s_per_case", sb->st1.sim_s / q->n1);
+  cJSON_AddNumberToObject(w, "post_s_per_case", sb->st1.post_s / q->n1);
+  cJSON_AddNumberToObject(w, "overhead_setup", q->ovh_setup);
+  cJSON_AddNumberToObject(w, "case_s_per_case", sb->st1.case_s / q->n1);
+  cJSON_AddNumberToObject(w, "overhead_total", q->ovh_all);
+}
+
+static void json_commands(cJSON* o, const bench_result* r) {
+  cJSON* c = cJSON_AddObjectToObject(o, "commands");
+  if (r->analyze_rc == 0) cJSON_AddNumberToObject(c, "analyze_s", r->analyze_s);
+  else cJSON_AddNullToObject(c, "analyze_s");
+  if (r->report_rc == 0) cJSON_AddNumberToObject(c, "report_quick_s", r->report_s);
+  else cJSON_AddNullToObject(c, "report_quick_s");
+  cJSON_AddNumberToObject(c, "analyze_exit", r->analyze_rc);
+  cJSON_AddNumberToObject(c, "report_quick_exit", r->report_rc);
+}
+
+/* --json: the numbers as one JSON document on stdout. */
+static void print_json(const bench_args* a, const sim_scenario* sc, const bench_result* r, const bench_rates* q) {
+  cJSON* o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "scenario", sc->path);
+  cJSON_AddNumberToObject(o, "physics_steps", (double)r->steps);
+  cJSON_AddNumberToObject(o, "timestep_s", sc->timestep_s);
+  cJSON_AddNumberToObject(o, "repeat", a->repeat);
+  cJSON_AddNumberToObject(o, "pipeline_steps_per_s", q->full_sps);
+  cJSON_AddNumberToObject(o, "bare_steps_per_s", q->bare_sps);
+  cJSON_AddNumberToObject(o, "bare_tilted_steps_per_s", q->tilted_sps);
+  cJSON_AddNumberToObject(o, "ratio", q->ratio);
+  cJSON_AddNumberToObject(o, "ratio_tilted", q->ratio_t);
+  if (q->has_replay) {
+    cJSON_AddNumberToObject(o, "bare_replay_steps_per_s", q->replay_sps);
+    cJSON_AddNumberToObject(o, "ratio_replay", q->ratio_replay);
+  }
+  cJSON_AddNumberToObject(o, "pipeline_realtime_factor", q->sim_s / r->full_s);
+  cJSON_AddNumberToObject(o, "bare_realtime_factor", q->sim_s / r->bare_s);
+  cJSON_AddStringToObject(o, "loadavg", r->loadavg);
+  if (a->do_sweep) json_sweep(o, r, q);
+  if (a->do_cmds) json_commands(o, r);
+  char* s = cJSON_Print(o);
+  if (s) printf("%s\n", s);
+  free(s);
+  cJSON_Delete(o);
+}
+
+static void table_pipeline(FILE* tf, const bench_args* a, const sim_scenario* sc, const bench_result* r,
+                           const bench_rates* q) {
+  fprintf(tf, "bench: %s, %ld physics steps of %g s (%.1f s simulated), best of %d\n", sc->path, r->steps,
+          sc->timestep_s, q->sim_s, a->repeat);
+  if (r->loadavg[0])
+    fprintf(tf, "  (load average at the end: %s; numbers are only meaningful on an idle machine)\n", r->loadavg);
+  fprintf(tf, "  pipeline (plugin, controllers every %g s, CSV log): %10.0f steps/s  %7.1fx real time\n",
+          r->sum.params.T_s, q->full_sps, q->sim_s / r->full_s);
+  fprintf(tf, "  bare mj_step (same model, no callbacks):          %10.0f steps/s  %7.1fx real time\n", q->bare_sps,
+          q->sim_s / r->bare_s);
+  fprintf(tf, "  bare mj_step, attitude tilted 1 deg:               %10.0f steps/s  %7.1fx real time\n",
+          q->tilted_sps, q->sim_s / r->tilted_s);
+  if (q->has_replay)
+    fprintf(tf, "  bare mj_step on the flight's own states (replay):  %10.0f steps/s\n", q->replay_sps);
+  fprintf(tf, "  ratio pipeline / bare: %.3f level, %.3f tilted", q->ratio, q->ratio_t);
+  if (q->has_replay) fprintf(tf, ", %.3f replay", q->ratio_replay);
+  fprintf(tf, " (target >= 0.9)\n");
+  fprintf(tf, "  (MuJoCo 2.2.2's broadphase costs more once the vehicle is not exactly level: its principal-axis\n"
+              "   solve, mju_eig3, has nothing to do for a level symmetric vehicle; the tilted baseline does\n"
+              "   the same work per step as a vehicle in flight)\n");
+}
+
+static void table_sweep(FILE* tf, const bench_result* r, const bench_rates* q) {
+  const sweep_bench* sb = &r->sb;
+  fprintf(tf, "sweep: %s, %ld cases, %.0f physics steps, best of %d\n", sb->path, sb->n_cases, sb->steps,
+          r->sweep_repeat);
+  fprintf(tf, "  --jobs 1: %.3f s  --jobs %d: %.3f s  speedup %.2fx (target >= 1.8 on 2 cores); the --jobs %d run\n"
+              "  had %.2f cores (CPU time / wall: less than %d means other load took the rest)\n",
+          sb->wall1_s, sb->jobs, sb->wallN_s, q->sweep_ratio, sb->jobs, sb->coresN, sb->jobs);
+  fprintf(tf,
+          "  CPU time (least of the repeats): --jobs 1 %.3f s, --jobs %d %.3f s: ratio %.3f (1 = threads add\n"
+          "  no work; CPU time depends much less on other load than wall time does)\n",
+          sb->cpu1_s, sb->jobs, sb->cpuN_s, sb->cpu1_s / sb->cpuN_s);
+  fprintf(tf, "  per case (--jobs 1): model copy + edit + attach %.3f ms, simulation loop %.1f ms, metrics +\n"
+              "  row %.3f ms, whole case (with the reset and the log rows' allocation) %.1f ms\n",
+          1e3 * sb->st1.setup_s / q->n1, 1e3 * sb->st1.sim_s / q->n1, 1e3 * sb->st1.post_s / q->n1,
+          1e3 * sb->st1.case_s / q->n1);
+  fprintf(tf, "  overhead vs the case's own simulation loop: all of it %.2f %% (target < 5 %%), of which model\n"
+              "  copy + edit + attach %.2f %%\n",
+          100 * q->ovh_all, 100 * q->ovh_setup);
+}
+
+static void table_commands(FILE* tf, const bench_result* r) {
+  fprintf(tf, "commands (child processes, wall):\n");
+  if (r->analyze_rc == 0)
+    fprintf(tf, "  mmcsim analyze:         %.2f s\n", r->analyze_s);
+  else
+    fprintf(tf, "  mmcsim analyze:         failed (exit %d)\n", r->analyze_rc);
+  if (r->report_rc == 0)
+    fprintf(tf, "  mmcsim report --quick:  %.2f s\n", r->report_s);
+  else
+    fprintf(tf, "  mmcsim report --quick:  failed (exit %d)\n", r->report_rc);
+}
+
+/* The table: on stdout, or on stderr with --json (the JSON has stdout). */
+static void print_table(const bench_args* a, const sim_scenario* sc, const bench_result* r, const bench_rates* q) {
+  FILE* tf = a->json ? stderr : stdout;
+  table_pipeline(tf, a, sc, r, q);
+  if (a->do_sweep) table_sweep(tf, r, q);
+  if (a->do_cmds) table_commands(tf, r);
+}
+
+/* The kinds that fly the scenario's schedule (exp_flight.h), the only ones the bench can time. */
+static int flies_schedule(const exp_kind* k) {
+  return k && (k == exp_kind_find("flight") || k == exp_kind_find("gimbal_steps"));
+}
+
+int cli_cmd_bench(int argc, char** argv) {
+  bench_args a;
+  int code;
+  if (!bench_parse(argc, argv, &a, &code)) return code;
+  static sim_scenario sc;
+  static bench_result r;
+  memset(&r, 0, sizeof r);
+  r.analyze_s = r.report_s = NAN;
+  r.analyze_rc = r.report_rc = -1;
+  char err[1024];
+  mmc_err e;
+  if (exp_scenario_load(a.path, &sc, &e) != 0) return cli_fail("bench", &e);
+  if (!flies_schedule(exp_kind_of(&sc))) {
+    fprintf(stderr, "mmcsim bench: %s: kind %s: bench flies the schedule (kind flight or gimbal_steps)\n", a.path,
+            sc.kind_name);
     return CLI_EXIT_USAGE;
   }
   char dir[] = "/tmp/mmcsim_benchXXXXXX";
@@ -356,187 +645,25 @@ int cli_cmd_bench(int argc, char** argv) {
     perror("mmcsim bench: mkdtemp");
     return CLI_EXIT_FAIL;
   }
-  long steps = 0;
-  /* all bare runs first (no plugin attached yet in this process, so MuJoCo's
-   * callback pointers are unset), then the pipeline runs; best of N each,
-   * which is the least disturbed by other load on the machine */
-  double bare = INFINITY, tilted = INFINITY, full = INFINITY;
-  for (int k = 0; k < repeat; k++) {
-    double w, wt;
-    if (bare_run(&sc, 0.0, &steps, &w, err, sizeof err) != 0 || bare_run(&sc, 1.0, &steps, &wt, err, sizeof err)) {
-      fprintf(stderr, "mmcsim bench: %s\n", err);
-      return CLI_EXIT_FAIL;
-    }
-    if (w < bare) bare = w;
-    if (wt < tilted) tilted = wt;
+  /* all bare runs first (no plugin attached yet in this process, so MuJoCo's callback pointers are
+   * unset), then the replay (its recording run is a child process), then the pipeline runs */
+  if (measure_bare(&sc, a.repeat, &r, err, sizeof err) != 0) {
+    fprintf(stderr, "mmcsim bench: %s\n", err);
+    remove_log_dir(dir);
+    return CLI_EXIT_FAIL;
   }
-  long replay_steps = 0;
-  double replay = NAN;
-  if (bare_replay(&sc, repeat, &replay_steps, &replay, err, sizeof err) != 0) {
-    fprintf(stderr, "mmcsim bench: note: no replay baseline: %s\n", err);
-    replay = NAN;
+  measure_replay(&sc, a.repeat, &r);
+  int prc = measure_pipeline(&sc, a.repeat, dir, &r, &e);
+  remove_log_dir(dir);
+  if (prc != 0) return cli_fail("bench", &e);
+  if (a.do_sweep && measure_sweep(&a, &r, err, sizeof err) != 0) {
+    fprintf(stderr, "mmcsim bench: sweep: %s\n", err);
+    return CLI_EXIT_FAIL;
   }
-  for (int k = 0; k < repeat; k++) {
-    if (sim_fly(&sc, NULL, 0, dir, &sum, err, sizeof err) != 0) {
-      fprintf(stderr, "mmcsim bench: %s\n", err);
-      return CLI_EXIT_FAIL;
-    }
-    if (sum.diverged) fprintf(stderr, "mmcsim bench: note: the run %s\n", sum.status);
-    if (sum.wall_s < full) full = sum.wall_s;
-    if (sum.physics_steps != steps)
-      fprintf(stderr, "mmcsim bench: note: the pipeline took %ld steps, the bare run %ld\n", sum.physics_steps, steps);
-  }
-  char logp[1100];
-  snprintf(logp, sizeof logp, "%s/log.csv", dir);
-  remove(logp);
-  rmdir(dir);
-
-  /* [issue 8] the sweep: jobs N vs jobs 1, per-case overhead */
-  sweep_bench sb;
-  memset(&sb, 0, sizeof sb);
-  static char def_sweep[1024];
-  if (do_sweep) {
-    if (!sweep_path) {
-      sweep_path = "scenarios/sweep_bench.yaml";
-      if (access(sweep_path, R_OK) != 0) {
-        snprintf(def_sweep, sizeof def_sweep, "%s/scenarios/sweep_bench.yaml", MMC_SOURCE_DIR);
-        sweep_path = def_sweep;
-      }
-    }
-    sb.path = sweep_path;
-    sb.jobs = (int)jobs;
-    if (bench_sweep(&sb, repeat < 3 ? repeat : 3, err, sizeof err) != 0) {
-      fprintf(stderr, "mmcsim bench: sweep: %s\n", err);
-      return CLI_EXIT_FAIL;
-    }
-  }
-  /* [issue 8] the commands end to end, as child processes of this executable */
-  double analyze_s = NAN, report_s = NAN;
-  int analyze_rc = -1, report_rc = -1;
-  if (do_cmds) {
-    char* a_args[] = {"mmcsim", "analyze", NULL};
-    analyze_s = time_child(a_args, &analyze_rc);
-    char rdir[] = "/tmp/mmcsim_bench_reportXXXXXX";
-    if (mkdtemp(rdir)) {
-      char* r_args[] = {"mmcsim", "report", "--quick", "--out", rdir, NULL};
-      report_s = time_child(r_args, &report_rc);
-      nftw(rdir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
-    }
-  }
-  double sweep_ratio = sb.wall1_s / sb.wallN_s;
-  double n1 = (double)(sb.st1.n_run > 0 ? sb.st1.n_run : 1);
-  double ovh_setup = sb.st1.sim_s > 0 ? sb.st1.setup_s / sb.st1.sim_s : NAN;
-  double ovh_all = sb.st1.sim_s > 0 ? (sb.st1.case_s - sb.st1.sim_s) / sb.st1.sim_s : NAN;
-
-  /* other load on the machine: the numbers mean little unless it is idle */
-  char lbuf[64] = "";
-  FILE* la = fopen("/proc/loadavg", "r");
-  if (la) {
-    if (!fgets(lbuf, sizeof lbuf, la)) lbuf[0] = '\0';
-    fclose(la);
-  }
-  lbuf[strcspn(lbuf, "\n")] = '\0';
-
-  double sim_s = steps * sc.timestep_s;
-  double full_sps = sum.physics_steps / full, bare_sps = steps / bare, tilted_sps = steps / tilted;
-  double ratio = full_sps / bare_sps, ratio_t = full_sps / tilted_sps;
-  if (json) {
-    cJSON* o = cJSON_CreateObject();
-    cJSON_AddStringToObject(o, "scenario", sc.path);
-    cJSON_AddNumberToObject(o, "physics_steps", (double)steps);
-    cJSON_AddNumberToObject(o, "timestep_s", sc.timestep_s);
-    cJSON_AddNumberToObject(o, "repeat", repeat);
-    cJSON_AddNumberToObject(o, "pipeline_steps_per_s", full_sps);
-    cJSON_AddNumberToObject(o, "bare_steps_per_s", bare_sps);
-    cJSON_AddNumberToObject(o, "bare_tilted_steps_per_s", tilted_sps);
-    cJSON_AddNumberToObject(o, "ratio", ratio);
-    cJSON_AddNumberToObject(o, "ratio_tilted", ratio_t);
-    if (isfinite(replay)) {
-      cJSON_AddNumberToObject(o, "bare_replay_steps_per_s", replay_steps / replay);
-      cJSON_AddNumberToObject(o, "ratio_replay", full_sps / (replay_steps / replay));
-    }
-    cJSON_AddNumberToObject(o, "pipeline_realtime_factor", sim_s / full);
-    cJSON_AddNumberToObject(o, "bare_realtime_factor", sim_s / bare);
-    cJSON_AddStringToObject(o, "loadavg", lbuf);
-    if (do_sweep) {
-      cJSON* w = cJSON_AddObjectToObject(o, "sweep");
-      cJSON_AddStringToObject(w, "file", sb.path);
-      cJSON_AddNumberToObject(w, "cases", (double)sb.n_cases);
-      cJSON_AddNumberToObject(w, "physics_steps", sb.steps);
-      cJSON_AddNumberToObject(w, "jobs", sb.jobs);
-      cJSON_AddNumberToObject(w, "wall_jobs1_s", sb.wall1_s);
-      cJSON_AddNumberToObject(w, "wall_jobsN_s", sb.wallN_s);
-      cJSON_AddNumberToObject(w, "speedup", sweep_ratio);
-      cJSON_AddNumberToObject(w, "cores_used_jobsN", sb.coresN);
-      cJSON_AddNumberToObject(w, "cpu_jobs1_s", sb.cpu1_s);
-      cJSON_AddNumberToObject(w, "cpu_jobsN_s", sb.cpuN_s);
-      cJSON_AddNumberToObject(w, "parallel_efficiency", sb.cpu1_s / sb.cpuN_s);
-      cJSON_AddNumberToObject(w, "setup_s_per_case", sb.st1.setup_s / n1);
-      cJSON_AddNumberToObject(w, "sim_s_per_case", sb.st1.sim_s / n1);
-      cJSON_AddNumberToObject(w, "post_s_per_case", sb.st1.post_s / n1);
-      cJSON_AddNumberToObject(w, "overhead_setup", ovh_setup);
-      cJSON_AddNumberToObject(w, "case_s_per_case", sb.st1.case_s / n1);
-      cJSON_AddNumberToObject(w, "overhead_total", ovh_all);
-    }
-    if (do_cmds) {
-      cJSON* c = cJSON_AddObjectToObject(o, "commands");
-      if (analyze_rc == 0) cJSON_AddNumberToObject(c, "analyze_s", analyze_s); else cJSON_AddNullToObject(c, "analyze_s");
-      if (report_rc == 0) cJSON_AddNumberToObject(c, "report_quick_s", report_s); else cJSON_AddNullToObject(c, "report_quick_s");
-      cJSON_AddNumberToObject(c, "analyze_exit", analyze_rc);
-      cJSON_AddNumberToObject(c, "report_quick_exit", report_rc);
-    }
-    char* s = cJSON_Print(o);
-    if (s) printf("%s\n", s);
-    free(s);
-    cJSON_Delete(o);
-  }
-  {
-    FILE* tf = json ? stderr : stdout; /* --json: the table on stderr, the JSON on stdout */
-    fprintf(tf, "bench: %s, %ld physics steps of %g s (%.1f s simulated), best of %d\n", sc.path, steps, sc.timestep_s,
-           sim_s, repeat);
-    if (lbuf[0]) fprintf(tf, "  (load average at the end: %s; numbers are only meaningful on an idle machine)\n", lbuf);
-    fprintf(tf, "  pipeline (plugin, controllers every %g s, CSV log): %10.0f steps/s  %7.1fx real time\n",
-           sum.params.T_s, full_sps, sim_s / full);
-    fprintf(tf, "  bare mj_step (same model, no callbacks):          %10.0f steps/s  %7.1fx real time\n", bare_sps,
-           sim_s / bare);
-    fprintf(tf, "  bare mj_step, attitude tilted 1 deg:               %10.0f steps/s  %7.1fx real time\n", tilted_sps,
-           sim_s / tilted);
-    if (isfinite(replay))
-      fprintf(tf, "  bare mj_step on the flight's own states (replay):  %10.0f steps/s\n", replay_steps / replay);
-    fprintf(tf, "  ratio pipeline / bare: %.3f level, %.3f tilted", ratio, ratio_t);
-    if (isfinite(replay)) fprintf(tf, ", %.3f replay", full_sps / (replay_steps / replay));
-    fprintf(tf, " (target >= 0.9)\n");
-    fprintf(tf, "  (MuJoCo 2.2.2's broadphase costs more once the vehicle is not exactly level: its principal-axis\n"
-           "   solve, mju_eig3, has nothing to do for a level symmetric vehicle; the tilted baseline does\n"
-           "   the same work per step as a vehicle in flight)\n");
-    if (do_sweep) {
-      fprintf(tf, "sweep: %s, %ld cases, %.0f physics steps, best of %d\n", sb.path, sb.n_cases, sb.steps,
-             repeat < 3 ? repeat : 3);
-      fprintf(tf, "  --jobs 1: %.3f s  --jobs %d: %.3f s  speedup %.2fx (target >= 1.8 on 2 cores); the --jobs %d run\n"
-             "  had %.2f cores (CPU time / wall: less than %d means other load took the rest)\n",
-             sb.wall1_s, sb.jobs, sb.wallN_s, sweep_ratio, sb.jobs, sb.coresN, sb.jobs);
-      fprintf(tf,
-              "  CPU time (least of the repeats): --jobs 1 %.3f s, --jobs %d %.3f s: ratio %.3f (1 = threads add\n"
-              "  no work; CPU time depends much less on other load than wall time does)\n",
-              sb.cpu1_s, sb.jobs, sb.cpuN_s, sb.cpu1_s / sb.cpuN_s);
-      fprintf(tf, "  per case (--jobs 1): model copy + edit + attach %.3f ms, simulation loop %.1f ms, metrics +\n"
-             "  row %.3f ms, whole case (with the reset and the log rows' allocation) %.1f ms\n",
-             1e3 * sb.st1.setup_s / n1, 1e3 * sb.st1.sim_s / n1, 1e3 * sb.st1.post_s / n1, 1e3 * sb.st1.case_s / n1);
-      fprintf(tf, "  overhead vs the case's own simulation loop: all of it %.2f %% (target < 5 %%), of which model\n"
-             "  copy + edit + attach %.2f %%\n",
-             100 * ovh_all, 100 * ovh_setup);
-    }
-    if (do_cmds) {
-      fprintf(tf, "commands (child processes, wall):\n");
-      if (analyze_rc == 0)
-        fprintf(tf, "  mmcsim analyze:         %.2f s\n", analyze_s);
-      else
-        fprintf(tf, "  mmcsim analyze:         failed (exit %d)\n", analyze_rc);
-      if (report_rc == 0)
-        fprintf(tf, "  mmcsim report --quick:  %.2f s\n", report_s);
-      else
-        fprintf(tf, "  mmcsim report --quick:  failed (exit %d)\n", report_rc);
-    }
-  }
+  if (a.do_cmds) measure_commands(&r);
+  read_loadavg(r.loadavg, sizeof r.loadavg);
+  bench_rates q = bench_rates_of(&sc, &r);
+  if (a.json) print_json(&a, &sc, &r, &q);
+  print_table(&a, &sc, &r, &q);
   return CLI_EXIT_OK;
 }

@@ -1,20 +1,21 @@
-/* mmcsim run SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--json] */
+/* mmcsim run SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--json] [--frames DIR ...]
+ *
+ * The scenario's kind (exp/exp_kinds.c) runs it; this file only reads argv, prints and chooses the
+ * exit code from the kind of error. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mmc_parse.h"
-#include "mmc_fs.h"
-#include "sim_stop.h" /* [issue 7] */
 #include "cli.h"
-#include "exp.h" /* [issue 4] */
-#include "sim_frames.h" /* [issue 6] */
+#include "exp.h"
+#include "mmc_fs.h"
+#include "mmc_parse.h"
+#include "sim_frames.h"
 #include "sim_log.h"
-#include "sim.h"
-#include "exp_gimbal.h" /* [issue 5] */
-#include "exp_ident.h" /* [issue 5] */
+#include "sim_stop.h"
 
-enum { k_max_sets = 64 };
+enum { k_max_sets = SIM_OVERRIDES_MAX };
 
 static void usage(FILE* f) {
   fprintf(f,
@@ -22,8 +23,8 @@ static void usage(FILE* f) {
           "                  [--frames DIR [--fps N] [--size WxH] [--camera NAME] [--video FILE.mp4]]\n"
           "\n"
           "Simulates a scenario headless (MuJoCo physics, the plugin's rotors and mass servos, the\n"
-          "flight controllers every T_s with zero-order hold), writes DIR/log.csv and prints a summary\n"
-          "per reference step.\n"
+          "flight controllers every T_s with zero-order hold) as its kind says: writes DIR/log.csv (the\n"
+          "flights), the kind's CSV, DIR/summary.json, and prints its table.\n"
           "\n"
           "options:\n"
           "  --set NAME=VALUE  override a canonical parameter for this run, in the model too (the\n"
@@ -31,7 +32,7 @@ static void usage(FILE* f) {
           "                    the scenario's params:.  Names, units, ranges: 'mmcsim params'.\n"
           "                    e.g. --set z_m=-0.1 --set I_yy=4\n"
           "  --out DIR         output directory (default out/<scenario name>); created if missing\n"
-          "  --json            print the summary as JSON on stdout (the table goes to stderr); the same\n"
+          "  --json            print the result as JSON on stdout (the table goes to stderr); the same\n"
           "                    object is always written whole to DIR/summary.json (temp file + rename)\n"
           "  --frames DIR      render frames headless (OSMesa) to DIR/frame_%%05d.png, index DIR/frames.csv;\n"
           "                    rendering does not change the simulation (same log with and without)\n"
@@ -41,52 +42,27 @@ static void usage(FILE* f) {
           "  --video FILE.mp4  encode the frames with ffmpeg when it is installed (else a message only)\n"
           "  -h, --help        this text\n"
           "\n"
-          "scenario file (YAML):\n"
-          "  name: flight_steps            optional; default: the file name without .yaml\n"
-          "  kind: flight                  what is simulated (flight: free flight)\n"
-          "  model: ../models/mmc_quad.xml MJCF, relative to the scenario file\n"
-          "  duration_s: 40                simulated time, s\n"
-          "  timestep_s: 0.001             physics step, s: <= T_s, T_s / timestep_s an integer\n"
-          "  controller: mmc               mmc (roll/pitch by moving masses) | rotor (rotor speeds)\n"
-          "  seed: 1                       optional, for seeded noise\n"
-          "  params: {Kp_in: 0.7}          optional overrides, canonical names ('mmcsim params')\n"
-          "  initial: {height_m: 5, roll_deg: 0, pitch_deg: 0, yaw_deg: 0}   optional, default 0\n"
-          "  schedule:                     reference steps, times strictly increasing, within duration\n"
-          "    - {t_s: 2, roll_deg: 5}     keys: t_s, roll_deg, pitch_deg, yaw_deg, height_m;\n"
-          "    - {t_s: 8, roll_deg: 0}     absent keys keep the previous reference\n"
-          "  Before the first entry the references equal the initial state.  Numbers are checked\n"
-          "  strictly (no trailing text, no NaN/Inf, ranges); errors name file, line and field.\n"
-          "\n"
-          /* [issue 4] */
-          "experiment kinds (exp/exp.h; a table on stdout, the figure's CSV in DIR, --json):\n"
-          "  kind: frequency_response      sinusoids of u in hover, G = Y/U by DFT, crossover |G| = 1\n"
-          "    frequency_response: {axis: pitch, amplitude: 0.005, w_rad_s: [1, 2, 4, 8],\n"
-          "                         settle_s: 6, periods: 3, refine: 2}\n"
-          "  kind: gain_ramp               Kp_out from k_start, +k_step every period_s (Fig. 17, 18)\n"
-          "    gain_ramp: {axis: pitch, k_start: 1.4, k_step: 1, period_s: 10, ref_deg: 1}\n"
-          "  kind: critical_gain           fixed-gain runs, stable/unstable, bisected to rel_tol\n"
-          "    critical_gain: {axis: pitch, k_lo: 4, k_hi: 16, rel_tol: 0.01, ref_deg: 0.2, window_s: 30}\n"
-          "  kind: rate_steps              rate-loop P steps over z_m, angle loop open (Fig. 13)\n"
-          "    rate_steps: {axis: pitch, Kp_rate: 1.5, rate_deg_s: 1, z_m: [-0.2, 0, 0.2]}\n"
-          "  kind: linearize               mjd_transitionFD about hover: poles, zeros, DC slope vs (38)\n"
-          "\n"
-          "log columns (one row per controller tick; last line '# status: ok' or the divergence):\n",
-          SIM_FRAMES_DEFAULT_FPS, SIM_FRAMES_DEFAULT_W, SIM_FRAMES_DEFAULT_H);
+          "scenario file (YAML):\n%s",
+          SIM_FRAMES_DEFAULT_FPS, SIM_FRAMES_DEFAULT_W, SIM_FRAMES_DEFAULT_H, sim_scenario_help);
+  fprintf(f, "\ncontrollers (controllers/ctl_law.c):\n");
+  for (int i = 0; i < ctl_law_count(); i++) fprintf(f, "  controller: %-17s %s\n", ctl_law_at(i)->name, ctl_law_at(i)->desc);
+  fprintf(f, "\nkinds (exp/exp_kinds.c; a table on stdout, the kind's CSV in DIR, --json):\n");
+  for (int i = 0; i < exp_kind_count(); i++) {
+    const exp_kind* k = exp_kind_at(i);
+    fprintf(f, "  kind: %-23s %s%s\n", k->decl.name, k->summary,
+            k->decl.models == SIM_MODEL_GIMBAL ? " (models/mmc_gimbal.xml)" : "");
+    const sim_block* b = k->decl.block;
+    int first = 1; /* a block shared by several kinds is shown under the first */
+    for (int j = 0; j < i; j++)
+      if (exp_kind_at(j)->decl.block == b) first = 0;
+    if (b && b->help && first) fputs(b->help, f);
+  }
+  fprintf(f, "%s", sim_sensors_block.help);
+  fprintf(f, "\nlog columns (one row per controller tick; last line '# status: ok' or the divergence):\n");
   for (int i = 0; i < sim_log_column_count(); i++) {
     const sim_log_column* c = &sim_log_columns()[i];
     fprintf(f, "  %-18s %-6s %s\n", c->name, c->unit, c->desc);
   }
-  fprintf(f, /* [issue 5] */
-          "\n"
-          "gimbal testbed kinds (models/mmc_gimbal.xml; exp/exp_ident.h):\n"
-          "  kind: gimbal_steps            the schedule's steps on the testbed (summary as for flight)\n"
-          "  kind: identify_inertia        A12: masses to +-dl, release, fit (62): I_xx, I_yy with spread\n"
-          "  kind: identify_servo          A13: a step on each mass reference, fit PT2S (omega, zeta)\n"
-          "    identify: {runs: 4, hold_s: 1, window_s: 0.8, step_m: 0.1}\n"
-          "  sensors: {att_noise_rad: 0.0005, att_bias_rad: [0, 0, 0], gyro_noise_rad_s: 0.005,\n"
-          "            gyro_bias_rad_s: [0, 0, 0], vib_gain: 0.003, vib_freq_hz: 25}\n"
-          "    any kind: seeded noise, bias, and a rate vibration driven by the masses' acceleration\n"
-          "    in what the controller measures (the log keeps the truth)\n");
   fprintf(f,
           "\n"
           "summary, per reference step (the window runs to the next schedule entry):\n"
@@ -105,203 +81,210 @@ static void usage(FILE* f) {
           SIM_DIVERGE_ANGLE_DEG, SIM_DIVERGE_RATE_DEG_S);
 }
 
-int cli_cmd_run(int argc, char** argv) {
-  const char* scenario = NULL;
-  const char* out_dir = NULL;
+/* What argv says. */
+typedef struct run_args {
+  const char* scenario;
+  const char* out_dir;
   const char* sets[k_max_sets];
-  int n_sets = 0, json = 0;
-  /* [issue 6] frames */
-  const char *frames_dir = NULL, *fps_arg = NULL, *size_arg = NULL, *camera = NULL, *video = NULL;
+  int n_sets, json, help;
+  const char *frames_dir, *fps, *size, *camera, *video;
+} run_args;
+
+static int usage_error(const char* fmt, const char* a, const char* b) {
+  fprintf(stderr, "mmcsim run: ");
+  fprintf(stderr, fmt, a, b);
+  fprintf(stderr, "\n");
+  return CLI_EXIT_USAGE;
+}
+
+/* 0, or an exit code after a message. */
+static int parse_args(int argc, char** argv, run_args* a) {
+  memset(a, 0, sizeof *a);
   for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-      usage(stdout);
-      return CLI_EXIT_OK;
-    } else if (!strcmp(a, "--json")) {
-      json = 1;
-    } else if (!strcmp(a, "--set") || !strcmp(a, "--out")) {
-      if (i + 1 >= argc) {
-        fprintf(stderr, "mmcsim run: %s needs a value (see mmcsim run --help)\n", a);
-        return CLI_EXIT_USAGE;
-      }
-      if (a[2] == 's') {
-        if (n_sets == k_max_sets) {
-          fprintf(stderr, "mmcsim run: at most %d --set options\n", k_max_sets);
-          return CLI_EXIT_USAGE;
-        }
-        sets[n_sets++] = argv[++i];
-      } else {
-        if (out_dir) { /* [issue 7] conflicting options */
-          fprintf(stderr, "mmcsim run: --out given twice ('%s' and '%s')\n", out_dir, argv[i + 1]);
-          return CLI_EXIT_USAGE;
-        }
-        out_dir = argv[++i];
-      }
-    } else if (!strcmp(a, "--frames") || !strcmp(a, "--fps") || !strcmp(a, "--size") || !strcmp(a, "--camera") ||
-               !strcmp(a, "--video")) { /* [issue 6] */
-      if (i + 1 >= argc) {
-        fprintf(stderr, "mmcsim run: %s needs a value (see mmcsim run --help)\n", a);
-        return CLI_EXIT_USAGE;
-      }
-      const char* v = argv[++i];
-      if (a[2] == 'f' && a[3] == 'r') frames_dir = v;
-      else if (a[2] == 'f') fps_arg = v;
-      else if (a[2] == 's') size_arg = v;
-      else if (a[2] == 'c') camera = v;
-      else video = v;
-    } else if (!strncmp(a, "--set=", 6)) {
-      if (n_sets == k_max_sets) return CLI_EXIT_USAGE;
-      sets[n_sets++] = a + 6;
-    } else if (!strncmp(a, "--out=", 6)) {
-      if (out_dir) { /* [issue 7] conflicting options */
-        fprintf(stderr, "mmcsim run: --out given twice ('%s' and '%s')\n", out_dir, a + 6);
-        return CLI_EXIT_USAGE;
-      }
-      out_dir = a + 6;
-    } else if (a[0] == '-' && a[1] != '\0') {
-      fprintf(stderr, "mmcsim run: unknown option '%s' (see mmcsim run --help)\n", a);
-      return CLI_EXIT_USAGE;
-    } else if (!scenario) {
-      scenario = a;
+    const char* x = argv[i];
+    const char* v = NULL;
+    if (!strcmp(x, "-h") || !strcmp(x, "--help")) {
+      a->help = 1;
+      return 0;
+    } else if (!strcmp(x, "--json")) {
+      a->json = 1;
+      continue;
+    } else if (!strncmp(x, "--set=", 6) || !strncmp(x, "--out=", 6)) {
+      v = x + 6;
+    } else if (!strcmp(x, "--set") || !strcmp(x, "--out") || !strcmp(x, "--frames") || !strcmp(x, "--fps") ||
+               !strcmp(x, "--size") || !strcmp(x, "--camera") || !strcmp(x, "--video")) {
+      if (i + 1 >= argc) return usage_error("%s needs a value (see mmcsim run --help)%s", x, "");
+      v = argv[++i];
+    } else if (x[0] == '-' && x[1] != '\0') {
+      return usage_error("unknown option '%s' (see mmcsim run --help)%s", x, "");
+    } else if (!a->scenario) {
+      a->scenario = x;
+      continue;
     } else {
-      fprintf(stderr, "mmcsim run: one scenario at a time ('%s' and '%s')\n", scenario, a);
-      return CLI_EXIT_USAGE;
+      return usage_error("one scenario at a time ('%s' and '%s')", a->scenario, x);
+    }
+    if (!strncmp(x, "--set", 5)) {
+      if (a->n_sets == k_max_sets) {
+        fprintf(stderr, "mmcsim run: at most %d --set options\n", k_max_sets);
+        return CLI_EXIT_USAGE;
+      }
+      a->sets[a->n_sets++] = v;
+    } else if (!strncmp(x, "--out", 5)) {
+      if (a->out_dir) return usage_error("--out given twice ('%s' and '%s')", a->out_dir, v);
+      a->out_dir = v;
+    } else if (!strcmp(x, "--frames")) {
+      a->frames_dir = v;
+    } else if (!strcmp(x, "--fps")) {
+      a->fps = v;
+    } else if (!strcmp(x, "--size")) {
+      a->size = v;
+    } else if (!strcmp(x, "--camera")) {
+      a->camera = v;
+    } else {
+      a->video = v;
     }
   }
-  if (!scenario) {
+  if (!a->scenario) {
     fprintf(stderr, "mmcsim run: no scenario given\n\n");
     usage(stderr);
     return CLI_EXIT_USAGE;
   }
+  return 0;
+}
 
-  /* [issue 6] frame options: checked before any work */
-  sim_frames_cfg fcfg;
-  sim_frames_cfg_default(&fcfg, frames_dir);
-  if (!frames_dir && (fps_arg || size_arg || camera || video)) {
+/* The frame options, checked before any work.  0, or an exit code after a message. */
+static int frames_options(const run_args* a, sim_frames_cfg* fcfg) {
+  sim_frames_cfg_default(fcfg, a->frames_dir);
+  if (!a->frames_dir && (a->fps || a->size || a->camera || a->video)) {
     fprintf(stderr, "mmcsim run: --fps, --size, --camera and --video need --frames DIR\n");
     return CLI_EXIT_USAGE;
   }
-  if (frames_dir) {
-    char ferr[512];
-    if (fps_arg) {
-      if (mmc_parse_double(fps_arg, &fcfg.fps_hz) != MMC_PARSE_OK ||
-          !(fcfg.fps_hz >= MMC_FRAMES_MIN_FPS && fcfg.fps_hz <= MMC_FRAMES_MAX_FPS)) {
-        fprintf(stderr, "mmcsim run: --fps '%s': expected a number in [%g, %g] (frames per simulated second)\n",
-                fps_arg, MMC_FRAMES_MIN_FPS, MMC_FRAMES_MAX_FPS);
-        return CLI_EXIT_USAGE;
-      }
-    }
-    if (size_arg && mmc_render_parse_size(size_arg, &fcfg.width_px, &fcfg.height_px, ferr, sizeof ferr) != 0) {
-      fprintf(stderr, "mmcsim run: --size: %s\n", ferr);
-      return CLI_EXIT_USAGE;
-    }
-    if (camera) fcfg.camera = camera;
-    fcfg.video = video;
-  }
-  /* [/issue 6] */
-
-  static sim_scenario sc;   /* large; one per process */
-  static sim_summary sum;
-  char err[1024];
-  if (sim_scenario_load(scenario, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "mmcsim run: %s\n", err);
+  if (!a->frames_dir) return 0;
+  char ferr[512];
+  if (a->fps && (mmc_parse_double(a->fps, &fcfg->fps_hz) != MMC_PARSE_OK ||
+                 !(fcfg->fps_hz >= MMC_FRAMES_MIN_FPS && fcfg->fps_hz <= MMC_FRAMES_MAX_FPS))) {
+    fprintf(stderr, "mmcsim run: --fps '%s': expected a number in [%g, %g] (frames per simulated second)\n", a->fps,
+            MMC_FRAMES_MIN_FPS, MMC_FRAMES_MAX_FPS);
     return CLI_EXIT_USAGE;
   }
+  if (a->size && mmc_render_parse_size(a->size, &fcfg->width_px, &fcfg->height_px, ferr, sizeof ferr) != 0) {
+    fprintf(stderr, "mmcsim run: --size: %s\n", ferr);
+    return CLI_EXIT_USAGE;
+  }
+  if (a->camera) fcfg->camera = a->camera;
+  fcfg->video = a->video;
+  return 0;
+}
+
+/* DIR/summary.json written whole, and on stdout with --json.  0, or -1 with e. */
+static int write_json(cJSON* o, const char* out_dir, int json, mmc_err* e) {
+  char* text = o ? cJSON_Print(o) : NULL;
+  if (!text) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the JSON summary");
+  char path[SIM_PATH_MAX + 16], err[1200];
+  snprintf(path, sizeof path, "%s/summary.json", out_dir);
+  size_t tl = strlen(text);
+  text[tl] = '\n'; /* cJSON's text has no final newline; its buffer ends in the NUL replaced here */
+  int rc = mmc_fs_write_file(path, text, tl + 1, err, sizeof err);
+  text[tl] = '\0';
+  if (json) printf("%s\n", text);
+  free(text);
+  return rc == 0 ? 0 : mmc_err_set(e, MMC_ERR_IO, "%s", err);
+}
+
+/* What this run creates (the first missing part of each path), removed again when it fails on bad input. */
+typedef struct created {
+  char out[SIM_PATH_MAX], frames[SIM_PATH_MAX];
+} created;
+
+static int fail_run(const mmc_err* e, const created* c) {
+  if (e->code == MMC_ERR_INPUT) { /* bad input (model, parameter, camera, ...): leave nothing behind */
+    if (c->frames[0]) mmc_fs_remove_tree(c->frames);
+    if (c->out[0]) mmc_fs_remove_tree(c->out);
+  }
+  return cli_fail("run", e);
+}
+
+/* The kind on the loaded model, with frames when asked for.  The result, or NULL with e. */
+static void* run_kind(const exp_kind* kind, const sim_scenario* sc, const sim_overrides* ov, const char* out_dir,
+                      const run_args* a, const sim_frames_cfg* fcfg, mmc_err* e) {
+  static sim_frames frames;
+  sim_model mdl;
+  if (sim_model_load(&mdl, sc->model_path, sc->path, e) != 0) return NULL;
+  sim_hooks hooks[1];
+  int n_hooks = 0;
+  if (a->frames_dir) {
+    if (sim_frames_init(&frames, fcfg, e) != 0) {
+      sim_frames_free(&frames);
+      sim_model_free(&mdl);
+      return NULL;
+    }
+    hooks[n_hooks++] = sim_frames_hooks(&frames);
+  }
+  exp_ctx c = {.sc = sc, .model = &mdl, .ov = ov, .out_dir = out_dir, .hooks = hooks, .n_hooks = n_hooks};
+  void* res = exp_result_run(kind, &c, e);
+  if (res && a->frames_dir) {
+    char note[512];
+    if (sim_frames_finish(&frames, note, sizeof note, e) != 0) {
+      exp_result_free(kind, res);
+      res = NULL;
+    } else {
+      if (note[0]) fprintf(stderr, "mmcsim run: %s\n", note);
+      fprintf(stderr, "mmcsim run: %ld frames in %s\n", frames.n_frames, a->frames_dir);
+    }
+  }
+  if (a->frames_dir) sim_frames_free(&frames);
+  sim_model_free(&mdl);
+  return res;
+}
+
+int cli_cmd_run(int argc, char** argv) {
+  run_args a;
+  int ex = parse_args(argc, argv, &a);
+  if (ex != 0) return ex;
+  if (a.help) {
+    usage(stdout);
+    return CLI_EXIT_OK;
+  }
+  sim_frames_cfg fcfg;
+  if ((ex = frames_options(&a, &fcfg)) != 0) return ex;
+  static sim_scenario sc; /* large; one per process */
+  mmc_err e;
+  mmc_err_clear(&e);
+  sim_overrides ov;
+  sim_overrides_clear(&ov);
+  if (exp_scenario_load(a.scenario, &sc, &e) != 0) return cli_fail("run", &e);
+  if (sim_overrides_parse(&ov, a.sets, a.n_sets, &e) != 0) return cli_fail("run", &e); /* before any work */
   char def_out[SIM_NAME_MAX + 8];
+  const char* out_dir = a.out_dir;
   if (!out_dir) {
     snprintf(def_out, sizeof def_out, "out/%s", sc.name);
     out_dir = def_out;
   }
-  /* check every --set before any work, for a usage error rather than a failed run */
-  mmc_params scratch;
-  memset(&scratch, 0, sizeof scratch);
-  for (int i = 0; i < n_sets; i++) {
-    if (mmc_params_set_assignment(&scratch, sets[i], err, sizeof err) != 0) {
-      fprintf(stderr, "mmcsim run: %s\n", err);
-      return CLI_EXIT_USAGE;
-    }
+  const exp_kind* kind = exp_kind_of(&sc);
+  created cr;
+  mmc_fs_first_missing(out_dir, cr.out, sizeof cr.out);
+  mmc_fs_first_missing(a.frames_dir, cr.frames, sizeof cr.frames);
+  if (mmc_fs_mkdir_p(out_dir) != 0) {
+    mmc_err_set(&e, MMC_ERR_INPUT, "cannot create the output directory '%s': %s", out_dir, strerror(errno));
+    return fail_run(&e, &cr);
   }
-  /* [issue 4] experiment kinds: their own runs, tables, CSV and JSON (run_exp.h) */
-  if (exp_is_kind(sc.kind)) return exp_command(&sc, sets, n_sets, out_dir, json, json ? stderr : stdout);
-  /* [issue 5] identification on the gimbal testbed (run_ident.h) */
-  if (sc.kind == SIM_KIND_IDENTIFY_INERTIA || sc.kind == SIM_KIND_IDENTIFY_SERVO)
-    return exp_ident_command(&sc, sets, n_sets, out_dir, json, json ? stderr : stdout);
-  /* [issue 6] frames: the per-tick hook */
-  static sim_frames frames;
-  /* [issue 7] what this run creates (the first missing part of each path), removed again when it
-   * fails on bad input */
-  char out_new[SIM_PATH_MAX], frames_new[SIM_PATH_MAX];
-  mmc_fs_first_missing(out_dir, out_new, sizeof out_new);
-  mmc_fs_first_missing(frames_dir, frames_new, sizeof frames_new);
-  if (frames_dir && sim_frames_init(&frames, &fcfg, err, sizeof err) != 0) {
-    fprintf(stderr, "mmcsim run: %s\n", err);
-    sim_frames_free(&frames);
-    if (frames_new[0]) mmc_fs_remove_tree(frames_new); /* [issue 7] */
-    if (out_new[0]) mmc_fs_remove_tree(out_new);
-    return CLI_EXIT_USAGE;
-  }
-  sim_stop_on_signals(); /* [issue 7] SIGINT / SIGTERM: stop at the next tick, keep the log */
-  int fly_rc = sim_fly_hooked(&sc, sets, n_sets, out_dir, frames_dir ? sim_frames_hook : NULL,
-                              frames_dir ? &frames : NULL, &sum, err, sizeof err);
-  if (frames_dir && fly_rc == 0) {
-    char note[512];
-    if (sim_frames_finish(&frames, note, sizeof note, err, sizeof err) != 0) {
-      fprintf(stderr, "mmcsim run: %s\n", err);
-      sim_frames_free(&frames);
-      return CLI_EXIT_FAIL;
-    }
-    if (note[0]) fprintf(stderr, "mmcsim run: %s\n", note);
-    fprintf(stderr, "mmcsim run: %ld frames in %s\n", frames.n_frames, frames_dir);
-  }
-  if (frames_dir) sim_frames_free(&frames);
-  /* [/issue 6] */
-  if (fly_rc != 0) {
-    fprintf(stderr, "mmcsim run: %s\n", err);
-    int code = strstr(err, "cannot write") || strstr(err, "error writing") || strstr(err, "rename") ||
-                       strstr(err, "memory")
-                   ? CLI_EXIT_FAIL
-                   : CLI_EXIT_USAGE;
-    if (code == CLI_EXIT_USAGE) { /* [issue 7] bad input (model, camera, ...): leave nothing behind */
-      if (frames_new[0]) mmc_fs_remove_tree(frames_new);
-      if (out_new[0]) mmc_fs_remove_tree(out_new);
-    }
-    return code;
-  }
-  sim_summary_print(json ? stderr : stdout, &sum);
-  cJSON* gimbal_cmp = NULL; /* [issue 5] gimbal_steps: the run again with the integrator the other way */
-  if (sc.kind == SIM_KIND_GIMBAL_STEPS && !sum.diverged && !sim_stop_requested())
-    gimbal_cmp = exp_gimbal_compare(&sc, sets, n_sets, &sum, json ? stderr : stdout);
-  { /* [issue 7] the JSON summary: DIR/summary.json written whole, and stdout with --json */
-    cJSON* o = sim_summary_json(&sum);
-    if (o && gimbal_cmp) cJSON_AddItemToObject(o, "integrator", gimbal_cmp); /* [issue 5] */
-    else cJSON_Delete(gimbal_cmp);
-    char* text = o ? cJSON_Print(o) : NULL;
-    if (!text) {
-      fprintf(stderr, "mmcsim run: out of memory for the JSON summary\n");
-      cJSON_Delete(o);
-      return CLI_EXIT_FAIL;
-    }
-    char jpath[SIM_PATH_MAX + 16];
-    snprintf(jpath, sizeof jpath, "%s/summary.json", out_dir);
-    size_t tl = strlen(text);
-    text[tl] = '\n'; /* cJSON's text has no final newline; its buffer ends in the NUL replaced here */
-    int wrc = mmc_fs_write_file(jpath, text, tl + 1, err, sizeof err);
-    text[tl] = '\0';
-    if (json) printf("%s\n", text);
-    free(text);
-    cJSON_Delete(o);
-    if (wrc != 0) {
-      fprintf(stderr, "mmcsim run: %s\n", err);
-      return CLI_EXIT_FAIL;
-    }
-  }
-  if (sim_stop_requested()) { /* [issue 7] */
-    fprintf(stderr, "mmcsim run: %s; the log keeps every tick up to there\n", sum.status);
-    return sim_signal_exit_code(sim_stop_requested());
-  }
-  if (sum.diverged) {
-    fprintf(stderr, "mmcsim run: %s\n", sum.status);
-    return CLI_EXIT_FAIL;
-  }
-  return CLI_EXIT_OK;
+  if (kind->ended) sim_stop_on_signals(); /* SIGINT / SIGTERM: stop at the next tick, keep the log */
+  void* res = run_kind(kind, &sc, &ov, out_dir, &a, &fcfg, &e);
+  if (!res) return fail_run(&e, &cr);
+  FILE* table = a.json ? stderr : stdout;
+  kind->print(table, res);
+  int rc = kind->write ? kind->write(res, out_dir, &e) : 0;
+  cJSON* o = rc == 0 ? kind->json(res) : NULL;
+  if (rc == 0) rc = write_json(o, out_dir, a.json, &e);
+  cJSON_Delete(o);
+  int sig = 0;
+  const char* status = NULL;
+  mmc_status end = kind->ended ? kind->ended(res, &sig, &status) : MMC_OK;
+  if (rc == 0 && end == MMC_ERR_INTERRUPTED)
+    fprintf(stderr, "mmcsim run: %s; the log keeps every tick up to there\n", status);
+  else if (rc == 0 && end != MMC_OK)
+    fprintf(stderr, "mmcsim run: %s\n", status);
+  exp_result_free(kind, res);
+  if (rc != 0) return cli_fail("run", &e);
+  return cli_exit_code(end, sig);
 }

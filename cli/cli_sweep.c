@@ -61,8 +61,8 @@ static void usage(FILE* f) {
           "  analysis.kp_out_crit, spectral_radius, stable     the exact sampled cascade (linear,\n"
           "      same parameters, the stepped axis' inertia)\n"
           "\n"
-          "exit codes: 0 the sweep ran (whatever its cases did), 1 I/O failure, 2 bad sweep file or\n"
-          "options, 128 + N stopped by signal N (SIGINT 130, SIGTERM 143): no case is started after\n"
+          "exit codes: 0 the sweep ran (whatever its cases did), 1 I/O failure, 2 bad sweep file,\n"
+          "options or shard files (--merge: a case missing or twice, other columns), 128 + N stopped by signal N (SIGINT 130, SIGTERM 143): no case is started after\n"
           "it, a case running then is dropped, the finished rows are kept in DIR/cases.csv with a\n"
           "last line '# status: interrupted by SIG... at case K (N of M rows)'.\n");
 }
@@ -149,9 +149,9 @@ int cli_cmd_sweep(int argc, char** argv) {
     goto out;
   }
   static sweep_spec sw; /* large (the base scenario); one per process */
-  char err[1024];
-  if (path && sweep_load(path, &sw, err, sizeof err) != 0) {
-    fprintf(stderr, "mmcsim sweep: %s\n", err);
+  mmc_err e;
+  if (path && sweep_load(path, &sw, &e) != 0) {
+    rc = cli_fail("sweep", &e);
     goto out;
   }
   char def_out[SIM_NAME_MAX + 8];
@@ -160,25 +160,23 @@ int cli_cmd_sweep(int argc, char** argv) {
     out_dir = def_out;
   }
   if (merge) {
-    rc = sweep_merge(path ? &sw : NULL, files, n_files, out_dir, quiet, err, sizeof err) == 0 ? CLI_EXIT_OK
-                                                                                                   : CLI_EXIT_FAIL;
-    if (rc != CLI_EXIT_OK) fprintf(stderr, "mmcsim sweep --merge: %s\n", err);
+    rc = sweep_merge(path ? &sw : NULL, files, n_files, out_dir, quiet ? NULL : stdout, &e) == 0
+             ? CLI_EXIT_OK
+             : cli_fail("sweep --merge", &e);
   } else {
     sweep_opts o = {.jobs = (int)jobs,
                         .shard_i = (int)shard_i,
                         .shard_n = (int)shard_n,
                         .out_dir = out_dir,
-                        .progress = !no_progress && isatty(STDERR_FILENO),
-                        .quiet = quiet};
+                        .progress = !no_progress && isatty(STDERR_FILENO) ? stderr : NULL,
+                        .out = quiet ? NULL : stdout};
     sweep_stats st;
     if (!quiet)
       printf("sweep %s: %ld cases%s, base %s, %ld jobs\n", sw.name, sw.n_cases,
              shard_n > 1 ? " (this shard: every N-th)" : "", sw.base.path, jobs);
     sim_stop_on_signals(); /* SIGINT / SIGTERM: take no more cases, keep the finished rows */
-    rc = sweep_execute(&sw, &o, &st, err, sizeof err) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAIL;
-    if (rc != CLI_EXIT_OK) {
-      fprintf(stderr, "mmcsim sweep: %s\n", err);
-    } else if (st.stop_signal) {
+    rc = sweep_execute(&sw, &o, &st, &e) == 0 ? CLI_EXIT_OK : cli_fail("sweep", &e);
+    if (rc == CLI_EXIT_OK && st.stop_signal) {
       fprintf(stderr, "mmcsim sweep: interrupted by %s at case %ld: %ld of the shard's rows in %s\n",
               sim_signal_name(st.stop_signal), st.stop_case, st.n_written, st.csv_path);
       rc = sim_signal_exit_code(st.stop_signal);

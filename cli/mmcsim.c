@@ -5,6 +5,21 @@
 
 #include "mmc_params.h"
 #include "cli.h"
+#include "sim_stop.h"
+
+int cli_exit_code(mmc_status code, int signal) {
+  switch (code) {
+    case MMC_OK: return CLI_EXIT_OK;
+    case MMC_ERR_INPUT: return CLI_EXIT_USAGE;
+    case MMC_ERR_INTERRUPTED: return sim_signal_exit_code(signal);
+    default: return CLI_EXIT_FAIL;
+  }
+}
+
+int cli_fail(const char* cmd, const mmc_err* e) {
+  fprintf(stderr, "mmcsim %s: %s\n", cmd, e->msg[0] ? e->msg : mmc_status_name(e->code));
+  return cli_exit_code(e->code, e->signal);
+}
 
 static void usage(FILE* f) {
   fprintf(f,
@@ -49,13 +64,13 @@ int cli_cmd_params(int argc, char** argv) {
   return CLI_EXIT_OK;
 }
 
-/* [issue 7] MuJoCo's default warning handler also appends to MUJOCO_LOG.TXT in the
+/* MuJoCo's default warning handler also appends to MUJOCO_LOG.TXT in the
  * current directory: a file nobody asked for.  Warnings go to stderr only; the
  * runs see them anyway through d->warning and stop with a message. */
 static void warning_to_stderr(const char* msg) { fprintf(stderr, "mmcsim: MuJoCo warning: %s\n", msg); }
 
 int main(int argc, char** argv) {
-  mju_user_warning = warning_to_stderr; /* [issue 7] */
+  mju_user_warning = warning_to_stderr;
   if (argc < 2) {
     usage(stderr);
     return CLI_EXIT_USAGE;
@@ -74,8 +89,8 @@ int main(int argc, char** argv) {
   if (!strcmp(cmd, "bench")) return cli_cmd_bench(argc - 1, argv + 1);
   if (!strcmp(cmd, "sweep")) return cli_cmd_sweep(argc - 1, argv + 1);
   if (!strcmp(cmd, "params")) return cli_cmd_params(argc - 1, argv + 1);
-  if (!strcmp(cmd, "report")) return cli_cmd_report(argc - 1, argv + 1); /* [issue 6] */
-  if (!strcmp(cmd, "check-model")) return cli_cmd_check_model(argc - 1, argv + 1); /* [issue 5] */
+  if (!strcmp(cmd, "report")) return cli_cmd_report(argc - 1, argv + 1);
+  if (!strcmp(cmd, "check-model")) return cli_cmd_check_model(argc - 1, argv + 1);
   fprintf(stderr, "mmcsim: unknown command '%s'\n\n", cmd);
   usage(stderr);
   return CLI_EXIT_USAGE;

@@ -7,6 +7,7 @@ add_library(mmc_controllers STATIC
   ctl_height.c
   ctl_yaw.c
   ctl_mixer.c
-  ctl_flight.c)
+  ctl_flight.c
+  ctl_law.c)
 target_include_directories(mmc_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmc_controllers PUBLIC mmc_params ${MATH_LIB})

@@ -1,4 +1,5 @@
 #include "ctl_flight.h"
+#include "ctl_law.h"
 
 #include <math.h>
 
@@ -186,3 +187,28 @@ void ctl_flight_set_yaw_enabled(ctl_flight* c, int enabled) {
 int ctl_flight_height_enabled(const ctl_flight* c) { return c->height_enabled; }
 
 int ctl_flight_yaw_enabled(const ctl_flight* c) { return c->yaw_enabled; }
+
+/* ---- the two built-in control laws (ctl_law.h): the flight controller in each mode ---- */
+
+static void law_init(void* state, const mmc_params* p, const ctl_law_env* env, ctl_att_mode mode) {
+  ctl_flight_cfg cfg;
+  ctl_flight_cfg_from_params(p, mode, &cfg);
+  if (env && env->height_locked) cfg.height_enabled = 0;
+  if (env && env->yaw_locked) cfg.yaw_enabled = 0;
+  ctl_flight_init(state, &cfg);
+}
+static void law_init_mmc(void* state, const mmc_params* p, const ctl_law_env* env) {
+  law_init(state, p, env, CTL_ATT_MMC);
+}
+static void law_init_rotor(void* state, const mmc_params* p, const ctl_law_env* env) {
+  law_init(state, p, env, CTL_ATT_ROTOR);
+}
+static void law_reset(void* state) { ctl_flight_reset(state); }
+static void law_step(void* state, const ctl_flight_input* in, ctl_flight_output* out) {
+  ctl_flight_step(state, in, out);
+}
+
+const ctl_law ctl_law_mmc = {"mmc", "roll/pitch by moving masses (the paper's cascade, Kp_out, Kp_in)",
+                             CTL_U_MASS_M, sizeof(ctl_flight), 1, law_init_mmc, law_reset, law_step};
+const ctl_law ctl_law_rotor = {"rotor", "roll/pitch by differential rotor speeds (Kp_out_rotor, Kp_in_rotor)",
+                               CTL_U_ROTOR_RAD_S, sizeof(ctl_flight), 1, law_init_rotor, law_reset, law_step};

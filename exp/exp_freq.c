@@ -27,7 +27,9 @@
 #include "mmc_units.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
-#include "exp.h"
+#include "exp_freq.h"
+#include "exp_lin.h"
+#include "mmc_paper.h"
 
 typedef struct freq_ctx {
   int axis;
@@ -37,30 +39,34 @@ typedef struct freq_ctx {
   double max_u;
 } freq_ctx;
 
-static void freq_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* in) {
+/* The excitation: u_att_add of the axis (before control). */
+static int freq_before(void* vctx, sim* s, const sim_tick_info* tk, ctl_flight_input* in, mmc_err* e) {
   freq_ctx* c = vctx;
   (void)s;
-  (void)k;
+  (void)e;
   in->u_att_add[0] = in->u_att_add[1] = 0.0;
-  in->u_att_add[c->axis] = c->amp * sin(c->w * t_s);
+  in->u_att_add[c->axis] = c->amp * sin(c->w * tk->t_s);
+  return 0;
 }
 
-static void freq_post(void* vctx, const sim* s, long k, double t_s, const mmc_state* st,
-                      const ctl_flight_output* out) {
+/* The DFT of the plant's input and output over the window (after control). */
+static int freq_after(void* vctx, sim* s, const sim_tick_info* tk, const ctl_flight_output* out, mmc_err* e) {
   freq_ctx* c = vctx;
   (void)s;
+  (void)e;
   double u = out->u_att[c->axis];
   if (fabs(u) > c->max_u) c->max_u = fabs(u);
-  if (k < c->k0 || k >= c->k1) return;
-  double complex e = cexp(-I * c->w * t_s);
-  c->Y += st->rate_b_rad_s[c->axis] * e;
-  c->U += u * e;
+  if (tk->k < c->k0 || tk->k >= c->k1) return 0;
+  double complex z = cexp(-I * c->w * tk->t_s);
+  c->Y += tk->st->rate_b_rad_s[c->axis] * z;
+  c->U += u * z;
+  return 0;
 }
 
 /* The analytical plant matching the simulated vehicle (see note). */
 static int matching_model(const mmc_params* p, int rotor, int gimbal, ana_tf* g, ana_tf* printed) {
   if (!rotor) {
-    if (ana_g_mm(p, gimbal, g) != 0) return -1; /* [issue 5] (47) on the gimbal testbed */
+    if (ana_g_mm(p, gimbal, g) != 0) return -1; /* (47) on the gimbal testbed */
     *printed = *g;
     return 0;
   }
@@ -83,7 +89,7 @@ static double crossover_of(const ana_tf* g) {
 
 /* One excitation run at w (adjusted to whole periods on the tick grid). */
 static int measure(sim* s, const exp_freq_cfg* f, int axis, double w, exp_freq_point* pt, double* max_u,
-                   char* err, size_t errsz) {
+                   mmc_err* e) {
   const double T = s->p.T_s;
   long N = (long)floor(f->periods * 2.0 * MMC_PI / (w * T) + 0.5);
   if (N < 8) N = 8;
@@ -91,15 +97,15 @@ static int measure(sim* s, const exp_freq_cfg* f, int axis, double w, exp_freq_p
   c.w = f->periods * 2.0 * MMC_PI / ((double)N * T);
   c.k0 = (long)ceil(f->settle_s / T - 1e-9);
   c.k1 = c.k0 + N;
-  exp_hook hook = {.ctx = &c, .pre = freq_pre, .post = freq_post};
-  s->exp_hook = &hook;
-  s->n_ticks = c.k1;
+  sim_hooks hook = {.name = "frequency_response", .ctx = &c, .before_control = freq_before, .after_control = freq_after};
+  int n_hooks = sim_hook_count(s);
+  if (sim_hook_add(s, &hook, e) != 0) return -1;
   sim_result res;
-  int rc = sim_run(s, NULL, &res, err, errsz);
-  s->exp_hook = NULL;
+  int rc = sim_run_for(s, c.k1, 0, &res, e);
+  sim_hooks_keep(s, n_hooks); /* this run's excitation only */
   if (rc != 0) return -1;
   int div = res.diverged;
-  if (div) snprintf(err, errsz, "frequency response at w = %g rad/s: %s", c.w, res.status);
+  if (div) mmc_err_set(e, MMC_ERR_DIVERGED, "frequency response at w = %g rad/s: %s", c.w, res.status);
   sim_result_free(&res);
   if (div) return -1;
   double complex G = c.Y / c.U;
@@ -153,27 +159,23 @@ static double interp_crossover(const exp_freq_point* pt, int n) {
   return NAN;
 }
 
-int exp_freq(const sim_scenario* sc, const char* const* sets, int n_sets, exp_freq_result* r, char* err,
-                 size_t errsz) {
+int exp_freq(const exp_ctx* c, exp_freq_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
-  const exp_freq_cfg* f = &sc->freq;
-  if (f->n_w < 2) {
-    snprintf(err, errsz, "%s: frequency_response.w_rad_s needs at least 2 frequencies", sc->path);
-    return -1;
-  }
+  const sim_scenario* sc = c->sc;
+  const exp_freq_cfg* f = exp_block(c, &exp_freq_block);
+  if (f->n_w < 2) return mmc_err_set(e, MMC_ERR_INPUT, "%s: frequency_response.w_rad_s needs at least 2 frequencies", sc->path);
   sim s;
-  if (sim_open(&s, sc, sets, n_sets, err, errsz) != 0) return -1;
+  if (exp_open(&s, c, NULL, 0, e) != 0) return -1;
   r->p = s.p;
-  r->controller = sc->controller;
   r->axis = f->axis;
-  const int rotor = sc->controller == SIM_CTL_ROTOR;
+  const int rotor = sc->controller->u_kind == CTL_U_ROTOR_RAD_S;
+  r->rotor = rotor;
   mmc_params pa = s.p;
   if (f->axis == SIM_AXIS_ROLL) pa.I_yy = pa.I_xx; /* (38), (48) for roll: the same with I_xx */
   ana_tf g, gp;
-  if (matching_model(&pa, rotor, s.gimbal, &g, &gp) != 0) { /* [issue 5] s.gimbal */
-    snprintf(err, errsz, "analysis: cannot build the plant model");
+  if (matching_model(&pa, rotor, s.gimbal, &g, &gp) != 0) {
     sim_close(&s);
-    return -1;
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "analysis: cannot build the plant model");
   }
   r->crossover_ana_rad_s = crossover_of(&g);
   /* on the testbed, a further analytical column: G_tb, (47) with the gravity stiffness it drops */
@@ -184,19 +186,18 @@ int exp_freq(const sim_scenario* sc, const char* const* sets, int n_sets, exp_fr
     ana_testbed tb;
     ana_testbed_from_params(&pa, ANA_GIMBAL_RING_I_KGM2, &tb);
     if (ana_g_testbed(&pa, &tb, &gtb) != 0) {
-      snprintf(err, errsz, "analysis: cannot build the testbed model");
       sim_close(&s);
-      return -1;
+      return mmc_err_set(e, MMC_ERR_INTERNAL, "analysis: cannot build the testbed model");
     }
     r->crossover_tb_rad_s = crossover_of(&gtb);
   }
   r->crossover_printed_rad_s = crossover_of(&gp);
-  r->crossover_paper_rad_s = rotor ? 0.12 : 2.68; /* (49) */
+  r->crossover_paper_rad_s = mmc_paper(rotor ? MMC_PAPER_CROSSOVER_ROTOR_RAD_S : MMC_PAPER_CROSSOVER_MMC_RAD_S);
   snprintf(r->note, sizeof r->note, "%s",
            rotor ? "simulated: the whole vehicle (masses held at mid-arm, inertia I) under rotor-speed control; "
                    "analytical: (48) with nu = 1 and omega_0 = sqrt(M g / (4 b_f)) (the simulated vehicle); "
                    "'as printed': (48) with nu I, the paper's vehicle without masses"
-                 : s.gimbal /* [issue 5] */
+                 : s.gimbal
                        ? "simulated: the gimbal testbed (fixed rotation point), masses by PT2S servos; analytical: (47) "
                          "(mu = 0), which drops the testbed's gravity stiffness: below the crossover the testbed "
                          "reads lower (tests/exp/exp_gimbal_freq_test.c); 'testbed': G_tb with that stiffness "
@@ -204,14 +205,14 @@ int exp_freq(const sim_scenario* sc, const char* const* sets, int n_sets, exp_fr
                        : "simulated: free flight, masses by PT2S servos; analytical: (38), mu = m / M");
   double t0 = 0.0;
   int rc = 0;
-  for (int i = 0; i < f->n_w && rc == 0; i++) rc = measure(&s, f, f->axis, f->w_rad_s[i], &r->pt[r->n++], &r->max_u, err, errsz);
+  for (int i = 0; i < f->n_w && rc == 0; i++) rc = measure(&s, f, f->axis, f->w_rad_s[i], &r->pt[r->n++], &r->max_u, e);
   if (rc == 0) {
     qsort(r->pt, (size_t)r->n, sizeof r->pt[0], cmp_w);
     for (int it = 0; it < f->refine && rc == 0 && r->n < EXP_POINTS_MAX; it++) {
       double wc = interp_crossover(r->pt, r->n);
       if (!isfinite(wc)) break;
       exp_freq_point* pt = &r->pt[r->n];
-      rc = measure(&s, f, f->axis, wc, pt, &r->max_u, err, errsz);
+      rc = measure(&s, f, f->axis, wc, pt, &r->max_u, e);
       if (rc != 0) break;
       pt->refine = 1;
       r->n++;
@@ -236,8 +237,7 @@ int exp_freq(const sim_scenario* sc, const char* const* sets, int n_sets, exp_fr
   if (rc == 0) {
     double w[EXP_POINTS_MAX], mag[EXP_POINTS_MAX], ph[EXP_POINTS_MAX];
     for (int i = 0; i < r->n; i++) w[i] = r->pt[i].w_rad_s;
-    char lerr[256];
-    if (exp_lin_freq(&s, f->axis, rotor, 1e-4, r->n, w, mag, ph, lerr, sizeof lerr) == 0) {
+    if (exp_lin_freq(&s, f->axis, rotor, 1e-4, r->n, w, mag, ph, NULL) == 0) {
       for (int i = 0; i < r->n; i++) r->pt[i].mag_lin = mag[i];
       /* crossover of the linearisation: bisection in log w on its own |G| */
       double lo = NAN, hi = NAN, wl;
@@ -247,7 +247,7 @@ int exp_freq(const sim_scenario* sc, const char* const* sets, int n_sets, exp_fr
           hi = w[i + 1];
           break;
         }
-      if (isfinite(lo) && exp_lin_crossover(&s, f->axis, rotor, 1e-4, lo, hi, &wl, lerr, sizeof lerr) == 0)
+      if (isfinite(lo) && exp_lin_crossover(&s, f->axis, rotor, 1e-4, lo, hi, &wl, NULL) == 0)
         lo = hi = wl;
       else
         lo = NAN;
@@ -265,7 +265,7 @@ int exp_freq(const sim_scenario* sc, const char* const* sets, int n_sets, exp_fr
 static double rel(double a, double b) { return (a - b) / b; }
 
 void exp_freq_print(FILE* f, const exp_freq_result* r) {
-  const int rotor = r->controller == SIM_CTL_ROTOR;
+  const int rotor = r->rotor;
   fprintf(f, "frequency response, %s axis, %s controller (u in %s, y = body rate in rad/s)\n",
           r->axis == SIM_AXIS_ROLL ? "roll" : "pitch", rotor ? "rotor" : "mmc", rotor ? "rad/s" : "m");
   fprintf(f, "  %s\n", r->note);
@@ -295,55 +295,53 @@ void exp_freq_print(FILE* f, const exp_freq_result* r) {
   fprintf(f, "  largest |u| in the runs: %.4g %s\n", r->max_u, rotor ? "rad/s" : "m");
 }
 
-int exp_freq_csv(const exp_freq_result* r, const char* out_dir, char* err, size_t errsz) {
+int exp_freq_csv(const exp_freq_result* r, const char* out_dir, mmc_err* e) {
+  char err[1200];
+  size_t errsz = sizeof err;
   char path[1200];
   snprintf(path, sizeof path, "%s/frequency_response.csv", out_dir);
   mmc_fs_file a;
   FILE* f = mmc_fs_open(&a, path, err, errsz);
-  if (!f) return -1;
+  if (!f) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   fprintf(f, "w_rad_s,mag_sim,phase_sim_deg,mag_ana,phase_ana_deg,mag_lin,secant,mag_testbed,phase_testbed_deg\n");
   for (int i = 0; i < r->n; i++) {
     const exp_freq_point* p = &r->pt[i];
     fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g\n", p->w_rad_s, p->mag, p->phase_deg, p->mag_ana,
             p->phase_ana_deg, p->mag_lin, p->refine, p->mag_tb, p->phase_tb_deg);
   }
-  return mmc_fs_commit(&a, err, errsz);
+  return mmc_fs_commit(&a, err, errsz) == 0 ? 0 : mmc_err_set(e, MMC_ERR_IO, "%s", err);
 }
 
-static void add_num(cJSON* o, const char* k, double v) {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, k, v);
-  else cJSON_AddNullToObject(o, k);
-}
 
 cJSON* exp_freq_json(const exp_freq_result* r) {
   cJSON* o = cJSON_CreateObject();
   if (!o) return NULL;
   cJSON_AddStringToObject(o, "kind", "frequency_response");
-  cJSON_AddStringToObject(o, "controller", r->controller == SIM_CTL_ROTOR ? "rotor" : "mmc");
+  cJSON_AddStringToObject(o, "controller", r->rotor ? "rotor" : "mmc");
   cJSON_AddStringToObject(o, "axis", r->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
-  add_num(o, "crossover_rad_s", r->crossover_rad_s);
-  add_num(o, "analytical_crossover_rad_s", r->crossover_ana_rad_s);
-  add_num(o, "rel_diff", r->rel_diff);
-  add_num(o, "linearised_crossover_rad_s", r->crossover_lin_rad_s);
-  add_num(o, "rel_diff_linearised", r->rel_diff_lin);
-  add_num(o, "printed_model_crossover_rad_s", r->crossover_printed_rad_s);
-  if (r->gimbal) add_num(o, "testbed_model_crossover_rad_s", r->crossover_tb_rad_s);
-  add_num(o, "paper_crossover_rad_s", r->crossover_paper_rad_s);
-  add_num(o, "max_abs_u", r->max_u);
+  mmc_json_add(o, "crossover_rad_s", r->crossover_rad_s);
+  mmc_json_add(o, "analytical_crossover_rad_s", r->crossover_ana_rad_s);
+  mmc_json_add(o, "rel_diff", r->rel_diff);
+  mmc_json_add(o, "linearised_crossover_rad_s", r->crossover_lin_rad_s);
+  mmc_json_add(o, "rel_diff_linearised", r->rel_diff_lin);
+  mmc_json_add(o, "printed_model_crossover_rad_s", r->crossover_printed_rad_s);
+  if (r->gimbal) mmc_json_add(o, "testbed_model_crossover_rad_s", r->crossover_tb_rad_s);
+  mmc_json_add(o, "paper_crossover_rad_s", r->crossover_paper_rad_s);
+  mmc_json_add(o, "max_abs_u", r->max_u);
   cJSON_AddStringToObject(o, "note", r->note);
   cJSON* pts = cJSON_AddArrayToObject(o, "points");
   for (int i = 0; pts && i < r->n; i++) {
     cJSON* q = cJSON_CreateObject();
     if (!q) break;
-    add_num(q, "w", r->pt[i].w_rad_s);
-    add_num(q, "mag", r->pt[i].mag);
-    add_num(q, "phase_deg", r->pt[i].phase_deg);
-    add_num(q, "mag_analytical", r->pt[i].mag_ana);
-    add_num(q, "phase_analytical_deg", r->pt[i].phase_ana_deg);
-    add_num(q, "mag_linearised", r->pt[i].mag_lin);
+    mmc_json_add(q, "w", r->pt[i].w_rad_s);
+    mmc_json_add(q, "mag", r->pt[i].mag);
+    mmc_json_add(q, "phase_deg", r->pt[i].phase_deg);
+    mmc_json_add(q, "mag_analytical", r->pt[i].mag_ana);
+    mmc_json_add(q, "phase_analytical_deg", r->pt[i].phase_ana_deg);
+    mmc_json_add(q, "mag_linearised", r->pt[i].mag_lin);
     if (r->gimbal) {
-      add_num(q, "mag_testbed", r->pt[i].mag_tb);
-      add_num(q, "phase_testbed_deg", r->pt[i].phase_tb_deg);
+      mmc_json_add(q, "mag_testbed", r->pt[i].mag_tb);
+      mmc_json_add(q, "phase_testbed_deg", r->pt[i].phase_tb_deg);
     }
     cJSON_AddBoolToObject(q, "secant", r->pt[i].refine);
     cJSON_AddItemToArray(pts, q);
@@ -353,3 +351,80 @@ cJSON* exp_freq_json(const exp_freq_result* r) {
     cJSON_AddNumberToObject(par, mmc_param_table()[i].name, mmc_param_get(&r->p, i));
   return o;
 }
+
+/* ---- the frequency_response: block and the kind ---- */
+
+typedef struct yaml_freq {
+  char* axis;
+  char* amplitude;
+  char** w_rad_s;
+  unsigned w_rad_s_count;
+  char* settle_s;
+  char* periods;
+  char* refine;
+} yaml_freq;
+
+static const cyaml_schema_field_t k_fields[] = {
+    EXP_FIELD_STR("axis", yaml_freq, axis),         EXP_FIELD_STR("amplitude", yaml_freq, amplitude),
+    EXP_FIELD_LIST("w_rad_s", yaml_freq, w_rad_s),  EXP_FIELD_STR("settle_s", yaml_freq, settle_s),
+    EXP_FIELD_STR("periods", yaml_freq, periods),   EXP_FIELD_STR("refine", yaml_freq, refine),
+    CYAML_FIELD_END};
+
+static void block_defaults(void* cfg, const sim_scenario* sc) {
+  exp_freq_cfg* f = cfg;
+  f->axis = SIM_AXIS_PITCH;
+  f->amplitude = sc->controller && sc->controller->u_kind == CTL_U_ROTOR_RAD_S ? 5.0 : 0.005;
+  f->n_w = 0;
+  f->settle_s = 6.0;
+  f->periods = 3;
+  f->refine = 2;
+}
+
+static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, const sim_scenario* sc, char* err,
+                         size_t errsz) {
+  static const mmc_num_rule k_count = {1.0, 1000.0, 0, 0, ""};
+  static const mmc_num_rule k_small_count = {0.0, 20.0, 0, 0, ""};
+  const yaml_freq* y = raw;
+  exp_freq_cfg* f = cfg;
+  const char* b = "frequency_response";
+  double periods = f->periods, refine = f->refine;
+  (void)sc;
+  if (exp_block_axis(d, b, y->axis, &f->axis, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "amplitude", y->amplitude, &exp_rule_pos, &f->amplitude, err, errsz) ||
+      mmc_yaml_opt_list(d, b, "w_rad_s", y->w_rad_s, y->w_rad_s_count, &exp_rule_pos, f->w_rad_s, &f->n_w, err,
+                        errsz) ||
+      mmc_yaml_opt_number(d, b, "settle_s", y->settle_s, &exp_rule_pos, &f->settle_s, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "periods", y->periods, &k_count, &periods, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "refine", y->refine, &k_small_count, &refine, err, errsz))
+    return -1;
+  f->periods = (int)periods;
+  f->refine = (int)refine;
+  return 0;
+}
+
+const sim_block exp_freq_block = {
+    .key = "frequency_response",
+    .fields = k_fields,
+    .raw_size = sizeof(yaml_freq),
+    .cfg_size = sizeof(exp_freq_cfg),
+    .defaults = block_defaults,
+    .convert = block_convert,
+    .help = "    frequency_response: {axis: pitch, amplitude: 0.005, w_rad_s: [1, 2, 4, 8],\n"
+            "                         settle_s: 6, periods: 3, refine: 2}\n",
+};
+
+static int kind_run(const exp_ctx* c, void* r, mmc_err* e) { return exp_freq(c, r, e); }
+static void kind_print(FILE* f, const void* r) { exp_freq_print(f, r); }
+static int kind_write(const void* r, const char* out_dir, mmc_err* e) { return exp_freq_csv(r, out_dir, e); }
+static cJSON* kind_json(const void* r) { return exp_freq_json(r); }
+
+const exp_kind exp_kind_frequency_response = {
+    .decl = {.name = "frequency_response", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_freq_block},
+    .summary = "sinusoids of u in hover, G = Y/U by DFT, crossover |G| = 1",
+    .result_size = sizeof(exp_freq_result),
+    .run = kind_run,
+    .print = kind_print,
+    .write = kind_write,
+    .json = kind_json,
+    .report = {{"crossover_mmc", NULL, NULL, 1}, {"crossover_rotor", NULL, NULL, 1}},
+};

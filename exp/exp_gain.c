@@ -28,7 +28,9 @@
 #include "ana_report.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
-#include "exp.h"
+#include "exp_gain.h"
+#include "exp_lin.h"
+#include "mmc_paper.h"
 
 
 typedef struct gain_ctx {
@@ -52,10 +54,11 @@ static double level_gain(const exp_gain_cfg* g, double t_s, int* level) {
   return g->k_start + l * g->k_step;
 }
 
-static void gain_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* in) {
+/* The gain schedule and the reference of the axis (before control). */
+static int gain_before(void* vctx, sim* s, const sim_tick_info* tk, ctl_flight_input* in, mmc_err* e) {
   gain_ctx* c = vctx;
-  (void)k;
-  double K, ref;
+  double t_s = tk->t_s, K, ref;
+  (void)e;
   if (c->ramp) {
     int l;
     K = level_gain(c->g, t_s, &l);
@@ -64,23 +67,29 @@ static void gain_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* i
     K = c->k_fixed;
     ref = c->g->ref_deg;
   }
-  ctl_flight_set_Kp_out(&s->ctl, c->axis, K);
+  ctl_flight_set_Kp_out(sim_flight(s), c->axis, K);
   in->ref_euler_rad[c->axis] = ref / MMC_DEG_PER_RAD;
   in->u_att_add[0] = in->u_att_add[1] = 0.0;
+  return 0;
 }
 
-static void gain_post(void* vctx, const sim* s, long k, double t_s, const mmc_state* st,
-                      const ctl_flight_output* out) {
+/* The record of the tick (after control). */
+static int gain_after(void* vctx, sim* s, const sim_tick_info* tk, const ctl_flight_output* out, mmc_err* e) {
   gain_ctx* c = vctx;
+  long k = tk->k;
+  double t_s = tk->t_s;
+  const mmc_state* st = tk->st;
   (void)out;
-  if (k >= c->cap) return;
+  (void)e;
+  if (k >= c->cap) return 0;
   c->angle_deg[k] = (float)(st->euler_rad[c->axis] * MMC_DEG_PER_RAD);
-  c->gain[k] = (float)ctl_flight_Kp_out(&s->ctl, c->axis);
+  c->gain[k] = (float)ctl_flight_Kp_out(sim_flight(s), c->axis);
   c->ref_deg[k] = (float)(c->ramp ? ((int)floor(t_s / c->g->period_s + 1e-9) % 2 ? -1.0 : 1.0) * c->g->ref_deg
                                    : c->g->ref_deg);
   int a = c->axis == SIM_AXIS_ROLL ? 1 : 0;
   c->mass_a[k] = (float)st->mass_pos_m[a];
   c->mass_b[k] = (float)st->mass_pos_m[a + 2];
+  return 0;
 }
 
 static int ctx_alloc(gain_ctx* c, long n) {
@@ -129,40 +138,37 @@ static double predicted_onset(const mmc_params* p, const exp_gain_cfg* g, int ax
   return NAN;
 }
 
-static int analytical(const mmc_params* p, int axis, exp_gain_result* r, char* err, size_t errsz) {
+static int analytical(const mmc_params* p, int axis, exp_gain_result* r, mmc_err* e) {
   mmc_params q = *p;
   if (axis == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
   ana_results* a = malloc(sizeof *a);
-  if (!a) {
-    snprintf(err, errsz, "out of memory");
-    return -1;
-  }
-  int rc = ana_results_compute(&q, 0, a, err, errsz);
+  if (!a) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+  char err[512];
+  int rc = ana_results_compute(&q, 0, a, err, sizeof err);
+  if (rc != 0) mmc_err_set(e, MMC_ERR_INTERNAL, "analysis: %s", err);
   if (rc == 0) {
     r->analytical_exact = a->outer_critical_gain_exact;
     r->analytical_paper_conv = a->outer_critical_gain;
   }
   free(a);
-  r->paper_root_locus = 8.2; /* A10 */
-  r->paper_sim = 7.5;
+  r->paper_root_locus = mmc_paper(MMC_PAPER_OUTER_CRITICAL_GAIN);
+  r->paper_sim = mmc_paper(MMC_PAPER_OUTER_CRITICAL_GAIN_SIMULATION);
   return rc;
 }
 
 /* One fixed-gain trial: 1 stable, 0 unstable, -1 error. */
-static int trial(sim* s, const exp_gain_cfg* g, int axis, double K, double* ratio, char* err, size_t errsz) {
+static int trial(sim* s, const exp_gain_cfg* g, int axis, double K, double* ratio, mmc_err* e) {
   gain_ctx c = {.axis = axis, .ramp = 0, .k_fixed = K, .g = g, .dl = s->p.dl};
   long n = (long)floor(g->window_s / s->p.T_s + 1e-9);
   if (ctx_alloc(&c, n + 1) != 0) {
     ctx_free(&c);
-    snprintf(err, errsz, "out of memory");
-    return -1;
+    return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
   }
-  exp_hook hook = {.ctx = &c, .pre = gain_pre, .post = gain_post};
-  s->exp_hook = &hook;
-  s->n_ticks = n;
+  sim_hooks hook = {.name = "critical_gain", .ctx = &c, .before_control = gain_before, .after_control = gain_after};
+  int n_hooks = sim_hook_count(s);
   sim_result res;
-  int rc = sim_run(s, NULL, &res, err, errsz);
-  s->exp_hook = NULL;
+  int rc = sim_hook_add(s, &hook, e) == 0 ? sim_run_for(s, n, 0, &res, e) : -1;
+  sim_hooks_keep(s, n_hooks);
   if (rc != 0) {
     ctx_free(&c);
     return -1;
@@ -182,18 +188,115 @@ static int trial(sim* s, const exp_gain_cfg* g, int axis, double K, double* rati
   return stable;
 }
 
-int exp_gain(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir,
-                 exp_gain_result* r, char* err, size_t errsz) {
+/* The ramp: one run with the gain rising level by level; its levels, the onset, DIR/gain_ramp.csv. */
+static int ramp_levels(sim* s, const exp_gain_cfg* g, const char* out_dir, exp_gain_result* r, mmc_err* e) {
+  int rc = 0;
+  gain_ctx c = {.axis = g->axis, .ramp = 1, .g = g, .dl = s->p.dl};
+  sim_hooks hook = {.name = "gain_ramp", .ctx = &c, .before_control = gain_before, .after_control = gain_after};
+  if (ctx_alloc(&c, s->n_ticks + 1) != 0 || sim_hook_add(s, &hook, e) != 0) {
+    ctx_free(&c);
+    return e && e->code ? -1 : mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+  }
+  sim_result res;
+  rc = sim_run(s, out_dir, &res, e);
+  if (rc == 0) {
+    long n = (long)res.n_rows;
+    long per = (long)floor(g->period_s / s->p.T_s + 0.5);
+    for (int l = 0; l < EXP_GAIN_LEVELS_MAX && (long)l * per + per / 2 < n; l++) { /* levels run at least half */
+      exp_gain_level* L = &r->level[r->n_levels++];
+      long a = (long)l * per;
+      long b = a + per < n ? a + per : n;
+      L->Kp_out = g->k_start + l * g->k_step;
+      L->t0_s = (double)a * s->p.T_s;
+      double a1 = p2p(c.angle_deg, a + per / 4, a + per / 2);
+      double a2 = p2p(c.angle_deg, a + 3 * per / 4, b);
+      L->amp_deg = a2;
+      L->decay = a1 > 0.01 * fabs(g->ref_deg) ? a2 / a1 : 0.0;
+      for (long i = a; i < b; i++)
+        if (fabs(c.mass_a[i]) >= s->p.dl - 1e-3 || fabs(c.mass_b[i]) >= s->p.dl - 1e-3) L->mass_at_stop = 1;
+      if (!isfinite(r->onset_gain) && b - a == per && (L->decay >= 0.5 || L->mass_at_stop)) {
+        r->onset_gain = L->Kp_out;
+        r->onset_t_s = L->t0_s;
+      }
+      if (isfinite(r->onset_gain) && L->mass_at_stop) r->onset_mass_at_stop = 1;
+    }
+    r->predicted_onset_gain = predicted_onset(&s->p, g, g->axis, r->n_levels);
+    if (out_dir) {
+      char path[1200];
+      snprintf(path, sizeof path, "%s/gain_ramp.csv", out_dir);
+      mmc_fs_file a; /* through a temporary: the CSV is whole or absent */
+      char err[1200];
+      FILE* f = mmc_fs_open(&a, path, err, sizeof err);
+      if (!f) {
+        rc = mmc_err_set(e, MMC_ERR_IO, "%s", err);
+      } else {
+        fprintf(f, "t_s,Kp_out,angle_deg,ref_deg,mass_a_m,mass_b_m\n");
+        for (long i = 0; i < n; i++)
+          fprintf(f, "%.4f,%.4g,%.7g,%.4g,%.7g,%.7g\n", (double)i * s->p.T_s, c.gain[i], c.angle_deg[i],
+                  c.ref_deg[i], c.mass_a[i], c.mass_b[i]);
+        if (mmc_fs_commit(&a, err, sizeof err) != 0) rc = mmc_err_set(e, MMC_ERR_IO, "%s", err);
+      }
+    }
+    sim_result_free(&res);
+  }
+  ctx_free(&c);
+  r->rel_diff = (r->onset_gain - r->analytical_exact) / r->analytical_exact;
+  return rc;
+}
+
+/* The bisection: fixed-gain trials in [k_lo, k_hi] to rel_tol. */
+static int bisect(sim* s, const exp_gain_cfg* g, const char* path, exp_gain_result* r, mmc_err* e) {
+  int rc = 0;
+  double lo = g->k_lo, hi = g->k_hi, ratio;
+  int st_lo = trial(s, g, g->axis, lo, &ratio, e);
+  if (st_lo >= 0) r->trial[r->n_trials++] = (exp_gain_trial){lo, st_lo, ratio};
+  int st_hi = st_lo >= 0 ? trial(s, g, g->axis, hi, &ratio, e) : -1;
+  if (st_hi >= 0) r->trial[r->n_trials++] = (exp_gain_trial){hi, st_hi, ratio};
+  if (st_lo < 0 || st_hi < 0) {
+    rc = -1;
+  } else if (st_lo != 1 || st_hi != 0) {
+    rc = mmc_err_set(e, MMC_ERR_INPUT,
+                     "%s: critical_gain: [k_lo, k_hi] = [%g, %g] does not bracket the critical gain (%s at k_lo, %s "
+                     "at k_hi)",
+                     path, lo, hi, st_lo ? "stable" : "unstable", st_hi ? "stable" : "unstable");
+  } else {
+    while ((hi - lo) / lo >= g->rel_tol && r->n_trials < EXP_GAIN_TRIALS_MAX) {
+      double mid = 0.5 * (lo + hi);
+      int st = trial(s, g, g->axis, mid, &ratio, e);
+      if (st < 0) {
+        rc = -1;
+        break;
+      }
+      r->trial[r->n_trials++] = (exp_gain_trial){mid, st, ratio};
+      if (st) lo = mid;
+      else hi = mid;
+    }
+    r->bracket_lo = lo;
+    r->bracket_hi = hi;
+    r->critical_gain = 0.5 * (lo + hi);
+    r->rel_diff = (r->critical_gain - r->analytical_exact) / r->analytical_exact;
+  }
+  return rc;
+}
+
+static int gain_run(const exp_ctx* ctx, int ramp, exp_gain_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
-  const exp_gain_cfg* g = &sc->gain;
+  const sim_scenario* sc = ctx->sc;
+  const char* out_dir = ctx->out_dir;
+  const exp_gain_cfg* g = exp_block(ctx, ramp ? &exp_gain_ramp_block : &exp_critical_gain_block);
   r->axis = g->axis;
-  r->ramp = sc->kind == SIM_KIND_GAIN_RAMP;
+  r->ramp = ramp;
   r->onset_gain = r->critical_gain = r->onset_t_s = r->predicted_onset_gain = NAN;
   r->bracket_lo = r->bracket_hi = NAN;
   sim s;
-  if (sim_open(&s, sc, sets, n_sets, err, errsz) != 0) return -1;
+  if (exp_open(&s, ctx, NULL, 0, e) != 0) return -1;
+  if (!sim_flight(&s)) {
+    sim_close(&s);
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s: kind %s sets the gains of the flight controller: controller %s has none",
+                       sc->path, sc->kind_name, sc->controller->name);
+  }
   r->p = s.p;
-  if (analytical(&s.p, g->axis, r, err, errsz) != 0) {
+  if (analytical(&s.p, g->axis, r, e) != 0) {
     sim_close(&s);
     return -1;
   }
@@ -201,98 +304,13 @@ int exp_gain(const sim_scenario* sc, const char* const* sets, int n_sets, const 
   r->linearised_exact = NAN;
   {
     exp_lin_result* lin = malloc(sizeof *lin);
-    char lerr[256];
-    if (lin && exp_linearize_sim(&s, g->axis, 1e-4, lin, lerr, sizeof lerr) == 0) {
+    if (lin && exp_linearize_sim(&s, g->axis, 1e-4, lin, NULL) == 0) {
       double k;
       if (ana_cascade_exact_critical_gain(&lin->g_lin, s.p.T_s, s.p.Kp_in, &k) == 0) r->linearised_exact = k;
     }
     free(lin);
   }
-  int rc = 0;
-  if (r->ramp) {
-    gain_ctx c = {.axis = g->axis, .ramp = 1, .g = g, .dl = s.p.dl};
-    if (ctx_alloc(&c, s.n_ticks + 1) != 0) {
-      ctx_free(&c);
-      sim_close(&s);
-      snprintf(err, errsz, "out of memory");
-      return -1;
-    }
-    exp_hook hook = {.ctx = &c, .pre = gain_pre, .post = gain_post};
-    s.exp_hook = &hook;
-    sim_result res;
-    rc = sim_run(&s, out_dir, &res, err, errsz);
-    s.exp_hook = NULL;
-    if (rc == 0) {
-      long n = (long)res.n_rows;
-      long per = (long)floor(g->period_s / s.p.T_s + 0.5);
-      for (int l = 0; l < EXP_GAIN_LEVELS_MAX && (long)l * per + per / 2 < n; l++) { /* levels run at least half */
-        exp_gain_level* L = &r->level[r->n_levels++];
-        long a = (long)l * per;
-        long b = a + per < n ? a + per : n;
-        L->Kp_out = g->k_start + l * g->k_step;
-        L->t0_s = (double)a * s.p.T_s;
-        double a1 = p2p(c.angle_deg, a + per / 4, a + per / 2);
-        double a2 = p2p(c.angle_deg, a + 3 * per / 4, b);
-        L->amp_deg = a2;
-        L->decay = a1 > 0.01 * fabs(g->ref_deg) ? a2 / a1 : 0.0;
-        for (long i = a; i < b; i++)
-          if (fabs(c.mass_a[i]) >= s.p.dl - 1e-3 || fabs(c.mass_b[i]) >= s.p.dl - 1e-3) L->mass_at_stop = 1;
-        if (!isfinite(r->onset_gain) && b - a == per && (L->decay >= 0.5 || L->mass_at_stop)) {
-          r->onset_gain = L->Kp_out;
-          r->onset_t_s = L->t0_s;
-        }
-        if (isfinite(r->onset_gain) && L->mass_at_stop) r->onset_mass_at_stop = 1;
-      }
-      r->predicted_onset_gain = predicted_onset(&s.p, g, g->axis, r->n_levels);
-      if (out_dir) {
-        char path[1200];
-        snprintf(path, sizeof path, "%s/gain_ramp.csv", out_dir);
-        mmc_fs_file a; /* through a temporary: the CSV is whole or absent */
-        FILE* f = mmc_fs_open(&a, path, err, errsz);
-        if (!f) {
-          rc = -1;
-        } else {
-          fprintf(f, "t_s,Kp_out,angle_deg,ref_deg,mass_a_m,mass_b_m\n");
-          for (long i = 0; i < n; i++)
-            fprintf(f, "%.4f,%.4g,%.7g,%.4g,%.7g,%.7g\n", (double)i * s.p.T_s, c.gain[i], c.angle_deg[i],
-                    c.ref_deg[i], c.mass_a[i], c.mass_b[i]);
-          if (mmc_fs_commit(&a, err, errsz) != 0) rc = -1;
-        }
-      }
-      sim_result_free(&res);
-    }
-    ctx_free(&c);
-    r->rel_diff = (r->onset_gain - r->analytical_exact) / r->analytical_exact;
-  } else {
-    double lo = g->k_lo, hi = g->k_hi, ratio;
-    int st_lo = trial(&s, g, g->axis, lo, &ratio, err, errsz);
-    if (st_lo >= 0) r->trial[r->n_trials++] = (exp_gain_trial){lo, st_lo, ratio};
-    int st_hi = st_lo >= 0 ? trial(&s, g, g->axis, hi, &ratio, err, errsz) : -1;
-    if (st_hi >= 0) r->trial[r->n_trials++] = (exp_gain_trial){hi, st_hi, ratio};
-    if (st_lo < 0 || st_hi < 0) {
-      rc = -1;
-    } else if (st_lo != 1 || st_hi != 0) {
-      snprintf(err, errsz, "%s: critical_gain: [k_lo, k_hi] = [%g, %g] does not bracket the critical gain (%s at k_lo, %s at k_hi)",
-               sc->path, lo, hi, st_lo ? "stable" : "unstable", st_hi ? "stable" : "unstable");
-      rc = -1;
-    } else {
-      while ((hi - lo) / lo >= g->rel_tol && r->n_trials < EXP_GAIN_TRIALS_MAX) {
-        double mid = 0.5 * (lo + hi);
-        int st = trial(&s, g, g->axis, mid, &ratio, err, errsz);
-        if (st < 0) {
-          rc = -1;
-          break;
-        }
-        r->trial[r->n_trials++] = (exp_gain_trial){mid, st, ratio};
-        if (st) lo = mid;
-        else hi = mid;
-      }
-      r->bracket_lo = lo;
-      r->bracket_hi = hi;
-      r->critical_gain = 0.5 * (lo + hi);
-      r->rel_diff = (r->critical_gain - r->analytical_exact) / r->analytical_exact;
-    }
-  }
+  int rc = r->ramp ? ramp_levels(&s, g, out_dir, r, e) : bisect(&s, g, sc->path, r, e);
   r->wall_s = 0.0;
   sim_close(&s);
   return rc;
@@ -330,18 +348,14 @@ void exp_gain_print(FILE* f, const exp_gain_result* r) {
   }
   fprintf(f, "  %-34s %10.3g %12.5g %12s %+12.3e\n", "critical gain, (61) convention", r->paper_root_locus,
           r->analytical_paper_conv, "", rel(r->analytical_paper_conv, r->analytical_exact));
-  fprintf(f, "  (last column of the (61) row: (61) vs exact.  Paper 8.2 vs our (61) value: %+.2f %%%s)\n",
-          100.0 * rel(r->paper_root_locus, r->analytical_paper_conv),
+  fprintf(f, "  (last column of the (61) row: (61) vs exact.  Paper %g vs our (61) value: %+.2f %%%s)\n",
+          r->paper_root_locus, 100.0 * rel(r->paper_root_locus, r->analytical_paper_conv),
           fabs(rel(r->paper_root_locus, r->analytical_paper_conv)) > 0.01 ? ", DIFFERS: read off a root-locus plot" : "");
   if (r->ramp)
-    fprintf(f, "  (paper's ramp ~7.5 vs our onset: %+.2f %%; its onset criterion is not stated, ours: decay >= 0.5 in 5 s)\n",
-            100.0 * rel(r->paper_sim, r->onset_gain));
+    fprintf(f, "  (paper's ramp ~%g vs our onset: %+.2f %%; its onset criterion is not stated, ours: decay >= 0.5 in 5 s)\n",
+            r->paper_sim, 100.0 * rel(r->paper_sim, r->onset_gain));
 }
 
-static void add_num(cJSON* o, const char* k, double v) {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, k, v);
-  else cJSON_AddNullToObject(o, k);
-}
 
 cJSON* exp_gain_json(const exp_gain_result* r) {
   cJSON* o = cJSON_CreateObject();
@@ -349,41 +363,157 @@ cJSON* exp_gain_json(const exp_gain_result* r) {
   cJSON_AddStringToObject(o, "kind", r->ramp ? "gain_ramp" : "critical_gain");
   cJSON_AddStringToObject(o, "axis", r->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
   if (r->ramp) {
-    add_num(o, "onset_gain", r->onset_gain);
-    add_num(o, "onset_t_s", r->onset_t_s);
-    add_num(o, "predicted_onset_gain", r->predicted_onset_gain);
+    mmc_json_add(o, "onset_gain", r->onset_gain);
+    mmc_json_add(o, "onset_t_s", r->onset_t_s);
+    mmc_json_add(o, "predicted_onset_gain", r->predicted_onset_gain);
     cJSON_AddBoolToObject(o, "masses_at_stops", r->onset_mass_at_stop);
     cJSON* lv = cJSON_AddArrayToObject(o, "levels");
     for (int i = 0; lv && i < r->n_levels; i++) {
       cJSON* q = cJSON_CreateObject();
       if (!q) break;
-      add_num(q, "Kp_out", r->level[i].Kp_out);
-      add_num(q, "t0_s", r->level[i].t0_s);
-      add_num(q, "decay", r->level[i].decay);
-      add_num(q, "p2p_deg", r->level[i].amp_deg);
+      mmc_json_add(q, "Kp_out", r->level[i].Kp_out);
+      mmc_json_add(q, "t0_s", r->level[i].t0_s);
+      mmc_json_add(q, "decay", r->level[i].decay);
+      mmc_json_add(q, "p2p_deg", r->level[i].amp_deg);
       cJSON_AddBoolToObject(q, "mass_at_stop", r->level[i].mass_at_stop);
       cJSON_AddItemToArray(lv, q);
     }
   } else {
-    add_num(o, "critical_gain", r->critical_gain);
-    add_num(o, "bracket_lo", r->bracket_lo);
-    add_num(o, "bracket_hi", r->bracket_hi);
+    mmc_json_add(o, "critical_gain", r->critical_gain);
+    mmc_json_add(o, "bracket_lo", r->bracket_lo);
+    mmc_json_add(o, "bracket_hi", r->bracket_hi);
     cJSON* tr = cJSON_AddArrayToObject(o, "trials");
     for (int i = 0; tr && i < r->n_trials; i++) {
       cJSON* q = cJSON_CreateObject();
       if (!q) break;
-      add_num(q, "Kp_out", r->trial[i].Kp_out);
-      add_num(q, "ratio", r->trial[i].ratio);
+      mmc_json_add(q, "Kp_out", r->trial[i].Kp_out);
+      mmc_json_add(q, "ratio", r->trial[i].ratio);
       cJSON_AddBoolToObject(q, "stable", r->trial[i].stable);
       cJSON_AddItemToArray(tr, q);
     }
   }
-  add_num(o, "analytical_critical_gain", r->analytical_exact);
-  add_num(o, "linearised_critical_gain", r->linearised_exact);
-  add_num(o, "paper_convention_critical_gain", r->analytical_paper_conv);
-  add_num(o, "paper_root_locus_gain", r->paper_root_locus);
-  add_num(o, "paper_simulated_gain", r->paper_sim);
-  add_num(o, "rel_diff", r->rel_diff);
-  add_num(o, "rel_diff_paper_convention", rel(r->analytical_paper_conv, r->analytical_exact));
+  mmc_json_add(o, "analytical_critical_gain", r->analytical_exact);
+  mmc_json_add(o, "linearised_critical_gain", r->linearised_exact);
+  mmc_json_add(o, "paper_convention_critical_gain", r->analytical_paper_conv);
+  mmc_json_add(o, "paper_root_locus_gain", r->paper_root_locus);
+  mmc_json_add(o, "paper_simulated_gain", r->paper_sim);
+  mmc_json_add(o, "rel_diff", r->rel_diff);
+  mmc_json_add(o, "rel_diff_paper_convention", rel(r->analytical_paper_conv, r->analytical_exact));
   return o;
 }
+
+/* ---- the gain_ramp: and critical_gain: blocks and the two kinds ---- */
+
+typedef struct yaml_gain {
+  char* axis;
+  char* k_start;
+  char* k_step;
+  char* period_s;
+  char* ref_deg;
+  char* k_lo;
+  char* k_hi;
+  char* rel_tol;
+  char* window_s;
+} yaml_gain;
+
+static const cyaml_schema_field_t k_fields[] = {
+    EXP_FIELD_STR("axis", yaml_gain, axis),         EXP_FIELD_STR("k_start", yaml_gain, k_start),
+    EXP_FIELD_STR("k_step", yaml_gain, k_step),     EXP_FIELD_STR("period_s", yaml_gain, period_s),
+    EXP_FIELD_STR("ref_deg", yaml_gain, ref_deg),   EXP_FIELD_STR("k_lo", yaml_gain, k_lo),
+    EXP_FIELD_STR("k_hi", yaml_gain, k_hi),         EXP_FIELD_STR("rel_tol", yaml_gain, rel_tol),
+    EXP_FIELD_STR("window_s", yaml_gain, window_s), CYAML_FIELD_END};
+
+static void block_defaults(void* cfg, const sim_scenario* sc) {
+  exp_gain_cfg* g = cfg;
+  (void)sc;
+  g->axis = SIM_AXIS_PITCH;
+  g->k_start = 1.4; /* the nominal Kp_out */
+  g->k_step = mmc_paper(MMC_PAPER_A10_RAMP_STEP);
+  g->period_s = mmc_paper(MMC_PAPER_A10_RAMP_PERIOD_S);
+  g->ref_deg = 1.0;
+  g->k_lo = 1.0;
+  g->k_hi = 20.0;
+  g->rel_tol = 0.01;
+  g->window_s = 30.0;
+}
+
+static int convert(const mmc_yaml_doc* d, const char* b, const yaml_gain* y, exp_gain_cfg* g, char* err,
+                   size_t errsz) {
+  static const mmc_num_rule k_ref_small = {-80.0, 80.0, 1, 1, "deg"};
+  const mmc_num_rule* pos = &exp_rule_pos;
+  if (exp_block_axis(d, b, y->axis, &g->axis, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "k_start", y->k_start, pos, &g->k_start, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "k_step", y->k_step, pos, &g->k_step, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "period_s", y->period_s, pos, &g->period_s, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "ref_deg", y->ref_deg, &k_ref_small, &g->ref_deg, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "k_lo", y->k_lo, pos, &g->k_lo, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "k_hi", y->k_hi, pos, &g->k_hi, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "rel_tol", y->rel_tol, pos, &g->rel_tol, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "window_s", y->window_s, pos, &g->window_s, err, errsz))
+    return -1;
+  if (!(g->k_hi > g->k_lo))
+    return mmc_yaml_fail(d, mmc_yaml_key_line(d->text, b, 0, 1), err, errsz, "%s: k_hi = %g must exceed k_lo = %g", b,
+                         g->k_hi, g->k_lo);
+  return 0;
+}
+
+static int convert_ramp(const mmc_yaml_doc* d, const void* raw, void* cfg, const sim_scenario* sc, char* err,
+                        size_t errsz) {
+  (void)sc;
+  return convert(d, "gain_ramp", raw, cfg, err, errsz);
+}
+
+static int convert_critical(const mmc_yaml_doc* d, const void* raw, void* cfg, const sim_scenario* sc, char* err,
+                            size_t errsz) {
+  (void)sc;
+  return convert(d, "critical_gain", raw, cfg, err, errsz);
+}
+
+const sim_block exp_gain_ramp_block = {
+    .key = "gain_ramp",
+    .fields = k_fields,
+    .raw_size = sizeof(yaml_gain),
+    .cfg_size = sizeof(exp_gain_cfg),
+    .defaults = block_defaults,
+    .convert = convert_ramp,
+    .help = "    gain_ramp: {axis: pitch, k_start: 1.4, k_step: 1, period_s: 10, ref_deg: 1}\n",
+};
+
+const sim_block exp_critical_gain_block = {
+    .key = "critical_gain",
+    .fields = k_fields,
+    .raw_size = sizeof(yaml_gain),
+    .cfg_size = sizeof(exp_gain_cfg),
+    .defaults = block_defaults,
+    .convert = convert_critical,
+    .help = "    critical_gain: {axis: pitch, k_lo: 4, k_hi: 16, rel_tol: 0.01, ref_deg: 0.2, window_s: 30}\n",
+};
+
+int exp_gain(const exp_ctx* c, exp_gain_result* r, mmc_err* e) {
+  return gain_run(c, exp_kind_of(c->sc) == &exp_kind_gain_ramp, r, e);
+}
+
+static int run_ramp(const exp_ctx* c, void* r, mmc_err* e) { return gain_run(c, 1, r, e); }
+static int run_critical(const exp_ctx* c, void* r, mmc_err* e) { return gain_run(c, 0, r, e); }
+static void kind_print(FILE* f, const void* r) { exp_gain_print(f, r); }
+static cJSON* kind_json(const void* r) { return exp_gain_json(r); }
+
+const exp_kind exp_kind_gain_ramp = {
+    .decl = {.name = "gain_ramp", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_gain_ramp_block},
+    .summary = "Kp_out from k_start, +k_step every period_s (Figs. 17, 18)",
+    .result_size = sizeof(exp_gain_result),
+    .run = run_ramp,
+    .print = kind_print,
+    .json = kind_json,
+    .report = {{"gain_ramp", NULL, NULL, 1}}, /* ~1 s */
+};
+
+const exp_kind exp_kind_critical_gain = {
+    .decl = {.name = "critical_gain", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_critical_gain_block},
+    .summary = "fixed-gain runs, stable/unstable, bisected to rel_tol",
+    .result_size = sizeof(exp_gain_result),
+    .run = run_critical,
+    .print = kind_print,
+    .json = kind_json,
+    .report = {{"critical_gain", NULL, NULL, 0}}, /* ~3.5 s of bisection runs: the full report only */
+};

@@ -11,82 +11,17 @@
 #include "ana_fit.h"
 #include "ana_report.h"
 #include "mmc_plugin.h"
+#include "sim.h"
 
-int exp_ident_params(const char* model_path, const char* const* sets, int n_sets, mmc_params* p, char* err,
-                     size_t errsz) {
-  char lerr[512] = "";
-  mjModel* m = mj_loadXML(model_path, NULL, lerr, sizeof lerr);
-  if (!m) {
-    snprintf(err, errsz, "cannot load '%s': %s", model_path, lerr);
-    return -1;
-  }
-  int rc = mmc_params_from_model(m, p, lerr, sizeof lerr);
-  mj_deleteModel(m);
-  if (rc != 0) {
-    snprintf(err, errsz, "%s: %s", model_path, lerr);
-    return -1;
-  }
-  for (int i = 0; i < n_sets; i++)
-    if (mmc_params_set_assignment(p, sets[i], err, errsz) != 0) return -1;
-  return mmc_params_validate(p, err, errsz);
+/* The testbed: a bare simulation (sim.h) on the gimbal model; its own stepping below. */
+typedef sim testbed;
+
+static int tb_open(testbed* t, const sim_model* mdl, const mmc_params* p, double timestep_s, const char* what,
+                   mmc_err* e) {
+  return sim_open_bare(t, mdl, p, timestep_s, SIM_MODEL_GIMBAL, what, e);
 }
 
-/* The testbed, compiled and attached with p. */
-typedef struct testbed {
-  mjModel* m;
-  mjData* d;
-  mmc_vehicle v;
-  mmc_gimbal g;
-  mmc_plugin* pl;
-  int steps_per_tick;
-} testbed;
-
-static void tb_close(testbed* t) {
-  if (t->pl) mmc_plugin_detach(t->pl);
-  if (t->d) mj_deleteData(t->d);
-  if (t->m) mj_deleteModel(t->m);
-  memset(t, 0, sizeof *t);
-}
-
-static int tb_open(testbed* t, const char* path, const mmc_params* p, double timestep_s, char* err, size_t errsz) {
-  memset(t, 0, sizeof *t);
-  char lerr[512] = "";
-  if (!(timestep_s > 0.0) || timestep_s > p->T_s) {
-    snprintf(err, errsz, "timestep_s = %g must be in (0, T_s = %g]", timestep_s, p->T_s);
-    return -1;
-  }
-  double n = p->T_s / timestep_s;
-  t->steps_per_tick = (int)floor(n + 0.5);
-  if (fabs(n - t->steps_per_tick) > 1e-9 * n) {
-    snprintf(err, errsz, "T_s = %g is not an integer multiple of timestep_s = %g", p->T_s, timestep_s);
-    return -1;
-  }
-  t->m = mj_loadXML(path, NULL, lerr, sizeof lerr);
-  if (!t->m) {
-    snprintf(err, errsz, "cannot load '%s': %s", path, lerr);
-    return -1;
-  }
-  t->m->opt.timestep = timestep_s;
-  if (mmc_model_apply(t->m, p, lerr, sizeof lerr) != 0 || mmc_vehicle_find(t->m, &t->v, lerr, sizeof lerr) != 0) {
-    snprintf(err, errsz, "%s: %s", path, lerr);
-    tb_close(t);
-    return -1;
-  }
-  if (mmc_gimbal_find(t->m, &t->g) != 0) {
-    snprintf(err, errsz, "%s: not a gimbal testbed (needs hinges 'gimbal_pitch' on the ring and 'gimbal_roll' "
-             "on body 'vehicle', see models/mmc_gimbal.xml)", path);
-    tb_close(t);
-    return -1;
-  }
-  t->pl = mmc_plugin_attach(t->m, p, lerr, sizeof lerr);
-  t->d = t->pl ? mj_makeData(t->m) : NULL;
-  if (!t->d) {
-    snprintf(err, errsz, "%s: %s", path, t->pl ? "mj_makeData failed" : lerr);
-    tb_close(t);
-    return -1;
-  }
-  return 0;
-}
+static void tb_close(testbed* t) { sim_close(t); }
 
 /* The vehicle held level: the hinges clamped after each physics step. */
 static void tb_hold(testbed* t) {
@@ -140,21 +75,19 @@ static void mean_std(const double* x, int n, double* mean, double* sd) {
   *sd = n > 1 ? sqrt(q / (n - 1)) : 0.0;
 }
 
-int exp_ident_inertia(const char* model_path, const mmc_params* p, const exp_ident_inertia_cfg* cfg,
-                      exp_ident_inertia_result* r, char* err, size_t errsz) {
+int exp_ident_inertia(const sim_model* mdl, const mmc_params* p, const exp_ident_inertia_cfg* cfg,
+                      exp_ident_inertia_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
-  if (cfg->n_runs < 1 || cfg->n_runs > EXP_IDENT_RUNS_MAX || !(cfg->window_s > 0.0) || !(cfg->hold_s >= 0.0)) {
-    snprintf(err, errsz, "identify_inertia: runs must be in [1, %d], window_s > 0, hold_s >= 0", EXP_IDENT_RUNS_MAX);
-    return -1;
-  }
+  if (cfg->n_runs < 1 || cfg->n_runs > EXP_IDENT_RUNS_MAX || !(cfg->window_s > 0.0) || !(cfg->hold_s >= 0.0))
+    return mmc_err_set(e, MMC_ERR_INPUT, "identify_inertia: runs must be in [1, %d], window_s > 0, hold_s >= 0",
+                       EXP_IDENT_RUNS_MAX);
   testbed t;
-  if (tb_open(&t, model_path, p, cfg->timestep_s, err, errsz) != 0) return -1;
+  if (tb_open(&t, mdl, p, cfg->timestep_s, "identify_inertia", e) != 0) return -1;
   int n = (int)floor(cfg->window_s / p->T_s + 1e-9) + 1; /* samples, t = 0 included */
   double* ts = malloc(sizeof(double) * (size_t)n * 3);
   if (!ts) {
     tb_close(&t);
-    snprintf(err, errsz, "out of memory");
-    return -1;
+    return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
   }
   double *th = ts + n, *pred = ts + 2 * n;
   for (int k = 0; k < n; k++) ts[k] = k * p->T_s;
@@ -213,17 +146,16 @@ int exp_ident_inertia(const char* model_path, const mmc_params* p, const exp_ide
         mj_forward(t.m, t.d);
         mmc_state st;
         mmc_state_read(t.m, t.d, &t.v, p, &st);
-        double e[3], w[3];
-        sim_sensors_step(&sen, st.euler_rad, st.rate_b_rad_s, st.mass_vel_m_s, e, w);
-        th[kk] = sign * e[ax];
+        double meas[3], w[3];
+        sim_sensors_step(&sen, st.euler_rad, st.rate_b_rad_s, st.mass_vel_m_s, meas, w);
+        th[kk] = sign * meas[ax];
         for (int s = 0; s < t.steps_per_tick && kk + 1 < n; s++) mj_step(t.m, t.d);
       }
       ana_fit_info info2;
       if (ana_fit_double_integrator(ts, th, n, tau0, A->I_param, &A->I_fit[run], &info2) != 0) {
-        snprintf(err, errsz, "identify_inertia: the fit of run %d did not converge", run + 1);
         free(ts);
         tb_close(&t);
-        return -1;
+        return mmc_err_set(e, MMC_ERR_INTERNAL, "identify_inertia: the fit of run %d did not converge", run + 1);
       }
       A->rms_rad[run] = info2.rms;
       A->sign[run] = sign;
@@ -257,21 +189,19 @@ int exp_ident_inertia(const char* model_path, const mmc_params* p, const exp_ide
   return 0;
 }
 
-int exp_ident_servo(const char* model_path, const mmc_params* p, const exp_ident_servo_cfg* cfg,
-                    exp_ident_servo_result* r, char* err, size_t errsz) {
+int exp_ident_servo(const sim_model* mdl, const mmc_params* p, const exp_ident_servo_cfg* cfg,
+                    exp_ident_servo_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
-  if (!(fabs(cfg->step_m) > 0.0) || !(fabs(cfg->step_m) < p->dl) || !(cfg->window_s > 0.0)) {
-    snprintf(err, errsz, "identify_servo: step_m must satisfy 0 < |step_m| < dl = %g, window_s > 0", p->dl);
-    return -1;
-  }
+  if (!(fabs(cfg->step_m) > 0.0) || !(fabs(cfg->step_m) < p->dl) || !(cfg->window_s > 0.0))
+    return mmc_err_set(e, MMC_ERR_INPUT, "identify_servo: step_m must satisfy 0 < |step_m| < dl = %g, window_s > 0",
+                       p->dl);
   testbed t;
-  if (tb_open(&t, model_path, p, cfg->timestep_s, err, errsz) != 0) return -1;
+  if (tb_open(&t, mdl, p, cfg->timestep_s, "identify_servo", e) != 0) return -1;
   int n = (int)floor(cfg->window_s / cfg->timestep_s + 1e-9) + 1;
   double* ts = malloc(sizeof(double) * (size_t)n * 2);
   if (!ts) {
     tb_close(&t);
-    snprintf(err, errsz, "out of memory");
-    return -1;
+    return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
   }
   double* x = ts + n;
   if (cfg->series) fputs(EXP_IDENT_SERVO_CSV_HEADER, cfg->series);
@@ -294,10 +224,9 @@ int exp_ident_servo(const char* model_path, const mmc_params* p, const exp_ident
     }
     ana_fit_info info;
     if (ana_fit_pt2s(ts, x, n, cfg->step_m, 10.0, 0.7, &r->omega_fit[j], &r->zeta_fit[j], &info) != 0) {
-      snprintf(err, errsz, "identify_servo: the fit of mass %d did not converge", j + 1);
       free(ts);
       tb_close(&t);
-      return -1;
+      return mmc_err_set(e, MMC_ERR_INTERNAL, "identify_servo: the fit of mass %d did not converge", j + 1);
     }
     r->rms_m[j] = info.rms;
     if (cfg->series)

@@ -22,14 +22,11 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "exp.h"
 #include "mmc_params.h"
 #include "sim_sensors.h"
 
 enum { EXP_IDENT_RUNS_MAX = 16 };
-
-/* The final parameters of an identification: the model's numerics, then n_sets "NAME=VALUE". */
-int exp_ident_params(const char* model_path, const char* const* sets, int n_sets, mmc_params* p, char* err,
-                     size_t errsz);
 
 typedef struct exp_ident_inertia_cfg {
   int n_runs;             /* runs per axis, 1..EXP_IDENT_RUNS_MAX */
@@ -68,8 +65,9 @@ typedef struct exp_ident_inertia_result {
   exp_ident_axis axis[2]; /* roll (I_xx), pitch (I_yy) */
 } exp_ident_inertia_result;
 
-int exp_ident_inertia(const char* model_path, const mmc_params* p, const exp_ident_inertia_cfg* cfg,
-                      exp_ident_inertia_result* r, char* err, size_t errsz);
+/* On the testbed model mdl with the final parameters p (sim_params_resolve). */
+int exp_ident_inertia(const sim_model* mdl, const mmc_params* p, const exp_ident_inertia_cfg* cfg,
+                      exp_ident_inertia_result* r, mmc_err* e);
 
 typedef struct exp_ident_servo_cfg {
   double step_m;      /* reference step, m (|step| < dl: the stops would cut it) */
@@ -95,14 +93,20 @@ typedef struct exp_ident_servo_result {
   int clears_a4_zm0, clears_vehicle;          /* fitted omega >= that minimum */
 } exp_ident_servo_result;
 
-int exp_ident_servo(const char* model_path, const mmc_params* p, const exp_ident_servo_cfg* cfg,
-                    exp_ident_servo_result* r, char* err, size_t errsz);
+int exp_ident_servo(const sim_model* mdl, const mmc_params* p, const exp_ident_servo_cfg* cfg,
+                    exp_ident_servo_result* r, mmc_err* e);
 
-/* `mmcsim run` of kinds identify_inertia / identify_servo (exp/exp_ident_kinds.c): parameters = the model's,
- * the scenario's params:, --set; table on `table`, JSON on stdout with json; the time series of the fits
- * (Figs. 20-21) to out_dir/fit.csv (created if missing; written whole or not at all).  Returns an exit code. */
-struct sim_scenario;
-int exp_ident_command(const struct sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir,
-                      int json, FILE* table);
+/* The identify: block of both kinds (identify_inertia, identify_servo):
+ *   identify: {runs: 4, hold_s: 1, window_s: 0.8, step_m: 0.1}
+ * window_s absent: 0.8 s for the inertia, 1 s for the servo.  Files: DIR/fit.csv, the measured and
+ * fitted series (the report's Figs. 20-21). */
+typedef struct exp_ident_block_cfg {
+  int runs;        /* identify_inertia: runs per axis */
+  double hold_s;   /* masses driven (inertia) or settled (servo) while the vehicle is held, s */
+  double window_s; /* fit window, s (NAN: the kind's default) */
+  double step_m;   /* identify_servo: reference step, m */
+} exp_ident_block_cfg;
+
+extern const sim_block exp_ident_block;
 
 #endif

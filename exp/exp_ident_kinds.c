@@ -1,204 +1,269 @@
-/* `mmcsim run` for the identification kinds identify_inertia (A12) and identify_servo (A13) on the
- * gimbal testbed (run_ident.h): a table on `table`, and with --json the result as JSON on stdout. */
-#include <cjson/cJSON.h>
+/* The identification kinds on the gimbal testbed, identify_inertia (A12) and identify_servo (A13)
+ * (exp_ident.h): the identify: block, the runs with DIR/fit.csv, tables and JSON. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mmc_fs.h"
-#include "cli.h"
 #include "exp_ident.h"
-#include "sim_scenario.h"
+#include "mmc_fs.h"
 
-static void jnum(cJSON* o, const char* k, double v) {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, k, v);
-  else cJSON_AddNullToObject(o, k);
+/* ---- the identify: block ---- */
+
+typedef struct yaml_identify {
+  char* runs;
+  char* hold_s;
+  char* window_s;
+  char* step_m;
+} yaml_identify;
+
+static const cyaml_schema_field_t k_fields[] = {
+    EXP_FIELD_STR("runs", yaml_identify, runs),         EXP_FIELD_STR("hold_s", yaml_identify, hold_s),
+    EXP_FIELD_STR("window_s", yaml_identify, window_s), EXP_FIELD_STR("step_m", yaml_identify, step_m),
+    CYAML_FIELD_END};
+
+static void block_defaults(void* cfg, const sim_scenario* sc) {
+  exp_ident_block_cfg* id = cfg;
+  (void)sc;
+  id->runs = 4;
+  id->hold_s = 1.0;
+  id->window_s = NAN; /* the kind's own */
+  id->step_m = 0.1;
 }
 
-/* The model's numerics, the scenario's params:, then --set. */
-static int final_params(const sim_scenario* sc, const char* const* sets, int n_sets, mmc_params* p, char* err,
-                        size_t errsz) {
-  if (exp_ident_params(sc->model_path, NULL, 0, p, err, errsz) != 0) return -1;
-  sim_scenario_apply_params(sc, p);
-  for (int i = 0; i < n_sets; i++)
-    if (mmc_params_set_assignment(p, sets[i], err, errsz) != 0) return -1;
-  if (mmc_params_validate(p, err, errsz) != 0) return -1;
-  return sim_scenario_check_timing(sc, p->T_s, err, errsz);
+static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, const sim_scenario* sc, char* err,
+                         size_t errsz) {
+  static const mmc_num_rule k_runs = {1.0, EXP_IDENT_RUNS_MAX, 0, 0, ""};
+  static const mmc_num_rule k_step = {-1.0, 1.0, 0, 0, "m"};
+  const yaml_identify* v = raw;
+  exp_ident_block_cfg* id = cfg;
+  const char* b = "identify";
+  double runs = id->runs;
+  (void)sc;
+  if (mmc_yaml_opt_number(d, b, "runs", v->runs, &k_runs, &runs, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "hold_s", v->hold_s, &exp_rule_pos, &id->hold_s, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "window_s", v->window_s, &exp_rule_pos, &id->window_s, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "step_m", v->step_m, &k_step, &id->step_m, err, errsz))
+    return -1;
+  id->runs = (int)runs;
+  return 0;
 }
 
-static int emit(cJSON* o, int json) {
-  if (!o) return CLI_EXIT_FAIL;
-  if (json) {
-    char* s = cJSON_Print(o);
-    if (s) {
-      printf("%s\n", s);
-      free(s);
-    }
-  }
-  cJSON_Delete(o);
-  return CLI_EXIT_OK;
-}
+const sim_block exp_ident_block = {
+    .key = "identify",
+    .fields = k_fields,
+    .raw_size = sizeof(yaml_identify),
+    .cfg_size = sizeof(exp_ident_block_cfg),
+    .defaults = block_defaults,
+    .convert = block_convert,
+    .help = "    identify: {runs: 4, hold_s: 1, window_s: 0.8, step_m: 0.1}\n",
+};
 
-/* out_dir/fit.csv being written, and what creating out_dir added (its first missing part, "" if none),
- * removed again when the identification fails. */
-typedef struct {
-  mmc_fs_file f;
-  char created[1100];
-} series_out;
+/* ---- DIR/fit.csv through a temporary (mmc_fs): the series of the fits, for the report's Figs. 20-21 ---- */
 
-
-/* out_dir/fit.csv through a temporary (mmc_fs): the series of the fits, for the report's Figs. 20-21. */
-static FILE* series_open(series_out* s, const char* out_dir, char* err, size_t errsz) {
-  char path[1100];
-  mmc_fs_file* a = &s->f;
-  s->created[0] = '\0';
-  a->f = NULL;
+static FILE* series_open(mmc_fs_file* f, const char* out_dir, mmc_err* e) {
+  memset(f, 0, sizeof *f);
   if (!out_dir) return NULL;
-  mmc_fs_first_missing(out_dir, s->created, sizeof s->created);
-  if (mmc_fs_mkdir_p(out_dir) != 0) {
-    snprintf(err, errsz, "cannot create '%s'", out_dir);
-    return NULL;
-  }
+  char path[1100], err[1200];
   snprintf(path, sizeof path, "%s/fit.csv", out_dir);
-  return mmc_fs_open(a, path, err, errsz);
+  FILE* s = mmc_fs_open(f, path, err, sizeof err);
+  if (!s) mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  return s;
 }
 
-/* After the identification (failed: it already said why): commit the series, or on failure remove it and
- * what creating out_dir added.  0, or -1 after a message. */
-static int series_end(series_out* s, int failed) {
-  char err[1024];
-  if (!s->f.f && !failed) return 0;
-  if (!failed && mmc_fs_commit(&s->f, err, sizeof err) == 0) return 0;
-  if (!failed) fprintf(stderr, "mmcsim run: %s\n", err);
-  if (s->f.f) mmc_fs_abort(&s->f);
-  if (s->created[0]) mmc_fs_remove_tree(s->created);
-  return -1;
-}
-
-static int cmd_inertia(const sim_scenario* sc, const mmc_params* p, const char* out_dir, int json, FILE* t) {
-  static exp_ident_inertia_result r;
-  exp_ident_inertia_cfg cfg;
-  memset(&cfg, 0, sizeof cfg);
-  cfg.n_runs = sc->ident.runs;
-  cfg.hold_s = sc->ident.hold_s;
-  cfg.window_s = sc->ident.window_s;
-  cfg.timestep_s = sc->timestep_s;
-  cfg.sensors = sc->sensors;
-  cfg.sensors.seed = sc->seed;
-  char err[1024];
-  series_out series;
-  cfg.series = series_open(&series, out_dir, err, sizeof err);
-  if (out_dir && !cfg.series) {
-    fprintf(stderr, "mmcsim run: %s\n", err);
-    series_end(&series, 1);
-    return CLI_EXIT_FAIL;
+/* After the identification (rc its result): commit the series, or remove it. */
+static int series_end(mmc_fs_file* f, int rc, mmc_err* e) {
+  char err[1200];
+  if (!f->f) return rc;
+  if (rc != 0) {
+    mmc_fs_abort(f);
+    return rc;
   }
-  int rc = exp_ident_inertia(sc->model_path, p, &cfg, &r, err, sizeof err);
-  if (rc != 0) fprintf(stderr, "mmcsim run: %s: %s\n", sc->path, err);
-  if (series_end(&series, rc != 0) != 0) return CLI_EXIT_FAIL;
+  return mmc_fs_commit(f, err, sizeof err) == 0 ? 0 : mmc_err_set(e, MMC_ERR_IO, "%s", err);
+}
+
+/* The parameters and the testbed model of an identification. */
+static int ident_params(const exp_ctx* c, mmc_params* p, mmc_err* e) {
+  if (exp_params(c, NULL, p, e) != 0) return -1;
+  return sim_scenario_check_timing(c->sc, p->T_s, e);
+}
+
+/* ---- identify_inertia ---- */
+
+typedef struct inertia_result {
+  const sim_scenario* sc;
+  mmc_params p;
+  exp_ident_inertia_cfg cfg;
+  exp_ident_inertia_result r;
+} inertia_result;
+
+static int inertia_run(const exp_ctx* c, void* result, mmc_err* e) {
+  inertia_result* x = result;
+  const sim_scenario* sc = c->sc;
+  const exp_ident_block_cfg* id = exp_block(c, &exp_ident_block);
+  x->sc = sc;
+  if (ident_params(c, &x->p, e) != 0) return -1;
+  exp_ident_inertia_cfg* cfg = &x->cfg;
+  cfg->n_runs = id->runs;
+  cfg->hold_s = id->hold_s;
+  cfg->window_s = isnan(id->window_s) ? 0.8 : id->window_s;
+  cfg->timestep_s = sc->timestep_s;
+  cfg->sensors = *(const sim_sensors_cfg*)exp_block(c, &sim_sensors_block);
+  cfg->sensors.seed = sc->seed;
+  mmc_fs_file f;
+  cfg->series = series_open(&f, c->out_dir, e);
+  if (c->out_dir && !cfg->series) return -1;
+  int rc = exp_ident_inertia(c->model, &x->p, cfg, &x->r, e);
+  if (rc != 0) mmc_err_prefix(e, "%s", sc->path);
+  cfg->series = NULL;
+  return series_end(&f, rc, e);
+}
+
+static void inertia_print(FILE* t, const void* result) {
+  const inertia_result* x = result;
+  const exp_ident_inertia_result* r = &x->r;
+  const exp_ident_inertia_cfg* cfg = &x->cfg;
+  const mmc_params* p = &x->p;
   const char* names[2] = {"I_xx", "I_yy"};
   fprintf(t, "identify_inertia (A12): %d runs per axis, masses at +-dl = %g m, window %g s, fit (62) by Nelder-Mead\n",
-          cfg.n_runs, p->dl, cfg.window_s);
+          cfg->n_runs, p->dl, cfg->window_s);
   fprintf(t, "  x_b = %g, y_b = %g, z_b = %g m; gimbal friction %g N m, damping %g N m s/rad; attitude noise %g rad\n",
-          p->x_b, p->y_b, p->z_b, p->gimbal_friction, p->gimbal_damping, cfg.sensors.att_noise_rad);
+          p->x_b, p->y_b, p->z_b, p->gimbal_friction, p->gimbal_damping, cfg->sensors.att_noise_rad);
   fprintf(t, "%-6s %12s %10s %12s %9s %12s %12s %9s %12s\n", "", "fit mean", "std", "axis truth", "diff %",
           "as paper I", "parameter", "diff %", "bias model");
-  cJSON* o = cJSON_CreateObject();
-  cJSON_AddStringToObject(o, "kind", "identify_inertia");
-  cJSON_AddStringToObject(o, "scenario", sc->name);
   for (int a = 0; a < 2; a++) {
-    const exp_ident_axis* A = &r.axis[a];
+    const exp_ident_axis* A = &r->axis[a];
     fprintf(t, "%-6s %12.5f %10.5f %12.5f %+9.3f %12.5f %12.5f %+9.3f %12.5f\n", names[a], A->I_mean, A->I_std,
             A->I_axis, 100 * A->err_axis_rel, A->I_cog_est, A->I_param, 100 * A->err_param_rel, A->I_pred);
     fprintf(t, "       runs:");
-    for (int i = 0; i < cfg.n_runs; i++) fprintf(t, " %.5f (%+d)", A->I_fit[i], A->sign[i]);
+    for (int i = 0; i < cfg->n_runs; i++) fprintf(t, " %.5f (%+d)", A->I_fit[i], A->sign[i]);
     fprintf(t, "\n       why: %s\n", A->why);
-    cJSON* j = cJSON_AddObjectToObject(o, names[a]);
-    jnum(j, "fit_mean_kgm2", A->I_mean);
-    jnum(j, "fit_std_kgm2", A->I_std);
-    cJSON* runs = cJSON_AddArrayToObject(j, "fit_runs_kgm2");
-    for (int i = 0; i < cfg.n_runs; i++) cJSON_AddItemToArray(runs, cJSON_CreateNumber(A->I_fit[i]));
-    jnum(j, "axis_truth_kgm2", A->I_axis);
-    jnum(j, "rel_diff_axis", A->err_axis_rel);
-    jnum(j, "as_paper_kgm2", A->I_cog_est);
-    jnum(j, "parameter_kgm2", A->I_param);
-    jnum(j, "rel_diff_parameter", A->err_param_rel);
-    jnum(j, "bias_model_fit_kgm2", A->I_pred);
-    jnum(j, "stiffness_nm_rad", A->stiffness_nm_rad);
-    jnum(j, "cog_height_above_point_m", A->cz_m);
-    jnum(j, "torque_assumed_nm", A->tau_assumed_nm);
-    jnum(j, "torque_true_nm", A->tau_true_nm[0]);
-    cJSON_AddStringToObject(j, "why", A->why);
   }
   fprintf(t, "  axis truth: the inertia about the hinge axis with the masses displaced (mj_fullM); 'as paper I':\n"
              "  the fit minus the model's own difference to the paper's definition (about the CoG, masses at mid-arm).\n");
-  return emit(o, json);
 }
 
-static int cmd_servo(const sim_scenario* sc, const mmc_params* p, const char* out_dir, int json, FILE* t) {
-  exp_ident_servo_result r;
-  exp_ident_servo_cfg cfg = {.step_m = sc->ident.step_m, .hold_s = sc->ident.hold_s, .window_s = sc->ident.window_s,
-                             .timestep_s = sc->timestep_s};
-  char err[1024];
-  series_out series;
-  cfg.series = series_open(&series, out_dir, err, sizeof err);
-  if (out_dir && !cfg.series) {
-    fprintf(stderr, "mmcsim run: %s\n", err);
-    series_end(&series, 1);
-    return CLI_EXIT_FAIL;
+static cJSON* inertia_json(const void* result) {
+  const inertia_result* x = result;
+  const exp_ident_inertia_result* r = &x->r;
+  const char* names[2] = {"I_xx", "I_yy"};
+  cJSON* o = cJSON_CreateObject();
+  if (!o) return NULL;
+  cJSON_AddStringToObject(o, "kind", "identify_inertia");
+  cJSON_AddStringToObject(o, "scenario", x->sc->name);
+  for (int a = 0; a < 2; a++) {
+    const exp_ident_axis* A = &r->axis[a];
+    cJSON* j = cJSON_AddObjectToObject(o, names[a]);
+    mmc_json_add(j, "fit_mean_kgm2", A->I_mean);
+    mmc_json_add(j, "fit_std_kgm2", A->I_std);
+    cJSON* runs = cJSON_AddArrayToObject(j, "fit_runs_kgm2");
+    for (int i = 0; i < x->cfg.n_runs; i++) cJSON_AddItemToArray(runs, cJSON_CreateNumber(A->I_fit[i]));
+    mmc_json_add(j, "axis_truth_kgm2", A->I_axis);
+    mmc_json_add(j, "rel_diff_axis", A->err_axis_rel);
+    mmc_json_add(j, "as_paper_kgm2", A->I_cog_est);
+    mmc_json_add(j, "parameter_kgm2", A->I_param);
+    mmc_json_add(j, "rel_diff_parameter", A->err_param_rel);
+    mmc_json_add(j, "bias_model_fit_kgm2", A->I_pred);
+    mmc_json_add(j, "stiffness_nm_rad", A->stiffness_nm_rad);
+    mmc_json_add(j, "cog_height_above_point_m", A->cz_m);
+    mmc_json_add(j, "torque_assumed_nm", A->tau_assumed_nm);
+    mmc_json_add(j, "torque_true_nm", A->tau_true_nm[0]);
+    cJSON_AddStringToObject(j, "why", A->why);
   }
-  int rc = exp_ident_servo(sc->model_path, p, &cfg, &r, err, sizeof err);
-  if (rc != 0) fprintf(stderr, "mmcsim run: %s: %s\n", sc->path, err);
-  if (series_end(&series, rc != 0) != 0) return CLI_EXIT_FAIL;
+  return o;
+}
+
+const exp_kind exp_kind_identify_inertia = {
+    .decl = {.name = "identify_inertia", .models = SIM_MODEL_GIMBAL, .block = &exp_ident_block},
+    .summary = "A12: masses to +-dl, release, fit (62): I_xx, I_yy with spread",
+    .result_size = sizeof(inertia_result),
+    .run = inertia_run,
+    .print = inertia_print,
+    .json = inertia_json,
+    .report = {{"identify_inertia", NULL, NULL, 1}},
+};
+
+/* ---- identify_servo ---- */
+
+typedef struct servo_result {
+  const sim_scenario* sc;
+  mmc_params p;
+  exp_ident_servo_cfg cfg;
+  exp_ident_servo_result r;
+} servo_result;
+
+static int servo_run(const exp_ctx* c, void* result, mmc_err* e) {
+  servo_result* x = result;
+  const sim_scenario* sc = c->sc;
+  const exp_ident_block_cfg* id = exp_block(c, &exp_ident_block);
+  x->sc = sc;
+  if (ident_params(c, &x->p, e) != 0) return -1;
+  x->cfg = (exp_ident_servo_cfg){.step_m = id->step_m, .hold_s = id->hold_s,
+                                 .window_s = isnan(id->window_s) ? 1.0 : id->window_s, .timestep_s = sc->timestep_s};
+  mmc_fs_file f;
+  x->cfg.series = series_open(&f, c->out_dir, e);
+  if (c->out_dir && !x->cfg.series) return -1;
+  int rc = exp_ident_servo(c->model, &x->p, &x->cfg, &x->r, e);
+  if (rc != 0) mmc_err_prefix(e, "%s", sc->path);
+  x->cfg.series = NULL;
+  return series_end(&f, rc, e);
+}
+
+static void servo_print(FILE* t, const void* result) {
+  const servo_result* x = result;
+  const exp_ident_servo_result* r = &x->r;
+  const mmc_params* p = &x->p;
   fprintf(t, "identify_servo (A13): step of %g m on each mass' reference, vehicle held, PT2S (29) fit by Nelder-Mead\n",
-          cfg.step_m);
+          x->cfg.step_m);
   fprintf(t, "%-6s %10s %10s %12s\n", "mass", "omega", "zeta", "rms [m]");
-  for (int j = 0; j < 4; j++) fprintf(t, "%-6d %10.4f %10.4f %12.3g\n", j + 1, r.omega_fit[j], r.zeta_fit[j], r.rms_m[j]);
-  fprintf(t, "mean   %10.4f %10.4f   (std %.2g, %.2g)\n", r.omega_mean, r.zeta_mean, r.omega_std, r.zeta_std);
+  for (int j = 0; j < 4; j++) fprintf(t, "%-6d %10.4f %10.4f %12.3g\n", j + 1, r->omega_fit[j], r->zeta_fit[j], r->rms_m[j]);
+  fprintf(t, "mean   %10.4f %10.4f   (std %.2g, %.2g)\n", r->omega_mean, r->zeta_mean, r->omega_std, r->zeta_std);
   fprintf(t, "set    %10.4f %10.4f   (diff %+.2f %%, %+.2f %%; the integrator step's bias, first order in timestep_s)\n",
-          r.omega_mm, r.zeta_mm, 100 * r.err_omega_rel, 100 * r.err_zeta_rel);
-  if (isnan(r.omega_min_a4))
+          r->omega_mm, r->zeta_mm, 100 * r->err_omega_rel, 100 * r->err_zeta_rel);
+  if (isnan(r->omega_min_a4))
     fprintf(t, "minimum omega_mm (analyze A4: GM >= 5, PM >= 60 deg, I = 6, zeta 0.7) at z_m = %g: never met "
                "(see mmcsim analyze)\n", p->z_m);
   else
     fprintf(t, "minimum omega_mm (analyze A4: GM >= 5, PM >= 60 deg, I = 6, zeta 0.7) at z_m = %g: %.3f rad/s\n",
-            p->z_m, r.omega_min_a4);
-  fprintf(t, "  z_m = 0: %.3f rad/s -> the identified omega %s it\n", r.omega_min_a4_zm0,
-          r.clears_a4_zm0 ? "clears" : "does NOT clear");
-  fprintf(t, "  this vehicle (I_yy = %g, identified zeta, z_m = 0): %.3f rad/s -> %s\n", p->I_yy, r.omega_min_vehicle,
-          r.clears_vehicle ? "clears" : "does NOT clear");
+            p->z_m, r->omega_min_a4);
+  fprintf(t, "  z_m = 0: %.3f rad/s -> the identified omega %s it\n", r->omega_min_a4_zm0,
+          r->clears_a4_zm0 ? "clears" : "does NOT clear");
+  fprintf(t, "  this vehicle (I_yy = %g, identified zeta, z_m = 0): %.3f rad/s -> %s\n", p->I_yy, r->omega_min_vehicle,
+          r->clears_vehicle ? "clears" : "does NOT clear");
+}
+
+static cJSON* servo_json(const void* result) {
+  const servo_result* x = result;
+  const exp_ident_servo_result* r = &x->r;
   cJSON* o = cJSON_CreateObject();
   cJSON_AddStringToObject(o, "kind", "identify_servo");
-  cJSON_AddStringToObject(o, "scenario", sc->name);
+  cJSON_AddStringToObject(o, "scenario", x->sc->name);
   cJSON* om = cJSON_AddArrayToObject(o, "omega_fit_rad_s");
   cJSON* ze = cJSON_AddArrayToObject(o, "zeta_fit");
   for (int j = 0; j < 4; j++) {
-    cJSON_AddItemToArray(om, cJSON_CreateNumber(r.omega_fit[j]));
-    cJSON_AddItemToArray(ze, cJSON_CreateNumber(r.zeta_fit[j]));
+    cJSON_AddItemToArray(om, cJSON_CreateNumber(r->omega_fit[j]));
+    cJSON_AddItemToArray(ze, cJSON_CreateNumber(r->zeta_fit[j]));
   }
-  jnum(o, "omega_mean_rad_s", r.omega_mean);
-  jnum(o, "zeta_mean", r.zeta_mean);
-  jnum(o, "omega_mm_rad_s", r.omega_mm);
-  jnum(o, "zeta_mm", r.zeta_mm);
-  jnum(o, "rel_diff_omega", r.err_omega_rel);
-  jnum(o, "rel_diff_zeta", r.err_zeta_rel);
-  jnum(o, "omega_min_a4_rad_s", r.omega_min_a4);
-  jnum(o, "omega_min_a4_zm0_rad_s", r.omega_min_a4_zm0);
-  jnum(o, "omega_min_vehicle_rad_s", r.omega_min_vehicle);
-  cJSON_AddBoolToObject(o, "clears_a4_zm0", r.clears_a4_zm0);
-  cJSON_AddBoolToObject(o, "clears_vehicle", r.clears_vehicle);
-  return emit(o, json);
+  mmc_json_add(o, "omega_mean_rad_s", r->omega_mean);
+  mmc_json_add(o, "zeta_mean", r->zeta_mean);
+  mmc_json_add(o, "omega_mm_rad_s", r->omega_mm);
+  mmc_json_add(o, "zeta_mm", r->zeta_mm);
+  mmc_json_add(o, "rel_diff_omega", r->err_omega_rel);
+  mmc_json_add(o, "rel_diff_zeta", r->err_zeta_rel);
+  mmc_json_add(o, "omega_min_a4_rad_s", r->omega_min_a4);
+  mmc_json_add(o, "omega_min_a4_zm0_rad_s", r->omega_min_a4_zm0);
+  mmc_json_add(o, "omega_min_vehicle_rad_s", r->omega_min_vehicle);
+  cJSON_AddBoolToObject(o, "clears_a4_zm0", r->clears_a4_zm0);
+  cJSON_AddBoolToObject(o, "clears_vehicle", r->clears_vehicle);
+  return o;
 }
 
-int exp_ident_command(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir, int json,
-                      FILE* table) {
-  mmc_params p;
-  char err[1024];
-  if (final_params(sc, sets, n_sets, &p, err, sizeof err) != 0) {
-    fprintf(stderr, "mmcsim run: %s: %s\n", sc->path, err);
-    return CLI_EXIT_USAGE;
-  }
-  return sc->kind == SIM_KIND_IDENTIFY_INERTIA ? cmd_inertia(sc, &p, out_dir, json, table)
-                                                : cmd_servo(sc, &p, out_dir, json, table);
-}
+const exp_kind exp_kind_identify_servo = {
+    .decl = {.name = "identify_servo", .models = SIM_MODEL_GIMBAL, .block = &exp_ident_block},
+    .summary = "A13: a step on each mass reference, fit PT2S (omega, zeta)",
+    .result_size = sizeof(servo_result),
+    .run = servo_run,
+    .print = servo_print,
+    .json = servo_json,
+    .report = {{"identify_servo", NULL, NULL, 1}},
+};

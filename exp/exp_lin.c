@@ -27,7 +27,8 @@
 
 #include "mmc_units.h"
 #include "ana_vehicle.h"
-#include "exp.h"
+#include "exp_lin.h"
+#include "exp_freq.h" /* the axis of the frequency_response: block */
 
 typedef struct lin_sys {
   int n;        /* 2 nv + na */
@@ -137,8 +138,8 @@ static int lin_eval(const lin_sys* L, double w, double complex* G) {
   return 0;
 }
 
-int exp_lin_freq(sim* s, int axis, int rotor_input, double h_s, int n_w, const double* w_rad_s,
-                     double* mag, double* phase_deg, char* err, size_t errsz) {
+static int lin_freq(sim* s, int axis, int rotor_input, double h_s, int n_w, const double* w_rad_s,
+                    double* mag, double* phase_deg, char* err, size_t errsz) {
   lin_sys L;
   if (lin_build(s, axis, rotor_input, h_s, &L, err, errsz) != 0) return -1;
   for (int i = 0; i < n_w; i++) {
@@ -155,8 +156,8 @@ int exp_lin_freq(sim* s, int axis, int rotor_input, double h_s, int n_w, const d
   return 0;
 }
 
-int exp_lin_crossover(sim* s, int axis, int rotor_input, double h_s, double w_lo, double w_hi,
-                          double* wc_rad_s, char* err, size_t errsz) {
+static int lin_crossover(sim* s, int axis, int rotor_input, double h_s, double w_lo, double w_hi,
+                         double* wc_rad_s, char* err, size_t errsz) {
   lin_sys L;
   if (lin_build(s, axis, rotor_input, h_s, &L, err, errsz) != 0) return -1;
   double complex G;
@@ -187,56 +188,134 @@ static int cmp_root(const void* a, const void* b) {
   return (mx > my) - (mx < my);
 }
 
-int exp_linearize_sim(sim* s, int axis, double h_s, exp_lin_result* r, char* err, size_t errsz) {
-  lin_sys L;
-  if (lin_build(s, axis, 0, h_s, &L, err, errsz) != 0) return -1;
-  const int n = L.n;
-  r->n_full = n;
-  r->h_s = h_s;
+/* The states of the pitch channel: those that reach the output (backwards through A) and that the
+ * input reaches (forwards through A, from B), to tol.  Their count into *nr (-1: more than
+ * ANA_SS_CAP). */
+static int reduce(const lin_sys* L, int idx[ANA_SS_CAP], int* nr) {
+  const int n = L->n;
   /* pattern threshold: FD noise (centred, eps 1e-6) is ~1e-10 of the entries */
   double amax = 0.0;
   for (int i = 0; i < n * n; i++) {
-    double a = fabs(L.A[i] - ((i / n) == (i % n) ? 1.0 : 0.0));
+    double a = fabs(L->A[i] - ((i / n) == (i % n) ? 1.0 : 0.0));
     if (a > amax) amax = a;
   }
   const double tol = 1e-7 * amax;
   int* back = calloc((size_t)n, sizeof(int));
   int* fwd = calloc((size_t)n, sizeof(int));
-  int idx[ANA_SS_CAP];
-  int nr = 0;
   if (!back || !fwd) {
     free(back);
     free(fwd);
-    lin_free(&L);
-    snprintf(err, errsz, "out of memory");
     return -1;
   }
-  back[L.out] = 1;
+  back[L->out] = 1;
   for (int changed = 1; changed;) { /* j influences i (A[i][j] != 0) and i is in the set */
     changed = 0;
     for (int i = 0; i < n; i++)
       if (back[i])
         for (int j = 0; j < n; j++)
-          if (!back[j] && i != j && fabs(L.A[i * n + j]) > tol) back[j] = changed = 1;
+          if (!back[j] && i != j && fabs(L->A[i * n + j]) > tol) back[j] = changed = 1;
   }
-  for (int i = 0; i < n; i++) fwd[i] = fabs(L.B[i]) > tol * 1e-3;
+  for (int i = 0; i < n; i++) fwd[i] = fabs(L->B[i]) > tol * 1e-3;
   for (int changed = 1; changed;) {
     changed = 0;
     for (int j = 0; j < n; j++)
       if (fwd[j])
         for (int i = 0; i < n; i++)
-          if (!fwd[i] && i != j && fabs(L.A[i * n + j]) > tol) fwd[i] = changed = 1;
+          if (!fwd[i] && i != j && fabs(L->A[i * n + j]) > tol) fwd[i] = changed = 1;
   }
+  *nr = 0;
   for (int i = 0; i < n; i++)
     if (back[i] && fwd[i]) {
-      if (nr == ANA_SS_CAP) {
-        nr = -1;
+      if (*nr == ANA_SS_CAP) {
+        *nr = -1;
         break;
       }
-      idx[nr++] = i;
+      idx[(*nr)++] = i;
     }
   free(back);
   free(fwd);
+  return 0;
+}
+
+/* The kept roots of gc into r, sorted by magnitude: coinciding pole-zero pairs cancelled (modes the
+ * pattern connects but the numbers do not: the two masses' anti-symmetric motion; 1e-3 relative is
+ * far above the FD noise and far below the distance of distinct roots here). */
+static int kept_roots(const ana_tf* gc, exp_lin_result* r, char* err, size_t errsz) {
+  double pre[ANA_POLY_CAP], pim[ANA_POLY_CAP], zre[ANA_POLY_CAP], zim[ANA_POLY_CAP];
+  int np = ana_tf_poles(gc, pre, pim), nz = ana_tf_zeros(gc, zre, zim);
+  if (np < 0 || nz < 0) {
+    snprintf(err, errsz, "linearisation: roots failed");
+    return -1;
+  }
+  int pk[ANA_POLY_CAP], zk[ANA_POLY_CAP];
+  for (int i = 0; i < np; i++) pk[i] = 1;
+  for (int j = 0; j < nz; j++) zk[j] = 1;
+  for (int j = 0; j < nz; j++)
+    for (int i = 0; i < np; i++)
+      if (pk[i] && hypot(pre[i] - zre[j], pim[i] - zim[j]) < 1e-3 * fmax(1.0, hypot(pre[i], pim[i]))) {
+        pk[i] = zk[j] = 0;
+        break;
+      }
+  r->n_poles = r->n_zeros = 0;
+  for (int i = 0; i < np; i++)
+    if (pk[i]) {
+      r->pole_re[r->n_poles] = fabs(pre[i]) < 1e-6 ? 0.0 : pre[i];
+      r->pole_im[r->n_poles++] = pim[i];
+    }
+  for (int j = 0; j < nz; j++)
+    if (zk[j]) {
+      r->zero_re[r->n_zeros] = zre[j];
+      r->zero_im[r->n_zeros++] = zim[j];
+    }
+  double buf[ANA_POLY_CAP][2];
+  for (int i = 0; i < r->n_poles; i++) buf[i][0] = r->pole_re[i], buf[i][1] = r->pole_im[i];
+  qsort(buf, (size_t)r->n_poles, sizeof buf[0], cmp_root);
+  for (int i = 0; i < r->n_poles; i++) r->pole_re[i] = buf[i][0], r->pole_im[i] = buf[i][1];
+  for (int i = 0; i < r->n_zeros; i++) buf[i][0] = r->zero_re[i], buf[i][1] = r->zero_im[i];
+  qsort(buf, (size_t)r->n_zeros, sizeof buf[0], cmp_root);
+  for (int i = 0; i < r->n_zeros; i++) r->zero_re[i] = buf[i][0], r->zero_im[i] = buf[i][1];
+  return 0;
+}
+
+/* The minimal model from the kept roots (gain: gc's leading numerator coefficient), and its DC slope
+ * lim s->0 s G(s): the integrator's gain (the pole at s = 0 removed). */
+static void minimal_model(const ana_tf* gc, exp_lin_result* r) {
+  ana_poly num, den;
+  ana_poly_from_roots(&num, r->n_zeros, r->zero_re, r->zero_im);
+  ana_poly_from_roots(&den, r->n_poles, r->pole_re, r->pole_im);
+  ana_poly_scale(&num, gc->num.c[0]);
+  memset(&r->g_lin, 0, sizeof r->g_lin);
+  r->g_lin.num = num;
+  r->g_lin.den = den;
+  r->g_lin.T_s = 0.0;
+  ana_tf_normalize(&r->g_lin);
+  double complex acc = gc->num.c[0];
+  for (int j = 0; j < r->n_zeros; j++) acc *= -(r->zero_re[j] + I * r->zero_im[j]);
+  double complex dd = 1.0;
+  int skipped = 0;
+  for (int i = 0; i < r->n_poles; i++) {
+    double complex pp = r->pole_re[i] + I * r->pole_im[i];
+    if (!skipped && cabs(pp) < 1e-3) {
+      skipped = 1;
+      continue;
+    }
+    dd *= -pp;
+  }
+  r->dc_slope_lin = creal(acc / dd);
+}
+
+static int linearize(sim* s, int axis, double h_s, exp_lin_result* r, char* err, size_t errsz) {
+  lin_sys L;
+  if (lin_build(s, axis, 0, h_s, &L, err, errsz) != 0) return -1;
+  const int n = L.n;
+  r->n_full = n;
+  r->h_s = h_s;
+  int idx[ANA_SS_CAP], nr = 0;
+  if (reduce(&L, idx, &nr) != 0) {
+    lin_free(&L);
+    snprintf(err, errsz, "out of memory");
+    return -1;
+  }
   if (nr <= 0) {
     lin_free(&L);
     snprintf(err, errsz, "linearisation: the reduced pitch channel has %s states", nr ? "too many" : "no");
@@ -262,81 +341,41 @@ int exp_linearize_sim(sim* s, int axis, double h_s, exp_lin_result* r, char* err
     snprintf(err, errsz, "linearisation: state space to transfer function failed");
     return -1;
   }
-  double pre[ANA_POLY_CAP], pim[ANA_POLY_CAP], zre[ANA_POLY_CAP], zim[ANA_POLY_CAP];
-  int np = ana_tf_poles(&gc, pre, pim), nz = ana_tf_zeros(&gc, zre, zim);
-  if (np < 0 || nz < 0) {
-    snprintf(err, errsz, "linearisation: roots failed");
-    return -1;
-  }
-  /* cancel coinciding pole-zero pairs: modes the pattern connects but the
-   * numbers do not (the two masses' anti-symmetric motion); 1e-3 relative is
-   * far above the FD noise and far below the distance of distinct roots here */
-  int pk[ANA_POLY_CAP], zk[ANA_POLY_CAP];
-  for (int i = 0; i < np; i++) pk[i] = 1;
-  for (int j = 0; j < nz; j++) zk[j] = 1;
-  for (int j = 0; j < nz; j++)
-    for (int i = 0; i < np; i++)
-      if (pk[i] && hypot(pre[i] - zre[j], pim[i] - zim[j]) < 1e-3 * fmax(1.0, hypot(pre[i], pim[i]))) {
-        pk[i] = zk[j] = 0;
-        break;
-      }
-  r->n_poles = r->n_zeros = 0;
-  for (int i = 0; i < np; i++)
-    if (pk[i]) {
-      r->pole_re[r->n_poles] = fabs(pre[i]) < 1e-6 ? 0.0 : pre[i];
-      r->pole_im[r->n_poles++] = pim[i];
-    }
-  for (int j = 0; j < nz; j++)
-    if (zk[j]) {
-      r->zero_re[r->n_zeros] = zre[j];
-      r->zero_im[r->n_zeros++] = zim[j];
-    }
-  {
-    double buf[ANA_POLY_CAP][2];
-    for (int i = 0; i < r->n_poles; i++) buf[i][0] = r->pole_re[i], buf[i][1] = r->pole_im[i];
-    qsort(buf, (size_t)r->n_poles, sizeof buf[0], cmp_root);
-    for (int i = 0; i < r->n_poles; i++) r->pole_re[i] = buf[i][0], r->pole_im[i] = buf[i][1];
-    for (int i = 0; i < r->n_zeros; i++) buf[i][0] = r->zero_re[i], buf[i][1] = r->zero_im[i];
-    qsort(buf, (size_t)r->n_zeros, sizeof buf[0], cmp_root);
-    for (int i = 0; i < r->n_zeros; i++) r->zero_re[i] = buf[i][0], r->zero_im[i] = buf[i][1];
-  }
-  /* the minimal model: kept roots, gain of the leading numerator coefficient */
-  ana_poly num, den;
-  ana_poly_from_roots(&num, r->n_zeros, r->zero_re, r->zero_im);
-  ana_poly_from_roots(&den, r->n_poles, r->pole_re, r->pole_im);
-  ana_poly_scale(&num, gc.num.c[0]);
-  memset(&r->g_lin, 0, sizeof r->g_lin);
-  r->g_lin.num = num;
-  r->g_lin.den = den;
-  r->g_lin.T_s = 0.0;
-  ana_tf_normalize(&r->g_lin);
-  /* DC slope lim s->0 s G(s): the integrator's gain (the pole at s = 0 removed) */
-  {
-    double complex acc = gc.num.c[0];
-    for (int j = 0; j < r->n_zeros; j++) acc *= -(r->zero_re[j] + I * r->zero_im[j]);
-    double complex dd = 1.0;
-    int skipped = 0;
-    for (int i = 0; i < r->n_poles; i++) {
-      double complex pp = r->pole_re[i] + I * r->pole_im[i];
-      if (!skipped && cabs(pp) < 1e-3) {
-        skipped = 1;
-        continue;
-      }
-      dd *= -pp;
-    }
-    r->dc_slope_lin = creal(acc / dd);
-  }
+  if (kept_roots(&gc, r, err, errsz) != 0) return -1;
+  minimal_model(&gc, r);
   return 0;
 }
 
-int exp_lin(const sim_scenario* sc, const char* const* sets, int n_sets, exp_lin_result* r, char* err,
-                size_t errsz) {
+/* The numerical routines above say what failed in a buffer; out of memory or not, it is ours. */
+static int lin_failed(mmc_err* e, const char* err) {
+  return mmc_err_set(e, strstr(err, "out of memory") ? MMC_ERR_NOMEM : MMC_ERR_INTERNAL, "%s", err);
+}
+
+int exp_lin_freq(sim* s, int axis, int rotor_input, double h_s, int n_w, const double* w_rad_s, double* mag,
+                 double* phase_deg, mmc_err* e) {
+  char err[512] = "";
+  return lin_freq(s, axis, rotor_input, h_s, n_w, w_rad_s, mag, phase_deg, err, sizeof err) == 0 ? 0
+                                                                                                  : lin_failed(e, err);
+}
+
+int exp_lin_crossover(sim* s, int axis, int rotor_input, double h_s, double w_lo, double w_hi, double* wc_rad_s,
+                      mmc_err* e) {
+  char err[512] = "";
+  return lin_crossover(s, axis, rotor_input, h_s, w_lo, w_hi, wc_rad_s, err, sizeof err) == 0 ? 0 : lin_failed(e, err);
+}
+
+int exp_linearize_sim(sim* s, int axis, double h_s, exp_lin_result* r, mmc_err* e) {
+  char err[512] = "";
+  return linearize(s, axis, h_s, r, err, sizeof err) == 0 ? 0 : lin_failed(e, err);
+}
+
+int exp_lin(const exp_ctx* c, exp_lin_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
   sim s;
-  if (sim_open(&s, sc, sets, n_sets, err, errsz) != 0) return -1;
+  if (exp_open(&s, c, NULL, 0, e) != 0) return -1;
   r->p = s.p;
-  r->axis = sc->freq.axis;
-  int rc = exp_linearize_sim(&s, r->axis, 1e-4, r, err, errsz);
+  r->axis = ((const exp_freq_cfg*)exp_block(c, &exp_freq_block))->axis;
+  int rc = exp_linearize_sim(&s, r->axis, 1e-4, r, e);
   if (rc == 0) {
     mmc_params pa = s.p;
     if (r->axis == SIM_AXIS_ROLL) pa.I_yy = pa.I_xx;
@@ -405,3 +444,16 @@ cJSON* exp_lin_json(const exp_lin_result* r) {
   if (isfinite(r->crossover_ana_rad_s)) cJSON_AddNumberToObject(o, "crossover_analytical_rad_s", r->crossover_ana_rad_s);
   return o;
 }
+
+static int kind_run(const exp_ctx* c, void* r, mmc_err* e) { return exp_lin(c, r, e); }
+static void kind_print(FILE* f, const void* r) { exp_lin_print(f, r); }
+static cJSON* kind_json(const void* r) { return exp_lin_json(r); }
+
+const exp_kind exp_kind_linearize = {
+    .decl = {.name = "linearize", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = NULL},
+    .summary = "mjd_transitionFD about hover: poles, zeros, DC slope vs (38) (axis from frequency_response:)",
+    .result_size = sizeof(exp_lin_result),
+    .run = kind_run,
+    .print = kind_print,
+    .json = kind_json,
+};

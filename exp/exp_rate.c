@@ -18,7 +18,9 @@
 #include "mmc_units.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
-#include "exp.h"
+#include "exp_lin.h"
+#include "exp_rate.h"
+#include "mmc_paper.h"
 
 
 typedef struct rate_ctx {
@@ -28,24 +30,28 @@ typedef struct rate_ctx {
   double* y;   /* rate per tick */
 } rate_ctx;
 
-static void rate_pre(void* vctx, sim* s, long k, double t_s, ctl_flight_input* in) {
+/* The angle loop open, the rate loop's P gain, the rate step (before control). */
+static int rate_before(void* vctx, sim* s, const sim_tick_info* tk, ctl_flight_input* in, mmc_err* e) {
   rate_ctx* c = vctx;
-  (void)k;
-  (void)t_s;
-  ctl_flight_set_angle_loop_open(&s->ctl, c->axis, 1);
-  ctl_flight_set_Kp_in(&s->ctl, c->axis, c->Kp);
+  ctl_flight* f = sim_flight(s);
+  (void)tk;
+  (void)e;
+  ctl_flight_set_angle_loop_open(f, c->axis, 1);
+  ctl_flight_set_Kp_in(f, c->axis, c->Kp);
   in->ref_euler_rad[c->axis] = 0.0;
   in->u_att_add[0] = in->u_att_add[1] = 0.0;
-  in->u_att_add[c->axis] = ctl_flight_u_add_for_rate(&s->ctl, c->axis, c->r_rad_s);
+  in->u_att_add[c->axis] = ctl_flight_u_add_for_rate(f, c->axis, c->r_rad_s);
+  return 0;
 }
 
-static void rate_post(void* vctx, const sim* s, long k, double t_s, const mmc_state* st,
-                      const ctl_flight_output* out) {
+/* The body rate of the axis (after control). */
+static int rate_after(void* vctx, sim* s, const sim_tick_info* tk, const ctl_flight_output* out, mmc_err* e) {
   rate_ctx* c = vctx;
   (void)s;
-  (void)t_s;
   (void)out;
-  if (k < c->cap) c->y[k] = st->rate_b_rad_s[c->axis];
+  (void)e;
+  if (tk->k < c->cap) c->y[tk->k] = tk->st->rate_b_rad_s[c->axis];
+  return 0;
 }
 
 /* Metrics of a unit-normalised response y[0..n-1] (final value 1). */
@@ -70,29 +76,30 @@ static void metrics(const double* y, long n, double* under, double* over_pct, do
   *growth = (hi1 - lo1) > 1e-12 ? (hi2 - lo2) / (hi1 - lo1) : 0.0;
 }
 
-int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir,
-                 exp_rate_result* r, char* err, size_t errsz) {
+int exp_rate(const exp_ctx* ctx, exp_rate_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
-  const exp_rate_cfg* rc = &sc->rate;
-  enum { k_sets_max = 70 };
-  if (n_sets > k_sets_max - 1) {
-    snprintf(err, errsz, "too many --set");
-    return -1;
-  }
-  const char* all[k_sets_max];
-  for (int i = 0; i < n_sets; i++) all[i] = sets[i];
-  char zset[64];
-  all[n_sets] = zset;
+  const sim_scenario* sc = ctx->sc;
+  const char* out_dir = ctx->out_dir;
+  const exp_rate_cfg* rc = exp_block(ctx, &exp_rate_block);
+  char err[1200];
+  size_t errsz = sizeof err;
   FILE* csv = NULL;
   mmc_fs_file csv_file; /* rate_steps.csv through a temporary: whole or absent */
   double* yana = NULL;
   rate_ctx c = {.axis = rc->axis, .Kp = rc->Kp_rate, .r_rad_s = rc->rate_deg_s / MMC_DEG_PER_RAD};
   int ret = 0;
   for (int j = 0; j < rc->n_z && ret == 0; j++) {
-    snprintf(zset, sizeof zset, "z_m=%.17g", rc->z_m[j]);
+    sim_overrides zm; /* this step's mass-plane height, after the caller's overrides */
+    sim_overrides_clear(&zm);
     sim s;
-    if (sim_open(&s, sc, all, n_sets + 1, err, errsz) != 0) {
+    if (sim_overrides_add(&zm, mmc_param_find("z_m"), rc->z_m[j], e) != 0 || exp_open(&s, ctx, &zm, 0, e) != 0) {
       ret = -1;
+      break;
+    }
+    if (!sim_flight(&s)) {
+      sim_close(&s);
+      ret = mmc_err_set(e, MMC_ERR_INPUT, "%s: kind %s opens the angle loop of the flight controller: controller %s "
+                        "has none", sc->path, sc->kind_name, sc->controller->name);
       break;
     }
     if (j == 0) r->p = s.p;
@@ -102,16 +109,14 @@ int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const 
       c.y = calloc((size_t)n, sizeof(double));
       yana = calloc((size_t)n, sizeof(double));
       if (!c.y || !yana) {
-        snprintf(err, errsz, "out of memory");
         sim_close(&s);
-        ret = -1;
+        ret = mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
         break;
       }
     }
-    exp_hook hook = {.ctx = &c, .pre = rate_pre, .post = rate_post};
-    s.exp_hook = &hook;
+    sim_hooks hook = {.name = "rate_steps", .ctx = &c, .before_control = rate_before, .after_control = rate_after};
     sim_result res;
-    if (sim_run(&s, NULL, &res, err, errsz) != 0) {
+    if (sim_hook_add(&s, &hook, e) != 0 || sim_run(&s, NULL, &res, e) != 0) {
       sim_close(&s);
       ret = -1;
       break;
@@ -133,9 +138,8 @@ int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const 
     if (ana_g_mm(&q, 0, &gcnt) || ana_tf_c2d_zoh(&gcnt, q.T_s, &gd) || ana_tf_scale(&gd, rc->Kp_rate, &L) ||
         ana_tf_feedback(&L, &one, &cl) || ana_step_response(&cl, (int)n, yana) ||
         ana_critical_gain(&gd, &k->critical_gain_ana)) {
-      snprintf(err, errsz, "analysis of the rate loop failed at z_m = %g", k->z_m);
       sim_close(&s);
-      ret = -1;
+      ret = mmc_err_set(e, MMC_ERR_INTERNAL, "analysis of the rate loop failed at z_m = %g", k->z_m);
       break;
     }
     metrics(yana, n, &k->undershoot_ana, &k->overshoot_ana_pct, &k->growth_ana);
@@ -143,9 +147,8 @@ int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const 
     k->growth_lin = k->undershoot_lin = k->critical_gain_lin = NAN;
     {
       exp_lin_result* lin = malloc(sizeof *lin);
-      char lerr[256];
       ana_tf gdl, Ll, cll;
-      if (lin && exp_linearize_sim(&s, rc->axis, 1e-4, lin, lerr, sizeof lerr) == 0 &&
+      if (lin && exp_linearize_sim(&s, rc->axis, 1e-4, lin, NULL) == 0 &&
           ana_tf_c2d_zoh(&lin->g_lin, q.T_s, &gdl) == 0 && ana_tf_scale(&gdl, rc->Kp_rate, &Ll) == 0 &&
           ana_tf_feedback(&Ll, &one, &cll) == 0 && ana_step_response(&cll, (int)n, yana) == 0 &&
           ana_critical_gain(&gdl, &k->critical_gain_lin) == 0) {
@@ -161,7 +164,7 @@ int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const 
         csv = mmc_fs_open(&csv_file, path, err, errsz);
         if (!csv) {
           sim_close(&s);
-          ret = -1;
+          ret = mmc_err_set(e, MMC_ERR_IO, "%s", err);
           break;
         }
         fprintf(csv, "z_m,t_s,rate_sim_norm,rate_ana_norm\n");
@@ -172,7 +175,7 @@ int exp_rate(const sim_scenario* sc, const char* const* sets, int n_sets, const 
     sim_close(&s);
   }
   if (csv && ret == 0) {
-    if (mmc_fs_commit(&csv_file, err, errsz) != 0) ret = -1;
+    if (mmc_fs_commit(&csv_file, err, errsz) != 0) ret = mmc_err_set(e, MMC_ERR_IO, "%s", err);
   } else if (csv) {
     mmc_fs_abort(&csv_file); /* a failed run leaves no partial CSV */
   }
@@ -221,3 +224,68 @@ cJSON* exp_rate_json(const exp_rate_result* r) {
   }
   return o;
 }
+
+/* ---- the rate_steps: block and the kind ---- */
+
+typedef struct yaml_rate {
+  char* axis;
+  char* Kp_rate;
+  char* rate_deg_s;
+  char** z_m;
+  unsigned z_m_count;
+} yaml_rate;
+
+static const cyaml_schema_field_t k_fields[] = {
+    EXP_FIELD_STR("axis", yaml_rate, axis), EXP_FIELD_STR("Kp_rate", yaml_rate, Kp_rate),
+    EXP_FIELD_STR("rate_deg_s", yaml_rate, rate_deg_s), EXP_FIELD_LIST("z_m", yaml_rate, z_m), CYAML_FIELD_END};
+
+static void block_defaults(void* cfg, const sim_scenario* sc) {
+  exp_rate_cfg* r = cfg;
+  (void)sc;
+  r->axis = SIM_AXIS_PITCH;
+  r->Kp_rate = mmc_paper(MMC_PAPER_A8_RATE_KP);
+  r->rate_deg_s = 5.0;
+  r->n_z = 3;
+  r->z_m[0] = mmc_paper(MMC_PAPER_A8_Z_M_STABLE_M);
+  r->z_m[1] = mmc_paper(MMC_PAPER_A8_Z_M_DESIGN_M);
+  r->z_m[2] = mmc_paper(MMC_PAPER_A8_Z_M_BOUNDARY_M);
+}
+
+static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, const sim_scenario* sc, char* err,
+                         size_t errsz) {
+  static const mmc_num_rule k_zm = {-10.0, 10.0, 0, 0, "m"};
+  const yaml_rate* y = raw;
+  exp_rate_cfg* r = cfg;
+  const char* b = "rate_steps";
+  (void)sc;
+  if (exp_block_axis(d, b, y->axis, &r->axis, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "Kp_rate", y->Kp_rate, &exp_rule_pos, &r->Kp_rate, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "rate_deg_s", y->rate_deg_s, &exp_rule_pos, &r->rate_deg_s, err, errsz) ||
+      mmc_yaml_opt_list(d, b, "z_m", y->z_m, y->z_m_count, &k_zm, r->z_m, &r->n_z, err, errsz))
+    return -1;
+  return 0;
+}
+
+const sim_block exp_rate_block = {
+    .key = "rate_steps",
+    .fields = k_fields,
+    .raw_size = sizeof(yaml_rate),
+    .cfg_size = sizeof(exp_rate_cfg),
+    .defaults = block_defaults,
+    .convert = block_convert,
+    .help = "    rate_steps: {axis: pitch, Kp_rate: 1.5, rate_deg_s: 1, z_m: [-0.2, 0, 0.2]}\n",
+};
+
+static int kind_run(const exp_ctx* c, void* r, mmc_err* e) { return exp_rate(c, r, e); }
+static void kind_print(FILE* f, const void* r) { exp_rate_print(f, r); }
+static cJSON* kind_json(const void* r) { return exp_rate_json(r); }
+
+const exp_kind exp_kind_rate_steps = {
+    .decl = {.name = "rate_steps", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_rate_block},
+    .summary = "rate-loop P steps over z_m, angle loop open (Fig. 13)",
+    .result_size = sizeof(exp_rate_result),
+    .run = kind_run,
+    .print = kind_print,
+    .json = kind_json,
+    .report = {{"rate_steps_zm", NULL, NULL, 1}},
+};

@@ -59,7 +59,7 @@ const char* mmc_param_range_str(int idx, char* buf, size_t bufsz) {
   return buf;
 }
 
-int mmc_params_set_assignment(mmc_params* p, const char* assignment, char* err, size_t errsz) {
+int mmc_params_parse_assignment(const char* assignment, int* index, double* value, char* err, size_t errsz) {
   const char* eq = assignment ? strchr(assignment, '=') : NULL;
   if (!eq || eq == assignment) {
     snprintf(err, errsz, "--set expects NAME=VALUE, got '%s'", assignment ? assignment : "");
@@ -102,6 +102,15 @@ int mmc_params_set_assignment(mmc_params* p, const char* assignment, char* err, 
              k_table[idx].unit);
     return -1;
   }
+  *index = idx;
+  *value = v;
+  return 0;
+}
+
+int mmc_params_set_assignment(mmc_params* p, const char* assignment, char* err, size_t errsz) {
+  int idx;
+  double v;
+  if (mmc_params_parse_assignment(assignment, &idx, &v, err, errsz) != 0) return -1;
   mmc_param_set(p, idx, v);
   return 0;
 }

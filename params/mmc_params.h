@@ -50,9 +50,11 @@ int mmc_param_in_range(int idx, double value);
 /* The range of parameter idx as text, e.g. "(0, 1e+04]", into buf. */
 const char* mmc_param_range_str(int idx, char* buf, size_t bufsz);
 
-/* Parse "NAME=VALUE" (full strtod end-pointer check, range check) and apply it.
- * Returns 0 on success; on failure writes a message naming the parameter and
- * its allowed range into err and returns -1. */
+/* Parse "NAME=VALUE" (--set: full strtod end-pointer check, range check): the parameter's index
+ * and the value.  0, or -1 with a message naming the option, the parameter (did-you-mean) and the
+ * allowed range. */
+int mmc_params_parse_assignment(const char* assignment, int* index, double* value, char* err, size_t errsz);
+/* The same, and the value applied to p. */
 int mmc_params_set_assignment(mmc_params* p, const char* assignment, char* err, size_t errsz);
 
 /* Every parameter in range, and the cross-field rules (M > 4 m, dl < L/2, ...).

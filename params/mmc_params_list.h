@@ -49,7 +49,7 @@ MMC_PARAM(Kp_yaw_rate, "(rad/s)/(rad/s)", 0.0, 1.0e5, 0, "yaw rate loop P gain: 
 MMC_PARAM(x_b,       "m",     -10.0, 10.0, 0,           "gimbal: rigid body's CoG relative to the rotation point, x")
 MMC_PARAM(y_b,       "m",     -10.0, 10.0, 0,           "gimbal: rigid body's CoG relative to the rotation point, y")
 MMC_PARAM(z_b,       "m",     -10.0, 10.0, 0,           "gimbal: rigid body's CoG relative to the rotation point, z")
-/* --- gimbal testbed, issue 5 (top-level numerics: 0 / 0 / 1 in free flight) --- */
+/* --- gimbal testbed (top-level numerics: 0 / 0 / 1 in free flight) --- */
 MMC_PARAM(gimbal_damping,  "N m s/rad", 0.0, 1.0e4, 0,  "gimbal: viscous damping of each gimbal hinge (no effect without gimbal joints)")
 MMC_PARAM(gimbal_friction, "N m",  0.0, 1.0e4, 0,       "gimbal: dry friction (MuJoCo frictionloss) of each gimbal hinge")
 MMC_PARAM(thrust_scale,    "1",    0.0, 1.0,   0,       "fraction of the rotor thrust (and drag moment) applied: 1 in flight, 0 on the testbed")

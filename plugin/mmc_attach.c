@@ -34,7 +34,7 @@ static atomic_uint g_gen = 1;
 /* One-entry cache per thread: the model this thread last stepped, its plugin data and the
  * registry generation it was looked up in.  A hit costs no lock: the rwlock's two atomic
  * read-modify-writes on a cache line shared by every thread, in each of the 16 gain/bias calls
- * per step, were 4 % of a run (perf, issue 8) and grew with threads.  A miss (first call, or any
+ * per step, were 4 % of a run (perf) and grew with threads.  A miss (first call, or any
  * attach/detach since) looks up under the read lock.  As before, detach only a model that no
  * thread is stepping; plugin data never changes after attach, so reading it unlocked is safe. */
 static _Thread_local const mjModel* tl_model = NULL;

@@ -226,7 +226,7 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
     set_geom(m, name, dx * half, dy * half, 0.0, 1, half);
     snprintf(name, sizeof(name), "rail%d", j + 1);
     set_geom(m, name, dx * half, dy * half, p->z_m - 0.046, j % 2 == 0 ? 0 : 1, p->dl + 0.04);
-    /* the rails' end stops (issue 5, check-model): 5 mm beyond the mass cube at -+dl */
+    /* the rails' end stops (check-model): 5 mm beyond the mass cube at -+dl */
     snprintf(name, sizeof(name), "stop%d_in", j + 1);
     set_geom(m, name, dx * (half - p->dl - 0.05), dy * (half - p->dl - 0.05), p->z_m, -1, 0.0);
     snprintf(name, sizeof(name), "stop%d_out", j + 1);

@@ -109,7 +109,7 @@ void mmc_command_write(mjData* d, const mmc_vehicle* v, const double mass_ref_m[
  * masses at mid-arm with zero speed (and their references 0). */
 void mmc_state_set_rotors(mjData* d, const mmc_vehicle* v, double omega_rad_s);
 
-/* ---- gimbal testbed (issue 5; plugin/mmc_gimbal.c, models/mmc_gimbal.xml) ----
+/* ---- gimbal testbed (plugin/mmc_gimbal.c, models/mmc_gimbal.xml) ----
  * A testbed model has hinge "gimbal_pitch" (outer, on the ring body, through the rotation point, the
  * ring's origin) and hinge "gimbal_roll" (inner, on body "vehicle", whose parent is the ring), and no
  * free joint.  The hinge angles are the ZYX Euler pitch and roll (yaw 0). */

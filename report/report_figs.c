@@ -13,7 +13,7 @@
 #include "mmc_fs.h"
 #include "mmc_png.h"
 
-/* Data files, relative to the report folder (cmd_report.c writes them there). */
+/* Data files, relative to the report folder (report.c writes them there). */
 #define AN "data/analyze/"
 #define FLIGHT "data/flight_steps/log.csv"
 
@@ -103,7 +103,7 @@ static const report_fig k_figs[] = {
     {"fig13_sim", "Fig. 13, simulated",
      "Rate-loop steps (angle loop open, P gain 1.5 on the pitch rate) on the nonlinear simulation (solid) against "
      "the ZOH of (38) (dashed), z_m = -0.2, 0, +0.2 m",
-     "a rate-steps experiment, scenarios/rate_steps_zm.yaml (issue 4)", "data/rate_steps_zm/rate_steps.csv", 900, 600,
+     "a rate-steps experiment, scenarios/rate_steps_zm.yaml", "data/rate_steps_zm/rate_steps.csv", 900, 600,
      "set title 'Fig. 13 on the simulation: rate-loop steps, Kp = 1.5'\n"
      "set xlabel 'time [s]'\nset ylabel 'omega_y / reference'\nset key bottom right\nset xrange [0:5]\n"
      "zs = '-0.2 0 0.2'\n"
@@ -148,7 +148,7 @@ static const report_fig k_figs[] = {
     {"fig17_18", "Figs. 17-18",
      "Gain ramp on the simulation: the outer gain Kp_out rises step by step until the angle oscillates and the "
      "masses reach their stops; angle, reference and gain (Fig. 17), mass positions (Fig. 18)",
-     "a gain-ramp experiment, scenarios/gain_ramp.yaml (issue 4, kind gain_ramp)", "data/gain_ramp/gain_ramp.csv",
+     "a gain-ramp experiment, scenarios/gain_ramp.yaml (kind gain_ramp)", "data/gain_ramp/gain_ramp.csv",
      900, 800,
      "set multiplot layout 2,1 title 'Figs. 17-18: outer-gain ramp on the nonlinear simulation'\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'Kp_{out} [1/s]'\nset ytics nomirror\nset y2tics\n"
@@ -165,7 +165,7 @@ static const report_fig k_figs[] = {
      "double integrator (62) fitted by Nelder-Mead (lines) and the bias model's exact linear response with the "
      "model's own moment, pendulum stiffness and friction (dashed); below, what the fit leaves: measured minus "
      "fit (points) and bias model minus fit (lines), the systematic part the bias model explains",
-     "the identification scenario scenarios/identify_inertia.yaml (issue 5, kind identify_inertia)",
+     "the identification scenario scenarios/identify_inertia.yaml (kind identify_inertia)",
      "data/identify_inertia/fit.csv", 900, 1100,
      "deg = 180 / pi\n"
      "set multiplot layout 3,1 title 'Fig. 20: identification of the moments of inertia (62)'\n"
@@ -194,7 +194,7 @@ static const report_fig k_figs[] = {
      "Identification of the mass servo, A13: a step of the reference of each mass with the vehicle held; the "
      "measured position (points), the PT2S (29) fitted by Nelder-Mead (lines) and the PT2S with the configured "
      "omega_mm, zeta_mm (dashed)",
-     "the identification scenario scenarios/identify_servo.yaml (issue 5, kind identify_servo)",
+     "the identification scenario scenarios/identify_servo.yaml (kind identify_servo)",
      "data/identify_servo/fit.csv", 900, 600,
      "set title 'Fig. 21: identification of the mass servo, PT2S (29)'\n"
      "set xlabel 'time after the step [s]'\nset ylabel 'mass displacement [cm]'\nset key bottom right\n"
@@ -207,7 +207,7 @@ static const report_fig k_figs[] = {
     {"fig22_23", "Figs. 22-23",
      "Gimbal testbed (scenarios/gimbal_steps.yaml): roll (Fig. 22) and pitch (Fig. 23) steps with the PI-P cascade, "
      "rate low-pass, hinge friction, CoG offset and noisy sensors; references and mass positions",
-     "the gimbal scenario scenarios/gimbal_steps.yaml (issue 5)", "data/gimbal_steps/log.csv", 900, 900,
+     "the gimbal scenario scenarios/gimbal_steps.yaml", "data/gimbal_steps/log.csv", 900, 900,
      "set multiplot layout 2,1 title 'Figs. 22-23: steps on the gimbal testbed'\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
      "set ytics nomirror\nset y2tics\nset key top right\n"
@@ -223,7 +223,7 @@ static const report_fig k_figs[] = {
     {"bode_sim", "Bode, simulated vs analytical",
      "Frequency response of the pitch plant measured on the nonlinear simulation (sinusoids of the mass reference "
      "in hover, DFT over whole periods) and from the MuJoCo linearisation, against the analytical (38)",
-     "a frequency-response experiment, scenarios/crossover_mmc.yaml (issue 4)",
+     "a frequency-response experiment, scenarios/crossover_mmc.yaml",
      "data/crossover_mmc/frequency_response.csv", 900, 700,
      "a = '" AN "fig4_bode.csv'\n"
      "set multiplot layout 2,1 title 'Simulated vs analytical frequency response, omega_y / u (pitch, MMC)'\n"
@@ -244,12 +244,12 @@ const report_fig* report_figs(int* count) {
   return k_figs;
 }
 
-int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, char* err, size_t errsz) {
-  char path[4200];
+int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, mmc_err* e) {
+  char path[4200], err[2400];
   snprintf(path, sizeof path, "%s/gp/%s.gp", dir, f->id);
   mmc_fs_file a; /* whole or not at all: a half-written script is never run by a later redraw */
-  FILE* o = mmc_fs_open(&a, path, err, errsz);
-  if (!o) return -1;
+  FILE* o = mmc_fs_open(&a, path, err, sizeof err);
+  if (!o) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   fprintf(o,
           "# %s: %s\n# data: %s (made by: %s)\n# run from the report folder: gnuplot gp/%s.gp\n"
           "set terminal pngcairo size %d,%d enhanced font 'DejaVu Sans,10'\n"
@@ -260,12 +260,7 @@ int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p,
           f->label, f->caption, f->data, f->needs, f->id, f->width_px, f->height_px, f->id, f->data, p->m, p->L,
           p->z_m, p->dl, p->Kp_in, p->Kp_out);
   fputs(f->script ? f->script : "", o);
-  if (mmc_fs_commit(&a, err, errsz) != 0) {
-    char why[512];
-    snprintf(why, sizeof why, "%s", err);
-    snprintf(err, errsz, "report: %s", why);
-    return -1;
-  }
+  if (mmc_fs_commit(&a, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   return 0;
 }
 
@@ -277,14 +272,12 @@ static int redirect(const char* path, int fd, int flags) {
   return 0;
 }
 
-int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path,
-                    char* err, size_t errsz) {
+int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path, mmc_err* e) {
   fflush(stdout);
   fflush(stderr);
   pid_t pid = fork();
   if (pid < 0) {
-    snprintf(err, errsz, "report: fork: %s", strerror(errno));
-    return -1;
+    return mmc_err_set(e, MMC_ERR_TOOL, "cannot start '%s': fork: %s", argv[0], strerror(errno));
   }
   if (pid == 0) {
     /* the output paths are relative to the caller's directory: open them before chdir */
@@ -298,19 +291,17 @@ int report_exec(char* const argv[], const char* cwd, const char* stdout_path, co
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
-      snprintf(err, errsz, "report: waitpid: %s", strerror(errno));
-      return -1;
+      return mmc_err_set(e, MMC_ERR_TOOL, "waiting for '%s': %s", argv[0], strerror(errno));
     }
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
-  snprintf(err, errsz, "report: '%s' was killed by signal %d", argv[0], WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  return -1;
+  return mmc_err_set(e, MMC_ERR_TOOL, "'%s' was killed by signal %d", argv[0],
+                     WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 int report_have_pngcairo(void) {
   char* argv[] = {"gnuplot", "-e", "set terminal pngcairo", NULL};
-  char err[256];
-  return report_exec(argv, NULL, "/dev/null", "/dev/null", err, sizeof err) == 0;
+  return report_exec(argv, NULL, "/dev/null", "/dev/null", NULL) == 0;
 }
 
 int report_png_ok(const char* path, double min_variance, double* variance) {

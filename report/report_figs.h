@@ -16,6 +16,7 @@
 
 #include <stddef.h>
 
+#include "mmc_err.h"
 #include "mmc_params.h"
 
 typedef struct report_fig {
@@ -31,17 +32,16 @@ typedef struct report_fig {
 /* The table (every figure the report knows, present or not). */
 const report_fig* report_figs(int* count);
 
-/* Write DIR/gp/<id>.gp for figure f with parameters p.  0 or -1 and err. */
-int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, char* err, size_t errsz);
+/* Write DIR/gp/<id>.gp for figure f with parameters p.  0, or -1 and e (MMC_ERR_IO). */
+int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, mmc_err* e);
 
 /* Run argv[0] (searched on PATH unless it contains '/') with argv, in
  * directory cwd (NULL: unchanged), stdout to stdout_path (NULL: inherited),
  * stderr to stderr_path (NULL: inherited), stdin from /dev/null.  The two
  * paths are relative to the caller's directory, not to cwd.
- * Returns the exit status (0..255), 127 if it could not be started, -1 and err
- * on a system failure. */
-int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path,
-                    char* err, size_t errsz);
+ * Returns the exit status (0..255), 127 if it could not be started, -1 and e
+ * (MMC_ERR_TOOL; e may be NULL) when it could not be forked or waited for, or was killed by a signal. */
+int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path, mmc_err* e);
 
 /* 1 if gnuplot is on PATH and has the pngcairo terminal, else 0. */
 int report_have_pngcairo(void);

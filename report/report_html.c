@@ -1,15 +1,16 @@
 #include "report_html.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "mmc_fs.h"
+#include "mmc_paper.h"
 
-void report_html_escape(FILE* f, const char* s) {
-  for (; s && *s; s++) {
+/* The first n characters of s (up to its end), HTML-escaped. */
+static void escape_n(FILE* f, const char* s, size_t n) {
+  for (; s && *s && n; s++, n--) {
     switch (*s) {
       case '<': fputs("&lt;", f); break;
       case '>': fputs("&gt;", f); break;
@@ -19,6 +20,8 @@ void report_html_escape(FILE* f, const char* s) {
     }
   }
 }
+
+void report_html_escape(FILE* f, const char* s) { escape_n(f, s, (size_t)-1); }
 
 /* Value at a dotted path ("continuous.crossover_rad_s.mmc") of a JSON object:
  * a number, or NAN (absent, null, not a number). */
@@ -70,77 +73,89 @@ static const cJSON* exp_doc(const report_doc* doc, const char* name) {
   return NULL;
 }
 
-/* How a simulated value is found: the mean over the steps of a run's summary,
- * or one number of an experiment's JSON. */
-enum { SIM_NONE, SIM_STEPS, SIM_KEY };
+typedef report_quantity qrow;
+#define NO_PAPER REPORT_NO_PAPER
+#define LABEL_ARGS_MAX REPORT_LABEL_ARGS_MAX
 
-typedef struct qrow {
-  const char* what;
-  const char* unit;
-  double paper;          /* the paper's printed value (MODEL.md section 6), NAN: none */
-  const char* ana;       /* path in the analyze JSON, NULL: none */
-  double ana_scale;
-  int ana_is_model;      /* the "analytical" value is the model's parameter (no difference shown) */
-  int sim;               /* SIM_* */
-  const char* sim_doc;   /* experiment (scenario name) */
-  const char* sim_key;   /* key of a step (SIM_STEPS) or path in its JSON (SIM_KEY) */
-  const char* sim_needs; /* shown when the experiment is absent */
-  const char* lin_doc;   /* experiment whose JSON has the linearised value, NULL: none */
-  const char* lin_key;
-  const char* lin_needs;
-} qrow;
-
-#define NEED_FR "needs a frequency-response experiment (issue 4)"
-#define NEED_LIN "needs mjd_transitionFD linearisation (issue 4)"
-#define NEED_RAMP "needs a gain-ramp experiment (issue 4)"
-#define NEED_ID "needs an identification experiment (issue 5)"
-#define NEED_GB "needs the gimbal_steps scenario (issue 5)"
+#define NEED_FR "needs a frequency-response experiment"
+#define NEED_LIN "needs mjd_transitionFD linearisation"
+#define NEED_RAMP "needs a gain-ramp experiment"
+#define NEED_ID "needs an identification experiment"
+#define NEED_GB "needs the gimbal_steps scenario"
 #define FLIGHT_NEED "needs the flight_steps run"
+#define NO_ARGS {NO_PAPER}
 
 static const qrow k_rows[] = {
-    {"crossover, MMC (38), continuous", "rad/s", 2.68, "continuous.crossover_rad_s.mmc", 1, 0, SIM_KEY, "crossover_mmc",
-     "crossover_rad_s", NEED_FR, "crossover_mmc", "linearised_crossover_rad_s", NEED_LIN},
-    {"crossover, MMC with PT1 servo", "rad/s", NAN, "continuous.crossover_rad_s.mmc_pt1", 1, 0, SIM_NONE, NULL, NULL,
-     "-", NULL, NULL, "-"},
-    {"crossover, rotor speed (48)", "rad/s", 0.12, "continuous.crossover_rad_s.rotor", 1, 0, SIM_KEY, "crossover_rotor",
-     "crossover_rad_s", NEED_FR, "crossover_rotor", "linearised_crossover_rad_s", NEED_LIN},
-    {"phase margin, MMC (38), continuous", "deg", NAN, "continuous.phase_margin_deg.mmc", 1, 0, SIM_NONE, NULL, NULL,
-     "-", NULL, NULL, "-"},
-    {"gain margin, MMC (38), ZOH", "1", NAN, "gain_margin.mmc", 1, 0, SIM_NONE, NULL, NULL, "-", NULL, NULL, "-"},
-    {"critical inner gain Kp_in (rate loop, ZOH)", "m s/rad", NAN, "inner_critical_gain", 1, 0, SIM_NONE, NULL, NULL,
-     "-", NULL, NULL, "-"},
-    {"critical outer gain Kp_out, root locus of (61)", "1/s", 8.2, "outer_critical_gain", 1, 0, SIM_KEY,
-     "critical_gain", "critical_gain", "needs a critical-gain experiment (issue 4)", NULL, NULL, "-"},
-    {"critical outer gain Kp_out, sampled cascade / gain ramp", "1/s", 7.5, "outer_critical_gain_exact", 1, 0, SIM_KEY,
-     "gain_ramp", "onset_gain", NEED_RAMP, NULL, NULL, "-"},
-    {"angle step: rise time 10-90 %", "s", 1.0, "cascade_step_exact.rise_s", 1, 0, SIM_STEPS, "flight_steps",
-     "rise_time_s", FLIGHT_NEED, NULL, NULL, "-"},
-    {"angle step: overshoot", "%", NAN, "cascade_step_exact.overshoot_pct", 1, 0, SIM_STEPS, "flight_steps",
-     "overshoot_pct", FLIGHT_NEED, NULL, NULL, "-"},
-    {"angle step: settling time (2 %)", "s", NAN, "cascade_step_exact.settling_s", 1, 0, SIM_STEPS, "flight_steps",
-     "settling_time_s", FLIGHT_NEED, NULL, NULL, "-"},
-    {"angle step: wrong-way start", "% of step", NAN, "cascade_step_exact.undershoot", 100, 0, SIM_STEPS,
-     "flight_steps", "undershoot_pct", FLIGHT_NEED, NULL, NULL, "-"},
-    {"gimbal testbed: angle step rise time (PI-P, LPF, friction, noise)", "s", NAN, NULL, 1, 0, SIM_STEPS,
-     "gimbal_steps", "rise_time_s", NEED_GB, NULL, NULL, "-"},
-    {"gimbal testbed: overshoot", "%", NAN, NULL, 1, 0, SIM_STEPS, "gimbal_steps", "overshoot_pct", NEED_GB, NULL,
-     NULL, "-"},
-    {"max angular acceleration at (m, L)", "rad/s^2", 0.93, "max_ang_acc_rad_s2", 1, 0, SIM_NONE, NULL, NULL, "-",
-     NULL, NULL, "-"},
-    {"optimal arm length for m", "m", 0.84, "optimal_arm_length_m", 1, 0, SIM_NONE, NULL, NULL, "-", NULL, NULL, "-"},
-    {"minimum omega_mm (I = 6, GM 5, PM 60 deg), z_m = 0", "rad/s", 12, "omega_mm_min_zm0_rad_s", 1, 0, SIM_NONE, NULL,
-     NULL, "-", NULL, NULL, "-"},
-    {"servo peak torque, 0.25 m step", "N m", NAN, "servo_peak_torque_nm", 1, 0, SIM_NONE, NULL, NULL, "-", NULL, NULL,
-     "-"},
-    {"I_xx identified (analytical: the model's value)", "kg m^2", 6.8, "params.I_xx", 1, 1, SIM_KEY,
-     "identify_inertia", "I_xx.fit_mean_kgm2", NEED_ID, NULL, NULL, "-"},
-    {"I_yy identified (analytical: the model's value)", "kg m^2", 6.5, "params.I_yy", 1, 1, SIM_KEY,
-     "identify_inertia", "I_yy.fit_mean_kgm2", NEED_ID, NULL, NULL, "-"},
-    {"omega_mm identified (analytical: the model's value)", "rad/s", 17, "params.omega_mm", 1, 1, SIM_KEY,
-     "identify_servo", "omega_mean_rad_s", NEED_ID, NULL, NULL, "-"},
-    {"zeta_mm identified (analytical: the model's value)", "1", 0.85, "params.zeta_mm", 1, 1, SIM_KEY,
-     "identify_servo", "zeta_mean", NEED_ID, NULL, NULL, "-"},
+    {"crossover, MMC (38), continuous", "rad/s", MMC_PAPER_CROSSOVER_MMC_RAD_S, "continuous.crossover_rad_s.mmc", 1, 0,
+     REPORT_SIM_KEY, "crossover_mmc", "crossover_rad_s", NEED_FR, "crossover_mmc", "linearised_crossover_rad_s", NEED_LIN,
+     NO_ARGS},
+    {"crossover, MMC with PT1 servo", "rad/s", NO_PAPER, "continuous.crossover_rad_s.mmc_pt1", 1, 0, REPORT_SIM_NONE, NULL,
+     NULL, "-", NULL, NULL, "-", NO_ARGS},
+    {"crossover, rotor speed (48)", "rad/s", MMC_PAPER_CROSSOVER_ROTOR_RAD_S, "continuous.crossover_rad_s.rotor", 1, 0,
+     REPORT_SIM_KEY, "crossover_rotor", "crossover_rad_s", NEED_FR, "crossover_rotor", "linearised_crossover_rad_s", NEED_LIN,
+     NO_ARGS},
+    {"phase margin, MMC (38), continuous", "deg", NO_PAPER, "continuous.phase_margin_deg.mmc", 1, 0, REPORT_SIM_NONE, NULL,
+     NULL, "-", NULL, NULL, "-", NO_ARGS},
+    {"gain margin, MMC (38), ZOH", "1", NO_PAPER, "gain_margin.mmc", 1, 0, REPORT_SIM_NONE, NULL, NULL, "-", NULL, NULL, "-",
+     NO_ARGS},
+    {"critical inner gain Kp_in (rate loop, ZOH)", "m s/rad", NO_PAPER, "inner_critical_gain", 1, 0, REPORT_SIM_NONE, NULL,
+     NULL, "-", NULL, NULL, "-", NO_ARGS},
+    {"critical outer gain Kp_out, root locus of (61)", "1/s", MMC_PAPER_OUTER_CRITICAL_GAIN, "outer_critical_gain", 1,
+     0, REPORT_SIM_KEY, "critical_gain", "critical_gain", "needs a critical-gain experiment", NULL, NULL, "-",
+     NO_ARGS},
+    {"critical outer gain Kp_out, sampled cascade / gain ramp", "1/s", MMC_PAPER_OUTER_CRITICAL_GAIN_SIMULATION,
+     "outer_critical_gain_exact", 1, 0, REPORT_SIM_KEY, "gain_ramp", "onset_gain", NEED_RAMP, NULL, NULL, "-", NO_ARGS},
+    {"angle step: rise time 10-90 %", "s", MMC_PAPER_CASCADE_RISE_S_SIMULATION, "cascade_step_exact.rise_s", 1, 0,
+     REPORT_SIM_STEPS, "flight_steps", "rise_time_s", FLIGHT_NEED, NULL, NULL, "-", NO_ARGS},
+    {"angle step: overshoot", "%", NO_PAPER, "cascade_step_exact.overshoot_pct", 1, 0, REPORT_SIM_STEPS, "flight_steps",
+     "overshoot_pct", FLIGHT_NEED, NULL, NULL, "-", NO_ARGS},
+    {"angle step: settling time (2 %)", "s", NO_PAPER, "cascade_step_exact.settling_s", 1, 0, REPORT_SIM_STEPS,
+     "flight_steps", "settling_time_s", FLIGHT_NEED, NULL, NULL, "-", NO_ARGS},
+    {"angle step: wrong-way start", "% of step", NO_PAPER, "cascade_step_exact.undershoot", 100, 0, REPORT_SIM_STEPS,
+     "flight_steps", "undershoot_pct", FLIGHT_NEED, NULL, NULL, "-", NO_ARGS},
+    {"gimbal testbed: angle step rise time (PI-P, LPF, friction, noise)", "s", NO_PAPER, NULL, 1, 0, REPORT_SIM_STEPS,
+     "gimbal_steps", "rise_time_s", NEED_GB, NULL, NULL, "-", NO_ARGS},
+    {"gimbal testbed: overshoot", "%", NO_PAPER, NULL, 1, 0, REPORT_SIM_STEPS, "gimbal_steps", "overshoot_pct", NEED_GB,
+     NULL, NULL, "-", NO_ARGS},
+    {"max angular acceleration at (m, L)", "rad/s^2", MMC_PAPER_MAX_ANG_ACC_RAD_S2, "max_ang_acc_rad_s2", 1, 0,
+     REPORT_SIM_NONE, NULL, NULL, "-", NULL, NULL, "-", NO_ARGS},
+    {"optimal arm length for m", "m", MMC_PAPER_OPTIMAL_ARM_LENGTH_M, "optimal_arm_length_m", 1, 0, REPORT_SIM_NONE, NULL,
+     NULL, "-", NULL, NULL, "-", NO_ARGS},
+    /* z_m = 0 is the analysis' own condition (omega_mm_min_zm0): mmc_paper has no A4 z_m row */
+    {"minimum omega_mm (I = %g, GM %g, PM %g deg), z_m = 0", "rad/s", MMC_PAPER_OMEGA_MM_MIN_RAD_S,
+     "omega_mm_min_zm0_rad_s", 1, 0, REPORT_SIM_NONE, NULL, NULL, "-", NULL, NULL, "-",
+     {MMC_PAPER_A4_I_YY_KGM2, MMC_PAPER_A4_GAIN_MARGIN_MIN, MMC_PAPER_A4_PHASE_MARGIN_MIN_DEG}},
+    {"servo peak torque, %g m step", "N m", NO_PAPER, "servo_peak_torque_nm", 1, 0, REPORT_SIM_NONE, NULL, NULL, "-", NULL,
+     NULL, "-", {MMC_PAPER_A5_STEP_M}},
+    {"I_xx identified (analytical: the model's value)", "kg m^2", MMC_PAPER_IDENTIFIED_I_XX_KGM2, "params.I_xx", 1, 1,
+     REPORT_SIM_KEY, "identify_inertia", "I_xx.fit_mean_kgm2", NEED_ID, NULL, NULL, "-", NO_ARGS},
+    {"I_yy identified (analytical: the model's value)", "kg m^2", MMC_PAPER_IDENTIFIED_I_YY_KGM2, "params.I_yy", 1, 1,
+     REPORT_SIM_KEY, "identify_inertia", "I_yy.fit_mean_kgm2", NEED_ID, NULL, NULL, "-", NO_ARGS},
+    {"omega_mm identified (analytical: the model's value)", "rad/s", MMC_PAPER_IDENTIFIED_OMEGA_MM_RAD_S,
+     "params.omega_mm", 1, 1, REPORT_SIM_KEY, "identify_servo", "omega_mean_rad_s", NEED_ID, NULL, NULL, "-", NO_ARGS},
+    {"zeta_mm identified (analytical: the model's value)", "1", MMC_PAPER_IDENTIFIED_ZETA_MM, "params.zeta_mm", 1, 1,
+     REPORT_SIM_KEY, "identify_servo", "zeta_mean", NEED_ID, NULL, NULL, "-", NO_ARGS},
 };
+
+static double paper_value(int id) { return id == NO_PAPER ? NAN : mmc_paper((mmc_paper_id)id); }
+
+const report_quantity* report_quantities(int* n) {
+  *n = (int)(sizeof k_rows / sizeof k_rows[0]);
+  return k_rows;
+}
+
+double report_json_num(const cJSON* o, const char* path) { return json_num(o, path); }
+
+/* q's label, HTML-escaped, with its paper values (%g) in place. */
+static void write_label(FILE* f, const qrow* q) {
+  const char* s = q->what;
+  int k = 0;
+  for (const char* p; k < LABEL_ARGS_MAX && (p = strstr(s, "%g")); s = p + 2) {
+    escape_n(f, s, (size_t)(p - s));
+    fprintf(f, "%g", paper_value(q->what_args[k++]));
+  }
+  report_html_escape(f, s);
+}
 
 static void num_cell(FILE* f, double v) {
   if (isnan(v)) fputs("<td class=n>&ndash;</td>", f);
@@ -148,60 +163,73 @@ static void num_cell(FILE* f, double v) {
   else fprintf(f, "<td class=n>%.5g</td>", v);
 }
 
+static void na_cell(FILE* f, const char* text) {
+  fputs("<td class=na>", f);
+  report_html_escape(f, text ? text : "-");
+  fputs("</td>", f);
+}
+
 static void diff_text(FILE* f, const char* label, double a, double b) {
   if (!isfinite(a) || !isfinite(b) || b == 0.0) return;
   fprintf(f, "%s %+.1f %%<br>", label, 100.0 * (a - b) / fabs(b));
 }
 
+/* The simulated cell of q; its value (NAN: none). */
+static double sim_cell(FILE* f, const report_doc* doc, const qrow* q) {
+  const cJSON* sd = exp_doc(doc, q->sim_doc);
+  double sim = NAN;
+  if (q->sim == REPORT_SIM_STEPS && sd) {
+    sim_stat s = flight_stat(sd, q->sim_key, 1.0);
+    if (s.n) {
+      sim = s.mean;
+      fprintf(f, "<td class=n>%.4g<br><small>%.4g to %.4g, %d steps</small></td>", s.mean, s.lo, s.hi, s.n);
+    } else {
+      fputs("<td class=na>not measured in the run</td>", f);
+    }
+  } else if (q->sim == REPORT_SIM_KEY && sd) {
+    sim = json_num(sd, q->sim_key);
+    if (isnan(sim)) fputs("<td class=na>not measured in the run</td>", f);
+    else num_cell(f, sim);
+  } else {
+    na_cell(f, q->sim_needs);
+  }
+  return sim;
+}
+
+/* The linearised cell of q; its value (NAN: none). */
+static double lin_cell(FILE* f, const report_doc* doc, const qrow* q) {
+  const cJSON* ld = exp_doc(doc, q->lin_doc);
+  double lin = ld ? json_num(ld, q->lin_key) : NAN;
+  if (ld && !isnan(lin)) num_cell(f, lin);
+  else na_cell(f, q->lin_needs);
+  return lin;
+}
+
+static void write_quantity_row(FILE* f, const report_doc* doc, const qrow* q) {
+  /* an absent gain margin is infinite in the analyze JSON (null) */
+  double ana = q->ana ? json_num(doc->analyze, q->ana) * q->ana_scale : NAN;
+  double paper = paper_value(q->paper);
+  fputs("<tr><td>", f);
+  write_label(f, q);
+  fputs("</td><td>", f);
+  report_html_escape(f, q->unit);
+  fputs("</td>", f);
+  num_cell(f, paper);
+  num_cell(f, ana);
+  double sim = sim_cell(f, doc, q);
+  double lin = lin_cell(f, doc, q);
+  fputs("<td><small>", f);
+  if (!q->ana_is_model) diff_text(f, "analytical vs paper", ana, paper);
+  diff_text(f, "simulated vs paper", sim, paper);
+  diff_text(f, "simulated vs analytical", sim, ana);
+  diff_text(f, "linearised vs analytical", lin, ana);
+  fputs("</small></td></tr>\n", f);
+}
+
 static void write_quantities(FILE* f, const report_doc* doc) {
   fputs("<table><tr><th>quantity</th><th>unit</th><th>paper</th><th>analytical</th><th>simulated</th>"
         "<th>linearised</th><th>differences</th></tr>\n", f);
-  for (size_t i = 0; i < sizeof k_rows / sizeof k_rows[0]; i++) {
-    const qrow* q = &k_rows[i];
-    double ana = q->ana ? json_num(doc->analyze, q->ana) * q->ana_scale : NAN;
-    /* an absent gain margin is infinite in the analyze JSON (null) */
-    fputs("<tr><td>", f);
-    report_html_escape(f, q->what);
-    fputs("</td><td>", f);
-    report_html_escape(f, q->unit);
-    fputs("</td>", f);
-    num_cell(f, q->paper);
-    num_cell(f, ana);
-    double sim = NAN, lin = NAN;
-    const cJSON* sd = exp_doc(doc, q->sim_doc);
-    if (q->sim == SIM_STEPS && sd) {
-      sim_stat s = flight_stat(sd, q->sim_key, 1.0);
-      if (s.n) {
-        sim = s.mean;
-        fprintf(f, "<td class=n>%.4g<br><small>%.4g to %.4g, %d steps</small></td>", s.mean, s.lo, s.hi, s.n);
-      } else {
-        fputs("<td class=na>not measured in the run</td>", f);
-      }
-    } else if (q->sim == SIM_KEY && sd) {
-      sim = json_num(sd, q->sim_key);
-      if (isnan(sim)) fputs("<td class=na>not measured in the run</td>", f);
-      else num_cell(f, sim);
-    } else {
-      fputs("<td class=na>", f);
-      report_html_escape(f, q->sim_needs ? q->sim_needs : "-");
-      fputs("</td>", f);
-    }
-    const cJSON* ld = exp_doc(doc, q->lin_doc);
-    if (ld) lin = json_num(ld, q->lin_key);
-    if (ld && !isnan(lin)) {
-      num_cell(f, lin);
-    } else {
-      fputs("<td class=na>", f);
-      report_html_escape(f, q->lin_needs ? q->lin_needs : "-");
-      fputs("</td>", f);
-    }
-    fputs("<td><small>", f);
-    if (!q->ana_is_model) diff_text(f, "analytical vs paper", ana, q->paper);
-    diff_text(f, "simulated vs paper", sim, q->paper);
-    diff_text(f, "simulated vs analytical", sim, ana);
-    diff_text(f, "linearised vs analytical", lin, ana);
-    fputs("</small></td></tr>\n", f);
-  }
+  for (size_t i = 0; i < sizeof k_rows / sizeof k_rows[0]; i++) write_quantity_row(f, doc, &k_rows[i]);
   fputs("</table>\n", f);
 }
 
@@ -242,14 +270,8 @@ static const char k_style[] =
     "pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:85%}"
     "li.missing{color:#a60}";
 
-int report_html_write(const char* path, const report_doc* doc, char* err, size_t errsz) {
-  mmc_fs_file a; /* through PATH.tmp and a rename: the page is whole or absent */
-  char ferr[2400];
-  FILE* f = mmc_fs_open(&a, path, ferr, sizeof ferr);
-  if (!f) {
-    snprintf(err, errsz, "report: %s", ferr);
-    return -1;
-  }
+/* The document's head and the page's title and reference. */
+static void write_head(FILE* f) {
   fprintf(f, "<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8>\n"
              "<title>mmcsim report: MORUS moving-mass control</title>\n<style>%s</style></head><body>\n",
           k_style);
@@ -257,7 +279,10 @@ int report_html_write(const char* path, const report_doc* doc, char* err, size_t
         "<p>Reproduction of Haus, Orsag, Bogdan, <i>Mathematical Modelling and Control of an Unmanned Aerial "
         "Vehicle with Moving Mass Control Concept</i>, J. Intell. Robot. Syst. (2017), with MuJoCo.</p>\n",
         f);
+}
 
+/* How the report was made (command, versions, date, mode), and the contents. */
+static void write_made(FILE* f, const report_doc* doc) {
   fputs("<h2 id=made>How this report was made</h2>\n<table>", f);
   fputs("<tr><th>command</th><td><code>", f);
   report_html_escape(f, doc->command);
@@ -270,17 +295,21 @@ int report_html_write(const char* path, const report_doc* doc, char* err, size_t
   fprintf(f, "<tr><th>date (UTC)</th><td>%s</td></tr>\n", doc->date_utc);
   fprintf(f, "<tr><th>mode</th><td>%s</td></tr>\n</table>\n",
           doc->quick ? "--quick (fewer, smaller frames)" : "full");
-
   fputs("<h2 id=contents>Contents</h2><ul><li><a href=\"#params\">parameters</a></li>"
         "<li><a href=\"#quantities\">analysed quantities</a></li><li><a href=\"#figures\">figures</a></li>"
         "<li><a href=\"#frames\">rendered frames</a></li></ul>\n",
         f);
+}
 
+static void write_params_section(FILE* f, const report_doc* doc) {
   fputs("<h2 id=params>Parameters</h2>\n<p>The model's values (models/*.xml custom numerics), as used by every "
         "analysis and simulation below.</p>\n",
         f);
   write_params(f, &doc->params);
+}
 
+/* The quantity table, then the analyze table and each experiment's table, folded. */
+static void write_quantities_section(FILE* f, const report_doc* doc) {
   fputs("<h2 id=quantities>Analysed quantities</h2>\n"
         "<p>Paper: the value printed in the paper (MODEL.md section 6). Analytical: <code>mmcsim analyze</code>. "
         "Simulated: measured on the nonlinear MuJoCo simulation (the step metrics are means over the roll and pitch "
@@ -291,7 +320,6 @@ int report_html_write(const char* path, const report_doc* doc, char* err, size_t
   fputs("<details><summary>full <code>mmcsim analyze</code> table (paper vs ours, with notes)</summary>\n", f);
   write_pre_file(f, doc->analyze_txt);
   fputs("</details>\n", f);
-
   for (int i = 0; i < doc->n_exps; i++) {
     fputs("<details><summary>table of the experiment <code>", f);
     report_html_escape(f, doc->exp_name[i]);
@@ -300,72 +328,90 @@ int report_html_write(const char* path, const report_doc* doc, char* err, size_t
     write_pre_file(f, doc->exp_txt[i]);
     fputs("</details>\n", f);
   }
+}
 
+static void write_figure(FILE* f, const report_fig* fig) {
+  fprintf(f, "<figure id=\"%s\"><img src=\"fig/%s.png\" alt=\"", fig->id, fig->id);
+  report_html_escape(f, fig->label);
+  fputs("\"><figcaption><b>", f);
+  report_html_escape(f, fig->label);
+  fputs(".</b> ", f);
+  report_html_escape(f, fig->caption);
+  fprintf(f, ". <small>Data <a href=\"%s\">%s</a>, script <a href=\"gp/%s.gp\">gp/%s.gp</a>.</small>"
+             "</figcaption></figure>\n",
+          fig->data, fig->data, fig->id, fig->id);
+}
+
+/* A figure that is not drawn: why (its note, or what it needs). */
+static void write_missing_figure(FILE* f, const report_item* it) {
+  fputs("<li class=missing><b>", f);
+  report_html_escape(f, it->fig->label);
+  fputs("</b> (", f);
+  report_html_escape(f, it->fig->caption);
+  fputs("): ", f);
+  if (it->status == REPORT_FIG_NO_DATA && it->note[0]) {
+    report_html_escape(f, it->note);
+  } else if (it->status == REPORT_FIG_NO_DATA) {
+    fputs("not yet available: needs ", f);
+    report_html_escape(f, it->fig->needs);
+  } else {
+    fputs("failed to draw: ", f);
+    report_html_escape(f, it->note);
+  }
+  fputs("</li>\n", f);
+}
+
+static void write_figures(FILE* f, const report_doc* doc) {
   fputs("<h2 id=figures>Figures</h2>\n", f);
   int missing = 0;
   for (int i = 0; i < doc->n_figs; i++) {
-    const report_item* it = &doc->figs[i];
-    if (it->status != REPORT_FIG_DRAWN) {
-      missing++;
-      continue;
-    }
-    fprintf(f, "<figure id=\"%s\"><img src=\"fig/%s.png\" alt=\"", it->fig->id, it->fig->id);
-    report_html_escape(f, it->fig->label);
-    fputs("\"><figcaption><b>", f);
-    report_html_escape(f, it->fig->label);
-    fputs(".</b> ", f);
-    report_html_escape(f, it->fig->caption);
-    fprintf(f, ". <small>Data <a href=\"%s\">%s</a>, script <a href=\"gp/%s.gp\">gp/%s.gp</a>.</small>"
-               "</figcaption></figure>\n",
-            it->fig->data, it->fig->data, it->fig->id, it->fig->id);
+    if (doc->figs[i].status == REPORT_FIG_DRAWN) write_figure(f, doc->figs[i].fig);
+    else missing++;
   }
-  if (missing) {
-    fputs("<h3>Figures not in this report</h3>\n<ul>\n", f);
-    for (int i = 0; i < doc->n_figs; i++) {
-      const report_item* it = &doc->figs[i];
-      if (it->status == REPORT_FIG_DRAWN) continue;
-      fputs("<li class=missing><b>", f);
-      report_html_escape(f, it->fig->label);
-      fputs("</b> (", f);
-      report_html_escape(f, it->fig->caption);
-      fputs("): ", f);
-      if (it->status == REPORT_FIG_NO_DATA && it->note[0]) {
-        report_html_escape(f, it->note);
-      } else if (it->status == REPORT_FIG_NO_DATA) {
-        fputs("not yet available: needs ", f);
-        report_html_escape(f, it->fig->needs);
-      } else {
-        fputs("failed to draw: ", f);
-        report_html_escape(f, it->note);
-      }
-      fputs("</li>\n", f);
-    }
-    fputs("</ul>\n", f);
-  }
+  if (!missing) return;
+  fputs("<h3>Figures not in this report</h3>\n<ul>\n", f);
+  for (int i = 0; i < doc->n_figs; i++)
+    if (doc->figs[i].status != REPORT_FIG_DRAWN) write_missing_figure(f, &doc->figs[i]);
+  fputs("</ul>\n", f);
+}
 
+static void write_strip(FILE* f, const report_strip* st) {
+  fputs("<h3>", f);
+  report_html_escape(f, st->title);
+  fputs("</h3>\n", f);
+  if (st->n == 0) {
+    fputs("<p class=na>not yet available: ", f);
+    report_html_escape(f, st->missing);
+    fputs("</p>\n", f);
+    return;
+  }
+  if (st->video_rel[0]) fprintf(f, "<p>Video: <a href=\"%s\">%s</a></p>\n", st->video_rel, st->video_rel);
+  fputs("<div class=strip>\n", f);
+  for (int k = 0; k < st->n; k++)
+    fprintf(f, "<figure><img src=\"%s/%s\" alt=\"t = %.2f s\"><figcaption>t = %.2f s</figcaption></figure>\n",
+            st->dir_rel, st->file[k], st->t_s[k], st->t_s[k]);
+  fputs("</div>\n", f);
+}
+
+static void write_strips(FILE* f, const report_doc* doc) {
   fputs("<h2 id=frames>Rendered frames</h2>\n", f);
-  for (int s = 0; s < doc->n_strips; s++) {
-    const report_strip* st = &doc->strips[s];
-    fputs("<h3>", f);
-    report_html_escape(f, st->title);
-    fputs("</h3>\n", f);
-    if (st->n == 0) {
-      fputs("<p class=na>not yet available: ", f);
-      report_html_escape(f, st->missing);
-      fputs("</p>\n", f);
-      continue;
-    }
-    if (st->video_rel[0]) fprintf(f, "<p>Video: <a href=\"%s\">%s</a></p>\n", st->video_rel, st->video_rel);
-    fputs("<div class=strip>\n", f);
-    for (int k = 0; k < st->n; k++)
-      fprintf(f, "<figure><img src=\"%s/%s\" alt=\"t = %.2f s\"><figcaption>t = %.2f s</figcaption></figure>\n",
-              st->dir_rel, st->file[k], st->t_s[k], st->t_s[k]);
-    fputs("</div>\n", f);
-  }
-  fputs("</body></html>\n", f);
-  if (mmc_fs_commit(&a, ferr, sizeof ferr) != 0) {
-    snprintf(err, errsz, "report: error writing '%s': %s", path, ferr);
-    return -1;
-  }
+  for (int s = 0; s < doc->n_strips; s++) write_strip(f, &doc->strips[s]);
+}
+
+static void write_footer(FILE* f) { fputs("</body></html>\n", f); }
+
+int report_html_write(const char* path, const report_doc* doc, mmc_err* e) {
+  mmc_fs_file a; /* through PATH.tmp and a rename: the page is whole or absent */
+  char ferr[2400];
+  FILE* f = mmc_fs_open(&a, path, ferr, sizeof ferr);
+  if (!f) return mmc_err_set(e, MMC_ERR_IO, "%s", ferr);
+  write_head(f);
+  write_made(f, doc);
+  write_params_section(f, doc);
+  write_quantities_section(f, doc);
+  write_figures(f, doc);
+  write_strips(f, doc);
+  write_footer(f);
+  if (mmc_fs_commit(&a, ferr, sizeof ferr) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", ferr);
   return 0;
 }

@@ -1,4 +1,4 @@
-/* run_report_html: DIR/index.html of `mmcsim report`, self-contained (relative
+/* report_html: DIR/index.html of `mmcsim report`, self-contained (relative
  * links only; no script, style sheet or font from the network: the style is
  * inline).
  *
@@ -14,6 +14,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "mmc_err.h"
 #include "mmc_params.h"
 #include "report_figs.h"
 
@@ -59,10 +60,36 @@ typedef struct report_doc {
   int n_exps;
 } report_doc;
 
-/* Write the page to `path` (temporary file renamed into place). 0, or -1 and err. */
-int report_html_write(const char* path, const report_doc* doc, char* err, size_t errsz);
+/* Write the page to `path` (temporary file renamed into place).  0, or -1 and e (MMC_ERR_IO). */
+int report_html_write(const char* path, const report_doc* doc, mmc_err* e);
 
 /* HTML-escape text into f. */
 void report_html_escape(FILE* f, const char* text);
+
+/* The quantity table of the page: one row per quantity (the paper's value, the analytical one from
+ * the analyze JSON, the simulated and linearised ones from an experiment's JSON). */
+enum { REPORT_SIM_NONE, REPORT_SIM_STEPS, REPORT_SIM_KEY };
+enum { REPORT_NO_PAPER = -1, REPORT_LABEL_ARGS_MAX = 3 };
+typedef struct report_quantity {
+  const char* what;      /* its label; each %g in it shows the next paper value of what_args */
+  const char* unit;
+  int paper;             /* the mmc_paper_id of the paper's printed value, REPORT_NO_PAPER: none */
+  const char* ana;       /* path in the analyze JSON, NULL: none */
+  double ana_scale;
+  int ana_is_model;      /* the "analytical" value is the model's parameter (no difference shown) */
+  int sim;               /* REPORT_SIM_*: the mean over a run's steps, or one number of a JSON */
+  const char* sim_doc;   /* experiment (scenario name) */
+  const char* sim_key;   /* key of a step (REPORT_SIM_STEPS) or path in its JSON (REPORT_SIM_KEY) */
+  const char* sim_needs; /* shown when the experiment is absent */
+  const char* lin_doc;   /* experiment whose JSON has the linearised value, NULL: none */
+  const char* lin_key;
+  const char* lin_needs;
+  int what_args[REPORT_LABEL_ARGS_MAX]; /* mmc_paper_ids of the label's %g, in order */
+} report_quantity;
+
+/* The rows, in the page's order. */
+const report_quantity* report_quantities(int* n);
+/* The number at a dotted path of a JSON document (NAN when absent): the page's own reader. */
+double report_json_num(const cJSON* o, const char* path);
 
 #endif

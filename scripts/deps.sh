@@ -3,7 +3,7 @@
 # or sudo). Does nothing when they are already there.
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config libmujoco-dev libqhull-dev libosmesa6-dev libccd-dev
-      libgsl-dev libcyaml-dev libcjson-dev libpng-dev gnuplot-nox)
+      libgsl-dev libcyaml-dev libcjson-dev libpng-dev gnuplot-nox python3)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

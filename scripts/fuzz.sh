@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzzes the scenario loader (tests/fuzz/fuzz_scenario.c) with libFuzzer, ASan and
-# UBSan for a bounded time (issue 7).  Starts from the seed corpus and the
+# UBSan for a bounded time.  Starts from the seed corpus and the
 # regression cases; a crash is copied to tests/fuzz/regressions/crash-<sha1>.yaml
 # and the script fails (commit that file with the fix: ctest fuzz_replay keeps
 # it fixed).  Installs clang and libclang-rt-14-dev when missing.
@@ -20,13 +20,18 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 out=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 mkdir -p "$out/corpus" "$out/artifacts"
-# The loader, the parameter table and the utilities they use, instrumented;
-# libcyaml and libyaml are the system's.
+# The loader with every kind's block (exp_scenario_load: the kinds table brings the kinds' code,
+# the simulation core, controllers, analysis and plugin), instrumented; libcyaml, libyaml, cJSON, GSL
+# and MuJoCo are the system's.
 clang -g -O1 -std=c11 -D_POSIX_C_SOURCE=200809L -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -I"$root/runner" -I"$root/params" -I"$root/util" $(pkg-config --cflags libcyaml) \
-  "$root/tests/fuzz/fuzz_scenario.c" "$root/sim/sim_scenario.c" "$root/params/mmc_params.c" \
-  "$root"/util/*.c \
-  $(pkg-config --libs libcyaml) -lm -o "$out/fuzz_scenario"
+  -I"$root/sim" -I"$root/exp" -I"$root/controllers" -I"$root/analysis" -I"$root/plugin" -I"$root/params" \
+  -I"$root/util" $(pkg-config --cflags libcyaml libcjson gsl) \
+  "$root/tests/fuzz/fuzz_scenario.c" "$root"/exp/*.c \
+  "$root/sim/sim_scenario.c" "$root/sim/sim_setup.c" "$root/sim/sim.c" "$root/sim/sim_sensors.c" \
+  "$root/sim/sim_modules.c" "$root/sim/sim_log.c" "$root/sim/sim_stop.c" "$root/sim/sim_metrics.c" \
+  "$root/sim/sim_summary.c" \
+  "$root"/controllers/*.c "$root"/analysis/*.c "$root"/plugin/*.c "$root"/params/*.c "$root"/util/*.c \
+  $(pkg-config --libs libcyaml libcjson gsl) -lmujoco -lpthread -lm -o "$out/fuzz_scenario"
 cp "$root"/tests/fuzz/corpus/* "$root"/tests/fuzz/regressions/* "$out/corpus/" 2>/dev/null || true
 echo "fuzzing the scenario loader for ${secs} s ..."
 set +e

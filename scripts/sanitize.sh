@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ASan + UBSan build (-DMMC_SANITIZE=ON) running every unit test and a short
-# scenario through mmcsim run and analyze (issue 7).  Any sanitizer report fails:
+# scenario through mmcsim run and analyze.  Any sanitizer report fails:
 # UBSan is built with -fno-sanitize-recover=all, LeakSanitizer is on (Mesa's
 # known internal leak is suppressed by tests/render/lsan.supp).
 # usage: scripts/sanitize.sh [BUILD_DIR]   (default build-rel-asan; -j from $JOBS or nproc)

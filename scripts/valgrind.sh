@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # valgrind memcheck on a short scenario (mmcsim run), a bad input, a diverging
-# run, mmcsim analyze, check-model (libccd) and a two-thread sweep (issue 7): no
+# run, mmcsim analyze, check-model (libccd) and a two-thread sweep: no
 # invalid read or write, no use of uninitialised values, no definite, indirect
 # or possible leak (memory still reachable at exit from
 # system libraries' one-time allocations is not a leak and is not counted).

@@ -4,8 +4,10 @@
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 add_library(mmc_sim STATIC
   sim_scenario.c
+  sim_setup.c
   sim.c
   sim_sensors.c
+  sim_modules.c
   sim_log.c
   sim_stop.c
   sim_metrics.c

@@ -1,16 +1,14 @@
-#include "mmc_time.h"
-#include "mmc_units.h"
 #include "sim.h"
-
-#include "sim_stop.h" /* [issue 7] stop on SIGINT / SIGTERM */
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
-
+#include "mmc_time.h"
+#include "mmc_units.h"
+#include "sim_modules.h"
+#include "sim_stop.h"
 
 /* ZYX Euler angles (roll about x, pitch about y, yaw about z) to a quaternion
  * (w, x, y, z): q = q_z(yaw) q_y(pitch) q_x(roll). */
@@ -24,155 +22,143 @@ static void euler_to_quat(double roll, double pitch, double yaw, double q[4]) {
   q[3] = sy * cp * cr - cy * sp * sr;
 }
 
-mjModel* sim_load_model(const char* path, char* err, size_t errsz) {
-  char lerr[1024] = "";
-  mjModel* m = mj_loadXML(path, NULL, lerr, sizeof lerr);
-  if (!m) {
-    for (char* c = lerr; *c; c++) /* [issue 7] MuJoCo's message spans lines: one line */
-      if (*c == '\n') *c = (c[1] == '\0') ? '\0' : ' ';
-    snprintf(err, errsz, "cannot load '%.500s': %.500s", path, lerr);
-  }
-  return m;
+/* The mass servo (the plugin's PD force, explicit) under MuJoCo's Euler step (velocity, then position
+ * with the new velocity) on x'' = -w^2 x - 2 zeta w x' with h = w dt: the step matrix has det
+ * 1 - 2 zeta h and trace 2 - h^2 - 2 zeta h, stable (Jury) iff h < 2 (sqrt(zeta^2 + 1) - zeta) (0.925
+ * at zeta 0.85).  Beyond it the masses chatter between their rails, bounded by the force limit, and
+ * the run would end "ok" with a meaningless result: refuse it.  where: the scenario, or NULL. */
+static int check_servo_step(const char* where, double timestep_s, const mmc_params* p, mmc_err* e) {
+  double z = p->zeta_mm, h = p->omega_mm * timestep_s;
+  double h_max = 2.0 * (sqrt(z * z + 1.0) - z);
+  if (h < h_max) return 0;
+  return mmc_err_set(e, MMC_ERR_INPUT,
+                     "%s%stimestep_s = %g s is too coarse for the mass servo: omega_mm * timestep_s = %g >= %.4g, the "
+                     "stability limit of MuJoCo's Euler step on it (2 (sqrt(zeta_mm^2 + 1) - zeta_mm), zeta_mm = %g); "
+                     "use timestep_s < %.3g s",
+                     where ? where : "", where ? ": " : "", timestep_s, h, h_max, z, h_max / p->omega_mm);
 }
 
-int sim_params_resolve(const sim_scenario* sc, mmc_params* p, const char* const* sets, int n_sets, char* err,
-                   size_t errsz) {
-  char lerr[512] = "";
-  sim_scenario_apply_params(sc, p);
-  for (int i = 0; i < n_sets; i++) {
-    if (mmc_params_set_assignment(p, sets[i], lerr, sizeof lerr) != 0) {
-      snprintf(err, errsz, "%s", lerr);
-      return -1;
-    }
-  }
-  if (mmc_params_validate(p, lerr, sizeof lerr) != 0) {
-    /* [issue 7] name the line of a parameter of the message that the scenario sets */
-    int line = 0;
-    const char* name = NULL;
-    for (int i = 0; i < mmc_param_count() && !line; i++) {
-      if (!sc->param_set[i]) continue;
-      char pat[80];
-      snprintf(pat, sizeof pat, "%s = ", mmc_param_table()[i].name);
-      for (const char* q = strstr(lerr, pat); q && !line; q = strstr(q + 1, pat))
-        if (q == lerr || q[-1] == ' ') {
-          name = mmc_param_table()[i].name;
-          line = sim_scenario_key_line(sc, "params", name);
-        }
-    }
-    if (line > 0)
-      snprintf(err, errsz, "%s:%d: params.%s: %s (after the scenario's params: and --set)", sc->path, line, name,
-               lerr);
-    else
-      snprintf(err, errsz, "%s (after the scenario's params: and --set): %s", sc->path, lerr);
-    return -1;
-  }
+/* A free joint (flight), or the gimbal testbed's hinges, as the kind requires (models: SIM_MODEL_*). */
+static int check_mounting(sim* s, const char* where, const char* kind, unsigned models, const char* model_path,
+                          mmc_err* e) {
+  s->gimbal = mmc_gimbal_find(s->m, &s->g) == 0;
+  if (!(models & SIM_MODEL_FREE) && !s->gimbal)
+    return mmc_err_set(e, MMC_ERR_INPUT,
+                       "%s: kind %s needs a gimbal testbed model (hinges 'gimbal_pitch', 'gimbal_roll', see "
+                       "models/mmc_gimbal.xml); %s is not one",
+                       where, kind, model_path);
+  if (s->v.jnt_free < 0 && !(s->gimbal && (models & SIM_MODEL_GIMBAL)))
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s: kind %s needs a free joint on body 'vehicle' (model %s has none%s)",
+                       where, kind, model_path, s->gimbal ? "; it is a gimbal testbed: use kind gimbal_steps" : "");
+  s->free_qpos = s->v.jnt_free >= 0 ? s->m->jnt_qposadr[s->v.jnt_free] : -1;
   return 0;
 }
 
-int sim_open(sim* s, const sim_scenario* sc, const char* const* sets, int n_sets, char* err,
-                 size_t errsz) {
-  memset(s, 0, sizeof *s);
-  char lerr[1024] = "";
-  mjModel* m = sim_load_model(sc->model_path, lerr, sizeof lerr);
-  if (!m) {
-    snprintf(err, errsz, "%s: model: %s", sc->path, lerr);
-    return -1;
-  }
-  mmc_params p;
-  if (mmc_params_from_model(m, &p, lerr, sizeof lerr) != 0) {
-    snprintf(err, errsz, "%s: %s", sc->model_path, lerr);
-    mj_deleteModel(m);
-    return -1;
-  }
-  if (sim_params_resolve(sc, &p, sets, n_sets, err, errsz) != 0) {
-    mj_deleteModel(m);
-    return -1;
-  }
-  return sim_open_on(s, sc, m, NULL, &p, err, errsz);
+/* What every simulation needs: the working model edited to p with the step timestep_s, the vehicle
+ * and its mounting, the plugin, the data. */
+static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const char* where, const char* kind,
+                        unsigned models, mjModel* m_work, mjData* d_work, mmc_err* e) {
+  char lerr[512] = "";
+  if (check_servo_step(where, timestep_s, &s->p, e) != 0) return -1;
+  s->steps_per_tick = (int)floor(s->p.T_s / timestep_s + 0.5);
+  s->m = m_work ? mj_copyModel(m_work, mdl->m) : mj_copyModel(NULL, mdl->m);
+  s->own_m = m_work == NULL;
+  if (!s->m) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for a copy of %s", mdl->path);
+  s->m->opt.timestep = timestep_s;
+  if (mmc_model_apply(s->m, &s->p, lerr, sizeof lerr) != 0 || mmc_vehicle_find(s->m, &s->v, lerr, sizeof lerr) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s: %s", mdl->path, lerr);
+  if (check_mounting(s, where, kind, models, mdl->path, e) != 0) return -1;
+  s->plugin = mmc_plugin_attach(s->m, &s->p, lerr, sizeof lerr);
+  if (!s->plugin) return mmc_err_set(e, MMC_ERR_INPUT, "%s: plugin: %s", mdl->path, lerr);
+  s->d = d_work ? d_work : mj_makeData(s->m);
+  s->own_d = d_work == NULL;
+  if (!s->d) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the simulation's data");
+  return 0;
 }
 
-int sim_open_on(sim* s, const sim_scenario* sc, mjModel* m, mjData* d, const mmc_params* p, char* err,
-                    size_t errsz) {
+int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double timestep_s, unsigned models,
+                  const char* what, mmc_err* e) {
+  memset(s, 0, sizeof *s);
+  s->p = *p;
+  double n = p->T_s / timestep_s;
+  if (!(timestep_s > 0.0) || timestep_s > p->T_s) {
+    mmc_err_set(e, MMC_ERR_INPUT, "timestep_s = %g must be in (0, T_s = %g]", timestep_s, p->T_s);
+  } else if (fabs(n - floor(n + 0.5)) > 1e-9 * n) {
+    mmc_err_set(e, MMC_ERR_INPUT, "T_s = %g is not an integer multiple of timestep_s = %g", p->T_s, timestep_s);
+  } else if (open_physics(s, mdl, timestep_s, what, what, models, NULL, NULL, e) == 0) {
+    return 0;
+  }
+  sim_close(s);
+  return -1;
+}
+
+int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_params* p, mjModel* m_work,
+             mjData* d_work, mmc_err* e) {
   memset(s, 0, sizeof *s);
   s->sc = sc;
-  s->m = m;
-  s->d = d;
-  s->borrowed = d != NULL;
   s->p = *p;
-  char lerr[512] = "";
-  if (sim_scenario_check_timing(sc, s->p.T_s, err, errsz) != 0) goto fail;
-  {
-    /* The mass servo (the plugin's PD force, explicit) under MuJoCo's Euler step
-     * (velocity, then position with the new velocity) on x'' = -w^2 x - 2 zeta w x'
-     * with h = w dt: the step matrix has det 1 - 2 zeta h and trace 2 - h^2 - 2 zeta h,
-     * stable (Jury) iff h < 2 (sqrt(zeta^2 + 1) - zeta) (0.925 at zeta 0.85).  Beyond
-     * it the masses chatter between their rails, bounded by the force limit, and
-     * the run would end "ok" with a meaningless result: refuse it. */
-    double z = s->p.zeta_mm, h = s->p.omega_mm * sc->timestep_s;
-    double h_max = 2.0 * (sqrt(z * z + 1.0) - z);
-    if (!(h < h_max)) {
-      snprintf(err, errsz,
-               "%s: timestep_s = %g s is too coarse for the mass servo: omega_mm * timestep_s = %g >= %.4g, the "
-               "stability limit of MuJoCo's Euler step on it (2 (sqrt(zeta_mm^2 + 1) - zeta_mm), zeta_mm = %g); "
-               "use timestep_s < %.3g s",
-               sc->path, sc->timestep_s, h, h_max, z, h_max / s->p.omega_mm);
-      goto fail;
-    }
-  }
-  s->steps_per_tick = (int)floor(s->p.T_s / sc->timestep_s + 0.5);
+  if (sim_scenario_check_timing(sc, s->p.T_s, e) != 0) goto fail;
   s->n_ticks = (long)floor(sc->duration_s / s->p.T_s + 1e-9);
-
-  s->m->opt.timestep = sc->timestep_s;
-  if (mmc_model_apply(s->m, &s->p, lerr, sizeof lerr) != 0) {
-    snprintf(err, errsz, "%s: %s", sc->model_path, lerr);
+  if (open_physics(s, mdl, sc->timestep_s, sc->path, sc->kind_name, sc->models, m_work, d_work, e) != 0) goto fail;
+  s->law = sc->controller;
+  s->ctl = calloc(1, s->law->state_size);
+  if (!s->ctl) {
+    mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the controller");
     goto fail;
   }
-  if (mmc_vehicle_find(s->m, &s->v, lerr, sizeof lerr) != 0) {
-    snprintf(err, errsz, "%s: %s", sc->model_path, lerr);
-    goto fail;
+  ctl_law_env env = {.height_locked = s->gimbal, .yaw_locked = s->gimbal}; /* the testbed locks both */
+  s->law->init(s->ctl, &s->p, &env);
+  for (int i = 0; i < sim_module_count(); i++) { /* what the scenario's blocks add (sensors, ...) */
+    const sim_module* mod = sim_module_at(i);
+    int present = 0;
+    const void* cfg = sim_scenario_block(sc, mod->block, &present);
+    if (present && mod->attach(s, cfg, e) != 0) goto fail;
   }
-  /* [issue 5] a free joint (flight), or the gimbal testbed's hinges */
-  s->gimbal = mmc_gimbal_find(s->m, &s->g) == 0;
-  if (sc->kind == SIM_KIND_GIMBAL_STEPS && !s->gimbal) {
-    snprintf(err, errsz, "%s: kind gimbal_steps needs a gimbal testbed model (hinges 'gimbal_pitch', 'gimbal_roll', "
-             "see models/mmc_gimbal.xml); %s is not one", sc->path, sc->model_path);
-    goto fail;
-  }
-  if (s->v.jnt_free < 0 && !(s->gimbal && sc->kind != SIM_KIND_FLIGHT)) {
-    snprintf(err, errsz, "%s: kind %s needs a free joint on body 'vehicle' (model %s has none%s)", sc->path,
-             sim_kind_name(sc->kind), sc->model_path, s->gimbal ? "; it is a gimbal testbed: use kind gimbal_steps" : "");
-    goto fail;
-  }
-  s->free_qpos = s->v.jnt_free >= 0 ? s->m->jnt_qposadr[s->v.jnt_free] : -1;
-  /* [/issue 5] */
-  s->plugin = mmc_plugin_attach(s->m, &s->p, lerr, sizeof lerr);
-  if (!s->plugin) {
-    snprintf(err, errsz, "%s: plugin: %s", sc->model_path, lerr);
-    goto fail;
-  }
-  if (!s->d) s->d = mj_makeData(s->m);
-  if (!s->d) {
-    snprintf(err, errsz, "mj_makeData failed");
-    goto fail;
-  }
-  ctl_flight_cfg_from_params(&s->p, sc->controller == SIM_CTL_ROTOR ? CTL_ATT_ROTOR : CTL_ATT_MMC, &s->ctl_cfg);
-  if (s->gimbal) { /* [issue 5] height and yaw are locked on the testbed */
-    s->ctl_cfg.height_enabled = 0;
-    s->ctl_cfg.yaw_enabled = 0;
-  }
-  {
-    sim_sensors_cfg sc_cfg = sc->sensors; /* [issue 5] all zero without a sensors: block: the truth */
-    sc_cfg.T_s = s->p.T_s;
-    sc_cfg.seed = sc->seed;
-    sim_sensors_init(&s->sensors, &sc_cfg);
-  }
-  ctl_flight_init(&s->ctl, &s->ctl_cfg);
-  if (!s->borrowed) sim_reset(s);
+  /* A data of the run's own is put in the initial state now; a borrowed one (a sweep worker's)
+   * is reset by sim_begin only (resetting twice would clear the 1.3 MB of mjData twice per case). */
+  if (s->own_d) sim_reset(s);
   return 0;
 fail:
   sim_close(s);
   return -1;
 }
+
+void sim_close(sim* s) {
+  if (s->run.log) {
+    sim_log_abort(s->run.log);
+    free(s->run.log);
+  }
+  sim_result_free(&s->run.res);
+  for (int i = 0; i < s->n_hooks; i++)
+    if (s->hooks[i].close) s->hooks[i].close(s->hooks[i].ctx);
+  s->n_hooks = 0;
+  if (s->plugin) mmc_plugin_detach(s->plugin);
+  if (s->d && s->own_d) mj_deleteData(s->d);
+  if (s->m && s->own_m) mj_deleteModel(s->m);
+  free(s->ctl);
+  s->run.log = NULL;
+  s->plugin = NULL;
+  s->d = NULL;
+  s->m = NULL;
+  s->ctl = NULL;
+}
+
+int sim_hook_add(sim* s, const sim_hooks* h, mmc_err* e) {
+  if (s->n_hooks == SIM_HOOKS_MAX)
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "more than %d simulation hooks (%s)", SIM_HOOKS_MAX, h->name ? h->name : "?");
+  s->hooks[s->n_hooks++] = *h;
+  return 0;
+}
+
+int sim_hook_count(const sim* s) { return s->n_hooks; }
+
+void sim_hooks_keep(sim* s, int n) {
+  for (int i = n; i < s->n_hooks; i++)
+    if (s->hooks[i].close) s->hooks[i].close(s->hooks[i].ctx);
+  if (n >= 0 && n < s->n_hooks) s->n_hooks = n;
+}
+
+ctl_flight* sim_flight(sim* s) { return s->law && s->law->flight ? s->ctl : NULL; }
 
 void sim_reset(sim* s) {
   const sim_scenario* sc = s->sc;
@@ -180,24 +166,33 @@ void sim_reset(sim* s) {
   if (s->free_qpos >= 0) {
     double* q = s->d->qpos + s->free_qpos;
     q[2] = sc->init_height_m; /* x, y as in the model */
-    euler_to_quat(sc->init_euler_deg[0] / MMC_DEG_PER_RAD, sc->init_euler_deg[1] / MMC_DEG_PER_RAD, sc->init_euler_deg[2] / MMC_DEG_PER_RAD, q + 3);
-  } else if (s->gimbal) { /* [issue 5] the hinge angles are the Euler pitch and roll; yaw is locked at 0 */
+    euler_to_quat(sc->init_euler_deg[0] / MMC_DEG_PER_RAD, sc->init_euler_deg[1] / MMC_DEG_PER_RAD,
+                  sc->init_euler_deg[2] / MMC_DEG_PER_RAD, q + 3);
+  } else if (s->gimbal) { /* the hinge angles are the Euler pitch and roll; yaw is locked at 0 */
     s->d->qpos[s->g.qpos_roll] = sc->init_euler_deg[0] / MMC_DEG_PER_RAD;
     s->d->qpos[s->g.qpos_pitch] = sc->init_euler_deg[1] / MMC_DEG_PER_RAD;
   }
-  sim_sensors_reset(&s->sensors); /* [issue 5] same seed, same noise */
+  for (int i = 0; i < s->n_hooks; i++)
+    if (s->hooks[i].reset) s->hooks[i].reset(s->hooks[i].ctx, s);
   mmc_state_set_rotors(s->d, &s->v, mmc_params_hover_omega(&s->p));
   mj_forward(s->m, s->d);
-  ctl_flight_reset(&s->ctl);
+  s->law->reset(s->ctl);
+  s->run.ref_hold_mask = 0;
 }
 
-void sim_close(sim* s) {
-  if (s->plugin) mmc_plugin_detach(s->plugin);
-  if (s->d && !s->borrowed) mj_deleteData(s->d);
-  if (s->m && !s->borrowed) mj_deleteModel(s->m);
-  s->plugin = NULL;
-  s->d = NULL;
-  s->m = NULL;
+int sim_set_ref(sim* s, int axis, double value, mmc_err* e) {
+  /* the scenario's own ranges: roll and pitch (-80, 80) deg (the divergence bound), yaw [-180, 180] deg,
+   * height [-1e4, 1e4] m */
+  static const double k_lim[SIM_AXIS_COUNT] = {80.0, 80.0, 180.0, 1.0e4};
+  if (axis < 0 || axis >= SIM_AXIS_COUNT)
+    return mmc_err_set(e, MMC_ERR_INPUT, "reference axis %d: allowed 0..%d", axis, SIM_AXIS_COUNT - 1);
+  int open = axis <= SIM_AXIS_PITCH;
+  if (!(open ? fabs(value) < k_lim[axis] : fabs(value) <= k_lim[axis]))
+    return mmc_err_set(e, MMC_ERR_INPUT, "reference %g is out of range (allowed %c-%g, %g%c %s)", value, open ? '(' : '[',
+                       k_lim[axis], k_lim[axis], open ? ')' : ']', axis == SIM_AXIS_HEIGHT ? "m" : "deg");
+  s->run.ref_hold[axis] = value;
+  s->run.ref_hold_mask |= 1u << axis;
+  return 0;
 }
 
 /* First non-finite entry of x[0..n), or -1. */
@@ -213,10 +208,10 @@ static const char* const k_warn_name[mjNWARNING] = {
     "mjWARN_BADCTRL (bad ctrl)"};
 
 /* Divergence check of one tick: 1 with a message, or 0. */
-static int diverged(const sim* s, const mmc_state* st, const int warn0[mjNWARNING], double t, char* msg,
-                    size_t msgsz) {
+static int diverged(const sim* s, const mmc_state* st, double t, char* msg, size_t msgsz) {
   const mjModel* m = s->m;
   const mjData* d = s->d;
+  const int* warn0 = s->run.warn0;
   int i;
   if ((i = first_bad(d->qpos, m->nq)) >= 0)
     return snprintf(msg, msgsz, "diverged at t = %.3f s: qpos[%d] = %g", t, i, d->qpos[i]), 1;
@@ -235,7 +230,7 @@ static int diverged(const sim* s, const mmc_state* st, const int warn0[mjNWARNIN
       return snprintf(msg, msgsz, "diverged at t = %.3f s: %s = %.1f deg beyond +-%g deg", t, axis[i],
                       st->euler_rad[i] * MMC_DEG_PER_RAD, SIM_DIVERGE_ANGLE_DEG),
              1;
-  static const char* const rate[3] = {"roll rate p", "pitch rate q", "yaw rate r"}; /* [issue 7] */
+  static const char* const rate[3] = {"roll rate p", "pitch rate q", "yaw rate r"};
   for (i = 0; i < 3; i++)
     if (!(fabs(st->rate_b_rad_s[i]) * MMC_DEG_PER_RAD <= SIM_DIVERGE_RATE_DEG_S))
       return snprintf(msg, msgsz, "diverged at t = %.3f s: %s = %.0f deg/s beyond +-%g deg/s", t, rate[i],
@@ -285,113 +280,168 @@ static void fill_row(sim_log_row* r, double t, const mmc_state* st, const double
   r->thrust4_n = st->thrust_n[3];
 }
 
-int sim_run(sim* s, const char* out_dir, sim_result* r, char* err, size_t errsz) {
+int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err* e) {
+  struct sim_run_state* r = &s->run;
+  sim_result_free(&r->res);
+  if (r->log) {
+    sim_log_abort(r->log);
+    free(r->log);
+  }
   memset(r, 0, sizeof *r);
+  sim_reset(s);
+  snprintf(r->res.status, sizeof r->res.status, "ok");
+  r->n_ticks = n_ticks > 0 ? n_ticks : s->n_ticks;
+  size_t cap = (size_t)r->n_ticks + 1;
+  if (keep_rows && !(r->res.rows = calloc(cap, sizeof *r->res.rows)))
+    return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for %zu log rows", cap);
+  if (out_dir) { /* heap: it holds its 64 kB stdio buffer */
+    char lerr[1024];
+    r->log = malloc(sizeof *r->log);
+    if (!r->log) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the log");
+    if (sim_log_open(r->log, out_dir, lerr, sizeof lerr) != 0) {
+      free(r->log);
+      r->log = NULL;
+      return mmc_err_set(e, MMC_ERR_IO, "%s", lerr);
+    }
+  }
+  for (int i = 0; i < mjNWARNING; i++) r->warn0[i] = s->d->warning[i].number;
+  r->active = 1;
+  r->t0_wall_s = mmc_now_s();
+  return 0;
+}
+
+/* The run ends at this tick. */
+static int end_tick(sim* s) {
+  s->run.done = 1;
+  return 0;
+}
+
+int sim_tick(sim* s, mmc_err* e) {
+  struct sim_run_state* r = &s->run;
+  if (!r->active || r->done) return 0;
   const sim_scenario* sc = s->sc;
   mjModel* m = s->m;
   mjData* d = s->d;
-  sim_reset(s);
-
-  size_t cap = (size_t)s->n_ticks + 1;
-  r->rows = calloc(cap, sizeof *r->rows);
-  if (!r->rows) {
-    snprintf(err, errsz, "out of memory for %zu log rows", cap);
-    return -1;
-  }
-  sim_log* log = NULL; /* heap: it holds its 64 kB stdio buffer */
-  if (out_dir) {
-    log = malloc(sizeof *log);
-    if (!log || sim_log_open(log, out_dir, err, errsz) != 0) {
-      if (!log) snprintf(err, errsz, "out of memory for the log");
-      free(log);
-      sim_result_free(r);
-      return -1;
-    }
-  }
-
-  int warn0[mjNWARNING];
-  for (int i = 0; i < mjNWARNING; i++) warn0[i] = d->warning[i].number;
+  long k = r->k;
+  double t = (double)k * s->p.T_s;
+  mj_step1(m, d); /* kinematics of the current state, for the sensors */
+  for (int i = 0; i < s->n_hooks; i++)
+    if (s->hooks[i].after_kinematics && s->hooks[i].after_kinematics(s->hooks[i].ctx, s, t, e) != 0) return -1;
   mmc_state st;
+  double ref[SIM_AXIS_COUNT];
+  mmc_state_read(m, d, &s->v, &s->p, &st);
+  sim_scenario_refs_at(sc, t, ref);
+  for (int a = 0; a < SIM_AXIS_COUNT; a++)
+    if (r->ref_hold_mask & (1u << a)) ref[a] = r->ref_hold[a];
   ctl_flight_input in;
   ctl_flight_output out;
   memset(&in, 0, sizeof in);
   memset(&out, 0, sizeof out);
-  double ref[SIM_AXIS_COUNT];
-  snprintf(r->status, sizeof r->status, "ok");
-
-  double t0 = mmc_now_s();
-  int io_error = 0, hook_error = 0;
-  for (long k = 0; k <= s->n_ticks; k++) {
-    double t = (double)k * s->p.T_s;
-    mj_step1(m, d); /* kinematics of the current state, for the sensors */
-    if (s->tick_hook && s->tick_hook(s->tick_ctx, s, t, err, errsz) != 0) { /* [issue 6] frames */
-      hook_error = 1;
-      break;
-    }
-    mmc_state_read(m, d, &s->v, &s->p, &st);
-    sim_scenario_refs_at(sc, t, ref);
-    for (int a = 0; a < 3; a++) {
-      in.euler_rad[a] = st.euler_rad[a];
-      in.rate_b_rad_s[a] = st.rate_b_rad_s[a];
-      in.ref_euler_rad[a] = ref[a] / MMC_DEG_PER_RAD;
-    }
-    if (sc->sensors_on) /* [issue 5] the controller sees the measurements (the log keeps the truth) */
-      sim_sensors_step(&s->sensors, st.euler_rad, st.rate_b_rad_s, st.mass_vel_m_s, in.euler_rad, in.rate_b_rad_s);
-    in.height_m = st.pos_w_m[2];
-    in.vz_m_s = st.vel_w_m_s[2];
-    in.ref_height_m = ref[SIM_AXIS_HEIGHT];
-    if (s->exp_hook && s->exp_hook->pre) s->exp_hook->pre(s->exp_hook->ctx, s, k, t, &in); /* [issue 4] */
-    ctl_flight_step(&s->ctl, &in, &out);
-    mmc_command_write(d, &s->v, out.mass_ref_m, out.omega_ref_rad_s);
-    if (s->exp_hook && s->exp_hook->post) s->exp_hook->post(s->exp_hook->ctx, s, k, t, &st, &out); /* [issue 4] */
-
-    sim_log_row* row = &r->rows[r->n_rows++];
-    fill_row(row, t, &st, ref, &out);
-    if (log && sim_log_append(log, row) != 0) io_error = 1;
-    r->t_end_s = t;
-    if (diverged(s, &st, warn0, t, r->status, sizeof r->status)) {
-      r->diverged = 1;
-      break;
-    }
-    if (sim_stop_requested()) { /* [issue 7] stop at this tick; the log keeps it and says why */
-      int sig = sim_stop_requested();
-      snprintf(r->status, sizeof r->status, "interrupted by %s at t = %.3f s", sim_signal_name(sig), t);
-      r->diverged = 1; /* stopped early */
-      break;
-    }
-    if (k == s->n_ticks || io_error) break;
-    mj_step2(m, d);
-    for (int j = 1; j < s->steps_per_tick; j++) mj_step(m, d);
-    r->physics_steps += s->steps_per_tick;
+  for (int a = 0; a < 3; a++) {
+    in.euler_rad[a] = st.euler_rad[a];
+    in.rate_b_rad_s[a] = st.rate_b_rad_s[a];
+    in.ref_euler_rad[a] = ref[a] / MMC_DEG_PER_RAD;
   }
-  r->wall_s = mmc_now_s() - t0;
+  in.height_m = st.pos_w_m[2];
+  in.vz_m_s = st.vel_w_m_s[2];
+  in.ref_height_m = ref[SIM_AXIS_HEIGHT];
+  sim_tick_info tk = {.k = k, .t_s = t, .st = &st, .ref = ref};
+  for (int i = 0; i < s->n_hooks; i++)
+    if (s->hooks[i].before_control && s->hooks[i].before_control(s->hooks[i].ctx, s, &tk, &in, e) != 0) return -1;
+  s->law->step(s->ctl, &in, &out);
+  mmc_command_write(d, &s->v, out.mass_ref_m, out.omega_ref_rad_s);
+  for (int i = 0; i < s->n_hooks; i++)
+    if (s->hooks[i].after_control && s->hooks[i].after_control(s->hooks[i].ctx, s, &tk, &out, e) != 0) return -1;
 
-  if (hook_error) { /* [issue 6] err holds the hook's message */
-    if (log) {
-      char e2[256];
-      sim_log_close(log, "frame error", e2, sizeof e2);
-      free(log);
+  sim_result* res = &r->res;
+  sim_log_row* row = res->rows ? &res->rows[res->n_rows] : &r->last;
+  fill_row(row, t, &st, ref, &out);
+  if (res->rows) {
+    res->n_rows++;
+    r->last = *row;
+  }
+  if (r->log && sim_log_append(r->log, row) != 0) r->io_error = 1;
+  res->t_end_s = t;
+  r->k = k + 1;
+  if (diverged(s, &st, t, res->status, sizeof res->status)) {
+    res->diverged = 1;
+    res->end = MMC_ERR_DIVERGED;
+    return end_tick(s);
+  }
+  if (sim_stop_requested()) { /* stop at this tick; the log keeps it and says why */
+    int sig = sim_stop_requested();
+    snprintf(res->status, sizeof res->status, "interrupted by %s at t = %.3f s", sim_signal_name(sig), t);
+    res->diverged = 1; /* stopped early */
+    res->end = MMC_ERR_INTERRUPTED;
+    res->signal = sig;
+    return end_tick(s);
+  }
+  if (k == r->n_ticks || r->io_error) return end_tick(s);
+  for (int j = 0; j < s->steps_per_tick; j++) {
+    double tj = t + j * sc->timestep_s;
+    for (int i = 0; i < s->n_hooks; i++)
+      if (s->hooks[i].substep && s->hooks[i].substep(s->hooks[i].ctx, s, tj, e) != 0) return -1;
+    if (j == 0)
+      mj_step2(m, d);
+    else
+      mj_step(m, d);
+  }
+  res->physics_steps += s->steps_per_tick;
+  return 1;
+}
+
+const sim_log_row* sim_last_row(const sim* s) { return &s->run.last; }
+
+int sim_end(sim* s, int aborted, sim_result* out, mmc_err* e) {
+  struct sim_run_state* r = &s->run;
+  memset(out, 0, sizeof *out);
+  r->res.wall_s = mmc_now_s() - r->t0_wall_s;
+  int rc = 0;
+  if (r->log) {
+    char lerr[1024];
+    if (aborted) {
+      sim_log_abort(r->log);
+    } else if (r->io_error) {
+      sim_log_abort(r->log);
+      mmc_err_set(e, MMC_ERR_IO, "error writing the log '%s'", r->log->file.path);
+      rc = -1;
+    } else if (sim_log_close(r->log, r->res.status, lerr, sizeof lerr) != 0) {
+      mmc_err_set(e, MMC_ERR_IO, "%s", lerr);
+      rc = -1;
     }
-    sim_result_free(r);
+    free(r->log);
+    r->log = NULL;
+  }
+  r->active = 0;
+  if (rc != 0 || aborted) {
+    sim_result_free(&r->res);
+    return rc;
+  }
+  *out = r->res;
+  memset(&r->res, 0, sizeof r->res);
+  return 0;
+}
+
+static int run(sim* s, const char* out_dir, int keep_rows, long n_ticks, sim_result* r, mmc_err* e) {
+  memset(r, 0, sizeof *r);
+  if (sim_begin(s, out_dir, keep_rows, n_ticks, e) != 0) {
+    sim_end(s, 1, r, NULL);
     return -1;
   }
-  if (log) {
-    if (io_error) {
-      snprintf(err, errsz, "error writing the log in '%s'", out_dir);
-      char e2[256];
-      sim_log_close(log, "write error", e2, sizeof e2);
-      free(log);
-      sim_result_free(r);
-      return -1;
-    }
-    int rc = sim_log_close(log, r->status, err, errsz);
-    free(log);
-    if (rc != 0) {
-      sim_result_free(r);
-      return -1;
-    }
+  int t;
+  while ((t = sim_tick(s, e)) > 0) {
   }
-  return 0;
+  if (t < 0) {
+    sim_end(s, 1, r, NULL);
+    return -1;
+  }
+  return sim_end(s, 0, r, e);
+}
+
+int sim_run(sim* s, const char* out_dir, sim_result* r, mmc_err* e) { return run(s, out_dir, 1, 0, r, e); }
+
+int sim_run_for(sim* s, long n_ticks, int keep_rows, sim_result* r, mmc_err* e) {
+  return run(s, NULL, keep_rows, n_ticks, r, e);
 }
 
 void sim_result_free(sim_result* r) {
@@ -442,40 +492,3 @@ void sim_vehicle_inertia(const mjModel* m, const mjData* d, const mmc_vehicle* v
   *mass_kg = mt;
 }
 
-void sim_summary_from_result(sim_summary* sum, const sim_scenario* sc, const mmc_params* p, const sim_result* res,
-                             const char* out_dir) {
-  memset(sum, 0, sizeof *sum);
-  sum->sc = sc;
-  sum->params = *p;
-  snprintf(sum->status, sizeof sum->status, "%s", res->status);
-  sum->diverged = res->diverged;
-  sum->t_end_s = res->t_end_s;
-  sum->wall_s = res->wall_s;
-  sum->physics_steps = res->physics_steps;
-  if (out_dir) snprintf(sum->log_path, sizeof sum->log_path, "%s/log.csv", out_dir);
-  sim_metrics_hold(res->rows, res->n_rows, &sum->hold);
-  sum->n_steps = sim_metrics_steps(sc, res->rows, res->n_rows, p->dl, sum->steps, SIM_STEPS_MAX);
-}
-
-int sim_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir, sim_summary* sum,
-            char* err, size_t errsz) {
-  return sim_fly_hooked(sc, sets, n_sets, out_dir, NULL, NULL, sum, err, errsz);
-}
-
-int sim_fly_hooked(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir,
-                   sim_tick_hook hook, void* hook_ctx, sim_summary* sum, char* err, size_t errsz) {
-  memset(sum, 0, sizeof *sum);
-  sum->sc = sc;
-  sim sim;
-  if (sim_open(&sim, sc, sets, n_sets, err, errsz) != 0) return -1;
-  sim.tick_hook = hook; /* [issue 6] */
-  sim.tick_ctx = hook_ctx;
-  sim_result res;
-  int rc = sim_run(&sim, out_dir, &res, err, errsz);
-  if (rc == 0) {
-    sim_summary_from_result(sum, sc, &sim.p, &res, out_dir);
-    sim_result_free(&res);
-  }
-  sim_close(&sim);
-  return rc;
-}

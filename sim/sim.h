@@ -1,162 +1,198 @@
-/* sim: one simulated flight of a scenario.
+/* sim: one simulation of a scenario: the tick loop, its hook table, its log.
  *
- * Open: load the model (mj_loadXML), parameters = the model's numerics ->
- * the scenario's params: -> --set overrides; mmc_model_apply edits the compiled
- * model to match (then mj_setConst), the physics step becomes timestep_s,
- * (a physics step too coarse for the mass servo, omega_mm timestep_s >=
- * 2 (sqrt(zeta_mm^2 + 1) - zeta_mm), is refused: the explicit step would make
- * the masses chatter on their rails, bounded, unseen by the divergence checks),
- * mmc_plugin_attach, mj_makeData, initial state (height, attitude, rotors at the
- * hover speed sqrt(M g / (4 b_f)), masses at rest), controller initialised.
+ * Open (sim_open): a working copy of the loaded model (sim_setup.h) edited to the run's parameters
+ * (mmc_model_apply, then mj_setConst), the physics step timestep_s (a step too coarse for the mass
+ * servo, omega_mm timestep_s >= 2 (sqrt(zeta_mm^2 + 1) - zeta_mm), is refused: the explicit step
+ * would make the masses chatter on their rails, bounded, unseen by the divergence checks), the
+ * vehicle (a free joint, or the gimbal testbed's hinges), the plugin, the data, the control law
+ * (controllers/ctl_law.h), the modules whose blocks the scenario has (sim_modules.h: the sensors
+ * of a sensors: block), and the initial state
+ * (height, attitude, rotors at the hover speed sqrt(M g / (4 b_f)), masses at rest).
  *
- * Run: every T_s (the controller tick): mj_step1 (kinematics of the current
- * state), mmc_state_read, ctl_flight_step, mmc_command_write, mj_step2; then
- * T_s / timestep_s - 1 further mj_step with the commands held (zero-order hold).
- * One log row per tick.  Each tick checks for divergence (NaN/Inf in qpos, qvel
- * or act, a MuJoCo warning, |roll| or |pitch| > 80 deg) and stops, naming the
- * quantity and the time; the log keeps the rows so far.  Nothing is allocated
- * inside the loop (rows and the log's buffer are allocated before it).
- */
+ * A tick (sim_tick), every T_s, in this order; the hooks run at the named points:
+ *   1. mj_step1: kinematics of the state at t = k T_s
+ *      -> after_kinematics hooks
+ *   2. the state is read (mmc_state_read), the references are those of the schedule at t (or those
+ *      set with sim_set_ref), the controller input is filled with the truth
+ *      -> before_control hooks (sensors first, then in order of registration)
+ *   3. the control law's step, the commands written to d->ctrl (mmc_command_write)
+ *      -> after_control hooks
+ *   4. the log row (sim_log.h); the checks: NaN/Inf in qpos, qvel or act, a MuJoCo warning,
+ *      |roll| or |pitch| > 80 deg, a body rate > 1000 deg/s (diverged), a stop request (SIGINT,
+ *      SIGTERM: sim_stop.h); either ends the run at this tick, the log keeping every row
+ *   5. the physics sub-steps with the commands held (zero-order hold): before each of them
+ *      -> substep hooks; then mj_step2 (the first), mj_step (T_s / timestep_s - 1 more)
+ * Nothing is allocated inside a tick (rows and the log's buffer are allocated by sim_begin).
+ *
+ * THE HOOK TABLE, and what each point may write (MuJoCo's mjdata.h style):
+ *   after_kinematics  reads m and d (positions, velocities, kinematics of time t_s); writes nothing
+ *                     of the simulation (frames, viewers, recorders)
+ *   before_control    may write the controller input `in` (measurements: sensors; references,
+ *                     u_att_add: excitation) and change the controller through its setters
+ *                     (sim_flight(s), ctl_flight.h); must not write m or d
+ *   after_control     may read `out` and overwrite d->ctrl (the commands); must not write the
+ *                     state (qpos, qvel, act)
+ *   substep           may write d->xfrc_applied, d->qfrc_applied (forces, disturbances), d->mocap_*,
+ *                     m->opt.wind and m->opt.density (the run's own working model), and the state
+ *                     for discrete events (a payload attached or released); runs before the force
+ *                     computation of every physics step, t_s that step's time
+ *   reset             restarts the hook's own state (seeded noise, a gust's clock) at sim_reset
+ *   close             releases the hook's context at sim_close (a module's, sim_modules.h)
+ * Every function may be NULL.  A hook returning -1 (with e filled) stops the run: sim_tick and
+ * sim_run return -1 with its error.  Hooks are called in the order they were added.
+ *
+ * Threads: a sim, its model copy and its data belong to one thread; distinct sims run in parallel
+ * (the plugin's per-model dispatch, plugin/mmc_attach.c). */
 #ifndef SIM_H
 #define SIM_H
 
 #include <mujoco/mujoco.h>
 #include <stddef.h>
 
-#include "ctl_flight.h"
+#include "ctl_law.h"
+#include "mmc_err.h"
 #include "mmc_params.h"
 #include "mmc_plugin.h"
 #include "sim_log.h"
 #include "sim_scenario.h"
-#include "sim_sensors.h" /* [issue 5] */
+#include "sim_sensors.h"
+#include "sim_setup.h"
 
 /* Attitude beyond which a run counts as diverged, deg. */
 #define SIM_DIVERGE_ANGLE_DEG 80.0
-/* [issue 7] Body rate (|p|, |q|, |r|) beyond which a run counts as diverged,
- * deg/s: about 2.8 turns a second, far beyond the attitude steps a 34 kg
- * vehicle flies; only a numerical blow-up or a spin gets there. */
+/* Body rate (|p|, |q|, |r|) beyond which a run counts as diverged, deg/s: about 2.8 turns a second,
+ * far beyond the attitude steps a 34 kg vehicle flies; only a numerical blow-up or a spin gets there. */
 #define SIM_DIVERGE_RATE_DEG_S 1000.0
 
-/* [issue 6: per-tick hook] Called once per controller tick right after mj_step1
- * (d's kinematics match t_s), before the controller runs; it must not write to
- * the simulation (frames only read mjData).  Nonzero return stops the run with
- * err.  NULL (the default after sim_open) = off: the loop is unchanged. */
+enum { SIM_HOOKS_MAX = 8 };
+
 struct sim;
-typedef int (*sim_tick_hook)(void* ctx, struct sim* s, double t_s, char* err, size_t errsz);
-/* [/issue 6] */
 
-/* [issue 4: experiment hook] Called every controller tick: pre after the
- * controller input is filled and before ctl_flight_step (may set in->u_att_add,
- * edit the gains in s->ctl, e.g. a gain schedule or an opened loop); post after
- * the commands are written (observes the state and the controller output).
- * NULL (the default after sim_open) = off.  No allocation allowed in them. */
-struct sim;
-typedef struct exp_hook {
-  void* ctx;
-  void (*pre)(void* ctx, struct sim* s, long k, double t_s, ctl_flight_input* in);
-  void (*post)(void* ctx, const struct sim* s, long k, double t_s, const mmc_state* st,
-               const ctl_flight_output* out);
-} exp_hook;
-/* [/issue 4] */
+/* Where a tick stands, for the before/after-control hooks. */
+typedef struct sim_tick_info {
+  long k;                /* tick index, t_s = k T_s */
+  double t_s;            /* simulated time, s */
+  const mmc_state* st;   /* the true state read at this tick */
+  const double* ref;     /* the references in force, SIM_AXIS_COUNT (deg, m) */
+} sim_tick_info;
 
-typedef struct sim {
-  const sim_scenario* sc;
-  mjModel* m;
-  mjData* d;
-  mmc_vehicle v;
-  mmc_params p;           /* the final parameters of this run */
-  mmc_plugin* plugin;
-  ctl_flight_cfg ctl_cfg;
-  ctl_flight ctl;
-  int steps_per_tick;     /* T_s / timestep_s */
-  long n_ticks;           /* controller ticks after t = 0 (duration / T_s) */
-  int free_qpos;          /* qpos address of the free joint */
-  const exp_hook* exp_hook; /* [issue 4] experiment hook, NULL = off */
-  sim_tick_hook tick_hook; /* [issue 6] per-tick hook (frames), NULL = off */
-  void* tick_ctx;          /* [issue 6] its context */
-  /* [issue 5] gimbal testbed and sensors */
-  int gimbal;              /* 1 on a testbed model (mmc_gimbal_find), free_qpos is then -1 */
-  mmc_gimbal g;            /* its hinges */
-  sim_sensors sensors;     /* the measurement model (the scenario's sensors: block) */
-  /* [/issue 5] */
-  int borrowed;            /* 1: m and d belong to the caller of sim_open_on */
-} sim;
+typedef struct sim_hooks {
+  const char* name; /* for messages */
+  void* ctx;        /* the hook's own context, passed back to each function */
+  int (*after_kinematics)(void* ctx, const struct sim* s, double t_s, mmc_err* e);
+  int (*before_control)(void* ctx, struct sim* s, const sim_tick_info* tk, ctl_flight_input* in, mmc_err* e);
+  int (*after_control)(void* ctx, struct sim* s, const sim_tick_info* tk, const ctl_flight_output* out, mmc_err* e);
+  int (*substep)(void* ctx, struct sim* s, double t_s, mmc_err* e);
+  void (*reset)(void* ctx, struct sim* s);
+  void (*close)(void* ctx); /* at sim_close: the hook's context released (a module's own) */
+} sim_hooks;
 
-/* sets: n_sets "NAME=VALUE" strings (--set).  Returns 0, or -1 with err (and
- * everything released).  = sim_load_model + sim_params_resolve + sim_open_on. */
-int sim_open(sim* s, const sim_scenario* sc, const char* const* sets, int n_sets, char* err,
-                 size_t errsz);
-/* Frees what open made; with a borrowed model and data (sim_open_on) it
- * only detaches the plugin. */
-void sim_close(sim* s);
-
-/* mj_loadXML with MuJoCo's message (several lines) made one line: the model, or
- * NULL with err "cannot load 'PATH': MESSAGE".  The one way every command loads
- * a model file. */
-mjModel* sim_load_model(const char* path, char* err, size_t errsz);
-
-/* The parameters of a run: p holds the model's numerics (mmc_params_from_model);
- * the scenario's params: and then the n_sets --set assignments are applied and
- * the whole validated (the error names the scenario line of a parameter it
- * blames).  Returns 0, or -1 with err. */
-int sim_params_resolve(const sim_scenario* sc, mmc_params* p, const char* const* sets, int n_sets, char* err,
-                   size_t errsz);
-
-/* Open a run of sc on the loaded model m with the final parameters p (validated):
- * the timing check, the physics step, mmc_model_apply (m must still hold the
- * file's numerics: a fresh load or mj_copyModel of a pristine one), the vehicle
- * (free joint or gimbal testbed), the plugin, the data, the sensors and the
- * controller.  d NULL: the data is made here and s owns m and d (close frees
- * them; open then resets to the initial state).  d given (the sweep: one per
- * thread, made from a model of the same sizes): m and d are borrowed, close
- * leaves them, and no reset is done here (sim_run starts with one; resetting
- * twice would clear the 1.3 MB of mjData twice per case).  Returns 0, or -1 with
- * err; on failure what was opened here is released. */
-int sim_open_on(sim* s, const sim_scenario* sc, mjModel* m, mjData* d, const mmc_params* p, char* err,
-                    size_t errsz);
-
-/* Put the vehicle in the scenario's initial state (also done by open). */
-void sim_reset(sim* s);
-
+/* How a run ended (sim_result.end): MMC_OK, MMC_ERR_DIVERGED or MMC_ERR_INTERRUPTED. */
 typedef struct sim_result {
-  int diverged;              /* 1 if stopped early */
-  char status[320];          /* "ok" or "diverged at t = ... s: ..." */
+  mmc_status end;            /* MMC_OK (completed), MMC_ERR_DIVERGED, MMC_ERR_INTERRUPTED */
+  int signal;                /* the signal of an interruption */
+  int diverged;              /* 1 if stopped early (diverged or interrupted) */
+  char status[320];          /* "ok", "diverged at t = ... s: ..." or "interrupted by SIG... at t = ... s" */
   double t_end_s;            /* last logged time */
-  sim_log_row* rows;         /* one per tick (t = 0 included), owned */
+  sim_log_row* rows;         /* one per tick (t = 0 included), owned; NULL when not kept */
   size_t n_rows;
   long physics_steps;        /* mj_step equivalents done */
   double wall_s;             /* wall-clock time of the loop */
 } sim_result;
 
-/* Fly the scenario from the initial state.  out_dir: where log.csv goes (NULL:
- * no file).  Returns 0 when the run completed or diverged (see r->diverged),
- * -1 with err on an I/O or allocation failure. */
-int sim_run(sim* s, const char* out_dir, sim_result* r, char* err, size_t errsz);
+typedef struct sim {
+  /* configuration (fixed once open) */
+  const sim_scenario* sc;
+  mmc_params p;              /* the final parameters of this run */
+  mjModel* m;                /* the working model (edited to p) */
+  mjData* d;
+  mmc_vehicle v;
+  mmc_plugin* plugin;
+  int gimbal;                /* 1 on a testbed model (mmc_gimbal_find), free_qpos is then -1 */
+  mmc_gimbal g;              /* its hinges */
+  int free_qpos;             /* qpos address of the free joint */
+  int steps_per_tick;        /* T_s / timestep_s */
+  long n_ticks;              /* controller ticks after t = 0 (duration / T_s) */
+  const ctl_law* law;        /* the controller */
+  void* ctl;                 /* its state (law->state_size bytes, owned) */
+  int n_hooks;
+  sim_hooks hooks[SIM_HOOKS_MAX];
+  int own_m, own_d;          /* 1: m / d are freed by sim_close */
+  /* state of the run in progress (sim_begin .. sim_end) */
+  struct sim_run_state {
+    long k;                  /* the next tick */
+    long n_ticks;            /* the last tick of this run */
+    int active, done;
+    int io_error;            /* a log row could not be written: the run ends, sim_end fails */
+    int warn0[mjNWARNING];   /* MuJoCo's warning counters at the start */
+    sim_log* log;            /* NULL: no file */
+    sim_log_row last;        /* the row of the last tick */
+    double ref_hold[SIM_AXIS_COUNT]; /* references set with sim_set_ref */
+    unsigned ref_hold_mask;          /* 1 << axis: set, the schedule no longer moves it */
+    double t0_wall_s;
+    sim_result res;
+  } run;
+} sim;
+
+/* Open a run of sc with the final parameters p (sim_params_resolve) on a copy of the loaded model:
+ * into m_work when given (a worker's, reused from run to run: no allocation) else a copy made and
+ * owned here; d_work likewise (made from a model of the same sizes).  On failure what was opened
+ * here is released.  MMC_ERR_INPUT (timing, servo step, the model's parts, a kind on the wrong
+ * model) or MMC_ERR_NOMEM. */
+int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_params* p, mjModel* m_work,
+             mjData* d_work, mmc_err* e);
+/* A bare simulation for an experiment that drives the physics itself (the identifications on the
+ * testbed): the working model edited to p with the step timestep_s, the vehicle on a model of the
+ * given kinds (SIM_MODEL_*), the plugin and the data; no scenario, controller or hooks (sim_tick
+ * and sim_reset do not apply).  what names it in messages. */
+int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double timestep_s, unsigned models,
+                  const char* what, mmc_err* e);
+/* Frees what open made (and detaches the plugin). */
+void sim_close(sim* s);
+
+/* Add a hook (copied); at most SIM_HOOKS_MAX. */
+int sim_hook_add(sim* s, const sim_hooks* h, mmc_err* e);
+/* The number of hooks; sim_hooks_keep(s, n) removes those added after the first n (an experiment's
+ * excitation of one trial). */
+int sim_hook_count(const sim* s);
+void sim_hooks_keep(sim* s, int n);
+
+/* Put the vehicle in the scenario's initial state, the controller and every hook reset. */
+void sim_reset(sim* s);
+
+/* The flight controller of the run, for its setters (ctl_flight.h); NULL when the law is not one. */
+ctl_flight* sim_flight(sim* s);
+
+/* Hold the reference of an axis (SIM_AXIS_*; deg or m) from the next tick on, in place of the
+ * schedule's (the library's and a viewer's keys).  -1 for a bad axis or a value outside the
+ * scenario's own range for that reference. */
+int sim_set_ref(sim* s, int axis, double value, mmc_err* e);
+
+/* Start a run from the initial state (sim_reset): the log into out_dir/log.csv when out_dir is not
+ * NULL, rows kept in memory when keep_rows, n_ticks ticks after t = 0 (<= 0: the scenario's
+ * duration / T_s).  MMC_ERR_IO, MMC_ERR_NOMEM. */
+int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err* e);
+/* One controller tick (see above).  Returns 1 while the run goes on, 0 when it has ended (the last
+ * tick done, diverged, or stopped: sim_end tells), -1 with e on an I/O or hook failure. */
+int sim_tick(sim* s, mmc_err* e);
+/* The row of the last tick (the log's columns). */
+const sim_log_row* sim_last_row(const sim* s);
+/* End the run: the log closed with its status line and renamed into place; r gets the result (rows
+ * owned by r).  After a failed tick (aborted = 1) the log is removed.  MMC_ERR_IO. */
+int sim_end(sim* s, int aborted, sim_result* r, mmc_err* e);
+
+/* sim_begin, every tick, sim_end: fly the scenario.  Returns 0 when the run completed, diverged or
+ * was stopped (see r->end), -1 with e on an I/O, allocation or hook failure. */
+int sim_run(sim* s, const char* out_dir, sim_result* r, mmc_err* e);
+/* The same for n_ticks ticks (an experiment's own length), no log, rows kept when keep_rows. */
+int sim_run_for(sim* s, long n_ticks, int keep_rows, sim_result* r, mmc_err* e);
 void sim_result_free(sim_result* r);
 
-/* Overall mass and inertia of the vehicle about its system CoG, from the
- * compiled model and d's current kinematics (parallel-axis sum over body
- * 'vehicle' and its descendants, in the rigid body's frame: whatever holds it,
- * a gimbal ring, is not part of it).  Call after mj_forward.  Also check-model's. */
+/* Overall mass and inertia of the vehicle about its system CoG, from the compiled model and d's
+ * current kinematics (parallel-axis sum over body 'vehicle' and its descendants, in the rigid body's
+ * frame: whatever holds it, a gimbal ring, is not part of it).  Call after mj_forward.  Also
+ * check-model's. */
 void sim_vehicle_inertia(const mjModel* m, const mjData* d, const mmc_vehicle* v, double* mass_kg,
                          double inertia_b[9]);
 
-
-
-#include "sim_summary.h"
-
-/* The summary of a finished run (sum is cleared first): p its parameters, the
- * status and times of res, the hold and step metrics of its rows; log_path
- * out_dir/log.csv when out_dir.  sim_fly's and every sweep case's. */
-void sim_summary_from_result(sim_summary* sum, const sim_scenario* sc, const mmc_params* p, const sim_result* res,
-                             const char* out_dir);
-
-/* Open, fly, compute the metrics, close: the whole of `mmcsim run` except the
- * printing.  out_dir NULL: no log file.  Returns 0 (see sum->diverged) or -1
- * with err.  sum is large: allocate it statically or on the heap. */
-int sim_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir, sim_summary* sum,
-            char* err, size_t errsz);
-/* [issue 6] sim_fly with a per-tick hook set after open (hook NULL: sim_fly). */
-int sim_fly_hooked(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir,
-                   sim_tick_hook hook, void* hook_ctx, sim_summary* sum, char* err, size_t errsz);
 #endif

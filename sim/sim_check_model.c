@@ -10,7 +10,7 @@
 
 #include "mmc_plugin.h"
 #include "sim_check_model.h"
-#include "sim.h" /* sim_load_model */
+#include "sim.h" /* sim_vehicle_inertia */
 
 
 /* ---- convex geoms as libccd objects (support function in world coordinates) ---- */
@@ -166,24 +166,21 @@ static void add_problem(sim_check_model_result* r, const char* text) {
   r->n_problems++;
 }
 
-int sim_check_model(const char* path, const char* const* sets, int n_sets, sim_check_model_result* r, char* err,
-                    size_t errsz) {
+int sim_check_model(const char* path, const sim_overrides* ov, sim_check_model_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
   char lerr[1024] = "";
-  mjModel* m = sim_load_model(path, err, errsz); /* as run: MuJoCo's message on one line */
-  if (!m) return -1;
+  mjModel* m = sim_load_model(path, lerr, sizeof lerr); /* as run: MuJoCo's message on one line */
+  if (!m) return mmc_err_set(e, MMC_ERR_INPUT, "%s", lerr);
   mmc_vehicle v;
   int parts = mmc_vehicle_find(m, &v, lerr, sizeof lerr) == 0;
   if (!parts) add_problem(r, lerr);
   int nums = mmc_params_from_model(m, &r->p, lerr, sizeof lerr) == 0;
   if (!nums) add_problem(r, lerr);
   if (parts && nums) {
-    for (int i = 0; i < n_sets; i++) {
-      if (mmc_params_set_assignment(&r->p, sets[i], lerr, sizeof lerr) != 0) {
-        snprintf(err, errsz, "%s", lerr);
-        mj_deleteModel(m);
-        return -1;
-      }
+    mmc_params base = r->p; /* the model's numerics, then the overrides: the setup path of every run */
+    if (sim_params_resolve(&base, NULL, ov, &r->p, e) != 0) {
+      mj_deleteModel(m);
+      return -1;
     }
     if (mmc_model_apply(m, &r->p, lerr, sizeof lerr) != 0) add_problem(r, lerr);
     else r->parts_ok = 1;
@@ -199,9 +196,8 @@ int sim_check_model(const char* path, const char* const* sets, int n_sets, sim_c
                    "'gimbal_roll' (testbed): only kinds that hold it still can use this model");
   mjData* d = mj_makeData(m);
   if (!d) {
-    snprintf(err, errsz, "mj_makeData failed");
     mj_deleteModel(m);
-    return -1;
+    return mmc_err_set(e, MMC_ERR_NOMEM, "mj_makeData failed");
   }
   mj_forward(m, d);
   double I[9];
@@ -217,8 +213,7 @@ int sim_check_model(const char* path, const char* const* sets, int n_sets, sim_c
   if (!obst) {
     mj_deleteData(d);
     mj_deleteModel(m);
-    snprintf(err, errsz, "out of memory");
-    return -1;
+    return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
   }
   for (int g = 0; g < m->ngeom; g++) r->n_convex += convex(m->geom_type[g]);
   r->dl_m = r->p.dl;

@@ -3,7 +3,8 @@
  * 1. What the plugin needs: body 'vehicle', the four mass bodies and slide joints, rotor sites, the eight
  *    actuators (mmc_vehicle_find: each missing part named), every canonical numeric
  *    (mmc_params_from_model: each missing one named), a valid parameter set that mmc_model_apply takes.
- * 2. Mass properties of the compiled, applied model (masses at mid-arm) against Table 1.
+ * 2. Mass properties of the compiled, applied model (masses at mid-arm) against the parameters it
+ *    declares (its numerics M, I_xx, I_yy, I_zz, with the overrides applied).
  * 3. Mechanical clearance with libccd (GJK for the yes/no, MPR for the depth): every convex geom of each
  *    mass (box, sphere, capsule, cylinder, ellipsoid) swept over its travel [-dl, +dl] in 1 mm steps
  *    (then bisected to 0.05 mm) against every other convex geom of the model: the hub, the end stops,
@@ -15,7 +16,9 @@
 
 #include <stddef.h>
 
+#include "mmc_err.h"
 #include "mmc_params.h"
+#include "sim_setup.h"
 
 typedef struct sim_check_travel {
   double lo_m, hi_m;       /* usable displacement range (lo <= 0 <= hi), m */
@@ -40,9 +43,9 @@ typedef struct sim_check_model_result {
   int travel_reduced;      /* 1 if any mass loses travel */
 } sim_check_model_result;
 
-/* sets: "NAME=VALUE" applied after the model's numerics.  Returns 0 when the checks could run (see
- * r->parts_ok and r->travel_reduced), -1 with err when the model cannot be loaded at all. */
-int sim_check_model(const char* path, const char* const* sets, int n_sets, sim_check_model_result* r, char* err,
-                    size_t errsz);
+/* ov: overrides applied after the model's numerics and validated (sim_params_resolve, as every run).
+ * Returns 0 when the checks could run (see r->parts_ok and r->travel_reduced), -1 with e when the
+ * model cannot be loaded at all or an override breaks a rule (MMC_ERR_INPUT). */
+int sim_check_model(const char* path, const sim_overrides* ov, sim_check_model_result* r, mmc_err* e);
 
 #endif

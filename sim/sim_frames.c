@@ -12,50 +12,44 @@ void sim_frames_cfg_default(sim_frames_cfg* c, const char* dir) {
   c->overlay = 1;
 }
 
-int sim_frames_init(sim_frames* f, const sim_frames_cfg* cfg, char* err, size_t errsz) {
+int sim_frames_init(sim_frames* f, const sim_frames_cfg* cfg, mmc_err* e) {
   memset(f, 0, sizeof *f);
   f->cfg = *cfg;
   if (!f->cfg.camera || !f->cfg.camera[0]) f->cfg.camera = "chase";
-  if (!cfg->dir || !cfg->dir[0]) {
-    snprintf(err, errsz, "frames: no output directory");
-    return -1;
-  }
+  if (!cfg->dir || !cfg->dir[0]) return mmc_err_set(e, MMC_ERR_INPUT, "frames: no output directory");
   if (cfg->width_px < MMC_RENDER_MIN_PX || cfg->width_px > MMC_RENDER_MAX_PX || cfg->height_px < MMC_RENDER_MIN_PX ||
-      cfg->height_px > MMC_RENDER_MAX_PX) {
-    snprintf(err, errsz, "frames: size %dx%d out of range (each side %d to %d pixels)", cfg->width_px,
-             cfg->height_px, MMC_RENDER_MIN_PX, MMC_RENDER_MAX_PX);
-    return -1;
-  }
+      cfg->height_px > MMC_RENDER_MAX_PX)
+    return mmc_err_set(e, MMC_ERR_INPUT, "frames: size %dx%d out of range (each side %d to %d pixels)", cfg->width_px,
+                       cfg->height_px, MMC_RENDER_MIN_PX, MMC_RENDER_MAX_PX);
+  char err[2400];
   /* mmc_frames_init checks fps and creates the directory */
-  if (mmc_frames_init(&f->fc, cfg->dir, cfg->fps_hz, 0.0, err, errsz) != 0) return -1;
+  if (mmc_frames_init(&f->fc, cfg->dir, cfg->fps_hz, 0.0, err, sizeof err) != 0) /* the option's value */
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
   char path[4200];
   snprintf(path, sizeof path, "%s/frames.csv", cfg->dir);
-  char ferr[2400];
-  if (!mmc_fs_open(&f->index, path, ferr, sizeof ferr)) {
-    snprintf(err, errsz, "frames: %s", ferr);
-    return -1;
-  }
+  if (!mmc_fs_open(&f->index, path, err, sizeof err)) return mmc_err_set(e, MMC_ERR_IO, "frames: %s", err);
   fprintf(f->index.f, "file,t_s,camera\n");
   return 0;
 }
 
-int sim_frames_hook(void* ctx, sim* s, double t_s, char* err, size_t errsz) {
+/* After the kinematics of each tick (so the frame shows the state at the tick's time). */
+static int frames_after_kinematics(void* ctx, const sim* s, double t_s, mmc_err* e) {
   sim_frames* f = ctx;
+  char err[1024];
   (void)t_s; /* the clock reads d->time, which is t_s up to rounding */
   if (!f->r) {
     if (!mmc_frames_due(&f->fc, s->d->time)) return 0;
-    f->r = mmc_render_create(s->m, f->cfg.width_px, f->cfg.height_px, err, errsz);
-    if (!f->r) return -1;
-    if (mmc_render_camera_check(f->r, s->m, f->cfg.camera, err, errsz) != 0) return -1;
+    f->r = mmc_render_create(s->m, f->cfg.width_px, f->cfg.height_px, err, sizeof err);
+    if (!f->r) return mmc_err_set(e, MMC_ERR_TOOL, "%s", err);
+    if (mmc_render_camera_check(f->r, s->m, f->cfg.camera, err, sizeof err) != 0)
+      return mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
     mmc_render_set_overlay(f->r, f->cfg.overlay);
   }
   char path[4200];
-  if (mmc_frames_due(&f->fc, s->d->time) && mmc_frames_path(&f->fc, path, sizeof path) != 0) {
-    snprintf(err, errsz, "frames: path too long in '%s'", f->cfg.dir);
-    return -1;
-  }
-  int rc = mmc_frames_step(&f->fc, f->r, s->m, s->d, f->cfg.camera, err, errsz);
-  if (rc < 0) return -1;
+  if (mmc_frames_due(&f->fc, s->d->time) && mmc_frames_path(&f->fc, path, sizeof path) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "frames: path too long in '%s'", f->cfg.dir);
+  int rc = mmc_frames_step(&f->fc, f->r, s->m, s->d, f->cfg.camera, err, sizeof err);
+  if (rc < 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   if (rc == 1) {
     const char* base = strrchr(path, '/');
     fprintf(f->index.f, "%s,%.6f,%s\n", base ? base + 1 : path, s->d->time, f->cfg.camera);
@@ -64,15 +58,15 @@ int sim_frames_hook(void* ctx, sim* s, double t_s, char* err, size_t errsz) {
   return 0;
 }
 
-int sim_frames_finish(sim_frames* f, char* note, size_t notesz, char* err, size_t errsz) {
+sim_hooks sim_frames_hooks(sim_frames* f) {
+  sim_hooks h = {.name = "frames", .ctx = f, .after_kinematics = frames_after_kinematics};
+  return h;
+}
+
+int sim_frames_finish(sim_frames* f, char* note, size_t notesz, mmc_err* e) {
+  char err[2400];
   if (notesz) note[0] = '\0';
-  if (f->index.f) {
-    char ferr[2400];
-    if (mmc_fs_commit(&f->index, ferr, sizeof ferr) != 0) {
-      snprintf(err, errsz, "frames: %s", ferr);
-      return -1;
-    }
-  }
+  if (f->index.f && mmc_fs_commit(&f->index, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "frames: %s", err);
   if (f->cfg.video) {
     if (f->n_frames == 0) {
       snprintf(note, notesz, "no frames were written, so no video");
@@ -80,13 +74,12 @@ int sim_frames_finish(sim_frames* f, char* note, size_t notesz, char* err, size_
     }
     int fps = (int)(f->cfg.fps_hz + 0.5);
     if (fps < 1) fps = 1;
-    int rc = mmc_video_encode(f->cfg.dir, fps, f->cfg.video, err, errsz);
+    int rc = mmc_video_encode(f->cfg.dir, fps, f->cfg.video, err, sizeof err);
     if (rc == MMC_VIDEO_NO_FFMPEG) {
       snprintf(note, notesz, "%s", err);
-      err[0] = '\0';
       return 0;
     }
-    if (rc != MMC_VIDEO_OK) return -1;
+    if (rc != MMC_VIDEO_OK) return mmc_err_set(e, MMC_ERR_TOOL, "%s", err);
   }
   return 0;
 }

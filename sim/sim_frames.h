@@ -52,14 +52,16 @@ void sim_frames_cfg_default(sim_frames_cfg* c, const char* dir);
 
 /* Check the configuration, create the directory and the index file.
  * Returns 0, or -1 and err (fps or size out of range, directory not creatable). */
-int sim_frames_init(sim_frames* f, const sim_frames_cfg* cfg, char* err, size_t errsz);
+int sim_frames_init(sim_frames* f, const sim_frames_cfg* cfg, mmc_err* e);
 
-/* The sim_tick_hook: ctx is a sim_frames*.  Renders a frame when one is due. */
-int sim_frames_hook(void* ctx, sim* s, double t_s, char* err, size_t errsz);
+/* The hook that renders a frame when one is due (an after-kinematics hook, sim.h; ctx = f).  Its
+ * errors: an unknown camera (MMC_ERR_INPUT), OSMesa failing (MMC_ERR_TOOL), a frame not written
+ * (MMC_ERR_IO). */
+sim_hooks sim_frames_hooks(sim_frames* f);
 
 /* After the run: close the index; encode the video when cfg.video is set.
  * Returns 0 (also when ffmpeg is missing: then *note says so), or -1 and err. */
-int sim_frames_finish(sim_frames* f, char* note, size_t notesz, char* err, size_t errsz);
+int sim_frames_finish(sim_frames* f, char* note, size_t notesz, mmc_err* e);
 
 /* Release the renderer and the index (safe after a failure, and twice); an index not
  * finished is removed (a failed run leaves no half-written frames.csv). */

@@ -159,3 +159,5 @@ int sim_log_close(sim_log* log, const char* status, char* err, size_t errsz) {
   }
   return mmc_fs_commit(&log->file, err, errsz); /* flush, close, rename; the temporary removed on failure */
 }
+
+void sim_log_abort(sim_log* log) { mmc_fs_abort(&log->file); }

@@ -103,4 +103,7 @@ int sim_log_append(sim_log* log, const sim_log_row* row);
 /* Write "# status: STATUS" and rename into place.  Returns 0 or -1 with err. */
 int sim_log_close(sim_log* log, const char* status, char* err, size_t errsz);
 
+/* Close and remove the temporary without renaming it into place (a run that failed: no log is left). */
+void sim_log_abort(sim_log* log);
+
 #endif

@@ -2,18 +2,17 @@
 
 #include <cyaml/cyaml.h>
 #include <errno.h>
-#include <stddef.h>
 #include <math.h>
-#include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
-#include "mmc_parse.h"
 #include "mmc_fs.h"
+#include "mmc_parse.h"
 #include "mmc_suggest.h"
 #include "mmc_yaml.h"
+#include "sim_modules.h"
 
 /* ---- the raw schema: every scalar is loaded as text and parsed here ---- */
 
@@ -38,58 +37,6 @@ typedef struct yaml_ref {
   char* height_m;
 } yaml_ref;
 
-/* [issue 4: experiment blocks] raw text of each key */
-typedef struct yaml_freq {
-  char* axis;
-  char* amplitude;
-  char** w_rad_s;
-  unsigned w_rad_s_count;
-  char* settle_s;
-  char* periods;
-  char* refine;
-} yaml_freq;
-
-typedef struct yaml_gain {
-  char* axis;
-  char* k_start;
-  char* k_step;
-  char* period_s;
-  char* ref_deg;
-  char* k_lo;
-  char* k_hi;
-  char* rel_tol;
-  char* window_s;
-} yaml_gain;
-
-typedef struct yaml_rate {
-  char* axis;
-  char* Kp_rate;
-  char* rate_deg_s;
-  char** z_m;
-  unsigned z_m_count;
-} yaml_rate;
-/* [/issue 4] */
-
-/* [issue 5: gimbal blocks] raw text of each key */
-typedef struct yaml_sensors {
-  char* gyro_noise_rad_s;
-  char** gyro_bias_rad_s;
-  unsigned gyro_bias_rad_s_count;
-  char* att_noise_rad;
-  char** att_bias_rad;
-  unsigned att_bias_rad_count;
-  char* vib_gain;
-  char* vib_freq_hz;
-} yaml_sensors;
-
-typedef struct yaml_identify {
-  char* runs;
-  char* hold_s;
-  char* window_s;
-  char* step_m;
-} yaml_identify;
-/* [/issue 5] */
-
 typedef struct yaml_scenario {
   char* name;
   char* kind;
@@ -102,12 +49,7 @@ typedef struct yaml_scenario {
   yaml_initial* initial;
   yaml_ref* schedule;
   unsigned schedule_count;
-  yaml_freq* freq; /* [issue 4] */
-  yaml_gain* gain_ramp;
-  yaml_gain* critical_gain;
-  yaml_rate* rate_steps;
-  yaml_sensors* sensors;   /* [issue 5] */
-  yaml_identify* identify; /* [issue 5] */
+  void* block[SIM_BLOCKS_MAX]; /* the raw text of each block of the schema, NULL when absent */
 } yaml_scenario;
 
 #define STR_OPT(key, type, member) \
@@ -136,45 +78,8 @@ static const cyaml_schema_value_t k_ref_value = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, yaml_ref, k_ref_fields),
 };
 
-/* [issue 4: experiment blocks] */
-static const cyaml_schema_value_t k_str_value = {
-    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, CYAML_UNLIMITED),
-};
-#define STR_SEQ(key, type, member) \
-  CYAML_FIELD_SEQUENCE(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, type, member, &k_str_value, 1, EXP_LIST_MAX)
-
-static const cyaml_schema_field_t k_freq_fields[] = {
-    STR_OPT("axis", yaml_freq, axis),         STR_OPT("amplitude", yaml_freq, amplitude),
-    STR_SEQ("w_rad_s", yaml_freq, w_rad_s),   STR_OPT("settle_s", yaml_freq, settle_s),
-    STR_OPT("periods", yaml_freq, periods),   STR_OPT("refine", yaml_freq, refine),
-    CYAML_FIELD_END};
-
-static const cyaml_schema_field_t k_gain_fields[] = {
-    STR_OPT("axis", yaml_gain, axis),       STR_OPT("k_start", yaml_gain, k_start),
-    STR_OPT("k_step", yaml_gain, k_step),   STR_OPT("period_s", yaml_gain, period_s),
-    STR_OPT("ref_deg", yaml_gain, ref_deg), STR_OPT("k_lo", yaml_gain, k_lo),
-    STR_OPT("k_hi", yaml_gain, k_hi),       STR_OPT("rel_tol", yaml_gain, rel_tol),
-    STR_OPT("window_s", yaml_gain, window_s), CYAML_FIELD_END};
-
-static const cyaml_schema_field_t k_rate_fields[] = {
-    STR_OPT("axis", yaml_rate, axis), STR_OPT("Kp_rate", yaml_rate, Kp_rate),
-    STR_OPT("rate_deg_s", yaml_rate, rate_deg_s), STR_SEQ("z_m", yaml_rate, z_m), CYAML_FIELD_END};
-/* [/issue 4] */
-
-/* [issue 5: gimbal blocks] */
-static const cyaml_schema_field_t k_sensors_fields[] = {
-    STR_OPT("gyro_noise_rad_s", yaml_sensors, gyro_noise_rad_s), STR_SEQ("gyro_bias_rad_s", yaml_sensors, gyro_bias_rad_s),
-    STR_OPT("att_noise_rad", yaml_sensors, att_noise_rad),       STR_SEQ("att_bias_rad", yaml_sensors, att_bias_rad),
-    STR_OPT("vib_gain", yaml_sensors, vib_gain),                 STR_OPT("vib_freq_hz", yaml_sensors, vib_freq_hz),
-    CYAML_FIELD_END};
-
-static const cyaml_schema_field_t k_identify_fields[] = {
-    STR_OPT("runs", yaml_identify, runs),         STR_OPT("hold_s", yaml_identify, hold_s),
-    STR_OPT("window_s", yaml_identify, window_s), STR_OPT("step_m", yaml_identify, step_m),
-    CYAML_FIELD_END};
-/* [/issue 5] */
-
-static const cyaml_schema_field_t k_top_fields[] = {
+/* The core fields; the blocks' fields follow them in the schema built for each load. */
+static const cyaml_schema_field_t k_core_fields[] = {
     STR_OPT("name", yaml_scenario, name),
     STR_REQ("kind", yaml_scenario, kind),
     STR_REQ("model", yaml_scenario, model),
@@ -188,36 +93,81 @@ static const cyaml_schema_field_t k_top_fields[] = {
                             k_initial_fields),
     CYAML_FIELD_SEQUENCE("schedule", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, schedule,
                          &k_ref_value, 0, SIM_SCHEDULE_MAX),
-    /* [issue 4] per-kind blocks */
-    CYAML_FIELD_MAPPING_PTR("frequency_response", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, freq,
-                            k_freq_fields),
-    CYAML_FIELD_MAPPING_PTR("gain_ramp", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, gain_ramp,
-                            k_gain_fields),
-    CYAML_FIELD_MAPPING_PTR("critical_gain", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario,
-                            critical_gain, k_gain_fields),
-    CYAML_FIELD_MAPPING_PTR("rate_steps", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, rate_steps,
-                            k_rate_fields),
-    /* [issue 5] */
-    CYAML_FIELD_MAPPING_PTR("sensors", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, sensors,
-                            k_sensors_fields),
-    CYAML_FIELD_MAPPING_PTR("identify", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, identify,
-                            k_identify_fields),
-    CYAML_FIELD_END};
-
-static const cyaml_schema_value_t k_top_value = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, yaml_scenario, k_top_fields),
 };
+enum { k_n_core = sizeof k_core_fields / sizeof k_core_fields[0] };
 
-/* ---- error context: the file's path and text (for lines), libcyaml's log (util/mmc_yaml.h) ---- */
+const char sim_scenario_help[] =
+    "  name: flight_steps            optional; default: the file name without .yaml\n"
+    "  kind: flight                  what is simulated (below)\n"
+    "  model: ../models/mmc_quad.xml MJCF, relative to the scenario file\n"
+    "  duration_s: 40                simulated time, s\n"
+    "  timestep_s: 0.001             physics step, s: <= T_s, T_s / timestep_s an integer\n"
+    "  controller: mmc               the control law (below)\n"
+    "  seed: 1                       optional, for seeded noise\n"
+    "  params: {Kp_in: 0.7}          optional overrides, canonical names ('mmcsim params')\n"
+    "  initial: {height_m: 5, roll_deg: 0, pitch_deg: 0, yaw_deg: 0}   optional, default 0\n"
+    "  schedule:                     reference steps, times strictly increasing, within duration\n"
+    "    - {t_s: 2, roll_deg: 5}     keys: t_s, roll_deg, pitch_deg, yaw_deg, height_m;\n"
+    "    - {t_s: 8, roll_deg: 0}     absent keys keep the previous reference\n"
+    "  Before the first entry the references equal the initial state.  Numbers are checked\n"
+    "  strictly (no trailing text, no NaN/Inf, ranges); errors name file, line and field.\n";
+
+/* ---- one load: the schema (core fields + blocks), the file, libcyaml's log ---- */
 
 typedef struct load_ctx {
   mmc_yaml_doc doc; /* doc.text: the file's contents, for locating keys */
   mmc_yaml_log log;
   char* text;
+  const sim_scenario_schema* schema;
+  const sim_block* blocks[SIM_BLOCKS_MAX]; /* the simulation's own, then the schema's, no duplicates */
+  int n_blocks;
+  cyaml_schema_field_t fields[k_n_core + SIM_BLOCKS_MAX + 1];
+  cyaml_schema_value_t top;
 } load_ctx;
 
 #define fail(c, line, err, errsz, ...) mmc_yaml_fail(&(c)->doc, line, err, errsz, __VA_ARGS__)
 #define find_key_line mmc_yaml_key_line
+
+static int add_block(load_ctx* c, const sim_block* b, mmc_err* e) {
+  for (int i = 0; i < c->n_blocks; i++)
+    if (c->blocks[i] == b) return 0;
+  if (c->n_blocks == SIM_BLOCKS_MAX)
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "more than %d scenario blocks", SIM_BLOCKS_MAX);
+  if (b->cfg_size > SIM_BLOCK_CFG_MAX)
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "block %s: configuration of %zu bytes (at most %d)", b->key, b->cfg_size,
+                       SIM_BLOCK_CFG_MAX);
+  c->blocks[c->n_blocks++] = b;
+  return 0;
+}
+
+/* The schema of this load: the core fields, then one optional mapping per block. */
+static int build_schema(load_ctx* c, const sim_scenario_schema* schema, mmc_err* e) {
+  c->schema = schema;
+  for (int i = 0; i < sim_module_count(); i++) /* the simulation's own: sensors, ... */
+    if (add_block(c, sim_module_at(i)->block, e) != 0) return -1;
+  for (int i = 0; i < schema->n_kinds; i++)
+    if (schema->kinds[i].block && add_block(c, schema->kinds[i].block, e) != 0) return -1;
+  for (int i = 0; i < schema->n_blocks; i++)
+    if (add_block(c, schema->blocks[i], e) != 0) return -1;
+  memcpy(c->fields, k_core_fields, sizeof k_core_fields);
+  for (int i = 0; i < c->n_blocks; i++) {
+    cyaml_schema_field_t* f = &c->fields[k_n_core + i];
+    memset(f, 0, sizeof *f);
+    f->key = c->blocks[i]->key;
+    f->data_offset = (uint32_t)(offsetof(yaml_scenario, block) + (size_t)i * sizeof(void*));
+    f->value.type = CYAML_MAPPING;
+    f->value.flags = (enum cyaml_flag)(CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL);
+    f->value.data_size = (uint32_t)c->blocks[i]->raw_size;
+    f->value.mapping.fields = c->blocks[i]->fields;
+  }
+  memset(&c->fields[k_n_core + c->n_blocks], 0, sizeof c->fields[0]); /* CYAML_FIELD_END */
+  memset(&c->top, 0, sizeof c->top);
+  c->top.type = CYAML_MAPPING;
+  c->top.flags = CYAML_FLAG_POINTER;
+  c->top.data_size = sizeof(yaml_scenario);
+  c->top.mapping.fields = c->fields;
+  return 0;
+}
 
 /* Line of schedule entry i (0-based): the (i)-th "t_s:" after "schedule:". */
 static int schedule_line(const load_ctx* c, int i) {
@@ -246,172 +196,6 @@ static const num_rule* axis_rule(int axis) {
 
 static const char* const k_axis_key[SIM_AXIS_COUNT] = {"roll_deg", "pitch_deg", "yaw_deg", "height_m"};
 
-const char* sim_controller_name(sim_controller c) { return c == SIM_CTL_ROTOR ? "rotor" : "mmc"; }
-/* The kind table: name in the YAML (and JSON), in enum order. */
-static const char* const k_kind_names[SIM_KIND_COUNT] = {
-    [SIM_KIND_FLIGHT] = "flight",
-    [SIM_KIND_FREQUENCY_RESPONSE] = "frequency_response", /* [issue 4] */
-    [SIM_KIND_GAIN_RAMP] = "gain_ramp",
-    [SIM_KIND_CRITICAL_GAIN] = "critical_gain",
-    [SIM_KIND_RATE_STEPS] = "rate_steps",
-    [SIM_KIND_LINEARIZE] = "linearize",
-    [SIM_KIND_GIMBAL_STEPS] = "gimbal_steps", /* [issue 5] */
-    [SIM_KIND_IDENTIFY_INERTIA] = "identify_inertia",
-    [SIM_KIND_IDENTIFY_SERVO] = "identify_servo",
-};
-
-const char* sim_kind_name(sim_kind k) {
-  return (k >= 0 && k < SIM_KIND_COUNT && k_kind_names[k]) ? k_kind_names[k] : "?";
-}
-
-/* [issue 4: experiment blocks] defaults and conversion */
-static int get_axis(const load_ctx* c, int line, const char* field, const char* text, int* axis, char* err,
-                    size_t errsz) {
-  if (!text) return 0;
-  if (!strcmp(text, "roll")) *axis = SIM_AXIS_ROLL;
-  else if (!strcmp(text, "pitch")) *axis = SIM_AXIS_PITCH;
-  else return fail(c, line, err, errsz, "%s: '%s' is not an axis (allowed: roll, pitch)", field, text);
-  return 0;
-}
-
-#define opt_number(c, ...) mmc_yaml_opt_number(&(c)->doc, __VA_ARGS__)
-#define opt_list(c, ...) mmc_yaml_opt_list(&(c)->doc, __VA_ARGS__)
-
-static void exp_defaults(sim_scenario* sc) {
-  exp_freq_cfg* f = &sc->freq;
-  f->axis = SIM_AXIS_PITCH;
-  f->amplitude = sc->controller == SIM_CTL_ROTOR ? 5.0 : 0.005;
-  f->n_w = 0;
-  f->settle_s = 6.0;
-  f->periods = 3;
-  f->refine = 2;
-  exp_gain_cfg* g = &sc->gain;
-  g->axis = SIM_AXIS_PITCH;
-  g->k_start = 1.4;
-  g->k_step = 1.0;
-  g->period_s = 10.0;
-  g->ref_deg = 1.0;
-  g->k_lo = 1.0;
-  g->k_hi = 20.0;
-  g->rel_tol = 0.01;
-  g->window_s = 30.0;
-  exp_rate_cfg* r = &sc->rate;
-  r->axis = SIM_AXIS_PITCH;
-  r->Kp_rate = 1.5;
-  r->rate_deg_s = 5.0;
-  r->n_z = 3;
-  r->z_m[0] = -0.2;
-  r->z_m[1] = 0.0;
-  r->z_m[2] = 0.2;
-}
-
-static const num_rule k_pos = {0.0, 1.0e6, 1, 0, ""};
-static const num_rule k_count = {1.0, 1000.0, 0, 0, ""};
-static const num_rule k_small_count = {0.0, 20.0, 0, 0, ""};
-static const num_rule k_zm = {-10.0, 10.0, 0, 0, "m"};
-static const num_rule k_ref_small = {-80.0, 80.0, 1, 1, "deg"};
-
-static int convert_experiments(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
-  exp_defaults(sc);
-  if (y->freq) {
-    const yaml_freq* f = y->freq;
-    const char* b = "frequency_response";
-    double periods = sc->freq.periods, refine = sc->freq.refine;
-    if (get_axis(c, find_key_line(c->text, "axis", 0, find_key_line(c->text, b, 0, 1)), "frequency_response.axis",
-                 f->axis, &sc->freq.axis, err, errsz) ||
-        opt_number(c, b, "amplitude", f->amplitude, &k_pos, &sc->freq.amplitude, err, errsz) ||
-        opt_list(c, b, "w_rad_s", f->w_rad_s, f->w_rad_s_count, &k_pos, sc->freq.w_rad_s, &sc->freq.n_w, err,
-                 errsz) ||
-        opt_number(c, b, "settle_s", f->settle_s, &k_pos, &sc->freq.settle_s, err, errsz) ||
-        opt_number(c, b, "periods", f->periods, &k_count, &periods, err, errsz) ||
-        opt_number(c, b, "refine", f->refine, &k_small_count, &refine, err, errsz))
-      return -1;
-    sc->freq.periods = (int)periods;
-    sc->freq.refine = (int)refine;
-  }
-  const yaml_gain* gy = y->gain_ramp ? y->gain_ramp : y->critical_gain;
-  if (gy) {
-    const char* b = y->gain_ramp ? "gain_ramp" : "critical_gain";
-    exp_gain_cfg* g = &sc->gain;
-    char field[64];
-    snprintf(field, sizeof field, "%s.axis", b);
-    if (get_axis(c, find_key_line(c->text, "axis", 0, find_key_line(c->text, b, 0, 1)), field, gy->axis, &g->axis,
-                 err, errsz) ||
-        opt_number(c, b, "k_start", gy->k_start, &k_pos, &g->k_start, err, errsz) ||
-        opt_number(c, b, "k_step", gy->k_step, &k_pos, &g->k_step, err, errsz) ||
-        opt_number(c, b, "period_s", gy->period_s, &k_pos, &g->period_s, err, errsz) ||
-        opt_number(c, b, "ref_deg", gy->ref_deg, &k_ref_small, &g->ref_deg, err, errsz) ||
-        opt_number(c, b, "k_lo", gy->k_lo, &k_pos, &g->k_lo, err, errsz) ||
-        opt_number(c, b, "k_hi", gy->k_hi, &k_pos, &g->k_hi, err, errsz) ||
-        opt_number(c, b, "rel_tol", gy->rel_tol, &k_pos, &g->rel_tol, err, errsz) ||
-        opt_number(c, b, "window_s", gy->window_s, &k_pos, &g->window_s, err, errsz))
-      return -1;
-    if (!(g->k_hi > g->k_lo))
-      return fail(c, find_key_line(c->text, b, 0, 1), err, errsz, "%s: k_hi = %g must exceed k_lo = %g", b,
-                  g->k_hi, g->k_lo);
-  }
-  if (y->rate_steps) {
-    const yaml_rate* r = y->rate_steps;
-    const char* b = "rate_steps";
-    if (get_axis(c, find_key_line(c->text, "axis", 0, find_key_line(c->text, b, 0, 1)), "rate_steps.axis", r->axis,
-                 &sc->rate.axis, err, errsz) ||
-        opt_number(c, b, "Kp_rate", r->Kp_rate, &k_pos, &sc->rate.Kp_rate, err, errsz) ||
-        opt_number(c, b, "rate_deg_s", r->rate_deg_s, &k_pos, &sc->rate.rate_deg_s, err, errsz) ||
-        opt_list(c, b, "z_m", r->z_m, r->z_m_count, &k_zm, sc->rate.z_m, &sc->rate.n_z, err, errsz))
-      return -1;
-  }
-  return 0;
-}
-/* [/issue 4] */
-
-/* [issue 5: gimbal blocks] sensors: and identify:, with their defaults */
-static const num_rule k_noise = {0.0, 10.0, 0, 0, "(rad, rad/s or (rad/s)/(m/s^2))"};
-static const num_rule k_bias = {-1.0, 1.0, 0, 0, "(rad or rad/s)"};
-static const num_rule k_runs = {1.0, 16.0 /* EXP_IDENT_RUNS_MAX */, 0, 0, ""};
-static const num_rule k_step = {-1.0, 1.0, 0, 0, "m"};
-
-static int convert_gimbal(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
-  exp_ident_scn* id = &sc->ident;
-  id->runs = 4;
-  id->hold_s = 1.0;
-  id->window_s = sc->kind == SIM_KIND_IDENTIFY_SERVO ? 1.0 : 0.8;
-  id->step_m = 0.1;
-  memset(&sc->sensors, 0, sizeof sc->sensors);
-  sc->sensors.seed = sc->seed;
-  sc->sensors_on = y->sensors != NULL;
-  if (y->sensors) {
-    const yaml_sensors* v = y->sensors;
-    const char* b = "sensors";
-    sim_sensors_cfg* o = &sc->sensors;
-    int nb = 0, na = 0;
-    if (opt_number(c, b, "gyro_noise_rad_s", v->gyro_noise_rad_s, &k_noise, &o->gyro_noise_rad_s, err, errsz) ||
-        opt_list(c, b, "gyro_bias_rad_s", v->gyro_bias_rad_s, v->gyro_bias_rad_s_count, &k_bias, o->gyro_bias_rad_s,
-                 &nb, err, errsz) ||
-        opt_number(c, b, "att_noise_rad", v->att_noise_rad, &k_noise, &o->att_noise_rad, err, errsz) ||
-        opt_list(c, b, "att_bias_rad", v->att_bias_rad, v->att_bias_rad_count, &k_bias, o->att_bias_rad, &na, err,
-                 errsz) ||
-        opt_number(c, b, "vib_gain", v->vib_gain, &k_noise, &o->vib_gain_rad_s_per_m_s2, err, errsz) ||
-        opt_number(c, b, "vib_freq_hz", v->vib_freq_hz, &k_pos, &o->vib_freq_hz, err, errsz))
-      return -1;
-    if ((v->gyro_bias_rad_s && nb != 3) || (v->att_bias_rad && na != 3))
-      return fail(c, find_key_line(c->text, b, 0, 1), err, errsz,
-                  "sensors: gyro_bias_rad_s and att_bias_rad are lists of 3 (roll, pitch, yaw)");
-  }
-  if (y->identify) {
-    const yaml_identify* v = y->identify;
-    const char* b = "identify";
-    double runs = id->runs;
-    if (opt_number(c, b, "runs", v->runs, &k_runs, &runs, err, errsz) ||
-        opt_number(c, b, "hold_s", v->hold_s, &k_pos, &id->hold_s, err, errsz) ||
-        opt_number(c, b, "window_s", v->window_s, &k_pos, &id->window_s, err, errsz) ||
-        opt_number(c, b, "step_m", v->step_m, &k_step, &id->step_m, err, errsz))
-      return -1;
-    id->runs = (int)runs;
-  }
-  return 0;
-}
-/* [/issue 5] */
-
 static void resolve_model_path(const char* scenario_path, const char* model, char* out, size_t outsz) {
   if (model[0] == '/') {
     snprintf(out, outsz, "%s", model);
@@ -435,6 +219,50 @@ static void default_name(const char* path, char* out, size_t outsz) {
   out[n] = '\0';
 }
 
+static int convert_kind(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
+  const sim_scenario_schema* sch = c->schema;
+  for (int k = 0; k < sch->n_kinds; k++)
+    if (!strcmp(y->kind, sch->kinds[k].name)) {
+      sc->kind = k;
+      snprintf(sc->kind_name, sizeof sc->kind_name, "%s", sch->kinds[k].name);
+      sc->models = sch->kinds[k].models;
+      return 0;
+    }
+  char allowed[512] = "";
+  for (int i = 0; i < sch->n_kinds; i++)
+    snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", i ? ", " : "", sch->kinds[i].name);
+  return fail(c, find_key_line(c->text, "kind", 0, 1), err, errsz, "kind: '%s' is not a known kind (allowed: %s)",
+              y->kind, allowed);
+}
+
+static int convert_controller(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
+  sc->controller = ctl_law_find(y->controller);
+  if (sc->controller) return 0;
+  char allowed[256] = "";
+  for (int i = 0; i < ctl_law_count(); i++)
+    snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", i ? ", " : "", ctl_law_at(i)->name);
+  return fail(c, find_key_line(c->text, "controller", 0, 1), err, errsz,
+              "controller: '%s' is not a known controller (allowed: %s)", y->controller, allowed);
+}
+
+/* Every block of the schema: defaults, then the file's values when it has the block. */
+static int convert_blocks(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
+  sc->n_blocks = c->n_blocks;
+  for (int i = 0; i < c->n_blocks; i++) {
+    sim_block_slot* s = &sc->block[i];
+    s->def = c->blocks[i];
+    s->present = y->block[i] != NULL;
+    memset(s->cfg, 0, sizeof s->cfg);
+    if (s->def->defaults) s->def->defaults(s->cfg, sc);
+  }
+  for (int i = 0; i < c->n_blocks; i++) {
+    sim_block_slot* s = &sc->block[i];
+    if (s->present && s->def->convert && s->def->convert(&c->doc, y->block[i], s->cfg, sc, err, errsz) != 0)
+      return -1;
+  }
+  return 0;
+}
+
 static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
   char field[96];
 
@@ -446,30 +274,11 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
   } else {
     default_name(c->doc.path, sc->name, sizeof sc->name);
   }
-
-  {
-    int k = 0;
-    while (k < SIM_KIND_COUNT && strcmp(y->kind, k_kind_names[k]) != 0) k++;
-    if (k == SIM_KIND_COUNT) {
-      char allowed[512] = "";
-      for (int i = 0; i < SIM_KIND_COUNT; i++)
-        snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", i ? ", " : "", k_kind_names[i]);
-      return fail(c, find_key_line(c->text, "kind", 0, 1), err, errsz, "kind: '%s' is not a known kind (allowed: %s)",
-                  y->kind, allowed);
-    }
-    sc->kind = (sim_kind)k;
-  }
+  if (convert_kind(c, y, sc, err, errsz) != 0) return -1;
 
   if (!y->model[0]) return fail(c, find_key_line(c->text, "model", 0, 1), err, errsz, "model: empty path");
   resolve_model_path(c->doc.path, y->model, sc->model_path, sizeof sc->model_path);
-
-  if (strcmp(y->controller, "mmc") == 0)
-    sc->controller = SIM_CTL_MMC;
-  else if (strcmp(y->controller, "rotor") == 0)
-    sc->controller = SIM_CTL_ROTOR;
-  else
-    return fail(c, find_key_line(c->text, "controller", 0, 1), err, errsz,
-                "controller: '%s' is not a known controller (allowed: mmc, rotor)", y->controller);
+  if (convert_controller(c, y, sc, err, errsz) != 0) return -1;
 
   if (get_number(c, find_key_line(c->text, "duration_s", 0, 1), "duration_s", y->duration_s, &k_duration,
                  &sc->duration_s, err, errsz))
@@ -562,98 +371,109 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
       prev[a] = pt->ref[a];
     }
   }
-  if (convert_experiments(c, y, sc, err, errsz)) return -1; /* [issue 4] */
-  return convert_gimbal(c, y, sc, err, errsz);               /* [issue 5] */
+  return convert_blocks(c, y, sc, err, errsz);
 }
 
-/* [issue 7] did-you-mean over every key a scenario may hold (its own keys, then
- * the canonical parameter names): util/mmc_suggest.h's distance, accepted when
- * at most 2 and less than half the key's length (MMC_SUGGEST_HALF). */
-/* The closest key of the schema, walked through every mapping and sequence
- * (so keys added to the schema are suggested without a list to keep). */
-static const char* suggest_key(const char* key) {
+/* The closest key of the schema, walked through every mapping and sequence (so a key added to the
+ * schema, a block's too, is suggested without a list to keep), then the canonical parameter names:
+ * util/mmc_suggest.h's distance, accepted when at most 2 and less than half the key's length. */
+static const char* suggest_key(const load_ctx* c, const char* key) {
   mmc_suggester sg;
   mmc_suggest_init(&sg, key, 2, MMC_SUGGEST_HALF);
-  mmc_yaml_suggest_walk(k_top_fields, 6, &sg);
-  if (sg.best) return sg.best;
-  static const char* const k_keys[] = {"name",      "kind",      "model",    "duration_s", "timestep_s",
-                                       "controller", "seed",     "params",   "initial",    "schedule",
-                                       "height_m",  "roll_deg",  "pitch_deg", "yaw_deg",   "t_s",
-                                       "frequency_response", "gain_ramp", "critical_gain", "rate_steps",
-                                       "sensors", "identify"}; /* [issue 5] */
-  const char* hit = mmc_suggest(key, k_keys, sizeof k_keys / sizeof k_keys[0], 2, MMC_SUGGEST_HALF);
-  return hit ? hit : mmc_param_suggest(key);
+  mmc_yaml_suggest_walk(c->fields, 6, &sg);
+  return sg.best ? sg.best : mmc_param_suggest(key);
 }
-/* [/issue 7] */
 
-int sim_scenario_load(const char* path, sim_scenario* sc, char* err, size_t errsz) {
+static int load_failed(load_ctx* c, cyaml_err_t ce, char* err, size_t errsz) {
+  char msg[256];
+  mmc_yaml_log_first_message(c->log.text, msg, sizeof msg);
+  int log_line = mmc_yaml_log_line(c->log.text);
+  const char* unk = strstr(msg, "Unexpected key: ");
+  if (unk) {
+    const char* key = unk + strlen("Unexpected key: ");
+    const char* hint = suggest_key(c, key);
+    int kl = find_key_line(c->text, key, 0, log_line);
+    char blocks[256] = "";
+    for (int i = 0; i < c->n_blocks; i++)
+      snprintf(blocks + strlen(blocks), sizeof blocks - strlen(blocks), " %s", c->blocks[i]->key);
+    return fail(c, kl ? kl : log_line, err, errsz,
+                "unknown key '%s'%s%s%s (allowed: name kind model duration_s timestep_s controller seed params "
+                "initial schedule%s; params: the names of 'mmcsim params'; initial: height_m roll_deg pitch_deg "
+                "yaw_deg; schedule entries: t_s roll_deg pitch_deg yaw_deg height_m)",
+                key, hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "", blocks);
+  }
+  char fpath[128];
+  mmc_yaml_log_field_path(c->log.text, fpath, sizeof fpath);
+  if (strstr(msg, "Missing required mapping field: ")) {
+    /* name the missing key and its mapping (libcyaml's path ends at the last key seen) */
+    const char* key = strstr(msg, "Missing required mapping field: ") + strlen("Missing required mapping field: ");
+    char* dot = strrchr(fpath, '.');
+    char* br = strrchr(fpath, '[');
+    if (dot && (!br || dot > br))
+      *dot = '\0';
+    else if (!br)
+      fpath[0] = '\0';
+    return fail(c, log_line, err, errsz, "%s%sMissing required key '%s' (required: %s)", fpath, fpath[0] ? ": " : "",
+                key, fpath[0] ? "t_s in every schedule entry" : "kind model duration_s timestep_s controller");
+  }
+  return fail(c, log_line, err, errsz, "%s%s%s (%s)", fpath[0] ? fpath : "", fpath[0] ? ": " : "",
+              msg[0] ? msg : cyaml_strerror(ce), cyaml_strerror(ce));
+}
+
+int sim_scenario_load(const char* path, const sim_scenario_schema* schema, sim_scenario* sc, mmc_err* e) {
   _Static_assert(sizeof(((sim_scenario*)0)->param_set) / sizeof(int) >= sizeof(yaml_params) / sizeof(char*),
                  "sim_scenario.param_set too small for the canonical parameter list");
   memset(sc, 0, sizeof *sc);
-  load_ctx c;
-  memset(&c, 0, sizeof c);
-  c.doc.path = path;
-  if (strlen(path) >= SIM_PATH_MAX) return fail(&c, 0, err, errsz, "path too long");
-  snprintf(sc->path, sizeof sc->path, "%s", path);
-  c.text = mmc_fs_read_text(path, NULL);
-  c.doc.text = c.text;
-  if (!c.text) {
-    snprintf(err, errsz, "%s: cannot read the scenario file: %s", path, strerror(errno));
-    return -1;
+  load_ctx* c = calloc(1, sizeof *c);
+  if (!c) return mmc_err_set(e, MMC_ERR_NOMEM, "%s: out of memory", path);
+  c->doc.path = path;
+  char err[1024] = "";
+  int rc = -1;
+  if (strlen(path) >= SIM_PATH_MAX) {
+    fail(c, 0, err, sizeof err, "path too long");
+    mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
+    goto done;
   }
-
+  if (build_schema(c, schema, e) != 0) goto done;
+  snprintf(sc->path, sizeof sc->path, "%s", path);
+  c->text = mmc_fs_read_text(path, NULL);
+  c->doc.text = c->text;
+  if (!c->text) {
+    mmc_err_set(e, MMC_ERR_INPUT, /* the input the user named */
+                "%s: cannot read the scenario file: %s", path, strerror(errno));
+    goto done;
+  }
   cyaml_config_t cfg = {
       .log_fn = mmc_yaml_log_fn,
-      .log_ctx = &c.log,
+      .log_ctx = &c->log,
       .mem_fn = cyaml_mem,
       .log_level = CYAML_LOG_WARNING,
       .flags = CYAML_CFG_NO_ALIAS,
   };
   yaml_scenario* y = NULL;
-  cyaml_err_t e = cyaml_load_file(path, &cfg, &k_top_value, (cyaml_data_t**)&y, NULL);
-  int rc = 0;
-  if (e != CYAML_OK) {
-    char msg[256];
-    mmc_yaml_log_first_message(c.log.text, msg, sizeof msg);
-    const char* unk = strstr(msg, "Unexpected key: ");
-    if (unk) {
-      const char* key = unk + strlen("Unexpected key: ");
-      const char* hint = suggest_key(key); /* [issue 7] scenario keys too */
-      int kl = find_key_line(c.text, key, 0, mmc_yaml_log_line(c.log.text));
-      rc = fail(&c, kl ? kl : mmc_yaml_log_line(c.log.text), err, errsz, "unknown key '%s'%s%s%s (%s)", key, hint ? " (did you mean '" : "",
-                hint ? hint : "", hint ? "'?)" : "",
-                "allowed: name kind model duration_s timestep_s controller seed params initial schedule "
-                "frequency_response gain_ramp critical_gain rate_steps sensors identify; "
-                "params: the names of 'mmcsim params'; initial: height_m roll_deg pitch_deg yaw_deg; "
-                "schedule entries: t_s roll_deg pitch_deg yaw_deg height_m");
-    } else if (strstr(msg, "Missing required mapping field: ")) {
-      /* [issue 7] name the missing key and its mapping (libcyaml's path ends at the last key seen) */
-      const char* key = strstr(msg, "Missing required mapping field: ") + strlen("Missing required mapping field: ");
-      char fpath[128];
-      mmc_yaml_log_field_path(c.log.text, fpath, sizeof fpath);
-      char* dot = strrchr(fpath, '.');
-      char* br = strrchr(fpath, '[');
-      if (dot && (!br || dot > br))
-        *dot = '\0';
-      else if (!br)
-        fpath[0] = '\0';
-      rc = fail(&c, mmc_yaml_log_line(c.log.text), err, errsz, "%s%sMissing required key '%s' (required: %s)", fpath,
-                fpath[0] ? ": " : "", key,
-                fpath[0] ? "t_s in every schedule entry" : "kind model duration_s timestep_s controller");
-    } else {
-      char fpath[128];
-      mmc_yaml_log_field_path(c.log.text, fpath, sizeof fpath);
-      rc = fail(&c, mmc_yaml_log_line(c.log.text), err, errsz, "%s%s%s (%s)", fpath[0] ? fpath : "", fpath[0] ? ": " : "",
-                msg[0] ? msg : cyaml_strerror(e), cyaml_strerror(e));
-    }
-  } else if (!y) { /* [issue 7] an empty document loads as NULL */
-    rc = fail(&c, 1, err, errsz, "empty scenario (required: kind model duration_s timestep_s controller)");
-  } else {
-    rc = convert(&c, y, sc, err, errsz);
-  }
-  if (y) cyaml_free(&cfg, &k_top_value, y, 0);
-  free(c.text);
+  cyaml_err_t ce = cyaml_load_file(path, &cfg, &c->top, (cyaml_data_t**)&y, NULL);
+  if (ce != CYAML_OK)
+    rc = load_failed(c, ce, err, sizeof err);
+  else if (!y) /* an empty document loads as NULL */
+    rc = fail(c, 1, err, sizeof err, "empty scenario (required: kind model duration_s timestep_s controller)");
+  else
+    rc = convert(c, y, sc, err, sizeof err);
+  if (rc != 0) mmc_err_set(e, ce == CYAML_ERR_OOM ? MMC_ERR_NOMEM : MMC_ERR_INPUT, "%s", err);
+  if (y) cyaml_free(&cfg, &c->top, y, 0);
+done:
+  free(c->text);
+  free(c);
   return rc;
+}
+
+const void* sim_scenario_block(const sim_scenario* sc, const sim_block* def, int* present) {
+  for (int i = 0; i < sc->n_blocks; i++)
+    if (sc->block[i].def == def) {
+      if (present) *present = sc->block[i].present;
+      return sc->block[i].cfg;
+    }
+  if (present) *present = 0;
+  return NULL;
 }
 
 void sim_scenario_apply_params(const sim_scenario* sc, mmc_params* p) {
@@ -661,31 +481,29 @@ void sim_scenario_apply_params(const sim_scenario* sc, mmc_params* p) {
     if (sc->param_set[i]) mmc_param_set(p, i, sc->param_value[i]);
 }
 
-int sim_scenario_check_timing(const sim_scenario* sc, double T_s, char* err, size_t errsz) {
+int sim_scenario_check_timing(const sim_scenario* sc, double T_s, mmc_err* e) {
   double ratio = T_s / sc->timestep_s;
   double n = floor(ratio + 0.5);
-  if (!(sc->timestep_s <= T_s * (1.0 + 1e-9)) || n < 1.0 || fabs(ratio - n) > 1e-9 * ratio) {
-    snprintf(err, errsz,
-             "%s:%d: timestep_s = %g must divide the controller period T_s = %g an integer number of times "
-             "(allowed (0, T_s], T_s / timestep_s integer)",
-             sc->path, sc->timestep_line, sc->timestep_s, T_s);
-    return -1;
-  }
+  if (!(sc->timestep_s <= T_s * (1.0 + 1e-9)) || n < 1.0 || fabs(ratio - n) > 1e-9 * ratio)
+    return mmc_err_set(e, MMC_ERR_INPUT,
+                       "%s:%d: timestep_s = %g must divide the controller period T_s = %g an integer number of times "
+                       "(allowed (0, T_s], T_s / timestep_s integer)",
+                       sc->path, sc->timestep_line, sc->timestep_s, T_s);
   if (sc->duration_s < T_s) {
-    int line = sim_scenario_key_line(sc, NULL, "duration_s"); /* [issue 7] */
+    int line = sim_scenario_key_line(sc, NULL, "duration_s");
     char where[SIM_PATH_MAX + 16];
     if (line > 0)
       snprintf(where, sizeof where, "%s:%d", sc->path, line);
     else
       snprintf(where, sizeof where, "%s", sc->path);
-    snprintf(err, errsz, "%s: duration_s = %g is shorter than one controller period T_s = %g (allowed [T_s, 1e+06] s)",
-             where, sc->duration_s, T_s);
-    return -1;
+    return mmc_err_set(e, MMC_ERR_INPUT,
+                       "%s: duration_s = %g is shorter than one controller period T_s = %g (allowed [T_s, 1e+06] s)",
+                       where, sc->duration_s, T_s);
   }
   return 0;
 }
 
-int sim_scenario_key_line(const sim_scenario* sc, const char* under, const char* key) { /* [issue 7] */
+int sim_scenario_key_line(const sim_scenario* sc, const char* under, const char* key) {
   char* text = mmc_fs_read_text(sc->path, NULL);
   if (!text) return 0;
   int from = under ? find_key_line(text, under, 0, 1) : 1;

@@ -1,9 +1,13 @@
 #include "sim_sensors.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mmc_units.h"
+#include "mmc_yaml.h"
+#include "sim.h"
+#include "sim_modules.h"
 
 double sim_sensors_gauss(sim_sensors* s) { return mmc_rng_gauss(&s->rng); }
 
@@ -46,3 +50,106 @@ void sim_sensors_step(sim_sensors* s, const double euler_rad[3], const double ra
   }
   s->t_s += c->T_s;
 }
+
+/* ---- the sensors: block ---- */
+
+typedef struct yaml_sensors {
+  char* gyro_noise_rad_s;
+  char** gyro_bias_rad_s;
+  unsigned gyro_bias_rad_s_count;
+  char* att_noise_rad;
+  char** att_bias_rad;
+  unsigned att_bias_rad_count;
+  char* vib_gain;
+  char* vib_freq_hz;
+} yaml_sensors;
+
+static const cyaml_schema_value_t k_str_value = {
+    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, CYAML_UNLIMITED),
+};
+#define STR_OPT(key, member) \
+  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_sensors, member, 0, CYAML_UNLIMITED)
+#define STR_SEQ(key, member) \
+  CYAML_FIELD_SEQUENCE(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_sensors, member, &k_str_value, 1, 32)
+
+static const cyaml_schema_field_t k_fields[] = {
+    STR_OPT("gyro_noise_rad_s", gyro_noise_rad_s), STR_SEQ("gyro_bias_rad_s", gyro_bias_rad_s),
+    STR_OPT("att_noise_rad", att_noise_rad),       STR_SEQ("att_bias_rad", att_bias_rad),
+    STR_OPT("vib_gain", vib_gain),                 STR_OPT("vib_freq_hz", vib_freq_hz),
+    CYAML_FIELD_END};
+
+static const mmc_num_rule k_noise = {0.0, 10.0, 0, 0, "(rad, rad/s or (rad/s)/(m/s^2))"};
+static const mmc_num_rule k_bias = {-1.0, 1.0, 0, 0, "(rad or rad/s)"};
+static const mmc_num_rule k_pos = {0.0, 1.0e6, 1, 0, ""};
+
+static void block_defaults(void* cfg, const sim_scenario* sc) {
+  sim_sensors_cfg* o = cfg;
+  memset(o, 0, sizeof *o);
+  o->seed = sc->seed;
+}
+
+static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, const sim_scenario* sc, char* err,
+                         size_t errsz) {
+  const yaml_sensors* v = raw;
+  sim_sensors_cfg* o = cfg;
+  const char* b = "sensors";
+  int nb = 0, na = 0;
+  (void)sc;
+  if (mmc_yaml_opt_number(d, b, "gyro_noise_rad_s", v->gyro_noise_rad_s, &k_noise, &o->gyro_noise_rad_s, err, errsz) ||
+      mmc_yaml_opt_list(d, b, "gyro_bias_rad_s", v->gyro_bias_rad_s, v->gyro_bias_rad_s_count, &k_bias,
+                        o->gyro_bias_rad_s, &nb, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "att_noise_rad", v->att_noise_rad, &k_noise, &o->att_noise_rad, err, errsz) ||
+      mmc_yaml_opt_list(d, b, "att_bias_rad", v->att_bias_rad, v->att_bias_rad_count, &k_bias, o->att_bias_rad, &na,
+                        err, errsz) ||
+      mmc_yaml_opt_number(d, b, "vib_gain", v->vib_gain, &k_noise, &o->vib_gain_rad_s_per_m_s2, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "vib_freq_hz", v->vib_freq_hz, &k_pos, &o->vib_freq_hz, err, errsz))
+    return -1;
+  if ((v->gyro_bias_rad_s && nb != 3) || (v->att_bias_rad && na != 3))
+    return mmc_yaml_fail(d, mmc_yaml_key_line(d->text, b, 0, 1), err, errsz,
+                         "sensors: gyro_bias_rad_s and att_bias_rad are lists of 3 (roll, pitch, yaw)");
+  return 0;
+}
+
+const sim_block sim_sensors_block = {
+    .key = "sensors",
+    .fields = k_fields,
+    .raw_size = sizeof(yaml_sensors),
+    .cfg_size = sizeof(sim_sensors_cfg),
+    .defaults = block_defaults,
+    .convert = block_convert,
+    .help = "  sensors: {att_noise_rad: 0.0005, att_bias_rad: [0, 0, 0], gyro_noise_rad_s: 0.005,\n"
+            "            gyro_bias_rad_s: [0, 0, 0], vib_gain: 0.003, vib_freq_hz: 25}\n"
+            "    any kind: seeded noise, bias, and a rate vibration driven by the masses' acceleration\n"
+            "    in what the controller measures (the log keeps the truth)\n",
+};
+
+/* ---- the sensors module (sim_modules.h): the sensors between the state and the controller ---- */
+
+static int module_before_control(void* ctx, sim* s, const sim_tick_info* tk, ctl_flight_input* in, mmc_err* e) {
+  (void)s;
+  (void)e;
+  sim_sensors_step(ctx, tk->st->euler_rad, tk->st->rate_b_rad_s, tk->st->mass_vel_m_s, in->euler_rad,
+                   in->rate_b_rad_s);
+  return 0;
+}
+
+static void module_reset(void* ctx, sim* s) {
+  (void)s;
+  sim_sensors_reset(ctx); /* same seed, same noise */
+}
+
+static int module_attach(sim* s, const void* cfg, mmc_err* e) {
+  sim_sensors* sen = malloc(sizeof *sen);
+  if (!sen) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the sensors");
+  sim_sensors_cfg c = *(const sim_sensors_cfg*)cfg;
+  c.T_s = s->p.T_s;
+  c.seed = s->sc->seed;
+  sim_sensors_init(sen, &c);
+  sim_hooks h = {.name = "sensors", .ctx = sen, .before_control = module_before_control, .reset = module_reset,
+                 .close = free};
+  if (sim_hook_add(s, &h, e) == 0) return 0;
+  free(sen);
+  return -1;
+}
+
+const sim_module sim_module_sensors = {.block = &sim_sensors_block, .attach = module_attach};

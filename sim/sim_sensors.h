@@ -10,13 +10,20 @@
  * speeds tick to tick: roll |a_2| + |a_4|, pitch |a_1| + |a_3|, yaw the mean of both.  So a testbed
  * whose masses move hard reads a vibrating gyro (the paper's noisy rate signal, MODEL.md section 4)
  * and the rate low-pass T_f has something real to remove; masses at rest add no vibration.
- * All zero: the sensors pass the truth through.  Pure C, no allocation. */
+ * All zero: the sensors pass the truth through.  Pure C, no allocation.
+ *
+ * The scenario block (any kind; seeded by the scenario's seed:):
+ *   sensors: {gyro_noise_rad_s: 0.005, gyro_bias_rad_s: [0, 0, 0], att_noise_rad: 0.0005,
+ *             att_bias_rad: [0, 0, 0], vib_gain: 0.002, vib_freq_hz: 25}
+ * With the block the simulation puts the sensors between the state and the controller (a
+ * before-control hook, sim.h); without it the controller sees the truth. */
 #ifndef SIM_SENSORS_H
 #define SIM_SENSORS_H
 
 #include <stdint.h>
 
 #include "mmc_rng.h"
+#include "sim_scenario.h"
 
 typedef struct sim_sensors_cfg {
   double T_s;                     /* sample time (controller tick), s, > 0 */
@@ -49,5 +56,9 @@ void sim_sensors_step(sim_sensors* s, const double euler_rad[3], const double ra
 
 /* A standard normal sample from the sensors' generator (exposed for tests and experiments). */
 double sim_sensors_gauss(sim_sensors* s);
+
+/* The sensors: block of a scenario (sim_scenario.h); its configuration is a sim_sensors_cfg (T_s set
+ * when a run opens, seed = the scenario's seed:). */
+extern const sim_block sim_sensors_block;
 
 #endif

@@ -1,4 +1,4 @@
-/* run_stop: stop requests (issue 7).  (The atomic writes that once lived here
+/* sim_stop: stop requests.  (The atomic writes that once lived here
  * with them, run_atomic, are util/mmc_fs.h now.)
  *
  * sim_stop_on_signals installs SIGINT and SIGTERM handlers that only record

@@ -1,5 +1,7 @@
 #include "sim_summary.h"
 
+#include "sim.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -11,7 +13,7 @@ static void fmt(char* buf, size_t n, const char* f, double v) {
 }
 
 void sim_summary_print(FILE* f, const sim_summary* s) {
-  fprintf(f, "scenario %s (%s controller, %s): %s\n", s->sc->name, sim_controller_name(s->sc->controller),
+  fprintf(f, "scenario %s (%s controller, %s): %s\n", s->sc->name, s->sc->controller->name,
           s->sc->path, s->status);
   fprintf(f, "%4s %7s %-6s %15s %7s %7s %7s %8s %8s %7s %6s %9s %7s %6s\n", "step", "t_s", "axis", "from -> to",
           "rise_s", "over_%", "settl_s", "ss_err", "wrongway", "wrong_%", "cross", "cross_dev", "alt_dev", "stop");
@@ -60,8 +62,8 @@ cJSON* sim_summary_json(const sim_summary* s) {
   cJSON_AddStringToObject(o, "scenario", s->sc->name);
   cJSON_AddStringToObject(o, "file", s->sc->path);
   cJSON_AddStringToObject(o, "model", s->sc->model_path);
-  cJSON_AddStringToObject(o, "kind", sim_kind_name(s->sc->kind));
-  cJSON_AddStringToObject(o, "controller", sim_controller_name(s->sc->controller));
+  cJSON_AddStringToObject(o, "kind", s->sc->kind_name);
+  cJSON_AddStringToObject(o, "controller", s->sc->controller->name);
   cJSON_AddStringToObject(o, "status", s->status);
   cJSON_AddBoolToObject(o, "diverged", s->diverged);
   cJSON_AddItemToObject(o, "t_end_s", num(s->t_end_s));
@@ -123,4 +125,19 @@ cJSON* sim_summary_json(const sim_summary* s) {
                           num(s->wall_s > 0 ? s->physics_steps * s->sc->timestep_s / s->wall_s : NAN));
   }
   return o;
+}
+
+void sim_summary_from_result(sim_summary* sum, const sim_scenario* sc, const mmc_params* p, const struct sim_result* res,
+                             const char* out_dir) {
+  memset(sum, 0, sizeof *sum);
+  sum->sc = sc;
+  sum->params = *p;
+  snprintf(sum->status, sizeof sum->status, "%s", res->status);
+  sum->diverged = res->diverged;
+  sum->t_end_s = res->t_end_s;
+  sum->wall_s = res->wall_s;
+  sum->physics_steps = res->physics_steps;
+  if (out_dir) snprintf(sum->log_path, sizeof sum->log_path, "%s/log.csv", out_dir);
+  sim_metrics_hold(res->rows, res->n_rows, &sum->hold);
+  sum->n_steps = sim_metrics_steps(sc, res->rows, res->n_rows, p->dl, sum->steps, SIM_STEPS_MAX);
 }

@@ -32,4 +32,10 @@ void sim_summary_print(FILE* f, const sim_summary* s);
 /* A new cJSON object (caller frees with cJSON_Delete), or NULL on OOM. */
 cJSON* sim_summary_json(const sim_summary* s);
 
+/* The summary of a finished run (sum is cleared first): p its parameters, the status and times of
+ * res, the hold and step metrics of its rows; log_path out_dir/log.csv when out_dir. */
+struct sim_result;
+void sim_summary_from_result(sim_summary* sum, const sim_scenario* sc, const mmc_params* p,
+                             const struct sim_result* res, const char* out_dir);
+
 #endif

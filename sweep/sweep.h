@@ -59,6 +59,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "mmc_err.h"
 #include "sim_scenario.h"
 
 enum {
@@ -104,11 +105,12 @@ typedef struct sweep_spec {
   sweep_compare compare[SWEEP_COMPARE_MAX];
   long n_cases;              /* grid product times samples */
   int needs_analysis;        /* a metric path starts with "analysis." */
+  const struct exp_kind* kind; /* the base scenario's kind (exp/exp.h) */
 } sweep_spec;
 
-/* Load and validate a sweep file and its base scenario.  Returns 0, or -1 with a
- * message naming the file and the field.  Free with sweep_free. */
-int sweep_load(const char* path, sweep_spec* sw, char* err, size_t errsz);
+/* Load and validate a sweep file and its base scenario.  Returns 0, or -1 with e (MMC_ERR_INPUT: a
+ * message naming the file, the line and the field).  Free with sweep_free. */
+int sweep_load(const char* path, sweep_spec* sw, mmc_err* e);
 void sweep_free(sweep_spec* sw);
 
 /* The varied parameters' values of case idx (0 <= idx < n_cases), vals[n_vary]. */
@@ -118,8 +120,8 @@ typedef struct sweep_opts {
   int jobs;            /* threads (>= 1) */
   int shard_i, shard_n; /* run the cases idx with idx % shard_n == shard_i (0 <= i < n) */
   const char* out_dir; /* created if missing */
-  int progress;        /* 1: progress bar on stderr */
-  int quiet;           /* 1: no printed summary */
+  FILE* progress;      /* NULL, or where a progress bar is drawn (a terminal) */
+  FILE* out;           /* NULL, or where the summary is printed */
 } sweep_opts;
 
 typedef struct sweep_stats {
@@ -139,8 +141,8 @@ typedef struct sweep_stats {
 } sweep_stats;
 
 /* Run the (shard's) cases in o->jobs threads, write the CSV and summary.json,
- * print the summary on stdout (unless quiet).  A failed or diverging case is a
- * row, not an error.  Returns 0, or -1 with err on an I/O or setup failure.
+ * print the summary on o->out.  A failed or diverging case is a row, not an
+ * error.  Returns 0, or -1 with e on an I/O or setup failure.
  * On a stop request (sim_stop_requested(), with the handlers of
  * sim_stop_on_signals) the workers take no further case; a case running then
  * is dropped (its loop stops at the next tick, so it is not whole); the rows of
@@ -149,15 +151,15 @@ typedef struct sweep_stats {
  * first case without a row; summary.json covers the rows written and says the
  * same ("interrupted"); st->stop_signal tells the caller (exit 128 + sig).
  * Returns 0 then too. */
-int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, char* err,
-                      size_t errsz);
+int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, mmc_err* e);
 
 /* Join shard CSVs (same header) into DIR/cases.csv in case order and write
  * DIR/summary.json and the printed summary.  sw (may be NULL): the sweep they
  * came from, to check that every case is there exactly once and the columns
  * match, and for its comparisons.  Returns 0, or -1 with err (different
- * headers, a case twice or missing, I/O). */
-int sweep_merge(const sweep_spec* sw, const char* const* files, int n_files, const char* out_dir, int quiet,
-                    char* err, size_t errsz);
+ * headers, a case twice or missing: MMC_ERR_INPUT; I/O: MMC_ERR_IO).  The summary is printed on
+ * out (NULL: not printed). */
+int sweep_merge(const sweep_spec* sw, const char* const* files, int n_files, const char* out_dir, FILE* out,
+                mmc_err* e);
 
 #endif

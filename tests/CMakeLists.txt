@@ -37,6 +37,8 @@ add_subdirectory(sim)
 add_subdirectory(exp)
 add_subdirectory(sweep)
 add_subdirectory(report)
+add_subdirectory(lib)
 add_subdirectory(cli)
+add_subdirectory(layers)     # the layers of docs/ARCHITECTURE.md, checked
 add_subdirectory(bad_inputs) # the bad-input corpus
 add_subdirectory(fuzz)       # the scenario loader's fuzz target, replayed over its corpus

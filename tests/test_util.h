@@ -53,9 +53,10 @@ static inline char* test_slurp_len(const char* path, size_t* len) { return mmc_f
 
 static inline char* test_slurp(const char* path) { return test_slurp_len(path, NULL); }
 
-/* Call at the end of main. */
+/* Call at the end of main.  A test that made no check fails: it tested nothing. */
 #define TEST_SUMMARY()                                                                  \
-  (printf("%s: %d checks, %d failed\n", __FILE__, test_checks, test_failures),          \
-   test_failures ? 1 : 0)
+  (printf("%s: %d checks, %d failed%s\n", __FILE__, test_checks, test_failures,        \
+          test_checks ? "" : " (no check ran: a test that checks nothing fails)"),      \
+   test_failures || !test_checks ? 1 : 0)
 
 #endif

@@ -5,23 +5,24 @@
 #include "ana_design.h"
 #include "ana_fixture.h"
 #include "ana_vehicle.h"
+#include "mmc_paper.h"
 #include "test_util.h"
 
 static void test_39_61(const mmc_params* p) {
   ana_tf g, gd, o;
   CHECK(ana_g_mm(p, 0, &g) == 0);
   CHECK(ana_tf_c2d_zoh(&g, p->T_s, &gd) == 0);
-  /* (39): (-0.03377 z^2 + 0.06832 z - 0.03379) / (z^3 - 2.724 z^2 + 2.473 z - 0.749) */
-  const double n39[3] = {-0.03377, 0.06832, -0.03379};
-  const double d39[4] = {1.0, -2.724, 2.473, -0.749};
+  /* (39) as printed (params/mmc_paper.h): a quadratic over a monic cubic */
+  double n39[MMC_PAPER_POLY_MAX], d39[MMC_PAPER_POLY_MAX], n61[MMC_PAPER_POLY_MAX], d61[MMC_PAPER_POLY_MAX];
+  CHECK(mmc_paper_poly(MMC_PAPER_POLY_EQ39_NUM, n39, MMC_PAPER_POLY_MAX) == 3);
+  CHECK(mmc_paper_poly(MMC_PAPER_POLY_EQ39_DEN, d39, MMC_PAPER_POLY_MAX) == 4);
   CHECK(gd.num.n == 3 && gd.den.n == 4);
   for (int i = 0; i < 3; i++) CHECK_NEAR(gd.num.c[i], n39[i], sig4_tol(n39[i]));
   for (int i = 1; i < 4; i++) CHECK_NEAR(gd.den.c[i], d39[i], sig4_tol(d39[i]));
-  /* (61) (-0.0002364 z^2 + 0.0004782 z - 0.0002365) /
-   *      (z^4 - 3.748 z^3 + 5.268 z^2 - 3.293 z + 0.7727) */
+  /* (61) as printed: a quadratic over a monic quartic */
   CHECK(ana_outer_plant(&gd, p->Kp_in, &o) == 0);
-  const double n61[3] = {-0.0002364, 0.0004782, -0.0002365};
-  const double d61[5] = {1.0, -3.748, 5.268, -3.293, 0.7727};
+  CHECK(mmc_paper_poly(MMC_PAPER_POLY_EQ61_NUM, n61, MMC_PAPER_POLY_MAX) == 3);
+  CHECK(mmc_paper_poly(MMC_PAPER_POLY_EQ61_DEN, d61, MMC_PAPER_POLY_MAX) == 5);
   CHECK(o.num.n == 3 && o.den.n == 5);
   for (int i = 0; i < 3; i++) CHECK_NEAR(o.num.c[i], n61[i], sig4_tol(n61[i]));
   for (int i = 1; i < 5; i++) CHECK_NEAR(o.den.c[i], d61[i], sig4_tol(d61[i]));
@@ -153,16 +154,21 @@ static void test_cascade(const mmc_params* p) {
 }
 
 static void test_design(const mmc_params* p) {
-  /* A4: with z_m = 0 the gain margin is 2 zeta I w_mm / (2 m g) (see above), so the
-   * gain-margin limit 5 is met from w_mm = 5 m g / (zeta I) on; the phase margin there is
-   * above 60 deg, so the gain margin binds. */
+  /* A4, the paper's conditions (params/mmc_paper.h): servo damping zeta, inertia I = I_yy, gain-margin
+   * limit GM, phase-margin limit PM, omega_mm in [w_lo, w_hi]. */
+  const double zeta = mmc_paper(MMC_PAPER_A4_ZETA_MM), I_yy = mmc_paper(MMC_PAPER_A4_I_YY_KGM2);
+  const double gm = mmc_paper(MMC_PAPER_A4_GAIN_MARGIN_MIN), pm = mmc_paper(MMC_PAPER_A4_PHASE_MARGIN_MIN_DEG);
+  const double w_lo = mmc_paper(MMC_PAPER_A4_OMEGA_MM_LO_RAD_S), w_hi = mmc_paper(MMC_PAPER_A4_OMEGA_MM_HI_RAD_S);
+  /* With z_m = 0 the gain margin is 2 zeta I w_mm / (2 m g) (see above), so the gain-margin
+   * limit GM is met from w_mm = GM m g / (zeta I) on; the phase margin there is above PM, so the
+   * gain margin binds. */
   mmc_params q = *p;
   q.z_m = 0.0;
   double w;
-  CHECK(ana_omega_mm_min(&q, 6.0, 0.7, 5.0, 60.0, 1.0, 50.0, &w) == 0);
-  CHECK_REL(w, 5 * 2 * q.m * q.g / (2 * 0.7 * 6.0), 1e-8); /* Brent to 1e-10 */
-  /* with z_m = 0.05 the gain margin peaks at w_mm = sqrt(2 m g / c) at a value below 5 */
-  CHECK(ana_omega_mm_min(p, 6.0, 0.7, 5.0, 60.0, 1.0, 50.0, &w) == 0);
+  CHECK(ana_omega_mm_min(&q, I_yy, zeta, gm, pm, w_lo, w_hi, &w) == 0);
+  CHECK_REL(w, gm * 2 * q.m * q.g / (2 * zeta * I_yy), 1e-8); /* Brent to 1e-10 */
+  /* with z_m = 0.05 the gain margin peaks at w_mm = sqrt(2 m g / c) at a value below GM */
+  CHECK(ana_omega_mm_min(p, I_yy, zeta, gm, pm, w_lo, w_hi, &w) == 0);
   CHECK(isnan(w));
   /* A5: the PT2S acceleration jumps to w_mm^2 step at t = 0+; the speed peaks where
    * w_d t = acos(zeta), at step w_mm e^{-zeta w_mm t}: closed forms of (29). */
@@ -218,7 +224,7 @@ static void test_testbed(const mmc_params* p0) {
       CHECK_NEAR(cimag(ratio), 0.0, 1e-10);
     }
   }
-  /* Table 1: 29 % below (47) at 1 rad/s (issue 5's measured finding), < 5 % at 4 rad/s */
+  /* Table 1: 29 % below (47) at 1 rad/s (measured), < 5 % at 4 rad/s */
   ana_g_testbed(&p, &tb, &gtb);
   CHECK(cabs(ana_tf_freq(&gtb, 1.0)) < 0.75 * cabs(ana_tf_freq(&g47, 1.0)));
   CHECK(cabs(ana_tf_freq(&gtb, 4.0)) > 0.95 * cabs(ana_tf_freq(&g47, 4.0)));

@@ -27,11 +27,20 @@ sed -e "s#file=\"vehicle_#file=\"$rel/vehicle_#" -e '/<freejoint/d' "$src/models
   cat "$here/models/no_mass3_body.xml.in"
 } > "$gen/no_mass3.xml"
 cp "$here"/models/model_no_mass3.yaml "$here"/models/model_no_freejoint.yaml "$gen/" # their scenarios
+# every case line of the file must run: the count of the file's case lines (neither blank nor a
+# comment) is what the loop below must reach, else a malformed line was skipped silently
+expected=$(grep -cv -e '^[[:space:]]*$' -e '^#' "$cases")
 pass=0
 fail=0
 failed=()
 while IFS=$'\t' read -r name code frags args; do
   [[ -z "$name" || "$name" == \#* ]] && continue
+  if [[ -z "$code" || -z "$frags" || -z "$args" ]]; then
+    fail=$((fail + 1))
+    failed+=("$name")
+    printf 'FAIL %s: malformed line (want NAME<TAB>EXIT<TAB>FRAGMENTS<TAB>ARGS)\n' "$name"
+    continue
+  fi
   tmp=$(mktemp -d /tmp/mmc_bad_XXXXXX)
   : > "$tmp/blocker"
   sub() {
@@ -68,5 +77,5 @@ while IFS=$'\t' read -r name code frags args; do
   rm -rf "$tmp"
 done < "$cases"
 [[ $fail -eq 0 ]] || echo "failed cases: ${failed[*]}"
-echo "bad inputs: $pass passed, $fail failed"
-[[ $fail -eq 0 && $pass -ge 40 ]]
+echo "bad inputs: $pass passed, $fail failed, of $expected case lines"
+[[ $fail -eq 0 && $pass -eq $expected && $expected -gt 0 ]]

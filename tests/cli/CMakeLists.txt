@@ -1,5 +1,5 @@
 # Tests of cli/: the mmcsim command as a user runs it.
-mmc_test(cli_run LIBS mmc_sim MMCSIM)
+mmc_test(cli_run LIBS mmc_exp MMCSIM)
 mmc_test(cli_signal LIBS PkgConfig::CJSON MMCSIM)
 mmc_test(cli_gimbal LIBS PkgConfig::CJSON MMCSIM)
 mmc_test(cli_exp LIBS mmc_exp MMCSIM)

@@ -113,7 +113,7 @@ static void test_json_default(void) {
   /* the discrete rate loop: gain margin = critical gain (one phase crossover) */
   double gm = path(o, "gain_margin", "mmc")->valuedouble;
   CHECK_REL(gm, path(o, "inner_critical_gain", NULL)->valuedouble, 1e-6);
-  /* the exact cascade differs from the paper's convention by several percent (issue 3) */
+  /* the exact cascade differs from the paper's convention by several percent */
   double kp = path(o, "outer_critical_gain", NULL)->valuedouble;
   double ke = path(o, "outer_critical_gain_exact", NULL)->valuedouble;
   CHECK(fabs(ke / kp - 1.0) > 0.01);

@@ -11,7 +11,9 @@
 #include <unistd.h>
 
 #include "exp.h"
+#include "exp_freq.h"
 #include "test_cli.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static const char* g_exe;
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
   g_exe = argv[1];
   if (!mkdtemp(g_dir)) return 2;
   static char out[1 << 20];
-  char args[2048], path[512], err[1024];
+  char args[2048], path[512];
 
   /* frequency response with --set, JSON vs in-process */
   snprintf(path, sizeof path, "%s/scenarios/crossover_mmc.yaml", MMC_SOURCE_DIR);
@@ -52,8 +54,13 @@ int main(int argc, char** argv) {
   if (o) {
     static exp_freq_result r;
     const char* sets[] = {"z_m=-0.1"};
-    CHECK(sim_scenario_load(path, &sc, err, sizeof err) == 0);
-    CHECK(exp_freq(&sc, sets, 1, &r, err, sizeof err) == 0);
+    CHECK(test_scenario(path, &sc) == 0);
+    test_ctx t;
+    int rc = test_ctx_open(&t, &sc, sets, 1, NULL);
+    if (rc == 0) rc = exp_freq(&t.c, &r, &t.e);
+    if (rc) fprintf(stderr, "%s\n", t.e.msg);
+    test_ctx_close(&t);
+    CHECK(rc == 0);
     CHECK(same(test_json_num(o, "crossover_rad_s"), r.crossover_rad_s));
     CHECK(same(test_json_num(o, "analytical_crossover_rad_s"), r.crossover_ana_rad_s));
     CHECK(same(test_json_num(o, "rel_diff"), (r.crossover_rad_s - r.crossover_ana_rad_s) / r.crossover_ana_rad_s));

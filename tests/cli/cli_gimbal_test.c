@@ -3,7 +3,7 @@
  *    travel runs into a collar, 1 naming the missing parts on a broken model, 2 on a missing file;
  *    --json round-trips and carries the travel;
  *  - mmcsim run scenarios/identify_servo.yaml --json: omega and zeta within 3 % of the parameters
- *    (issue 5), --set reaches the identification;
+ *   , --set reaches the identification;
  *  - mmcsim run scenarios/identify_inertia.yaml --json: I_yy within 2 % of the axis truth;
  *  - mmcsim run scenarios/gimbal_steps.yaml --json: exit 0, the integrator comparison (P only at the
  *    statics within the friction band, PI below 0.2 deg); kind gimbal_steps on the free-flight model: exit 2
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   CHECK(run(args, 0) == 0);
   o = cJSON_Parse(g_out);
   CHECK(o != NULL);
-  CHECK_REL(test_json_num(o, "omega_mean_rad_s"), 20.0, 0.03); /* issue 5: within 3 % */
+  CHECK_REL(test_json_num(o, "omega_mean_rad_s"), 20.0, 0.03); /* required: within 3 % */
   CHECK_REL(test_json_num(o, "zeta_mean"), 0.85, 0.03);
   CHECK(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(o, "clears_a4_zm0")));
   cJSON_Delete(o);
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   o = cJSON_Parse(g_out);
   CHECK(o != NULL);
   const cJSON* iy = cJSON_GetObjectItemCaseSensitive(o, "I_yy");
-  CHECK(fabs(test_json_num(iy, "rel_diff_axis")) < 0.02); /* issue 5: within 2 % */
+  CHECK(fabs(test_json_num(iy, "rel_diff_axis")) < 0.02); /* required: within 2 % */
   CHECK(fabs(test_json_num(iy, "rel_diff_parameter")) < 0.02);
   cJSON_Delete(o);
 

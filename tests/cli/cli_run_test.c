@@ -9,8 +9,11 @@
 #include <string.h>
 #include <sys/wait.h>
 
+#include "exp_flight.h"
 #include "sim.h"
+#include "sim_summary.h"
 #include "test_cli.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static const char* g_exe;
@@ -31,7 +34,8 @@ static int same(double a, double b) {
 
 static void test_json(void) {
   static char out[1 << 20];
-  char args[1024], path[512], err[1024];
+  char args[1024], path[512];
+  mmc_err err;
   snprintf(path, sizeof path, "%s/tests/data/short_step.yaml", MMC_SOURCE_DIR);
   snprintf(args, sizeof args, "run '%s' --json --out '%s/json' --set I_yy=4", path, g_dir);
   CHECK(run(args, out, sizeof out, 0) == 0);
@@ -43,9 +47,9 @@ static void test_json(void) {
   }
   /* the same run in-process: the simulation is deterministic, so every number
    * must agree up to cJSON's printing precision (see same()) */
-  CHECK(sim_scenario_load(path, &sc, err, sizeof err) == 0);
+  CHECK(test_scenario(path, &sc) == 0);
   const char* sets[] = {"I_yy=4"};
-  CHECK(sim_fly(&sc, sets, 1, NULL, &sum, err, sizeof err) == 0);
+  CHECK(exp_fly(&sc, sets, 1, NULL, &sum, &err) == 0);
   const cJSON* status = cJSON_GetObjectItemCaseSensitive(o, "status");
   CHECK(cJSON_IsString(status) && !strcmp(status->valuestring, "ok"));
   CHECK(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(o, "diverged")));

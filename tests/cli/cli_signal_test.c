@@ -1,4 +1,4 @@
-/* Interruption (issue 7): SIGINT and SIGTERM stop `mmcsim run` at the next
+/* Interruption: SIGINT and SIGTERM stop `mmcsim run` at the next
  * controller tick; the log is flushed and renamed into place with every row up
  * to that tick and a final line "# status: interrupted by SIG... at t = T s";
  * the JSON summary is complete and says the same; the exit code is 128 + the

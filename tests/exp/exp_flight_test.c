@@ -1,4 +1,4 @@
-/* Acceptance tests of issue 2 on the full pipeline (model, plugin, controllers,
+/* Acceptance tests on the full pipeline (model, plugin, controllers,
  * runner): scenarios/flight_steps.yaml and scenarios/hover.yaml, and --set
  * reaching the compiled model.  Bounds are the issue's, except where a comment
  * derives one from the linearised model (MODEL.md (38) with the section 5 cascade). */
@@ -6,19 +6,23 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ana_report.h"
+#include "exp_flight.h"
 #include "sim.h"
+#include "sim_summary.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static sim_scenario sc;
 static sim_summary sum;
 
 /* Wrong-way undershoot (% of the step) of the linear model: plant (38),
- *   I w' = 2 m g x - 2 m (1 - 4 mu) z_m x'',  x = PT2S(omega_mm, zeta_mm) of u,
+ *   Iv w' = 2 m g x - 2 m (1 - 4 mu) z_m x'',  x = PT2S(omega_mm, zeta_mm) of u,
  * angle theta' = w, the cascade u = Kp_in (Kp_out (ref - theta) - w) held over
  * T_s (ZOH), saturated at +-dl; integrated with explicit Euler at 1e-5 s (the
  * fastest mode, omega_mm = 17 rad/s, is resolved by 6000 steps per period).
  * It is an independent prediction from MODEL.md, not from MuJoCo. */
-static double linear_undershoot_pct(double I, const mmc_params* p) {
+static double linear_undershoot_pct(double Iv, const mmc_params* p) {
   const double dt = 1e-5, ref = 0.1; /* rad; linear, so the size does not matter */
   double mu = p->m / p->M, wn = p->omega_mm, z = p->zeta_mm;
   double x = 0, v = 0, th = 0, w = 0, u = 0, smin = 0;
@@ -30,7 +34,7 @@ static double linear_undershoot_pct(double I, const mmc_params* p) {
       if (th / ref < smin) smin = th / ref;
     }
     double a = wn * wn * (u - x) - 2.0 * z * wn * v;
-    double wd = (2.0 * p->m * p->g * x - 2.0 * p->m * (1.0 - 4.0 * mu) * p->z_m * a) / I;
+    double wd = (2.0 * p->m * p->g * x - 2.0 * p->m * (1.0 - 4.0 * mu) * p->z_m * a) / Iv;
     x += v * dt;
     v += a * dt;
     th += w * dt;
@@ -40,19 +44,15 @@ static double linear_undershoot_pct(double I, const mmc_params* p) {
 }
 
 static int load(const char* rel) {
-  char path[512], err[1024];
+  char path[512];
   snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
-  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
-    return -1;
-  }
-  return 0;
+  return test_scenario(path, &sc); /* prints the error */
 }
 
 static int fly(const char* const* sets, int n) {
-  char err[1024];
-  if (sim_fly(&sc, sets, n, NULL, &sum, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
+  mmc_err err;
+  if (exp_fly(&sc, sets, n, NULL, &sum, &err) != 0) {
+    fprintf(stderr, "%s\n", err.msg);
     return -1;
   }
   if (sum.diverged) fprintf(stderr, "%s\n", sum.status);
@@ -72,6 +72,14 @@ static void test_flight_steps(void) {
                    linear_undershoot_pct(sum.params.I_yy, &sum.params)};
   printf("linear model wrong-way start: roll %.3f %%, pitch %.3f %% of the step\n", lin[0], lin[1]);
   CHECK(lin[0] > 0.1 && lin[1] > 0.1); /* z_m > 0: a right-half-plane zero (38) */
+  /* the analysis' exact sampled cascade of (38) for each axis (roll: I_xx), the same parameters */
+  static ana_results ana[2];
+  char aerr[256];
+  for (int a = 0; a < 2; a++) {
+    mmc_params q = sum.params;
+    if (a == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
+    CHECK(ana_results_compute(&q, 0, &ana[a], aerr, sizeof aerr) == 0);
+  }
   int n_roll = 0, n_pitch = 0;
   for (int i = 0; i < sum.n_steps; i++) {
     const sim_step_metrics* m = &sum.steps[i];
@@ -81,21 +89,31 @@ static void test_flight_steps(void) {
     printf("step %d %s %g -> %g: rise %.3f s, wrong-way %.3f %% (linear %.3f %%), cross %.4f deg, alt %.4f m\n", i,
            sim_axis_name(m->axis), m->ref_from, m->ref_to, m->resp.rise_time_s, m->resp.undershoot_pct,
            lin[m->axis], m->cross_dev_deg, m->altitude_dev_m);
-    /* issue 2: rise times in [0.6, 1.5] s */
+    /* required: rise times in [0.6, 1.5] s */
     CHECK(m->resp.rise_time_s >= 0.6 && m->resp.rise_time_s <= 1.5);
-    /* issue 2: the other axis within 0.5 deg during a step */
+    /* required: the other axis within 0.5 deg during a step */
     CHECK(m->cross_axis >= 0 && m->cross_dev_deg <= 0.5);
-    /* issue 2: altitude within 5 cm */
+    /* required: altitude within 5 cm */
     CHECK(m->altitude_dev_m <= 0.05);
-    /* issue 2: no mass at its stop */
+    /* required: no mass at its stop */
     CHECK(!m->mass_at_stop);
-    /* "a visible wrong-way start": at least half of what the linear model
-     * predicts; the factor 2 leaves room for what (38) neglects (tilt up to
-     * 10 deg, the inertia change of the moving masses, coupling) */
-    CHECK(m->resp.undershoot_pct >= 0.5 * lin[m->axis]);
+    /* the wrong-way start is the linear model's, within +-10 %: what (38) neglects, each a few
+     * per cent: in free flight the servo acts on the reduced mass (omega_mm and zeta_mm +3.1 %, the
+     * linearisation's 17.53 / 0.877), the tilt of up to 10 deg (1 - cos 10 deg = 1.5 %), the inertia
+     * the displaced masses add (2 m x^2 / Iv < 0.7 %); twice their sum (measured: within 3 %) */
+    CHECK_REL(m->resp.undershoot_pct, lin[m->axis], 0.10);
+    /* rise time and overshoot against the exact sampled cascade of (38) (analysis/): the same three
+     * effects act on a loop whose crossover (3.1 rad/s) is 5.5 times below the servo's frequency, so
+     * the rise time within 3 % and the overshoot within 1.5 points of the step (the reduced-mass
+     * servo's phase at the crossover, about 0.3 deg less lag, is worth ~0.5 point; measured: rise
+     * within 1.5 %, overshoot within 0.8 point) */
+    const ana_step_info* as = &ana[m->axis].cascade_step_exact;
+    printf("  analysis: rise %.4f s, overshoot %.3f %%\n", as->rise_s, as->overshoot_pct);
+    CHECK_REL(m->resp.rise_time_s, as->rise_s, 0.03);
+    CHECK_NEAR(m->resp.overshoot_pct, as->overshoot_pct, 1.5);
   }
   CHECK(n_roll >= 4 && n_pitch >= 4);
-  CHECK(sum.hold.altitude_dev_m <= 0.05); /* issue 2: altitude within 5 cm, whole run */
+  CHECK(sum.hold.altitude_dev_m <= 0.05); /* required: altitude within 5 cm, whole run */
 
   /* z_m = 0: no zeros in (38), so no wrong-way start; "none" is read as below
    * 5 % of the z_m = 0.05 prediction (what remains is the previous step's
@@ -107,7 +125,7 @@ static void test_flight_steps(void) {
     const sim_step_metrics* m = &sum.steps[i];
     if (m->axis != SIM_AXIS_ROLL && m->axis != SIM_AXIS_PITCH) continue;
     CHECK(m->resp.undershoot_pct <= 0.05 * lin[m->axis]);
-    CHECK(m->resp.rise_time_s >= 0.6 && m->resp.rise_time_s <= 1.5); /* issue 2 bound, also at z_m = 0 */
+    CHECK(m->resp.rise_time_s >= 0.6 && m->resp.rise_time_s <= 1.5); /* the required bound, also at z_m = 0 */
   }
 }
 
@@ -116,13 +134,13 @@ static void test_hover(void) {
     CHECK(0);
     return;
   }
-  CHECK(sc.duration_s >= 60.0); /* issue 2: a 60 s hover */
+  CHECK(sc.duration_s >= 60.0); /* required: a 60 s hover */
   CHECK(fly(NULL, 0) == 0);
   printf("hover: altitude %.3g m, roll %.3g deg, pitch %.3g deg, horizontal %.3g m\n", sum.hold.altitude_dev_m,
          sum.hold.roll_dev_deg, sum.hold.pitch_dev_deg, sum.hold.horiz_drift_m);
   CHECK(sum.t_end_s >= 60.0 - 1e-9);
-  CHECK(sum.hold.altitude_dev_m < 0.01); /* issue 2: drift < 1 cm */
-  CHECK(sum.hold.roll_dev_deg < 0.1);    /* issue 2: < 0.1 degree */
+  CHECK(sum.hold.altitude_dev_m < 0.01); /* required: drift < 1 cm */
+  CHECK(sum.hold.roll_dev_deg < 0.1);    /* required: < 0.1 degree */
   CHECK(sum.hold.pitch_dev_deg < 0.1);
 }
 
@@ -133,23 +151,30 @@ static void test_set_inertia(void) {
     return;
   }
   sim sim;
-  char err[1024];
-  double mass, I[9];
-  CHECK(sim_open(&sim, &sc, NULL, 0, err, sizeof err) == 0);
-  sim_vehicle_inertia(sim.m, sim.d, &sim.v, &mass, I);
-  /* the model's own values (Table 1), 0.5 % as issue 2 allows for the model */
-  CHECK_REL(I[4], 6.5, 5e-3);
-  CHECK_REL(I[0], 6.8, 5e-3);
+  test_ctx t;
+  double mass, Iv[9];
+  int rc = test_sim_open(&sim, &sc, NULL, 0, &t);
+  if (rc) fprintf(stderr, "%s\n", t.e.msg);
+  CHECK(rc == 0);
+  if (rc) return;
+  sim_vehicle_inertia(sim.m, sim.d, &sim.v, &mass, Iv);
+  /* the model's own values (Table 1), 0.5 % as required for the model */
+  CHECK_REL(Iv[4], 6.5, 5e-3);
+  CHECK_REL(Iv[0], 6.8, 5e-3);
   CHECK_REL(mass, 34.0, 5e-3);
   sim_close(&sim);
+  test_ctx_close(&t);
 
   const char* sets[] = {"I_yy=4", "z_m=-0.1"};
-  CHECK(sim_open(&sim, &sc, sets, 2, err, sizeof err) == 0);
+  rc = test_sim_open(&sim, &sc, sets, 2, &t);
+  if (rc) fprintf(stderr, "%s\n", t.e.msg);
+  CHECK(rc == 0);
+  if (rc) return;
   CHECK(sim.p.I_yy == 4.0 && sim.p.z_m == -0.1);
-  sim_vehicle_inertia(sim.m, sim.d, &sim.v, &mass, I);
-  printf("--set I_yy=4 z_m=-0.1: overall I_xx %.6f I_yy %.6f I_zz %.6f, mass %.6f\n", I[0], I[4], I[8], mass);
-  CHECK_REL(I[4], 4.0, 5e-3); /* issue 2: really 4 (0.5 %, the model's tolerance) */
-  CHECK_REL(I[0], 6.8, 5e-3); /* the others untouched */
+  sim_vehicle_inertia(sim.m, sim.d, &sim.v, &mass, Iv);
+  printf("--set I_yy=4 z_m=-0.1: overall I_xx %.6f I_yy %.6f I_zz %.6f, mass %.6f\n", Iv[0], Iv[4], Iv[8], mass);
+  CHECK_REL(Iv[4], 4.0, 5e-3); /* required: really 4 (0.5 %, the model's tolerance) */
+  CHECK_REL(Iv[0], 6.8, 5e-3); /* the others untouched */
   CHECK_REL(mass, 34.0, 5e-3);
   /* the masses really sit at z_m = -0.1 relative to the rigid body's origin */
   for (int k = 0; k < 4; k++) {
@@ -160,6 +185,7 @@ static void test_set_inertia(void) {
     CHECK_NEAR(loc_z, -0.1, 1e-9); /* exact geometry, rounding only */
   }
   sim_close(&sim);
+  test_ctx_close(&t);
 }
 
 int main(void) {

@@ -19,18 +19,26 @@
 
 #include "ana_vehicle.h"
 #include "exp.h"
+#include "exp_freq.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static sim_scenario sc;
 
 static int load(const char* rel) {
-  char path[512], err[1024];
+  char path[512];
   snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
-  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
-    return -1;
-  }
-  return 0;
+  return test_scenario(path, &sc); /* prints the error */
+}
+
+/* exp_freq of sc with the --set strings sets[0..n): 0, or -1 with err. */
+static int run_freq(const char* const* sets, int n, exp_freq_result* r, mmc_err* err) {
+  test_ctx t;
+  int rc = test_ctx_open(&t, &sc, sets, n, NULL);
+  if (rc == 0) rc = exp_freq(&t.c, r, &t.e);
+  if (rc != 0) *err = t.e;
+  test_ctx_close(&t);
+  return rc;
 }
 
 /* The matching analytical crossover, built here from the parameters of the run. */
@@ -51,18 +59,18 @@ static double ana_crossover(const mmc_params* p, int rotor) {
 
 int main(void) {
   static exp_freq_result r;
-  char err[1024];
+  mmc_err err;
   const char* sets_list[3][1] = {{NULL}, {"z_m=-0.1"}, {"I_yy=4"}};
   double wc_nominal[2] = {NAN, NAN};
   for (int rotor = 0; rotor < 2; rotor++) {
     if (load(rotor ? "scenarios/crossover_rotor.yaml" : "scenarios/crossover_mmc.yaml") != 0) return 1;
-    CHECK(sc.kind == SIM_KIND_FREQUENCY_RESPONSE);
+    CHECK(!strcmp(sc.kind_name, "frequency_response") && exp_kind_of(&sc) == exp_kind_find("frequency_response"));
     for (int k = 0; k < 3; k++) {
       int n = k == 0 ? 0 : 1;
-      int rc = exp_freq(&sc, (const char* const*)sets_list[k], n, &r, err, sizeof err);
+      int rc = run_freq((const char* const*)sets_list[k], n, &r, &err);
       CHECK(rc == 0);
       if (rc != 0) {
-        fprintf(stderr, "%s\n", err);
+        fprintf(stderr, "%s\n", err.msg);
         continue;
       }
       double wa = ana_crossover(&r.p, rotor);
@@ -85,8 +93,10 @@ int main(void) {
    * mixer's sign (y2 = y4 = -u) end to end: a wrong sign would make the loop
    * positive feedback and the vehicle diverge */
   if (load("scenarios/crossover_mmc.yaml") == 0) {
-    sc.freq.axis = SIM_AXIS_ROLL;
-    int rc = exp_freq(&sc, NULL, 0, &r, err, sizeof err);
+    exp_freq_cfg* fc = test_block(&sc, &exp_freq_block);
+    CHECK(fc != NULL);
+    if (fc) fc->axis = SIM_AXIS_ROLL;
+    int rc = fc ? run_freq(NULL, 0, &r, &err) : -1;
     CHECK(rc == 0);
     if (rc == 0) {
       mmc_params q = r.p;
@@ -95,8 +105,8 @@ int main(void) {
       printf("mmc roll: simulated %.5g, analytical %.5g rad/s\n", r.crossover_rad_s, wa);
       CHECK_REL(r.crossover_rad_s, wa, 0.05); /* as for pitch */
       CHECK(wa < wc_nominal[0]);              /* I_xx > I_yy: roll crosses lower */
-    } else {
-      fprintf(stderr, "%s\n", err);
+    } else if (fc) {
+      fprintf(stderr, "%s\n", err.msg);
     }
   }
   /* the paper's main claim (section 3, (49)): MMC crosses over more than 10x higher */

@@ -8,18 +8,27 @@
 
 #include "ana_vehicle.h"
 #include "exp.h"
+#include "exp_gain.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static sim_scenario sc;
 
 static int load(const char* rel) {
-  char path[512], err[1024];
+  char path[512];
   snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
-  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
-    return -1;
-  }
-  return 0;
+  return test_scenario(path, &sc); /* prints the error */
+}
+
+/* exp_gain of sc (its kind: gain_ramp or critical_gain) with the --set strings sets[0..n), no
+ * output directory: 0, or -1 with err. */
+static int run_gain(const char* const* sets, int n, exp_gain_result* r, mmc_err* err) {
+  test_ctx t;
+  int rc = test_ctx_open(&t, &sc, sets, n, NULL);
+  if (rc == 0) rc = exp_gain(&t.c, r, &t.e);
+  if (rc != 0) *err = t.e;
+  test_ctx_close(&t);
+  return rc;
 }
 
 /* The exact sampled-data critical gain, computed here from the run's parameters. */
@@ -32,17 +41,19 @@ static double exact_critical(const mmc_params* p) {
 
 int main(void) {
   static exp_gain_result r;
-  char err[1024];
+  mmc_err err;
 
   /* (b) bisection, at Table 1 and at z_m = -0.1 */
   if (load("scenarios/critical_gain.yaml") != 0) return 1;
-  CHECK(sc.kind == SIM_KIND_CRITICAL_GAIN && sc.gain.rel_tol == 0.01);
+  const exp_gain_cfg* gc = sim_scenario_block(&sc, &exp_critical_gain_block, NULL);
+  CHECK(!strcmp(sc.kind_name, "critical_gain") && exp_kind_of(&sc) == &exp_kind_critical_gain && gc &&
+        gc->rel_tol == 0.01);
   const char* sets[2] = {NULL, "z_m=-0.1"};
   for (int k = 0; k < 2; k++) {
-    int rc = exp_gain(&sc, k ? &sets[k] : NULL, k, NULL, &r, err, sizeof err);
+    int rc = run_gain(k ? &sets[k] : NULL, k, &r, &err);
     CHECK(rc == 0);
     if (rc != 0) {
-      fprintf(stderr, "%s\n", err);
+      fprintf(stderr, "%s\n", err.msg);
       continue;
     }
     exp_gain_print(stdout, &r);
@@ -73,11 +84,13 @@ int main(void) {
 
   /* (a) the paper's ramp (Fig. 17, 18), Table 1 */
   if (load("scenarios/gain_ramp.yaml") != 0) return 1;
-  CHECK(sc.kind == SIM_KIND_GAIN_RAMP && sc.gain.k_start == 1.4 && sc.gain.k_step == 1.0);
-  int rc = exp_gain(&sc, NULL, 0, NULL, &r, err, sizeof err);
+  const exp_gain_cfg* gr = sim_scenario_block(&sc, &exp_gain_ramp_block, NULL);
+  CHECK(!strcmp(sc.kind_name, "gain_ramp") && exp_kind_of(&sc) == &exp_kind_gain_ramp && gr && gr->k_start == 1.4 &&
+        gr->k_step == 1.0);
+  int rc = run_gain(NULL, 0, &r, &err);
   CHECK(rc == 0);
   if (rc != 0) {
-    fprintf(stderr, "%s\n", err);
+    fprintf(stderr, "%s\n", err.msg);
   } else {
     exp_gain_print(stdout, &r);
     double kx = exact_critical(&r.p);

@@ -1,4 +1,4 @@
-/* Testbed vs free flight: issue 4's frequency_response experiment (G = pitch rate / mass reference u,
+/* Testbed vs free flight: the frequency_response experiment (G = pitch rate / mass reference u,
  * by DFT, closed loop) on models/mmc_quad.xml and on models/mmc_gimbal.xml.
  *
  *  - Free flight agrees with (38) (mu = m / M): within 2 % at 1..8 rad/s (the experiment's own test
@@ -22,15 +22,27 @@
 
 #include "ana_vehicle.h"
 #include "exp.h"
+#include "exp_freq.h"
+#include "test_exp.h"
 #include "test_util.h"
+
+/* exp_freq of sc with the --set strings sets[0..n): 0, or -1 with err. */
+static int freq(const sim_scenario* sc, const char* const* sets, int n, exp_freq_result* r, mmc_err* err) {
+  test_ctx t;
+  int rc = test_ctx_open(&t, sc, sets, n, NULL);
+  if (rc == 0) rc = exp_freq(&t.c, r, &t.e);
+  if (rc != 0) *err = t.e;
+  test_ctx_close(&t);
+  return rc;
+}
 
 static void run(const char* model, const char* const* sets, int n, exp_freq_result* r) {
   static sim_scenario sc;
-  char err[1024];
-  CHECK(sim_scenario_load(MMC_SOURCE_DIR "/tests/data/gimbal_freq.yaml", &sc, err, sizeof err) == 0);
+  mmc_err err;
+  CHECK(test_scenario(MMC_SOURCE_DIR "/tests/data/gimbal_freq.yaml", &sc) == 0);
   snprintf(sc.model_path, sizeof sc.model_path, "%s/models/%s", MMC_SOURCE_DIR, model);
-  int rc = exp_freq(&sc, sets, n, r, err, sizeof err);
-  if (rc) fprintf(stderr, "%s\n", err);
+  int rc = freq(&sc, sets, n, r, &err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(rc == 0 && r->n == 4);
 }
 
@@ -53,10 +65,10 @@ int main(void) {
   static exp_freq_result fall;
   {
     static sim_scenario sc;
-    char err[1024];
-    CHECK(sim_scenario_load(MMC_SOURCE_DIR "/tests/data/gimbal_freq.yaml", &sc, err, sizeof err) == 0);
+    mmc_err err;
+    CHECK(test_scenario(MMC_SOURCE_DIR "/tests/data/gimbal_freq.yaml", &sc) == 0);
     const char* zb0[] = {"z_b=0.05"};
-    CHECK(exp_freq(&sc, zb0, 1, &fall, err, sizeof err) != 0 && strstr(err, "diverged") != NULL);
+    CHECK(freq(&sc, zb0, 1, &fall, &err) != 0 && strstr(err.msg, "diverged") != NULL);
   }
   const char* zb[] = {"z_b=0.05", "Kp_out=3"};
   run(("mmc_gimbal.xml"), zb, 2, &gz);

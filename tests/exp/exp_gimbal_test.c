@@ -20,7 +20,10 @@
 #include <unistd.h>
 
 #include "mmc_units.h"
+#include "exp_flight.h"
 #include "sim.h"
+#include "sim_summary.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static const char* k_scn = MMC_SOURCE_DIR "/tests/data/gimbal_static.yaml";
@@ -29,10 +32,10 @@ static const char* k_scn = MMC_SOURCE_DIR "/tests/data/gimbal_static.yaml";
 static void fly(const char* scn, const char* const* sets, int n, double err_deg[2], mmc_params* p) {
   static sim_scenario sc;
   static sim_summary sum;
-  char err[1024];
-  CHECK(sim_scenario_load(scn, &sc, err, sizeof err) == 0);
-  int rc = sim_fly(&sc, sets, n, NULL, &sum, err, sizeof err);
-  if (rc) fprintf(stderr, "%s\n", err);
+  mmc_err err;
+  CHECK(test_scenario(scn, &sc) == 0);
+  int rc = exp_fly(&sc, sets, n, NULL, &sum, &err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(rc == 0 && !sum.diverged);
   CHECK(sum.n_steps == 2);
   err_deg[0] = sum.steps[0].resp.ss_error;
@@ -103,16 +106,18 @@ int main(void) {
   /* same seed, same log (scenarios/gimbal_steps.yaml has sensors: noise, bias, vibration) */
   static sim_scenario sc;
   static sim_summary sum;
-  char err[1024];
-  CHECK(sim_scenario_load(MMC_SOURCE_DIR "/scenarios/gimbal_steps.yaml", &sc, err, sizeof err) == 0);
-  CHECK(sc.sensors_on == 1 && sc.kind == SIM_KIND_GIMBAL_STEPS);
+  mmc_err err;
+  CHECK(test_scenario(MMC_SOURCE_DIR "/scenarios/gimbal_steps.yaml", &sc) == 0);
+  int sensors_on = 0;
+  sim_scenario_block(&sc, &sim_sensors_block, &sensors_on);
+  CHECK(sensors_on == 1 && !strcmp(sc.kind_name, "gimbal_steps") && exp_kind_of(&sc) == exp_kind_find("gimbal_steps"));
   sc.duration_s = 10.0;
   char d1[] = "/tmp/mmc_gim_a_XXXXXX", d2[] = "/tmp/mmc_gim_b_XXXXXX", d3[] = "/tmp/mmc_gim_c_XXXXXX";
   CHECK(mkdtemp(d1) && mkdtemp(d2) && mkdtemp(d3));
-  CHECK(sim_fly(&sc, NULL, 0, d1, &sum, err, sizeof err) == 0);
-  CHECK(sim_fly(&sc, NULL, 0, d2, &sum, err, sizeof err) == 0);
+  CHECK(exp_fly(&sc, NULL, 0, d1, &sum, &err) == 0);
+  CHECK(exp_fly(&sc, NULL, 0, d2, &sum, &err) == 0);
   sc.seed += 1;
-  CHECK(sim_fly(&sc, NULL, 0, d3, &sum, err, sizeof err) == 0);
+  CHECK(exp_fly(&sc, NULL, 0, d3, &sum, &err) == 0);
   char f1[64], f2[64], f3[64];
   snprintf(f1, sizeof f1, "%s/log.csv", d1);
   snprintf(f2, sizeof f2, "%s/log.csv", d2);
@@ -125,10 +130,24 @@ int main(void) {
   double act[2];
   for (int i = 0; i < 2; i++) {
     sim sim;
+    test_ctx t;
     const char* set[] = {i == 0 ? "T_f=0" : "T_f=0.02"};
-    CHECK(sim_open(&sim, &sc, set, 1, err, sizeof err) == 0);
+    int rc = test_sim_open(&sim, &sc, set, 1, &t);
+    if (rc) fprintf(stderr, "%s\n", t.e.msg);
+    CHECK(rc == 0);
+    if (rc) {
+      act[i] = NAN;
+      continue;
+    }
     sim_result res;
-    CHECK(sim_run(&sim, NULL, &res, err, sizeof err) == 0);
+    rc = sim_run(&sim, NULL, &res, &err);
+    CHECK(rc == 0);
+    if (rc) {
+      sim_close(&sim);
+      test_ctx_close(&t);
+      act[i] = NAN;
+      continue;
+    }
     double s2 = 0.0;
     for (size_t r = 1; r < res.n_rows; r++) {
       double dref = res.rows[r].mass1_ref_m - res.rows[r - 1].mass1_ref_m;
@@ -137,6 +156,7 @@ int main(void) {
     act[i] = sqrt(s2 / (double)(res.n_rows - 1));
     sim_result_free(&res);
     sim_close(&sim);
+    test_ctx_close(&t);
   }
   printf("mass-reference activity (RMS change per tick): T_f = 0: %.3g m, T_f = 0.02: %.3g m\n", act[0], act[1]);
   CHECK(act[1] < act[0] / 1.5);

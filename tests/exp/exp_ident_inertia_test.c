@@ -2,7 +2,7 @@
  *
  * Truths (physics, not previous output):
  *  - x_b = z_b = 0, no friction, noiseless: the double-integrator fit (62) of the free rotation must match
- *    the inertia about the hinge axis (mj_fullM) within 2 % (issue 5).  The only systematic error is
+ *    the inertia about the hinge axis (mj_fullM) within 2 %.  The only systematic error is
  *    the mass plane's pendulum term 4 m g z_m theta, which the bias model predicts; the fit must agree
  *    with that prediction within 0.3 % (what is left: the slides' coupling and the servo holding the
  *    masses against the stops, a few 0.1 % of the moment).
@@ -18,16 +18,18 @@
 #include <string.h>
 
 #include "exp_ident.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static const char* k_model = MMC_SOURCE_DIR "/models/mmc_gimbal.xml";
+static sim_model g_mdl; /* k_model, loaded once */
 
 static void run_series(const char* const* sets, int n_sets, double noise, int runs, exp_ident_inertia_result* r,
                        FILE* series) {
   mmc_params p;
-  char err[512];
-  if (exp_ident_params(k_model, sets, n_sets, &p, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
+  mmc_err err;
+  if (test_model_params(&g_mdl, sets, n_sets, &p, &err) != 0) {
+    fprintf(stderr, "%s\n", err.msg);
     CHECK(0);
     return;
   }
@@ -40,8 +42,8 @@ static void run_series(const char* const* sets, int n_sets, double noise, int ru
   cfg.sensors.att_noise_rad = noise;
   cfg.sensors.seed = 7;
   cfg.series = series;
-  int rc = exp_ident_inertia(k_model, &p, &cfg, r, err, sizeof err);
-  if (rc) fprintf(stderr, "%s\n", err);
+  int rc = exp_ident_inertia(&g_mdl, &p, &cfg, r, &err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(rc == 0);
   for (int a = 0; a < 2; a++)
     printf("axis %d: I_fit %.5f +- %.5f, axis %.5f (%+.3f %%), param %.4g -> cog est %.5f (%+.3f %%), pred %.5f\n  %s\n",
@@ -95,15 +97,20 @@ static void test_series(void) {
 int main(void) {
   exp_ident_inertia_result r;
   mmc_params p0;
-  char err[256];
-  CHECK(exp_ident_params(k_model, NULL, 0, &p0, err, sizeof err) == 0);
+  mmc_err err;
+  if (sim_model_load(&g_mdl, k_model, NULL, &err) != 0) {
+    fprintf(stderr, "%s\n", err.msg);
+    CHECK(0);
+    return TEST_SUMMARY();
+  }
+  CHECK(test_model_params(&g_mdl, NULL, 0, &p0, &err) == 0);
 
   run(NULL, 0, 0.0, 2, &r);
   double zc = 4 * p0.m * p0.z_m / p0.M, extra = 2 * p0.m * p0.dl * p0.dl + p0.M * zc * zc;
   CHECK_NEAR(r.axis[0].I_axis - p0.I_xx, extra, 1e-9);          /* parallel axis, exact */
   CHECK_NEAR(r.axis[1].I_axis - p0.I_yy, extra + 0.002, 1e-9);  /* + the ring (models/mmc_gimbal.xml) */
   for (int a = 0; a < 2; a++) {
-    CHECK(fabs(r.axis[a].err_axis_rel) < 0.02);  /* issue 5: within 2 % */
+    CHECK(fabs(r.axis[a].err_axis_rel) < 0.02);  /* required: within 2 % */
     CHECK(fabs(r.axis[a].err_param_rel) < 0.02); /* and in the paper's definition */
     CHECK_REL(r.axis[a].I_mean, r.axis[a].I_pred, 0.003); /* the bias is the predicted one (see top) */
     CHECK_NEAR(r.axis[a].stiffness_nm_rad, 4 * p0.m * p0.g * p0.z_m, 1e-3); /* mass plane, z_b = 0 */
@@ -134,5 +141,6 @@ int main(void) {
     CHECK(fabs(r.axis[a].err_axis_rel) < 0.02);
   }
   test_series();
+  sim_model_free(&g_mdl);
   return TEST_SUMMARY();
 }

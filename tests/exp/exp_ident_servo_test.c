@@ -1,5 +1,5 @@
 /* identify_servo (A13) on the gimbal testbed: a step on each mass' reference with the vehicle held, the
- * PT2S (29) fitted by Nelder-Mead, recovers the configured omega_mm and zeta_mm within 3 % (issue 5).
+ * PT2S (29) fitted by Nelder-Mead, recovers the configured omega_mm and zeta_mm within 3 %.
  * The servo law is PT2S by construction relative to a body held still (plugin/mmc_servo.h); what the
  * fit sees beyond that is the 1 ms semi-implicit Euler step (omega dt = 0.017: well under 1 %), and a
  * 0.1 m step is far from the force bound (peak m omega^2 0.1 = 29 N of 89 N).
@@ -11,16 +11,18 @@
 #include <string.h>
 
 #include "exp_ident.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static const char* k_model = MMC_SOURCE_DIR "/models/mmc_gimbal.xml";
+static sim_model g_mdl; /* k_model, loaded once */
 
 static void run(const char* const* sets, int n, exp_ident_servo_result* r, mmc_params* p) {
-  char err[512];
-  CHECK(exp_ident_params(k_model, sets, n, p, err, sizeof err) == 0);
+  mmc_err err;
+  CHECK(test_model_params(&g_mdl, sets, n, p, &err) == 0);
   exp_ident_servo_cfg cfg = {.step_m = 0.1, .hold_s = 0.2, .window_s = 1.0, .timestep_s = 0.001};
-  int rc = exp_ident_servo(k_model, p, &cfg, r, err, sizeof err);
-  if (rc) fprintf(stderr, "%s\n", err);
+  int rc = exp_ident_servo(&g_mdl, p, &cfg, r, &err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(rc == 0);
   printf("omega %.4f +- %.4f (%+.3f %%), zeta %.4f +- %.4f (%+.3f %%), min A4 %.3f / zm0 %.3f / vehicle %.3f\n",
          r->omega_mean, r->omega_std, 100 * r->err_omega_rel, r->zeta_mean, r->zeta_std, 100 * r->err_zeta_rel,
@@ -31,17 +33,17 @@ static void run(const char* const* sets, int n, exp_ident_servo_result* r, mmc_p
  * minus fitted step is the fit's own reported rms (to the CSV's 9 digits); the measured step starts at 0
  * and has settled at step_m by 1 s (PT2S envelope exp(-zeta omega t) = 5e-7 there; 1 % for the stiff
  * stop-free rail's integrator bias); the fitted curve stays within 3 % of step_m of the configured PT2S
- * (the fit recovers omega, zeta within 3 %, issue 5). */
+ * (the fit recovers omega, zeta within 3 %). */
 static void test_series(void) {
   mmc_params p;
-  char err[256];
-  CHECK(exp_ident_params(k_model, NULL, 0, &p, err, sizeof err) == 0);
+  mmc_err err;
+  CHECK(test_model_params(&g_mdl, NULL, 0, &p, &err) == 0);
   FILE* f = tmpfile();
   CHECK(f != NULL);
   if (!f) return;
   exp_ident_servo_cfg cfg = {.step_m = 0.1, .hold_s = 0.2, .window_s = 1.0, .timestep_s = 0.001, .series = f};
   exp_ident_servo_result r;
-  CHECK(exp_ident_servo(k_model, &p, &cfg, &r, err, sizeof err) == 0);
+  CHECK(exp_ident_servo(&g_mdl, &p, &cfg, &r, &err) == 0);
   rewind(f);
   char line[512];
   CHECK(fgets(line, sizeof line, f) && !strcmp(line, EXP_IDENT_SERVO_CSV_HEADER));
@@ -71,8 +73,14 @@ static void test_series(void) {
 int main(void) {
   exp_ident_servo_result r;
   mmc_params p;
+  mmc_err lerr;
+  if (sim_model_load(&g_mdl, k_model, NULL, &lerr) != 0) {
+    fprintf(stderr, "%s\n", lerr.msg);
+    CHECK(0);
+    return TEST_SUMMARY();
+  }
   run(NULL, 0, &r, &p);
-  CHECK(fabs(r.err_omega_rel) < 0.03); /* issue 5 */
+  CHECK(fabs(r.err_omega_rel) < 0.03); /* required: within 3 % */
   CHECK(fabs(r.err_zeta_rel) < 0.03);
   for (int j = 0; j < 4; j++) CHECK_REL(r.omega_fit[j], p.omega_mm, 0.03);
   CHECK_REL(r.omega_min_a4_zm0, 5 * p.m * p.g / (0.7 * 6.0), 0.01); /* grid + Brent of analyze: 1 % */
@@ -82,10 +90,10 @@ int main(void) {
   /* the remaining bias is the integrator's: halving the physics step halves it (first order in dt,
    * semi-implicit Euler); 30 % band for the higher-order rest */
   double e1 = r.err_omega_rel;
-  char err[256];
+  mmc_err err;
   exp_ident_servo_cfg half = {.step_m = 0.1, .hold_s = 0.2, .window_s = 1.0, .timestep_s = 0.0005};
   exp_ident_servo_result rh;
-  CHECK(exp_ident_servo(k_model, &p, &half, &rh, err, sizeof err) == 0);
+  CHECK(exp_ident_servo(&g_mdl, &p, &half, &rh, &err) == 0);
   printf("omega error at dt 1 ms %+.3f %%, 0.5 ms %+.3f %%\n", 100 * e1, 100 * rh.err_omega_rel);
   CHECK_REL(rh.err_omega_rel, 0.5 * e1, 0.3);
 
@@ -99,5 +107,6 @@ int main(void) {
   CHECK_REL(r.omega_mean, 6.0, 0.03);
   CHECK(r.clears_a4_zm0 == 0); /* 6 < 11.7 rad/s */
   test_series();
+  sim_model_free(&g_mdl);
   return TEST_SUMMARY();
 }

@@ -7,25 +7,27 @@
 #include <string.h>
 
 #include "exp.h"
+#include "exp_lin.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static sim_scenario sc;
 
 int main(void) {
-  char path[512], err[1024];
+  char path[512];
   snprintf(path, sizeof path, "%s/tests/data/exp_linearize.yaml", MMC_SOURCE_DIR);
-  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
-    return 1;
-  }
-  CHECK(sc.kind == SIM_KIND_LINEARIZE);
+  if (test_scenario(path, &sc) != 0) return 1;
+  CHECK(!strcmp(sc.kind_name, "linearize") && exp_kind_of(&sc) == exp_kind_find("linearize"));
   static exp_lin_result r;
   const char* sets[3] = {NULL, "z_m=-0.1", "I_yy=4"};
   for (int k = 0; k < 3; k++) {
-    int rc = exp_lin(&sc, k ? &sets[k] : NULL, k ? 1 : 0, &r, err, sizeof err);
+    test_ctx t;
+    int rc = test_ctx_open(&t, &sc, k ? &sets[k] : NULL, k ? 1 : 0, NULL);
+    if (rc == 0) rc = exp_lin(&t.c, &r, &t.e);
+    test_ctx_close(&t);
     CHECK(rc == 0);
     if (rc != 0) {
-      fprintf(stderr, "%s\n", err);
+      fprintf(stderr, "%s\n", t.e.msg);
       continue;
     }
     exp_lin_print(stdout, &r);

@@ -8,23 +8,36 @@
 #include <unistd.h>
 
 #include "exp.h"
+#include "exp_rate.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static sim_scenario sc;
 
+/* exp_rate of scenario s (no --set), its files into out_dir (NULL: none): 0, or -1 with err. */
+static int run_rate(const sim_scenario* s, const char* out_dir, exp_rate_result* r, mmc_err* err) {
+  test_ctx t;
+  int rc = test_ctx_open(&t, s, NULL, 0, out_dir);
+  if (rc == 0) rc = exp_rate(&t.c, r, &t.e);
+  if (rc != 0) *err = t.e;
+  test_ctx_close(&t);
+  return rc;
+}
+
 int main(void) {
-  char path[512], err[1024];
+  char path[512];
+  mmc_err err;
+  mmc_err_clear(&err);
   snprintf(path, sizeof path, "%s/scenarios/rate_steps_zm.yaml", MMC_SOURCE_DIR);
-  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
-    return 1;
-  }
-  CHECK(sc.kind == SIM_KIND_RATE_STEPS && sc.rate.n_z == 3 && sc.rate.Kp_rate == 1.5);
+  if (test_scenario(path, &sc) != 0) return 1;
+  const exp_rate_cfg* rc_cfg = sim_scenario_block(&sc, &exp_rate_block, NULL);
+  CHECK(!strcmp(sc.kind_name, "rate_steps") && exp_kind_of(&sc) == exp_kind_find("rate_steps") && rc_cfg &&
+        rc_cfg->n_z == 3 && rc_cfg->Kp_rate == 1.5);
   static exp_rate_result r;
-  int rc = exp_rate(&sc, NULL, 0, NULL, &r, err, sizeof err);
+  int rc = run_rate(&sc, NULL, &r, &err);
   CHECK(rc == 0 && r.n == 3);
   if (rc != 0 || r.n != 3) {
-    fprintf(stderr, "%s\n", err);
+    fprintf(stderr, "%s\n", err.msg);
     return TEST_SUMMARY();
   }
   exp_rate_print(stdout, &r);
@@ -65,7 +78,7 @@ int main(void) {
   snprintf(csv, sizeof csv, "%s/rate_steps.csv", dir);
   snprintf(tmp, sizeof tmp, "%s.tmp", csv);
   static exp_rate_result r2;
-  CHECK(exp_rate(&sc, NULL, 0, dir, &r2, err, sizeof err) == 0);
+  CHECK(run_rate(&sc, dir, &r2, &err) == 0);
   CHECK(access(tmp, F_OK) != 0);
   FILE* f = fopen(csv, "r");
   CHECK(f != NULL);
@@ -92,13 +105,16 @@ int main(void) {
    * first two wrote their rows): no CSV, half or whole, and no temporary */
   static sim_scenario bad;
   bad = sc;
-  bad.rate.z_m[2] = 50.0;
-  CHECK(exp_rate(&bad, NULL, 0, dir, &r2, err, sizeof err) != 0);
-  CHECK(strstr(err, "z_m") != NULL);
+  exp_rate_cfg* bad_cfg = test_block(&bad, &exp_rate_block);
+  CHECK(bad_cfg != NULL);
+  if (!bad_cfg) return TEST_SUMMARY();
+  bad_cfg->z_m[2] = 50.0;
+  CHECK(run_rate(&bad, dir, &r2, &err) != 0);
+  CHECK(strstr(err.msg, "z_m") != NULL);
   CHECK(access(csv, F_OK) != 0 && access(tmp, F_OK) != 0);
   CHECK(mkdir(csv, 0755) == 0); /* a directory where the CSV goes: the rename fails */
-  CHECK(exp_rate(&sc, NULL, 0, dir, &r2, err, sizeof err) != 0);
-  CHECK(strstr(err, "rate_steps.csv") != NULL);
+  CHECK(run_rate(&sc, dir, &r2, &err) != 0);
+  CHECK(strstr(err.msg, "rate_steps.csv") != NULL);
   CHECK(access(tmp, F_OK) != 0);
   rmdir(csv);
   CHECK(rmdir(dir) == 0); /* nothing else was left in the directory */

@@ -1,8 +1,11 @@
-/* Fuzz target for the scenario loader (issue 7): libFuzzer feeds arbitrary bytes
- * as a scenario file to sim_scenario_load.  Besides the sanitizers' findings
- * (crash, leak, overflow, undefined behaviour) it checks the loader's contract:
+/* Fuzz target for the scenario loader: libFuzzer feeds arbitrary bytes
+ * as a scenario file to sim_scenario_load, through exp_scenario_load (the schema
+ * of every kind and block: the blocks' converters are fuzzed too).  Besides the
+ * sanitizers' findings (crash, leak, overflow, undefined behaviour) it checks the
+ * loader's contract:
  *   - it returns 0 or -1, nothing else;
- *   - on -1 the message is a non-empty line starting with the file's path;
+ *   - on -1 the error has a kind (not MMC_OK) and its message is a non-empty line
+ *     starting with the file's path;
  *   - on 0 every number is finite and within its documented range, the schedule
  *     times strictly increase within [0, duration_s].
  * Built two ways: with clang -fsanitize=fuzzer (scripts/fuzz.sh), and with
@@ -18,6 +21,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "exp.h"
 #include "sim_scenario.h"
 
 static void contract_failed(const char* what, const char* err) {
@@ -37,13 +41,18 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   fclose(f);
-  char err[1024] = "";
-  int rc = sim_scenario_load(path, &sc, err, sizeof err);
+  mmc_err e;
+  mmc_err_clear(&e);
+  int rc = exp_scenario_load(path, &sc, &e);
+  const char* err = e.msg;
   if (rc != 0 && rc != -1) contract_failed("return code not 0 or -1", err);
   if (rc == -1) {
+    if (e.code == MMC_OK) contract_failed("error without a kind", err);
     if (!err[0] || strncmp(err, path, strlen(path)) != 0) contract_failed("message does not name the file", err);
     if (strchr(err, '\n')) contract_failed("message spans lines", err);
   } else {
+    if (!exp_kind_of(&sc) || strcmp(exp_kind_of(&sc)->decl.name, sc.kind_name) != 0) contract_failed("kind", "loaded");
+    if (!sc.controller) contract_failed("controller", "loaded");
     if (!(sc.duration_s > 0.0 && isfinite(sc.duration_s))) contract_failed("duration_s", "loaded");
     if (!(sc.timestep_s > 0.0 && sc.timestep_s <= sc.duration_s)) contract_failed("timestep_s", "loaded");
     if (!isfinite(sc.init_height_m)) contract_failed("initial.height_m", "loaded");

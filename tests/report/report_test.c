@@ -5,12 +5,13 @@
  *  - every image it shows is a valid PNG that is not blank (luminance variance
  *    above 200 grey levels^2, the threshold of tests/render: a one-colour image
  *    is 0, a plot with axes only is below 200);
- *  - every figure of the table (report_figs) is either shown as fig/<id>.png
- *    or listed with the reason ("not yet available: needs ...", or left out
- *    by --quick); the figures whose data the
- *    report makes itself (analyze --plot-data: 4, 5, 7, 8, 9, 10-12, 13, 14;
- *    the flight run: 15, 16; the identification runs' fit.csv: 20, 21) are shown, and those two CSVs
- *    are whole (their header, no temporary left beside them);
+ *  - every figure of the table (report_figs) is drawn and shown as fig/<id>.png, but for the ones
+ *    --quick leaves out (k_quick_skips below, today none), which the page must list as "left out by
+ *    --quick"; the identification runs' fit.csv are whole (their header, no temporary left beside
+ *    them);
+ *  - the quantity table is the JSON it came from: every paper, analytical and simulated cell equals
+ *    the value of params/mmc_paper.h, DIR/data/analyze.json and DIR/data/<experiment>.json, printed
+ *    as the page prints it (%.5g; a run's steps as their mean, %.4g);
  *  - a strip of rendered flight frames, the parameter table, the versions and
  *    the command are on the page.
  * usage: run_report_test MMCSIM */
@@ -20,7 +21,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cjson/cJSON.h>
+#include <math.h>
+
+#include "mmc_paper.h"
 #include "report_figs.h"
+#include "report_html.h"
 #include "test_util.h"
 
 static int count(const char* hay, const char* needle) {
@@ -65,6 +71,99 @@ static int check_links(const char* html, const char* dir, const char* attr) {
   return pngs;
 }
 
+/* The figures `report --quick` does not draw (their experiments are the full report's only), each
+ * named: none today (the quick report runs every experiment a figure needs). */
+static const char* const k_quick_skips[] = {NULL};
+
+static int quick_skip(const char* id) {
+  for (int i = 0; k_quick_skips[i]; i++)
+    if (!strcmp(k_quick_skips[i], id)) return 1;
+  return 0;
+}
+
+static cJSON* read_json(const char* dir, const char* name) {
+  char p[800];
+  snprintf(p, sizeof p, "%s/data/%s.json", dir, name);
+  char* t = test_slurp(p);
+  cJSON* o = t ? cJSON_Parse(t) : NULL;
+  free(t);
+  return o;
+}
+
+/* The text of cell k (0-based) of a table row "<tr><td>..</td>...</tr>", tags removed, into out. */
+static void cell_text(const char* row, int k, char* out, size_t n) {
+  const char* p = row;
+  out[0] = '\0';
+  for (int i = 0; i <= k; i++) {
+    p = strstr(p, "<td");
+    if (!p) return;
+    p = strchr(p, '>') + 1;
+  }
+  size_t m = 0;
+  for (int in_tag = 0; *p && strncmp(p, "</td>", 5) && m + 1 < n; p++) {
+    if (*p == '<') {
+      in_tag = 1;
+      out[m++] = ' '; /* a tag separates words (the <br> before a step cell's range) */
+    } else if (*p == '>') {
+      in_tag = 0;
+    }
+    else if (!in_tag) out[m++] = *p;
+  }
+  out[m] = '\0';
+}
+
+/* The mean over the steps of a run's summary of one step metric, as the page computes it. */
+static double steps_mean(const cJSON* doc, const char* key) {
+  const cJSON* steps = cJSON_GetObjectItemCaseSensitive(doc, "steps");
+  double sum = 0.0;
+  int n = 0;
+  const cJSON* st;
+  cJSON_ArrayForEach(st, steps) {
+    double v = report_json_num(st, key);
+    if (!isfinite(v)) continue;
+    sum += v;
+    n++;
+  }
+  return n ? sum / n : NAN;
+}
+
+static void expect_cell(const char* row, int k, const char* fmt, double v, const char* what) {
+  char want[64], got[256];
+  if (isnan(v)) return; /* a cell without a value says why (checked by the links and placeholders) */
+  snprintf(want, sizeof want, fmt, v);
+  cell_text(row, k, got, sizeof got);
+  size_t wl = strlen(want); /* the number, then the end of the cell or its note (a step cell's range) */
+  int ok = strncmp(got, want, wl) == 0 && !strchr("0123456789.e+-", got[wl] ? got[wl] : 'x');
+  if (!ok) fprintf(stderr, "quantity '%s': cell %d is '%s', the JSON says %s\n", what, k, got, want);
+  CHECK(ok);
+}
+
+/* The quantity table against params/mmc_paper.h, data/analyze.json and the experiments' JSON. */
+static void check_quantities(const char* html, const char* dir) {
+  const char* t = strstr(html, "<th>quantity</th>");
+  CHECK(t != NULL);
+  if (!t) return;
+  cJSON* an = read_json(dir, "analyze");
+  CHECK(an != NULL);
+  int n = 0, checked = 0;
+  const report_quantity* q = report_quantities(&n);
+  const char* row = t;
+  for (int i = 0; i < n; i++) {
+    row = strstr(row + 1, "<tr><td>");
+    CHECK(row != NULL);
+    if (!row) break;
+    if (q[i].paper != REPORT_NO_PAPER) expect_cell(row, 2, "%.5g", mmc_paper((mmc_paper_id)q[i].paper), q[i].what);
+    if (q[i].ana) expect_cell(row, 3, "%.5g", report_json_num(an, q[i].ana) * q[i].ana_scale, q[i].what);
+    cJSON* sd = q[i].sim != REPORT_SIM_NONE ? read_json(dir, q[i].sim_doc) : NULL;
+    if (sd && q[i].sim == REPORT_SIM_KEY) expect_cell(row, 4, "%.5g", report_json_num(sd, q[i].sim_key), q[i].what);
+    if (sd && q[i].sim == REPORT_SIM_STEPS) expect_cell(row, 4, "%.4g", steps_mean(sd, q[i].sim_key), q[i].what);
+    cJSON_Delete(sd);
+    checked++;
+  }
+  CHECK(checked == n && n > 10); /* every row of the table was found on the page */
+  cJSON_Delete(an);
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     fprintf(stderr, "usage: run_report_test MMCSIM\n");
@@ -99,7 +198,7 @@ int main(int argc, char** argv) {
   check_links(html, out, "href");
   CHECK(imgs == count(html, "<img "));
 
-  /* the figure table: shown or a placeholder, never both */
+  /* the figure table: every figure drawn, but for the named --quick skips, which the page lists */
   int nf = 0, shown = 0;
   const report_fig* figs = report_figs(&nf);
   for (int i = 0; i < nf; i++) {
@@ -107,18 +206,17 @@ int main(int argc, char** argv) {
     snprintf(src, sizeof src, "src=\"fig/%s.png\"", figs[i].id);
     snprintf(li, sizeof li, "<li class=missing><b>%s</b>", figs[i].label);
     int has_img = strstr(html, src) != NULL, has_li = strstr(html, li) != NULL;
-    if (has_img == has_li) fprintf(stderr, "%s: shown %d, placeholder %d\n", figs[i].id, has_img, has_li);
-    CHECK(has_img != has_li);
+    if (quick_skip(figs[i].id)) {
+      const char* at = strstr(html, li);
+      CHECK(!has_img && at && strstr(at, "left out by --quick") && strstr(at, "left out by --quick") < strstr(at, "</li>"));
+    } else {
+      if (!has_img || has_li) fprintf(stderr, "%s: shown %d, placeholder %d\n", figs[i].id, has_img, has_li);
+      CHECK(has_img && !has_li);
+    }
     shown += has_img;
   }
-  const char* own[] = {"fig4", "fig5", "fig7", "fig8", "fig9", "fig10_12", "fig13", "fig14", "fig15", "fig16", "fig20", "fig21"};
-  for (size_t i = 0; i < sizeof own / sizeof own[0]; i++) {
-    char src[128];
-    snprintf(src, sizeof src, "src=\"fig/%s.png\"", own[i]);
-    if (!strstr(html, src)) fprintf(stderr, "figure %s not shown\n", own[i]);
-    CHECK(strstr(html, src) != NULL);
-  }
   CHECK(count(html, "<li class=missing>") + shown == nf);
+  check_quantities(html, out);
   const char* ident[][2] = {{"identify_inertia", "axis,run,sign,t_s,"}, {"identify_servo", "mass,t_s,"}};
   for (int i = 0; i < 2; i++) {
     char p[800];

@@ -15,9 +15,13 @@
 
 static void expect(const char* rel, const char* const* sets, int n, double inward) {
   static sim_check_model_result r;
-  char path[1024], err[512];
+  char path[1024];
+  mmc_err e;
+  sim_overrides ov;
+  sim_overrides_clear(&ov);
   snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
-  CHECK(sim_check_model(path, sets, n, &r, err, sizeof err) == 0);
+  CHECK(sim_overrides_parse(&ov, sets, n, &e) == 0);
+  CHECK(sim_check_model(path, &ov, &r, &e) == 0);
   CHECK(r.parts_ok && r.n_problems == 0);
   double dl = r.p.dl;
   for (int j = 0; j < 4; j++) {
@@ -35,32 +39,32 @@ static void expect(const char* rel, const char* const* sets, int n, double inwar
 
 int main(void) {
   static sim_check_model_result r;
-  char err[512];
+  mmc_err e;
   /* a model MuJoCo cannot load: its message (several lines from tinyxml2) on
    * one line, as run prints it (sim_load_model) */
-  CHECK(sim_check_model(MMC_SOURCE_DIR "/tests/bad_inputs/models/malformed.xml", NULL, 0, &r, err, sizeof err) == -1);
-  CHECK(strstr(err, "cannot load '") && strstr(err, "XML parse error"));
-  CHECK(strchr(err, '\n') == NULL);
-  CHECK(sim_check_model(MMC_SOURCE_DIR "/models/mmc_quad.xml", NULL, 0, &r, err, sizeof err) == 0);
+  CHECK(sim_check_model(MMC_SOURCE_DIR "/tests/bad_inputs/models/malformed.xml", NULL, &r, &e) == -1);
+  CHECK(strstr(e.msg, "cannot load '") && strstr(e.msg, "XML parse error"));
+  CHECK(strchr(e.msg, '\n') == NULL);
+  CHECK(sim_check_model(MMC_SOURCE_DIR "/models/mmc_quad.xml", NULL, &r, &e) == 0);
   CHECK_NEAR(r.mass_kg, 34.0, 1e-9);
   CHECK_NEAR(r.inertia_kgm2[0], 6.8, 1e-9);
   CHECK_NEAR(r.inertia_kgm2[1], 6.5, 1e-9);
   CHECK_NEAR(r.cog_b_m[2], 4 * 1.0 * 0.05 / 34.0, 1e-12);
   expect("models/mmc_quad.xml", NULL, 0, 0.25);
   expect("models/mmc_gimbal.xml", NULL, 0, 0.25);
-  CHECK(sim_check_model(MMC_SOURCE_DIR "/models/mmc_gimbal.xml", NULL, 0, &r, err, sizeof err) == 0);
+  CHECK(sim_check_model(MMC_SOURCE_DIR "/models/mmc_gimbal.xml", NULL, &r, &e) == 0);
   CHECK(r.is_gimbal);
   CHECK_NEAR(r.mass_kg, 34.0, 1e-9); /* the ring is not the vehicle */
   const char* wide[] = {"dl=0.3"};
   expect("models/mmc_quad.xml", wide, 1, 0.125 + 0.04 - 0.42 < 0 ? 0.42 - 0.04 - 0.125 : 0);
   expect("tests/data/check_hub.xml", NULL, 0, 0.42 - 0.04 - 0.2);
 
-  CHECK(sim_check_model(MMC_SOURCE_DIR "/tests/plugin/broken_elements.xml", NULL, 0, &r, err, sizeof err) == 0);
+  CHECK(sim_check_model(MMC_SOURCE_DIR "/tests/plugin/broken_elements.xml", NULL, &r, &e) == 0);
   printf("broken_elements: %s", r.problems);
   CHECK(!r.parts_ok && r.n_problems > 0 && strstr(r.problems, "model lacks") != NULL);
-  CHECK(sim_check_model(MMC_SOURCE_DIR "/tests/plugin/broken_numerics.xml", NULL, 0, &r, err, sizeof err) == 0);
+  CHECK(sim_check_model(MMC_SOURCE_DIR "/tests/plugin/broken_numerics.xml", NULL, &r, &e) == 0);
   printf("broken_numerics: %s", r.problems);
   CHECK(!r.parts_ok && strstr(r.problems, "Ki_out") && strstr(r.problems, "thrust_scale"));
-  CHECK(sim_check_model("/nonexistent.xml", NULL, 0, &r, err, sizeof err) == -1);
+  CHECK(sim_check_model("/nonexistent.xml", NULL, &r, &e) == -1);
   return TEST_SUMMARY();
 }

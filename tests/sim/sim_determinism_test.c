@@ -1,4 +1,4 @@
-/* Determinism (issue 7): the same scenario and seed give a byte-identical log,
+/* Determinism: the same scenario and seed give a byte-identical log,
  * run twice by the command line, with frames on and off, twice in one process,
  * and in-process against the command line.  The simulation has no source of
  * variation but its inputs (MuJoCo's Euler step, the plugin's laws, the
@@ -13,7 +13,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "exp_flight.h"
 #include "sim.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static char g_dir[] = "/tmp/mmc_determinism_XXXXXX";
@@ -52,7 +54,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!mkdtemp(g_dir)) return 2;
-  char scen[512], cmd[4096], a[600], b[600], c[600], d[600], e[600], err[1024];
+  char scen[512], cmd[4096], a[600], b[600], c[600], d[600], e[600];
+  mmc_err err;
   snprintf(scen, sizeof scen, "%s/tests/data/determinism.yaml", MMC_SOURCE_DIR);
 
   /* the command line, twice, then with frames (small and few: only the log matters) */
@@ -88,11 +91,11 @@ int main(int argc, char** argv) {
   /* in one process, twice (no state survives a run), and equal to the command line's */
   static sim_scenario sc;
   static sim_summary sum;
-  CHECK(sim_scenario_load(scen, &sc, err, sizeof err) == 0);
+  CHECK(test_scenario(scen, &sc) == 0);
   snprintf(d, sizeof d, "%s/d", g_dir);
   snprintf(e, sizeof e, "%s/e", g_dir);
-  CHECK(sim_fly(&sc, NULL, 0, d, &sum, err, sizeof err) == 0 && !sum.diverged);
-  CHECK(sim_fly(&sc, NULL, 0, e, &sum, err, sizeof err) == 0 && !sum.diverged);
+  CHECK(exp_fly(&sc, NULL, 0, d, &sum, &err) == 0 && !sum.diverged);
+  CHECK(exp_fly(&sc, NULL, 0, e, &sum, &err) == 0 && !sum.diverged);
   snprintf(d, sizeof d, "%s/d/log.csv", g_dir);
   snprintf(e, sizeof e, "%s/e/log.csv", g_dir);
   CHECK(same_file(d, e));

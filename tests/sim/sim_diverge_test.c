@@ -1,4 +1,4 @@
-/* Divergence (issue 7): NaN in the state, a MuJoCo warning and a body rate
+/* Divergence: NaN in the state, a MuJoCo warning and a body rate
  * beyond SIM_DIVERGE_RATE_DEG_S each stop the run within one control step with
  * a message naming the quantity and the time, and the log keeps every row to
  * there with the status as its last line.  The faults are injected through the
@@ -14,7 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "exp_flight.h"
 #include "sim.h"
+#include "sim_summary.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 typedef enum { FAULT_NAN, FAULT_QPOS, FAULT_SPIN } fault;
@@ -24,10 +27,11 @@ typedef struct inject {
   int done;
 } inject;
 
-static int hook(void* ctx, sim* s, double t_s, char* err, size_t errsz) {
+/* An after-kinematics hook: the point right after mj_step1, before the state is read and checked
+ * (sim.h); it writes the state only to inject the fault. */
+static int hook(void* ctx, const sim* s, double t_s, mmc_err* e) {
   inject* in = ctx;
-  (void)err;
-  (void)errsz;
+  (void)e;
   if (in->done || t_s < 1.0 - 1e-9) return 0;
   in->done = 1;
   int qv = s->m->jnt_dofadr[s->v.jnt_free];
@@ -67,13 +71,15 @@ static void last_two_lines(const char* path, char* status, size_t n1, double* t_
 }
 
 static void one(fault kind, const char* name, const char* what, double t_expect) {
-  char out[700], logp[800], err[1024], status[512];
+  char out[700], logp[800], status[512];
+  mmc_err err;
   snprintf(out, sizeof out, "%s/%s", g_dir, name);
   snprintf(logp, sizeof logp, "%s/log.csv", out);
   inject in = {kind, 0};
-  int rc = sim_fly_hooked(&g_sc, NULL, 0, out, hook, &in, &g_sum, err, sizeof err);
+  sim_hooks h = {.name = "inject", .ctx = &in, .after_kinematics = hook};
+  int rc = test_fly_hooked(&g_sc, NULL, 0, out, &h, 1, &g_sum, &err);
   CHECK(rc == 0);
-  if (rc) fprintf(stderr, "%s\n", err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(g_sum.diverged);
   CHECK(strstr(g_sum.status, what) != NULL);
   char when[64];
@@ -104,9 +110,10 @@ static void one(fault kind, const char* name, const char* what, double t_expect)
  *     sampled rate loop limit-cycles on the rails from omega_mm ~ 200 rad/s on,
  *     bounded, and the sweep's response.stable says so.) */
 static void stiff(void) {
-  char err[1024] = "";
+  mmc_err err;
+  mmc_err_clear(&err);
   const char* rotor[] = {"T_r=1e-5"};
-  int rc = sim_fly(&g_sc, rotor, 1, NULL, &g_sum, err, sizeof err);
+  int rc = exp_fly(&g_sc, rotor, 1, NULL, &g_sum, &err);
   CHECK(rc == 0);
   CHECK(g_sum.diverged && strstr(g_sum.status, "mjWARN_BADQACC") && g_sum.t_end_s < 5.0 - 1e-9);
   if (!strstr(g_sum.status, "mjWARN_BADQACC")) fprintf(stderr, "status: %s\n", g_sum.status);
@@ -117,32 +124,34 @@ static void stiff(void) {
   snprintf(over, sizeof over, "omega_mm=%.6g", 1.02 * h_max / dt);
   snprintf(under, sizeof under, "omega_mm=%.6g", 0.98 * h_max / dt);
   const char* so[] = {over};
-  err[0] = '\0';
-  CHECK(sim_fly(&g_sc, so, 1, NULL, &g_sum, err, sizeof err) == -1);
-  CHECK(strstr(err, "too coarse for the mass servo") != NULL);
-  if (!strstr(err, "too coarse")) fprintf(stderr, "err: %s\n", err);
+  mmc_err_clear(&err);
+  CHECK(exp_fly(&g_sc, so, 1, NULL, &g_sum, &err) == -1);
+  CHECK(strstr(err.msg, "too coarse for the mass servo") != NULL);
+  if (!strstr(err.msg, "too coarse")) fprintf(stderr, "err: %s\n", err.msg);
 
   sim s;
+  test_ctx t;
   const char* su[] = {under};
-  rc = sim_open(&s, &g_sc, su, 1, err, sizeof err);
+  rc = test_sim_open(&s, &g_sc, su, 1, &t);
   CHECK(rc == 0);
   if (rc) {
-    fprintf(stderr, "%s\n", err);
+    fprintf(stderr, "%s\n", t.e.msg);
     return;
   }
   sim_result r;
-  CHECK(sim_run(&s, NULL, &r, err, sizeof err) == 0);
+  CHECK(sim_run(&s, NULL, &r, &err) == 0);
   CHECK(!r.diverged && r.n_rows == 501); /* 5 s at T_s = 0.01 s, t = 0 included */
   sim_result_free(&r);
   sim_close(&s);
+  test_ctx_close(&t);
 }
 
 int main(void) {
   if (!mkdtemp(g_dir)) return 2;
   mju_user_warning = count_warning;
-  char scen[512], err[1024];
+  char scen[512];
   snprintf(scen, sizeof scen, "%s/tests/data/short_step.yaml", MMC_SOURCE_DIR);
-  CHECK(sim_scenario_load(scen, &g_sc, err, sizeof err) == 0);
+  CHECK(test_scenario(scen, &g_sc) == 0);
   one(FAULT_NAN, "nan", "qvel[0] = nan", 1.0);
   one(FAULT_QPOS, "qpos", "mjWARN_BADQPOS", 1.01);
   CHECK(g_mj_warnings >= 1); /* MuJoCo itself reported the bad qpos */

@@ -20,6 +20,8 @@
 #include "mmc_png.h"
 #include "sim_frames.h"
 #include "sim.h"
+#include "sim_summary.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static sim_scenario sc;
@@ -67,7 +69,8 @@ static double changed_fraction(const unsigned char* a, const unsigned char* b, i
 int main(void) {
   char dir[] = "/tmp/mmc_frames_test_XXXXXX";
   if (!mkdtemp(dir)) return 1;
-  char yaml[600], out_a[600], out_b[600], fdir[600], err[1024];
+  char yaml[600], out_a[600], out_b[600], fdir[600];
+  mmc_err err;
   snprintf(yaml, sizeof yaml, "%s/step.yaml", dir);
   snprintf(out_a, sizeof out_a, "%s/plain", dir);
   snprintf(out_b, sizeof out_b, "%s/framed", dir);
@@ -79,12 +82,9 @@ int main(void) {
           "controller: mmc\ninitial: {height_m: 5}\nschedule:\n  - {t_s: 1, pitch_deg: 10}\n",
           MMC_SOURCE_DIR);
   fclose(f);
-  if (sim_scenario_load(yaml, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
-    return 1;
-  }
+  if (test_scenario(yaml, &sc) != 0) return 1;
 
-  CHECK(sim_fly(&sc, NULL, 0, out_a, &sum, err, sizeof err) == 0);
+  CHECK(exp_fly(&sc, NULL, 0, out_a, &sum, &err) == 0);
   CHECK(!sum.diverged);
 
   enum { W = 200, H = 150 };
@@ -95,12 +95,13 @@ int main(void) {
   cfg.width_px = W;
   cfg.height_px = H;
   cfg.overlay = 0; /* the time stamp would make every frame differ */
-  CHECK(sim_frames_init(&fr, &cfg, err, sizeof err) == 0);
-  int rc = sim_fly_hooked(&sc, NULL, 0, out_b, sim_frames_hook, &fr, &sum, err, sizeof err);
-  if (rc) fprintf(stderr, "%s\n", err);
+  CHECK(sim_frames_init(&fr, &cfg, &err) == 0);
+  sim_hooks fh = sim_frames_hooks(&fr);
+  int rc = test_fly_hooked(&sc, NULL, 0, out_b, &fh, 1, &sum, &err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(rc == 0);
   char note[256];
-  CHECK(sim_frames_finish(&fr, note, sizeof note, err, sizeof err) == 0);
+  CHECK(sim_frames_finish(&fr, note, sizeof note, &err) == 0);
   sim_frames_free(&fr);
   CHECK(fr.n_frames == 21); /* k / 10 <= 2 s for k = 0..20 */
 
@@ -147,12 +148,23 @@ int main(void) {
 
   /* mass 1 at t = 0.9 s and 1.5 s, from the log rows of the framed run */
   sim sim;
-  CHECK(sim_open(&sim, &sc, NULL, 0, err, sizeof err) == 0);
-  sim_result res;
-  CHECK(sim_run(&sim, NULL, &res, err, sizeof err) == 0);
-  double x09 = res.rows[90].mass1_m, x15 = res.rows[150].mass1_m;
-  sim_result_free(&res);
-  sim_close(&sim);
+  test_ctx t;
+  double x09 = NAN, x15 = NAN;
+  int open_rc = test_sim_open(&sim, &sc, NULL, 0, &t);
+  if (open_rc) fprintf(stderr, "%s\n", t.e.msg);
+  CHECK(open_rc == 0);
+  if (open_rc == 0) {
+    sim_result res;
+    int run_rc = sim_run(&sim, NULL, &res, &err);
+    CHECK(run_rc == 0);
+    if (run_rc == 0) {
+      x09 = res.rows[90].mass1_m;
+      x15 = res.rows[150].mass1_m;
+      sim_result_free(&res);
+    }
+    sim_close(&sim);
+    test_ctx_close(&t);
+  }
   printf("mass 1: %.4f m at 0.9 s, %.4f m at 1.5 s\n", x09, x15);
   CHECK_NEAR(x09, 0.0, 1e-9); /* exact hover: the masses rest at mid-arm */
   /* the cascade commands Kp_in Kp_out 10 deg = 0.7 * 1.4 * 0.1745 = 0.17 m at the
@@ -185,9 +197,10 @@ int main(void) {
   snprintf(fdir2, sizeof fdir2, "%s/frames_bad", dir);
   bad.dir = fdir2;
   bad.camera = "nosuchcam";
-  CHECK(sim_frames_init(&fr, &bad, err, sizeof err) == 0);
-  CHECK(sim_fly_hooked(&sc, NULL, 0, NULL, sim_frames_hook, &fr, &sum, err, sizeof err) != 0);
-  CHECK(strstr(err, "nosuchcam") && strstr(err, "chase") && strstr(err, "side"));
+  CHECK(sim_frames_init(&fr, &bad, &err) == 0);
+  fh = sim_frames_hooks(&fr);
+  CHECK(test_fly_hooked(&sc, NULL, 0, NULL, &fh, 1, &sum, &err) != 0);
+  CHECK(strstr(err.msg, "nosuchcam") && strstr(err.msg, "chase") && strstr(err.msg, "side"));
   sim_frames_free(&fr);
 
   char cmd[700];

@@ -16,7 +16,7 @@ static int count_char(const char* s, char c) {
 
 int main(void) {
   int nc = sim_log_column_count();
-  /* the columns issue 2 asks for are all there */
+  /* the columns the log must have are all there */
   const char* required[] = {"t_s", "roll_deg", "pitch_deg", "yaw_deg", "p_deg_s", "q_deg_s", "r_deg_s",
                             "roll_ref_deg", "pitch_ref_deg", "yaw_ref_deg", "height_ref_m", "pos_x_m",
                             "pos_y_m", "pos_z_m", "vel_z_m_s", "mass1_m", "mass4_m", "mass1_ref_m",

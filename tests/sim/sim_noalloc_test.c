@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "sim.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 extern void* __libc_malloc(size_t);
@@ -35,29 +36,29 @@ static sim_scenario sc;
 static long allocs_for(double duration_s, const char* out_dir) {
   sc.duration_s = duration_s;
   sim sim;
-  char err[1024];
-  if (sim_open(&sim, &sc, NULL, 0, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
+  test_ctx t;
+  mmc_err err;
+  if (test_sim_open(&sim, &sc, NULL, 0, &t) != 0) { /* the model loaded, the run opened: before counting */
+    fprintf(stderr, "%s\n", t.e.msg);
     return -1;
   }
   sim_result r;
   long before = g_allocs;
-  int rc = sim_run(&sim, out_dir, &r, err, sizeof err);
+  int rc = sim_run(&sim, out_dir, &r, &err);
   long n = g_allocs - before;
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(rc == 0 && !r.diverged);
   CHECK(r.n_rows == (size_t)(duration_s / 0.01 + 0.5) + 1); /* one row a tick, t = 0 included */
   sim_result_free(&r);
   sim_close(&sim);
+  test_ctx_close(&t);
   return n;
 }
 
 int main(void) {
-  char path[512], err[1024];
+  char path[512];
   snprintf(path, sizeof path, "%s/scenarios/flight_steps.yaml", MMC_SOURCE_DIR);
-  if (sim_scenario_load(path, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
-    return 1;
-  }
+  if (test_scenario(path, &sc) != 0) return 1;
   char dir[] = "/tmp/mmc_noalloc_testXXXXXX";
   if (!mkdtemp(dir)) return 1;
   /* 2 s: hover and the start of the first step; 6 s: the step and its settling */

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "exp.h"
 #include "sim_scenario.h"
 #include "test_util.h"
 
@@ -41,9 +42,10 @@ static const char* k_good =
 /* Load text expecting failure; every fragment must be in the message. */
 static void expect_error(const char* text, const char* f1, const char* f2, const char* f3) {
   const char* path = write_file("bad.yaml", text);
-  char err[1024] = "";
-  int rc = sim_scenario_load(path, &sc, err, sizeof err);
+  mmc_err e;
+  int rc = exp_scenario_load(path, &sc, &e);
   CHECK(rc == -1);
+  const char* err = rc == -1 ? e.msg : "";
   int ok = strstr(err, path) && (!f1 || strstr(err, f1)) && (!f2 || strstr(err, f2)) && (!f3 || strstr(err, f3));
   if (!ok) fprintf(stderr, "unexpected message: %s\n  (wanted '%s' '%s' '%s')\n", err, f1, f2 ? f2 : "", f3 ? f3 : "");
   CHECK(ok);
@@ -63,16 +65,17 @@ static const char* mutate(const char* from, const char* to) {
 
 int main(void) {
   if (!mkdtemp(dir)) return 1;
-  char err[1024] = "";
+  mmc_err e;
   const char* path = write_file("flight_test.yaml", k_good);
-  int rc = sim_scenario_load(path, &sc, err, sizeof err);
-  if (rc) fprintf(stderr, "%s\n", err);
+  int rc = exp_scenario_load(path, &sc, &e);
+  if (rc) fprintf(stderr, "%s\n", e.msg);
   CHECK(rc == 0);
   CHECK(strcmp(sc.name, "flight_test") == 0); /* default: the file name */
   char want_model[600];
   snprintf(want_model, sizeof want_model, "%s/../models/mmc_quad.xml", dir); /* relative to the file */
   CHECK(strcmp(sc.model_path, want_model) == 0);
-  CHECK(sc.kind == SIM_KIND_FLIGHT && sc.controller == SIM_CTL_MMC && sc.seed == 42);
+  CHECK(!strcmp(sc.kind_name, "flight") && exp_kind_of(&sc) == exp_kind_find("flight") &&
+        sc.controller == ctl_law_find("mmc") && !strcmp(sc.controller->name, "mmc") && sc.seed == 42);
   CHECK(sc.duration_s == 20.0 && sc.timestep_s == 0.001);
   int i_kp = mmc_param_find("Kp_in"), i_zm = mmc_param_find("z_m"), i_iyy = mmc_param_find("I_yy");
   CHECK(sc.param_set[i_kp] && sc.param_value[i_kp] == 0.7);
@@ -101,15 +104,15 @@ int main(void) {
   CHECK(p.Kp_in == 0.7 && p.z_m == -0.1 && p.I_yy == 0.0);
 
   /* timing against T_s */
-  CHECK(sim_scenario_check_timing(&sc, 0.01, err, sizeof err) == 0);
-  CHECK(sim_scenario_check_timing(&sc, 0.0105, err, sizeof err) == -1 && strstr(err, "timestep_s") &&
-        strstr(err, "flight_test.yaml:5:"));
-  CHECK(sim_scenario_check_timing(&sc, 0.0005, err, sizeof err) == -1 && strstr(err, "T_s"));
+  CHECK(sim_scenario_check_timing(&sc, 0.01, &e) == 0);
+  CHECK(sim_scenario_check_timing(&sc, 0.0105, &e) == -1 && strstr(e.msg, "timestep_s") &&
+        strstr(e.msg, "flight_test.yaml:5:"));
+  CHECK(sim_scenario_check_timing(&sc, 0.0005, &e) == -1 && strstr(e.msg, "T_s"));
 
   /* name given; rotor controller */
   path = write_file("other.yaml", mutate("controller: mmc\n", "name: hop\ncontroller: rotor\n"));
-  CHECK(sim_scenario_load(path, &sc, err, sizeof err) == 0 && !strcmp(sc.name, "hop") &&
-        sc.controller == SIM_CTL_ROTOR);
+  CHECK(exp_scenario_load(path, &sc, &e) == 0 && !strcmp(sc.name, "hop") && sc.controller == ctl_law_find("rotor") &&
+        !strcmp(sc.controller->name, "rotor"));
 
   /* --- bad files: file, line, field, range --- */
   expect_error(mutate("duration_s: 20", "duration_s: 20x"), ":4:", "duration_s", "not a finite number");
@@ -135,6 +138,6 @@ int main(void) {
 
   char missing[600];
   snprintf(missing, sizeof missing, "%s/no_such.yaml", dir);
-  CHECK(sim_scenario_load(missing, &sc, err, sizeof err) == -1 && strstr(err, "no_such.yaml"));
+  CHECK(exp_scenario_load(missing, &sc, &e) == -1 && strstr(e.msg, "no_such.yaml"));
   return TEST_SUMMARY();
 }

@@ -14,6 +14,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "exp.h"
+#include "exp_ident.h"
 #include "sim_scenario.h"
 #include "sim_sensors.h"
 #include "test_util.h"
@@ -100,7 +102,7 @@ int main(void) {
   CHECK(fd >= 0);
   close(fd);
   static sim_scenario sc;
-  char err[1024];
+  mmc_err err;
   const char* head = "kind: gimbal_steps\nmodel: m.xml\nduration_s: 1\ntimestep_s: 0.001\ncontroller: mmc\nseed: 9\n";
   struct { const char* block; int ok; const char* needle; } cases[] = {
       {"sensors: {att_noise_rad: 0.001, gyro_bias_rad_s: [0.1, 0.2, 0.3], vib_gain: 0.5, vib_freq_hz: 20}\n"
@@ -115,17 +117,24 @@ int main(void) {
     FILE* f = fopen(path, "w");
     fprintf(f, "%s%s", head, cases[i].block);
     fclose(f);
-    int rc = sim_scenario_load(path, &sc, err, sizeof err);
+    int rc = exp_scenario_load(path, &sc, &err);
     if (cases[i].ok) {
-      if (rc) fprintf(stderr, "%s\n", err);
-      CHECK(rc == 0 && sc.sensors_on == 1 && sc.kind == SIM_KIND_GIMBAL_STEPS);
-      CHECK(sc.sensors.att_noise_rad == 0.001 && sc.sensors.gyro_bias_rad_s[2] == 0.3);
-      CHECK(sc.sensors.vib_gain_rad_s_per_m_s2 == 0.5 && sc.sensors.vib_freq_hz == 20 && sc.sensors.seed == 9);
-      CHECK(sc.ident.runs == 3 && sc.ident.window_s == 0.5 && sc.ident.step_m == 0.05 && sc.ident.hold_s == 1.0);
+      if (rc) fprintf(stderr, "%s\n", err.msg);
+      int sensors_on = 0, ident_on = 0;
+      const sim_sensors_cfg* sens = rc == 0 ? sim_scenario_block(&sc, &sim_sensors_block, &sensors_on) : NULL;
+      const exp_ident_block_cfg* ident = rc == 0 ? sim_scenario_block(&sc, &exp_ident_block, &ident_on) : NULL;
+      CHECK(rc == 0 && sensors_on == 1 && !strcmp(sc.kind_name, "gimbal_steps") &&
+            exp_kind_of(&sc) == exp_kind_find("gimbal_steps"));
+      CHECK(sens != NULL && ident != NULL && ident_on == 1);
+      if (!sens || !ident) continue;
+      CHECK(sens->att_noise_rad == 0.001 && sens->gyro_bias_rad_s[2] == 0.3);
+      CHECK(sens->vib_gain_rad_s_per_m_s2 == 0.5 && sens->vib_freq_hz == 20 && sens->seed == 9);
+      CHECK(ident->runs == 3 && ident->window_s == 0.5 && ident->step_m == 0.05 && ident->hold_s == 1.0);
     } else {
       CHECK(rc != 0);
-      if (rc && !strstr(err, cases[i].needle)) fprintf(stderr, "case %zu: '%s' lacks '%s'\n", i, err, cases[i].needle);
-      CHECK(rc != 0 && strstr(err, cases[i].needle) != NULL);
+      if (rc && !strstr(err.msg, cases[i].needle))
+        fprintf(stderr, "case %zu: '%s' lacks '%s'\n", i, err.msg, cases[i].needle);
+      CHECK(rc != 0 && strstr(err.msg, cases[i].needle) != NULL);
     }
   }
   remove(path);

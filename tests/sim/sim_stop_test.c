@@ -1,4 +1,4 @@
-/* run_stop (issue 7): the stop request is 0 until a signal, then names it
+/* sim_stop: the stop request is 0 until a signal, then names it
  * (raised here); the exit code of a stopped run is the shell's 128 + n.
  * (The atomic-write half of the old run_atomic test is tests/util/util_fs_test.c.) */
 #include <signal.h>

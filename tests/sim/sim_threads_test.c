@@ -1,4 +1,4 @@
-/* Concurrency (issue 7): models stepped in threads of one process give the same
+/* Concurrency: models stepped in threads of one process give the same
  * logs, byte for byte, as each run alone.  Three jobs: the free-flight model
  * with its own parameters, the same XML with others where the plugin's
  * callbacks read their model's own data (b_f: rotor thrust; omega_mm, zeta_mm:
@@ -13,7 +13,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "exp_flight.h"
 #include "sim.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static char g_dir[] = "/tmp/mmc_threads_XXXXXX";
@@ -26,12 +28,12 @@ typedef struct job {
   char out[600];
   sim_summary* sum;
   int rc;
-  char err[1024];
+  mmc_err err;
 } job;
 
 static void* fly(void* arg) {
   job* j = arg;
-  j->rc = sim_fly(j->sc, j->sets, j->n_sets, j->out, j->sum, j->err, sizeof j->err);
+  j->rc = exp_fly(j->sc, j->sets, j->n_sets, j->out, j->sum, &j->err);
   return NULL;
 }
 
@@ -51,12 +53,11 @@ static int compare(const char* dir1, const char* dir2) {
 
 int main(void) {
   if (!mkdtemp(g_dir)) return 2;
-  char scen[512], err[1024];
+  char scen[512];
   snprintf(scen, sizeof scen, "%s/tests/data/determinism.yaml", MMC_SOURCE_DIR);
-  CHECK(sim_scenario_load(scen, &g_sc, err, sizeof err) == 0);
+  CHECK(test_scenario(scen, &g_sc) == 0); /* prints the error */
   snprintf(scen, sizeof scen, "%s/tests/data/threads_gimbal.yaml", MMC_SOURCE_DIR);
-  CHECK(sim_scenario_load(scen, &g_sc_gimbal, err, sizeof err) == 0);
-  if (test_failures) fprintf(stderr, "%s\n", err);
+  CHECK(test_scenario(scen, &g_sc_gimbal) == 0);
   static const char* const sets_b[] = {"b_f=5.2e-4", "omega_mm=12", "zeta_mm=0.6", "T_r=0.1"};
   enum { k_jobs = 3 };
   sim_summary* sum[k_jobs];
@@ -71,7 +72,7 @@ int main(void) {
     alone[i].sum = sum[i];
     fly(&alone[i]);
     CHECK(alone[i].rc == 0 && !sum[i]->diverged);
-    if (alone[i].rc) fprintf(stderr, "%s\n", alone[i].err);
+    if (alone[i].rc) fprintf(stderr, "%s\n", alone[i].err.msg);
   }
   CHECK(compare(alone[0].out, alone[1].out) == 0); /* the two parameter sets really differ */
 
@@ -86,7 +87,7 @@ int main(void) {
     for (int i = 0; i < k_jobs; i++) pthread_join(th[i], NULL);
     for (int i = 0; i < k_jobs; i++) {
       CHECK(j[i].rc == 0);
-      if (j[i].rc) fprintf(stderr, "%s\n", j[i].err);
+      if (j[i].rc) fprintf(stderr, "%s\n", j[i].err.msg);
       CHECK(compare(alone[i].out, j[i].out) == 1);
     }
   }

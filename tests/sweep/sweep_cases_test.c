@@ -37,7 +37,11 @@ static int load(const char* text, sweep_spec* sw, char* err, size_t errsz) {
   write_file("s.yaml", text);
   char p[256];
   snprintf(p, sizeof p, "%s/s.yaml", g_dir);
-  return sweep_load(p, sw, err, errsz);
+  mmc_err e;
+  mmc_err_clear(&e);
+  int rc = sweep_load(p, sw, &e);
+  snprintf(err, errsz, "%s", rc ? e.msg : "");
+  return rc;
 }
 
 static void expect_error(const char* text, const char* needle) {

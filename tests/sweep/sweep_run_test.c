@@ -10,8 +10,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "exp_flight.h"
 #include "sim.h"
+#include "sim_summary.h"
 #include "sweep.h"
+#include "test_exp.h"
 #include "test_util.h"
 
 static char g_dir[] = "/tmp/mmc_sweep_runXXXXXX";
@@ -57,7 +60,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!mkdtemp(g_dir)) return 2;
-  char text[2048], path[512], out1[512], out2[512], outs[512], cmd[2048], err[1024];
+  char text[2048], path[512], out1[512], out2[512], outs[512], cmd[2048];
+  mmc_err err;
 
   /* A 0.5 deg pitch step, 20 s: small enough that the masses stay inside their travel up to
    * Kp_out = 11 (0.7 * 11 * 0.0087 = 0.067 m << dl = 0.25 m), so the loop is the linear one. */
@@ -83,10 +87,10 @@ int main(int argc, char** argv) {
              "compare:\n  - {a: stable, b: lin_stable}\n");
   static sweep_spec sw;
   snprintf(path, sizeof path, "%s/line.yaml", g_dir);
-  int rc = sweep_load(path, &sw, err, sizeof err);
+  int rc = sweep_load(path, &sw, &err);
   CHECK(rc == 0);
   if (rc) {
-    fprintf(stderr, "%s\n", err);
+    fprintf(stderr, "%s\n", err.msg);
     return TEST_SUMMARY();
   }
   CHECK(sw.n_cases == 10);
@@ -94,25 +98,25 @@ int main(int argc, char** argv) {
   snprintf(out1, sizeof out1, "%s/j1", g_dir);
   snprintf(out2, sizeof out2, "%s/j2", g_dir);
   snprintf(outs, sizeof outs, "%s/sh", g_dir);
-  sweep_opts o = {.jobs = 1, .shard_i = 0, .shard_n = 1, .out_dir = out1, .progress = 0, .quiet = 1};
+  sweep_opts o = {.jobs = 1, .shard_i = 0, .shard_n = 1, .out_dir = out1, .progress = NULL, .out = NULL};
   sweep_stats st;
-  rc = sweep_execute(&sw, &o, &st, err, sizeof err);
+  rc = sweep_execute(&sw, &o, &st, &err);
   CHECK(rc == 0);
-  if (rc) fprintf(stderr, "%s\n", err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(st.n_run == 10 && st.n_ok == 5 && st.n_failed == 5 && st.n_diverged == 0);
   /* the per-case setup (model copy, edit, attach, reset) is small beside a 20 s simulation:
    * both are measured; the bound is loose (the issue's target is 5 %, here 20 % against noise) */
   CHECK(st.sim_s > 0 && st.setup_s > 0 && st.setup_s < 0.2 * st.sim_s);
   o.jobs = 2;
   o.out_dir = out2;
-  rc = sweep_execute(&sw, &o, &st, err, sizeof err);
+  rc = sweep_execute(&sw, &o, &st, &err);
   CHECK(rc == 0);
   o.jobs = 2;
   o.out_dir = outs;
   o.shard_n = 3; /* uneven shards: 4, 3, 3 cases */
   for (int i = 0; i < 3; i++) {
     o.shard_i = i;
-    CHECK(sweep_execute(&sw, &o, &st, err, sizeof err) == 0);
+    CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
     CHECK(st.n_run == (i == 0 ? 4 : 3));
   }
   char f0[600], f1[600], f2[600], merged[600];
@@ -120,14 +124,16 @@ int main(int argc, char** argv) {
   snprintf(f1, sizeof f1, "%s/cases.shard-1-of-3.csv", outs);
   snprintf(f2, sizeof f2, "%s/cases.shard-2-of-3.csv", outs);
   const char* files[3] = {f2, f0, f1}; /* any order */
-  CHECK(sweep_merge(&sw, files, 3, outs, 1, err, sizeof err) == 0);
+  CHECK(sweep_merge(&sw, files, 3, outs, NULL, &err) == 0);
   /* a missing shard (1 of 3: cases 1, 4, 7) is an error naming the first missing case */
-  char e2[1024] = "";
-  CHECK(sweep_merge(&sw, files, 2, outs, 1, e2, sizeof e2) == -1);
-  CHECK(strstr(e2, "first missing: case 1") != NULL);
+  mmc_err e2;
+  mmc_err_clear(&e2);
+  CHECK(sweep_merge(&sw, files, 2, outs, NULL, &e2) == -1);
+  CHECK(strstr(e2.msg, "first missing: case 1") != NULL);
   const char* dup[2] = {f0, f0};
-  CHECK(sweep_merge(NULL, dup, 2, outs, 1, e2, sizeof e2) == -1);
-  CHECK(strstr(e2, "twice") != NULL);
+  mmc_err_clear(&e2);
+  CHECK(sweep_merge(NULL, dup, 2, outs, NULL, &e2) == -1);
+  CHECK(strstr(e2.msg, "twice") != NULL);
 
   char p1[600], p2[600];
   snprintf(p1, sizeof p1, "%s/cases.csv", out1);
@@ -173,7 +179,12 @@ int main(int argc, char** argv) {
   CHECK(cell(c1, 0, 9, c, sizeof c) == 0 && c[0] == '\0');    /* a missing field: empty */
   /* the failed rows carry the validation message and no metrics */
   CHECK(cell(c1, 1, 3, c, sizeof c) == 0 && !strcmp(c, "failed"));
-  CHECK(strstr(strchr(strchr(c1, '\n') + 1, '\n'), "\"parameter dl = 0.5 is beyond the rail") != NULL);
+  /* (the case goes through the one setup path, sim_params_resolve, whose message names the base
+   * scenario the parameters were resolved against) */
+  char want_msg[SIM_PATH_MAX + 128];
+  snprintf(want_msg, sizeof want_msg,
+           "\"%s (after the scenario's params: and --set): parameter dl = 0.5 is beyond the rail", sw.base.path);
+  CHECK(strstr(strchr(strchr(c1, '\n') + 1, '\n'), want_msg) != NULL);
 
   /* summary.json: the comparison counts the five simulated rows, all agreeing */
   char sj[600];
@@ -198,9 +209,9 @@ int main(int argc, char** argv) {
              "base: steep.yaml\nvary:\n  - {param: Kp_out, values: [0, 1.4]}\n"
              "metrics:\n  - {path: response.stable}\n  - {path: diverged}\n");
   snprintf(path, sizeof path, "%s/div.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, err, sizeof err) == 0);
-  o = (sweep_opts){.jobs = 2, .shard_i = 0, .shard_n = 1, .out_dir = out1, .progress = 0, .quiet = 1};
-  CHECK(sweep_execute(&sw, &o, &st, err, sizeof err) == 0);
+  CHECK(sweep_load(path, &sw, &err) == 0);
+  o = (sweep_opts){.jobs = 2, .shard_i = 0, .shard_n = 1, .out_dir = out1, .progress = NULL, .out = NULL};
+  CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
   CHECK(st.n_ok == 1 && st.n_diverged == 1);
   c1 = test_slurp(p1);
   CHECK(c1 && cell(c1, 0, 2, c, sizeof c) == 0 && !strcmp(c, "ok"));
@@ -211,7 +222,7 @@ int main(int argc, char** argv) {
   sweep_free(&sw);
 
   /* a sweep case is the same simulation as `mmcsim run` with --set: same numbers to the last
-   * printed digit, with seeded sensor noise too (sim_fly opens the model its own way) */
+   * printed digit, with seeded sensor noise too (exp_fly opens the model its own way) */
   snprintf(text, sizeof text,
            "kind: flight\nmodel: %s/models/mmc_quad.xml\nduration_s: 4\ntimestep_s: 0.001\ncontroller: mmc\n"
            "seed: 3\nsensors: {gyro_noise_rad_s: 0.005, att_noise_rad: 0.0005}\n"
@@ -222,23 +233,23 @@ int main(int argc, char** argv) {
              "base: noisy.yaml\nvary:\n  - {param: Kp_out, values: [1.4, 3]}\n  - {param: z_m, values: [0.1]}\n"
              "metrics:\n  - {path: steps.0.overshoot_pct}\n  - {path: hold.pitch_dev_deg}\n");
   snprintf(path, sizeof path, "%s/same.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, err, sizeof err) == 0);
-  o = (sweep_opts){.jobs = 2, .shard_i = 0, .shard_n = 1, .out_dir = out2, .progress = 0, .quiet = 1};
-  CHECK(sweep_execute(&sw, &o, &st, err, sizeof err) == 0 && st.n_ok == 2);
+  CHECK(sweep_load(path, &sw, &err) == 0);
+  o = (sweep_opts){.jobs = 2, .shard_i = 0, .shard_n = 1, .out_dir = out2, .progress = NULL, .out = NULL};
+  CHECK(sweep_execute(&sw, &o, &st, &err) == 0 && st.n_ok == 2);
   {
     static sim_summary sum, sum0;
     const char* sets[2] = {"Kp_out=3", "z_m=0.1"};
-    CHECK(sim_fly(&sw.base, sets, 2, NULL, &sum, err, sizeof err) == 0);
-    sim_scenario quiet = sw.base; /* the same without noise: the noise must matter here */
-    memset(&quiet.sensors, 0, sizeof quiet.sensors);
-    quiet.sensors_on = 0;
-    CHECK(sim_fly(&quiet, sets, 2, NULL, &sum0, err, sizeof err) == 0);
+    CHECK(exp_fly(&sw.base, sets, 2, NULL, &sum, &err) == 0);
+    static sim_scenario quiet;
+    quiet = sw.base; /* the same without noise: the noise must matter here */
+    CHECK(test_block_remove(&quiet, &sim_sensors_block) == 0);
+    CHECK(exp_fly(&quiet, sets, 2, NULL, &sum0, &err) == 0);
     char want[64], want2[64];
     snprintf(want, sizeof want, "%.9g", sum.steps[0].resp.overshoot_pct);
     snprintf(want2, sizeof want2, "%.9g", sum.hold.pitch_dev_deg);
     c2 = test_slurp(p2);
     CHECK(c2 && cell(c2, 1, 4, c, sizeof c) == 0 && !strcmp(c, want));
-    if (c2 && strcmp(c, want)) fprintf(stderr, "  sweep %s, sim_fly %s\n", c, want);
+    if (c2 && strcmp(c, want)) fprintf(stderr, "  sweep %s, exp_fly %s\n", c, want);
     CHECK(c2 && cell(c2, 1, 5, c, sizeof c) == 0 && !strcmp(c, want2));
     CHECK(sum0.steps[0].resp.overshoot_pct != sum.steps[0].resp.overshoot_pct);
     free(c2);
@@ -256,30 +267,30 @@ int main(int argc, char** argv) {
              "base: short.yaml\nseed: 5\nsamples: 6\nvary:\n  - {param: z_m, uniform: [-0.1, 0.1]}\n"
              "  - {param: I_yy, normal: [6.5, 0.5]}\nmetrics:\n  - {path: steps.0.overshoot_pct}\n");
   snprintf(path, sizeof path, "%s/mc.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, err, sizeof err) == 0);
+  CHECK(sweep_load(path, &sw, &err) == 0);
   char mc1[600], mc2[600], mcf1[700], mcf2[700];
   snprintf(mc1, sizeof mc1, "%s/mc1", g_dir); /* out1 holds the diverging sweep, for the CLI check */
   snprintf(mc2, sizeof mc2, "%s/mc2", g_dir);
   snprintf(mcf1, sizeof mcf1, "%s/cases.csv", mc1);
   snprintf(mcf2, sizeof mcf2, "%s/cases.csv", mc2);
-  o = (sweep_opts){.jobs = 1, .shard_i = 0, .shard_n = 1, .out_dir = mc1, .progress = 0, .quiet = 1};
-  CHECK(sweep_execute(&sw, &o, &st, err, sizeof err) == 0 && st.n_ok == 6);
+  o = (sweep_opts){.jobs = 1, .shard_i = 0, .shard_n = 1, .out_dir = mc1, .progress = NULL, .out = NULL};
+  CHECK(sweep_execute(&sw, &o, &st, &err) == 0 && st.n_ok == 6);
   o.jobs = 2;
   o.out_dir = mc2;
-  CHECK(sweep_execute(&sw, &o, &st, err, sizeof err) == 0 && st.n_ok == 6);
+  CHECK(sweep_execute(&sw, &o, &st, &err) == 0 && st.n_ok == 6);
   c1 = test_slurp(mcf1);
   c2 = test_slurp(mcf2);
   CHECK(c1 && c2 && !strcmp(c1, c2));
   free(c2);
   sw.seed = 6;
-  CHECK(sweep_execute(&sw, &o, &st, err, sizeof err) == 0);
+  CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
   c2 = test_slurp(mcf2);
   CHECK(c1 && c2 && strcmp(c1, c2) != 0);
   free(c1);
   free(c2);
   sweep_free(&sw);
 
-  /* an experiment kind (issue 4): the case document is the kind's JSON.  linearize: MuJoCo's
+  /* an experiment kind: the case document is the kind's JSON.  linearize: MuJoCo's
    * linearisation about hover; its low-frequency slope of s G(s) is 2 m g / I_yy (38) whatever
    * z_m, 2 * 1 * 9.81 / I_yy; 1 % covers the terms (38) neglects (its "dominant terms") */
   snprintf(text, sizeof text,
@@ -291,9 +302,9 @@ int main(int argc, char** argv) {
              "base: lin.yaml\nvary:\n  - {param: I_yy, values: [4, 9]}\n"
              "metrics:\n  - {column: slope, path: dc_slope_linearised}\n  - {column: nope, path: no.such.field}\n");
   snprintf(path, sizeof path, "%s/lin_sweep.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, err, sizeof err) == 0);
+  CHECK(sweep_load(path, &sw, &err) == 0);
   o.out_dir = out2; /* out1 holds the diverging sweep, compared with the CLI below */
-  CHECK(sweep_execute(&sw, &o, &st, err, sizeof err) == 0);
+  CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
   CHECK(st.n_ok == 2);
   c1 = test_slurp(p2);
   CHECK(c1 && cell(c1, 0, 3, c, sizeof c) == 0);
@@ -315,7 +326,7 @@ int main(int argc, char** argv) {
   CHECK(run_cmd(cmd) == 0);
   snprintf(cmd, sizeof cmd, "%s sweep %s/div.yaml --merge --out %s/cli --quiet %s/cli/cases.shard-1-of-2.csv 2>/dev/null",
            argv[1], g_dir, g_dir, g_dir);
-  CHECK(run_cmd(cmd) == 1); /* shard 0 is missing */
+  CHECK(run_cmd(cmd) == 2); /* shard 0 is missing: the shard files given are incomplete (bad input) */
   snprintf(cmd, sizeof cmd, "%s sweep %s/div.yaml --out %s/cli --shard 0/2 --quiet --no-progress", argv[1], g_dir,
            g_dir);
   CHECK(run_cmd(cmd) == 0);

@@ -144,7 +144,7 @@ static void one(const char* exe, int sig, const char* name) {
   snprintf(mout, sizeof mout, "%s/merged", out);
   snprintf(merr, sizeof merr, "%s/merge.err", out);
   char* margs[] = {(char*)exe, "sweep", "--merge", sweep, "--out", mout, csv, NULL};
-  CHECK(run_wait(margs, merr) == 1);
+  CHECK(run_wait(margs, merr) == 2); /* incomplete shard files: bad input */
   char* et = test_slurp(merr);
   char miss[96];
   snprintf(miss, sizeof miss, "%ld of %d cases present (first missing: case %ld)", n_rows, N_CASES, first_missing);

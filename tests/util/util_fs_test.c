@@ -1,4 +1,4 @@
-/* mmc_fs (util/; was run_atomic, issue 7): a result file appears whole or not at all.
+/* mmc_fs (util/): a result file appears whole or not at all.
  *   - mmc_fs_write_file replaces an existing file with the new content, leaves no
  *     temporary, and on a path it cannot write fails with a message naming it
  *     and leaves the old file untouched;

@@ -1,0 +1,292 @@
+/* The flight kinds: flight and gimbal_steps (exp_flight.h). */
+#include "exp_flight.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ana_vehicle.h"
+#include "mmc_units.h"
+#include "sim_stop.h"
+
+/* ---- flying the schedule once ---- */
+
+static int fly(const exp_ctx* c, const sim_overrides* extra, int take_hooks, const char* out_dir, sim_summary* sum,
+               sim_result* res, mmc_err* e) {
+  sim s;
+  memset(sum, 0, sizeof *sum);
+  sum->sc = c->sc;
+  if (exp_open(&s, c, extra, take_hooks, e) != 0) return -1;
+  int rc = sim_run(&s, out_dir, res, e);
+  if (rc == 0) sim_summary_from_result(sum, c->sc, &s.p, res, out_dir);
+  sim_close(&s);
+  return rc;
+}
+
+static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
+  exp_flight_result* r = result;
+  return fly(c, NULL, 1, c->out_dir, &r->sum, &r->res, e);
+}
+
+int exp_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir, sim_summary* sum,
+            mmc_err* e) {
+  memset(sum, 0, sizeof *sum);
+  sum->sc = sc;
+  sim_overrides ov;
+  sim_overrides_clear(&ov);
+  if (sim_overrides_parse(&ov, sets, n_sets, e) != 0) return -1;
+  sim_model mdl;
+  if (sim_model_load(&mdl, sc->model_path, sc->path, e) != 0) return -1;
+  exp_ctx c = {.sc = sc, .model = &mdl, .ov = &ov, .out_dir = out_dir};
+  sim_result res;
+  int rc = fly(&c, NULL, 0, out_dir, sum, &res, e);
+  if (rc == 0) sim_result_free(&res);
+  sim_model_free(&mdl);
+  return rc;
+}
+
+static void flight_print(FILE* f, const void* result) { sim_summary_print(f, &((const exp_flight_result*)result)->sum); }
+
+static cJSON* flight_json(const void* result) { return sim_summary_json(&((const exp_flight_result*)result)->sum); }
+
+static mmc_status flight_ended(const void* result, int* signal, const char** status) {
+  const exp_flight_result* r = result;
+  *signal = r->res.signal;
+  *status = r->sum.status;
+  return r->res.end;
+}
+
+static void flight_cost(const void* result, double* loop_s, double* physics_steps) {
+  const exp_flight_result* r = result;
+  *loop_s = r->res.wall_s;
+  *physics_steps = (double)r->res.physics_steps;
+}
+
+static void flight_free(void* result) {
+  exp_flight_result* r = result;
+  sim_result_free(&r->res);
+  free(r->other);
+  r->other = NULL;
+}
+
+/* ---- the sweep's verdicts ---- */
+
+static double row_axis(const sim_log_row* r, int axis) {
+  switch (axis) {
+    case SIM_AXIS_ROLL: return r->roll_deg;
+    case SIM_AXIS_PITCH: return r->pitch_deg;
+    case SIM_AXIS_YAW: return r->yaw_deg;
+    default: return r->pos_z_m;
+  }
+}
+
+/* response.*: the stability verdict of the last reference step (exp_flight.h). */
+static void add_response(cJSON* doc, const sim_summary* sum, const sim_result* res) {
+  cJSON* o = cJSON_AddObjectToObject(doc, "response");
+  if (!o) return;
+  double mid = NAN, late = NAN, ratio = NAN;
+  int stable = !sum->diverged;
+  if (sum->n_steps > 0) {
+    const sim_step_metrics* st = &sum->steps[sum->n_steps - 1];
+    double t0 = st->t_step_s, t1 = st->t_end_s, W = t1 - t0;
+    double a = fabs(st->ref_to - st->ref_from);
+    mid = late = 0.0;
+    int n_mid = 0, n_late = 0;
+    for (size_t i = 0; i < res->n_rows; i++) {
+      double t = res->rows[i].t_s;
+      if (t < t0 + 0.5 * W || t > t1) continue;
+      double e = fabs(row_axis(&res->rows[i], st->axis) - st->ref_to);
+      if (t < t0 + 0.75 * W) {
+        if (e > mid) mid = e;
+        n_mid++;
+      } else {
+        if (e > late) late = e;
+        n_late++;
+      }
+    }
+    if (n_mid && n_late) {
+      ratio = mid > 0 ? late / mid : (late > 0 ? INFINITY : 0.0);
+      stable = stable && (ratio < 0.95 || late < 1e-3 * a);
+    } else {
+      mid = late = NAN;
+      stable = 0; /* the window is too short to judge */
+    }
+  }
+  cJSON_AddStringToObject(o, "axis", sum->n_steps > 0 ? sim_axis_name(sum->steps[sum->n_steps - 1].axis) : "none");
+  cJSON_AddItemToObject(o, "err_mid", mmc_json_num(mid));
+  cJSON_AddItemToObject(o, "err_late", mmc_json_num(late));
+  cJSON_AddItemToObject(o, "decay_ratio", mmc_json_num(ratio));
+  cJSON_AddBoolToObject(o, "stable", stable);
+}
+
+/* analysis.*: the exact sampled cascade for the same parameters (exp_flight.h). */
+static void add_analysis(cJSON* doc, const mmc_params* p0, int axis) {
+  cJSON* o = cJSON_AddObjectToObject(doc, "analysis");
+  if (!o) return;
+  mmc_params p = *p0;
+  if (axis == SIM_AXIS_ROLL) p.I_yy = p.I_xx; /* (38) for roll: the same with I_xx */
+  ana_tf g;
+  ana_ss cl;
+  double rho = NAN, kc = NAN;
+  if (ana_g_mm(&p, 0, &g) == 0) {
+    if (ana_cascade_exact(&g, p.T_s, p.Kp_in, p.Kp_out, &cl) == 0)
+      rho = ana_spectral_radius(cl.n, (const double(*)[ANA_SS_CAP])cl.A);
+    if (ana_cascade_exact_critical_gain(&g, p.T_s, p.Kp_in, &kc) != 0) kc = NAN;
+  }
+  cJSON_AddItemToObject(o, "kp_out_crit", isinf(kc) ? cJSON_CreateString("inf") : mmc_json_num(kc));
+  cJSON_AddItemToObject(o, "spectral_radius", mmc_json_num(rho));
+  if (isnan(rho))
+    cJSON_AddNullToObject(o, "stable");
+  else
+    cJSON_AddBoolToObject(o, "stable", rho < 1.0);
+}
+
+static cJSON* flight_sweep_doc(const void* result, int with_analysis) {
+  const exp_flight_result* r = result;
+  cJSON* doc = sim_summary_json(&r->sum);
+  if (!doc) return NULL;
+  cJSON_DeleteItemFromObjectCaseSensitive(doc, "performance"); /* wall times: not reproducible */
+  add_response(doc, &r->sum, &r->res);
+  if (with_analysis)
+    add_analysis(doc, &r->sum.params, r->sum.n_steps > 0 ? r->sum.steps[r->sum.n_steps - 1].axis : SIM_AXIS_PITCH);
+  return doc;
+}
+
+const exp_kind exp_kind_flight = {
+    .decl = {.name = "flight", .models = SIM_MODEL_FREE, .block = NULL},
+    .summary = "free flight: the schedule's reference steps, DIR/log.csv and the step summary",
+    .result_size = sizeof(exp_flight_result),
+    .takes_hooks = 1,
+    .run = flight_run,
+    .print = flight_print,
+    .json = flight_json,
+    .sweep_doc = flight_sweep_doc,
+    .ended = flight_ended,
+    .free = flight_free,
+    .cost = flight_cost,
+    .report = {{"flight_steps", "chase", "free flight, scenarios/flight_steps.yaml, chase camera", 1}},
+};
+
+/* ---- gimbal_steps: the testbed, and the integrator the other way ---- */
+
+/* The testbed's gravity stiffness k (N m/rad), from the analysis' testbed model (same about both
+ * axes: the masses' plane and the body's offset are symmetric in roll and pitch). */
+static double pendulum_stiffness(const mmc_params* p) {
+  ana_testbed tb;
+  ana_testbed_from_params(p, ANA_GIMBAL_RING_I_KGM2, &tb);
+  return tb.k_nm_rad;
+}
+
+void exp_gimbal_static_error(const mmc_params* p, int axis, double r_deg, double* e_deg, double* band_deg) {
+  double K = 2 * p->m * p->g * p->Kp_in * p->Kp_out;
+  double k = pendulum_stiffness(p);
+  double tau = axis == SIM_AXIS_PITCH ? p->M * p->g * p->x_b : -p->M * p->g * p->y_b;
+  *e_deg = -(k * r_deg / MMC_DEG_PER_RAD + tau) / (K - k) * MMC_DEG_PER_RAD;
+  *band_deg = p->gimbal_friction / (K - k) * MMC_DEG_PER_RAD;
+}
+
+static int gimbal_run(const exp_ctx* c, void* result, mmc_err* e) {
+  exp_flight_result* r = result;
+  if (flight_run(c, result, e) != 0) return -1;
+  if (r->sum.diverged || sim_stop_requested()) return 0;
+  int had = r->sum.params.Ki_out > 0.0;
+  sim_overrides extra;
+  sim_overrides_clear(&extra);
+  sim_overrides_add(&extra, mmc_param_find("Ki_out"), had ? 0.0 : 1.0, NULL);
+  r->other = malloc(sizeof *r->other);
+  mmc_err e2;
+  mmc_err_clear(&e2);
+  sim_result res;
+  if (!r->other || fly(c, &extra, 0, NULL, r->other, &res, &e2) != 0) {
+    snprintf(r->note, sizeof r->note, "the run with the integrator %s: %s", had ? "off" : "on",
+             r->other ? e2.msg : "out of memory");
+    free(r->other);
+    r->other = NULL;
+    return 0; /* the comparison is missing; the run itself stands */
+  }
+  sim_result_free(&res);
+  r->compared = 1;
+  return 0;
+}
+
+static void gimbal_pair(const exp_flight_result* r, const sim_summary** with, const sim_summary** without) {
+  int had = r->sum.params.Ki_out > 0.0;
+  *with = had ? &r->sum : r->other;
+  *without = had ? r->other : &r->sum;
+}
+
+static void gimbal_print(FILE* t, const void* result) {
+  const exp_flight_result* r = result;
+  sim_summary_print(t, &r->sum);
+  if (r->note[0]) fprintf(t, "\n%s\n", r->note);
+  if (!r->compared) return;
+  const sim_summary *with, *without;
+  gimbal_pair(r, &with, &without);
+  const mmc_params* p = &r->sum.params;
+  double K = 2 * p->m * p->g * p->Kp_in * p->Kp_out;
+  double k = pendulum_stiffness(p);
+  fprintf(t, "\nthe integrator (Ki_out = %g vs 0), static error = ref - final value per step, deg:\n",
+          with->params.Ki_out);
+  fprintf(t, "%4s %-6s %8s %12s %12s %20s\n", "step", "axis", "to", "with PI", "P only", "P only, statics");
+  for (int i = 0; i < with->n_steps && i < without->n_steps; i++) {
+    const sim_step_metrics* a = &with->steps[i];
+    const sim_step_metrics* b = &without->steps[i];
+    if (a->axis != SIM_AXIS_ROLL && a->axis != SIM_AXIS_PITCH) continue;
+    double e, band;
+    exp_gimbal_static_error(p, a->axis, a->ref_to, &e, &band);
+    fprintf(t, "%4d %-6s %8.3g %12.4f %12.4f %11.4f +- %.4f\n", i + 1, a->axis == SIM_AXIS_ROLL ? "roll" : "pitch",
+            a->ref_to, a->resp.ss_error, b->resp.ss_error, e, band);
+  }
+  fprintf(t, "  statics: K = 2 m g Kp_in Kp_out = %.4g N m/rad against the offset's moment, the friction band and the\n"
+             "  pendulum stiffness k = g (4 m z_m + M z_b) + 2 m g^2 / omega_mm^2 = %.4g N m/rad (sensor bias not included)%s\n",
+          K, k, k >= K ? "; k >= K: the P-only testbed cannot hold itself up" : "");
+}
+
+static cJSON* gimbal_json(const void* result) {
+  const exp_flight_result* r = result;
+  cJSON* root = sim_summary_json(&r->sum);
+  if (!root || !r->compared) return root;
+  const sim_summary *with, *without;
+  gimbal_pair(r, &with, &without);
+  const mmc_params* p = &r->sum.params;
+  cJSON* o = cJSON_CreateObject();
+  cJSON_AddNumberToObject(o, "Ki_out", with->params.Ki_out);
+  cJSON_AddNumberToObject(o, "static_gain_nm_rad", 2 * p->m * p->g * p->Kp_in * p->Kp_out);
+  cJSON_AddNumberToObject(o, "pendulum_stiffness_nm_rad", pendulum_stiffness(p));
+  cJSON_AddBoolToObject(o, "without_diverged", without->diverged);
+  cJSON* arr = cJSON_AddArrayToObject(o, "steps");
+  for (int i = 0; i < with->n_steps && i < without->n_steps; i++) {
+    const sim_step_metrics* a = &with->steps[i];
+    const sim_step_metrics* b = &without->steps[i];
+    if (a->axis != SIM_AXIS_ROLL && a->axis != SIM_AXIS_PITCH) continue;
+    double e, band;
+    exp_gimbal_static_error(p, a->axis, a->ref_to, &e, &band);
+    cJSON* s = cJSON_CreateObject();
+    cJSON_AddNumberToObject(s, "step", i + 1);
+    cJSON_AddStringToObject(s, "axis", a->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
+    cJSON_AddNumberToObject(s, "ref_deg", a->ref_to);
+    if (isfinite(a->resp.ss_error)) cJSON_AddNumberToObject(s, "ss_error_pi_deg", a->resp.ss_error);
+    if (isfinite(b->resp.ss_error)) cJSON_AddNumberToObject(s, "ss_error_p_deg", b->resp.ss_error);
+    cJSON_AddNumberToObject(s, "ss_error_p_statics_deg", e);
+    cJSON_AddNumberToObject(s, "friction_band_deg", band);
+    cJSON_AddItemToArray(arr, s);
+  }
+  cJSON_AddItemToObject(root, "integrator", o);
+  return root;
+}
+
+const exp_kind exp_kind_gimbal_steps = {
+    .decl = {.name = "gimbal_steps", .models = SIM_MODEL_GIMBAL, .block = NULL},
+    .summary = "the schedule's steps on the gimbal testbed (summary as for flight), and again with the angle "
+               "integrator the other way",
+    .result_size = sizeof(exp_flight_result),
+    .takes_hooks = 1,
+    .run = gimbal_run,
+    .print = gimbal_print,
+    .json = gimbal_json,
+    .sweep_doc = flight_sweep_doc,
+    .ended = flight_ended,
+    .free = flight_free,
+    .report = {{"gimbal_steps", "side", "gimbal testbed, scenarios/gimbal_steps.yaml, side camera (pitch tilts in view)",
+                1}},
+};

@@ -1,0 +1,49 @@
+/* exp_flight: the kinds that fly the scenario's schedule once and summarise every reference step.
+ *
+ *   flight        free flight (models/mmc_quad.xml): DIR/log.csv, the step summary (sim_summary.h)
+ *   gimbal_steps  the same on the gimbal testbed (models/mmc_gimbal.xml, Figs. 22, 23), then flown
+ *                 again with the angle integrator switched the other way (Ki_out = 0 if the run had
+ *                 one, else the testbed's 1), and per step the static error of both runs beside the
+ *                 testbed's statics for P only,
+ *                     e = -(k r + tau_off) / (K - k)  within +- f / (K - k),
+ *                     K = 2 m g Kp_in Kp_out,  k = g (4 m z_m + M z_b) + 2 m g^2 / omega_mm^2,
+ *                     tau_off = M g x_b (pitch), -M g y_b (roll),  f = gimbal_friction
+ *                 (tests/exp/exp_gimbal_test.c checks it; sensor bias and noise are not in it).
+ *
+ * The sweep's case document of a flight (exp_kind.sweep_doc) is the run's JSON summary without its
+ * wall times, plus two objects of ours:
+ *   response.*  of the last reference step (the stability verdict): err_mid, err_late = peak |y - ref|
+ *               of the stepped axis in the third and fourth quarter of its window; decay_ratio =
+ *               err_late / err_mid; stable = not diverged and (decay_ratio < 0.95 or err_late <
+ *               1e-3 |step|).  A stable loop's error envelope shrinks from one quarter to the next; a
+ *               loop beyond its critical gain grows until the masses saturate and then holds a limit
+ *               cycle (ratio ~1), so the 5 % margin separates the two.
+ *   analysis.*  the linear prediction for the same parameters (only when a metric asks for it):
+ *               kp_out_crit = critical Kp_out of the exact sampled cascade
+ *               (ana_cascade_exact_critical_gain) at the case's Kp_in, its spectral_radius at
+ *               (Kp_in, Kp_out) and stable = spectral_radius < 1. */
+#ifndef EXP_FLIGHT_H
+#define EXP_FLIGHT_H
+
+#include "exp.h"
+#include "sim_summary.h"
+
+typedef struct exp_flight_result {
+  sim_summary sum;     /* the run's summary */
+  sim_result res;      /* its rows (owned) */
+  int compared;        /* gimbal_steps: 1 when the run with the integrator the other way was flown */
+  sim_summary* other;  /* that run's summary (owned) */
+  char note[1100];     /* why the comparison is missing, "" otherwise */
+} exp_flight_result;
+
+/* P-only static error (deg) of an attitude step to r_deg on the testbed, and its friction band (deg). */
+void exp_gimbal_static_error(const mmc_params* p, int axis, double r_deg, double* e_deg, double* band_deg);
+
+/* Fly sc once (kind flight or gimbal_steps without the comparison): the model loaded, the --set
+ * strings applied, the log into out_dir (NULL: none), the summary into sum (large: heap or static).
+ * 0 when the run completed or diverged (sum->diverged), -1 with e.  For tests and small programs;
+ * the commands go through the kind table. */
+int exp_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir, sim_summary* sum,
+            mmc_err* e);
+
+#endif

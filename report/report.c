@@ -1,0 +1,402 @@
+/* report_make: the experiments, the figures and the page of `mmcsim report` (report.h). */
+#include "report.h"
+
+#include <errno.h>
+#include <math.h>
+#include <mujoco/mujoco.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "exp.h"
+#include "mmc_fs.h"
+#include "mmc_params.h"
+#include "report_figs.h"
+#include "report_html.h"
+
+enum { k_strip_frames = 8, k_runs_max = 32, k_frames_lines_max = 4096, k_child_args_max = 24 };
+
+/* A drawn figure must not be blank: luminance variance above that of a plot
+ * with only a frame (a white 800x600 PNG with axes is ~150; tests/render uses 200
+ * for frames).  A gnuplot figure with curves and text is well above 500. */
+#define FIG_MIN_VARIANCE 200.0
+
+/* What one report_make works with (allocated: the document and the paths are large). */
+typedef struct report_state {
+  const report_opts* o;
+  report_outcome* out;
+  const char* fps;  /* frames of a run with a camera */
+  const char* size;
+  char p_data[PATH_MAX], p_an[PATH_MAX], p_fig[PATH_MAX], p_gp[PATH_MAX], p_fr[PATH_MAX];
+  report_doc doc;
+  char an_txt[PATH_MAX + 32];
+  cJSON* analyze;
+  cJSON* exp_json[k_runs_max];
+  char exp_txt[k_runs_max][PATH_MAX + 64];
+  const char* skipped[k_runs_max]; /* the runs left out by --quick */
+  int n_skipped;
+  char gp_version[128];
+} report_state;
+
+/* snprintf for paths and messages: truncation is acceptable here (a clipped
+ * message; paths are PATH_MAX-bounded), and the wrapper keeps gcc's
+ * -Wformat-truncation quiet for it. */
+static void spf(char* buf, size_t n, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+static void spf(char* buf, size_t n, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, n, fmt, ap);
+  va_end(ap);
+}
+
+/* One progress line, "mmcsim report: ...", to o->progress (if any). */
+static void say(const report_state* st, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+static void say(const report_state* st, const char* fmt, ...) {
+  FILE* f = st->o->progress;
+  if (!f) return;
+  va_list ap;
+  va_start(ap, fmt);
+  fputs("mmcsim report: ", f);
+  vfprintf(f, fmt, ap);
+  fputc('\n', f);
+  va_end(ap);
+}
+
+static cJSON* read_json(const char* path) {
+  char* text = mmc_fs_read_text(path, NULL);
+  cJSON* o = text ? cJSON_Parse(text) : NULL;
+  free(text);
+  return o;
+}
+
+/* Up to k_strip_frames frames of DIR/frames.csv (header, then "file,t_s" lines), evenly spaced in index. */
+static void load_strip(report_strip* sp, const char* frames_dir) {
+  char path[PATH_MAX + 32], line[256], name[32];
+  double t;
+  spf(path, sizeof path, "%s/frames.csv", frames_dir);
+  sp->n = 0;
+  FILE* f = fopen(path, "r");
+  if (!f) return;
+  int n = 0;
+  if (fgets(line, sizeof line, f))
+    while (n < k_frames_lines_max && fgets(line, sizeof line, f)) n += sscanf(line, "%31[^,],%lf", name, &t) == 2;
+  int want = n < k_strip_frames ? n : k_strip_frames;
+  rewind(f);
+  int i = 0; /* index of the frame line read last */
+  if (!fgets(line, sizeof line, f)) want = 0;
+  for (int k = 0; k < want; k++) {
+    int pick = want > 1 ? (int)lround((double)k * (n - 1) / (want - 1)) : 0;
+    while (i <= pick && fgets(line, sizeof line, f))
+      if (sscanf(line, "%31[^,],%lf", name, &t) == 2 && i++ == pick) {
+        spf(sp->file[sp->n], sizeof sp->file[0], "%s", name);
+        sp->t_s[sp->n++] = t;
+      }
+  }
+  fclose(f);
+}
+
+static void params_from_json(const cJSON* j, mmc_params* p) {
+  memset(p, 0, sizeof *p);
+  const cJSON* it;
+  cJSON_ArrayForEach(it, j) {
+    int idx = mmc_param_find(it->string);
+    if (idx >= 0 && cJSON_IsNumber(it)) mmc_param_set(p, idx, it->valuedouble);
+  }
+}
+
+/* A child mmcsim with args (NULL-terminated); its stdout and stderr go to files.  Its exit code, or
+ * -1 (said) when it could not be run. */
+static int child(const report_state* st, char* const* args, const char* out_path, const char* err_path) {
+  char* argv[k_child_args_max];
+  int n = 0;
+  argv[n++] = (char*)st->o->self;
+  for (; args[n - 1] && n < k_child_args_max - 1; n++) argv[n] = args[n - 1];
+  argv[n] = NULL;
+  mmc_err e;
+  mmc_err_clear(&e);
+  int rc = report_exec(argv, NULL, out_path, err_path, &e);
+  if (rc < 0) say(st, "%s", e.msg);
+  return rc;
+}
+
+/* The report folder and its data, data/analyze, fig, gp and frames folders. */
+static int make_dirs(report_state* st, mmc_err* e) {
+  const char* out = st->o->out_dir;
+  spf(st->p_data, sizeof st->p_data, "%s/data", out);
+  spf(st->p_an, sizeof st->p_an, "%s/data/analyze", out);
+  spf(st->p_fig, sizeof st->p_fig, "%s/fig", out);
+  spf(st->p_gp, sizeof st->p_gp, "%s/gp", out);
+  spf(st->p_fr, sizeof st->p_fr, "%s/frames", out);
+  const char* dirs[] = {out, st->p_data, st->p_an, st->p_fig, st->p_gp, st->p_fr};
+  for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++)
+    if (mmc_fs_mkdir_p(dirs[i]) != 0) /* the folder --out names cannot be used: a bad option */
+      return mmc_err_set(e, MMC_ERR_INPUT, "cannot create '%s': %s", dirs[i], strerror(errno));
+  return 0;
+}
+
+/* The page's provenance: command, versions, date, mode. */
+static void doc_begin(report_state* st) {
+  report_doc* d = &st->doc;
+  d->command = st->o->command ? st->o->command : "";
+  d->version = st->o->version ? st->o->version : "unknown";
+  d->mujoco_version = mj_version();
+  d->quick = st->o->quick;
+  time_t now = time(NULL);
+  struct tm tm;
+  gmtime_r(&now, &tm);
+  strftime(d->date_utc, sizeof d->date_utc, "%Y-%m-%d %H:%M:%S", &tm);
+}
+
+/* 1. the linear analysis: its table, JSON and plot data; the parameters from its JSON. */
+static void step_analyze(report_state* st) {
+  char an_json[PATH_MAX + 32], an_log[PATH_MAX + 32];
+  spf(st->an_txt, sizeof st->an_txt, "%s/analyze.txt", st->p_data);
+  spf(an_json, sizeof an_json, "%s/analyze.json", st->p_data);
+  spf(an_log, sizeof an_log, "%s/analyze.stderr.txt", st->p_data);
+  say(st, "analyze ...");
+  char* a1[] = {"analyze", "--plot-data", st->p_an, NULL};
+  char* a2[] = {"analyze", "--json", NULL};
+  if (child(st, a1, st->an_txt, an_log) != 0 || child(st, a2, an_json, an_log) != 0) {
+    say(st, "mmcsim analyze failed (see %s)", an_log);
+    st->out->failures++;
+  }
+  st->analyze = read_json(an_json);
+  if (!st->analyze) {
+    say(st, "no analysis JSON in %s", an_json);
+    st->out->failures++;
+  }
+  st->doc.analyze = st->analyze;
+  st->doc.analyze_txt = st->an_txt;
+  params_from_json(st->analyze ? cJSON_GetObjectItemCaseSensitive(st->analyze, "params") : NULL, &st->doc.params);
+}
+
+/* The paths of one run: its scenario, output folder, JSON, stderr, frames, video. */
+typedef struct run_paths {
+  char scen[PATH_MAX + 64], out[PATH_MAX + 64], json[PATH_MAX + 64], log[PATH_MAX + 64], frames[PATH_MAX + 64],
+      video[PATH_MAX + 64];
+} run_paths;
+
+static void run_paths_of(const report_state* st, const exp_report_run* x, run_paths* p) {
+  spf(p->scen, sizeof p->scen, "%s/%s.yaml", st->o->scenarios_dir, x->scenario);
+  spf(p->out, sizeof p->out, "%s/%s", st->p_data, x->scenario);
+  spf(p->json, sizeof p->json, "%s/%s.json", st->p_data, x->scenario);
+  spf(p->log, sizeof p->log, "%s/%s.stderr.txt", st->p_data, x->scenario);
+  spf(p->frames, sizeof p->frames, "%s/%s", st->p_fr, x->scenario);
+  spf(p->video, sizeof p->video, "%s/%s.mp4", st->o->out_dir, x->scenario);
+}
+
+/* `mmcsim run SCENARIO --out DIR --json`, with frames (and, in full, a video) when x has a camera. */
+static void run_args(const report_state* st, const exp_report_run* x, run_paths* p, char** args) {
+  int na = 0;
+  args[na++] = "run";
+  args[na++] = p->scen;
+  args[na++] = "--out";
+  args[na++] = p->out;
+  args[na++] = "--json";
+  if (x->camera) {
+    args[na++] = "--frames";
+    args[na++] = p->frames;
+    args[na++] = "--fps";
+    args[na++] = (char*)st->fps;
+    args[na++] = "--size";
+    args[na++] = (char*)st->size;
+    args[na++] = "--camera";
+    args[na++] = (char*)x->camera;
+    if (!st->o->quick) {
+      args[na++] = "--video";
+      args[na++] = p->video;
+    }
+  }
+  args[na] = NULL;
+}
+
+/* Its JSON result into the document (slot: the run's index). */
+static void run_result(report_state* st, const exp_report_run* x, const run_paths* p, int slot) {
+  report_doc* d = &st->doc;
+  st->exp_json[slot] = read_json(p->json);
+  if (st->exp_json[slot] && d->n_exps < REPORT_EXPS_MAX) {
+    spf(st->exp_txt[slot], sizeof st->exp_txt[slot], "%s", p->log);
+    d->exp_txt[d->n_exps] = st->exp_txt[slot];
+    d->exp_name[d->n_exps] = x->scenario;
+    d->exp_json[d->n_exps++] = st->exp_json[slot];
+  } else if (!st->exp_json[slot]) {
+    say(st, "%s: no JSON result (see %s)", x->scenario, p->log);
+    st->out->failures++;
+  }
+}
+
+/* One of the kinds' report runs: scenarios/<name>.yaml as `mmcsim run` into data/<name>/ with its
+ * JSON in data/<name>.json; a scenario that is not there is left out (the page says what it needs). */
+static void run_one(report_state* st, const exp_report_run* x, int slot) {
+  report_doc* d = &st->doc;
+  run_paths p;
+  run_paths_of(st, x, &p);
+  report_strip* strip = NULL;
+  if (x->camera && d->n_strips < REPORT_STRIPS_MAX) {
+    strip = &d->strips[d->n_strips++];
+    spf(strip->title, sizeof strip->title, "%s", x->strip_title);
+    spf(strip->dir_rel, sizeof strip->dir_rel, "frames/%s", x->scenario);
+  }
+  if (!mmc_fs_exists(p.scen)) {
+    if (strip) spf(strip->missing, sizeof strip->missing, "needs scenarios/%s.yaml", x->scenario);
+    say(st, "no %s: left out", p.scen);
+    return;
+  }
+  if (st->o->quick && !x->in_quick) {
+    st->skipped[st->n_skipped++] = x->scenario;
+    if (strip) spf(strip->missing, sizeof strip->missing, "not run with --quick");
+    say(st, "%s: not run with --quick", x->scenario);
+    return;
+  }
+  char* args[20];
+  run_args(st, x, &p, args);
+  say(st, "run %s%s ...", p.scen, x->camera ? " with frames" : "");
+  int rc = child(st, args, p.json, p.log);
+  /* exit 1 = the run diverged (a result, e.g. a gain ramp's end), still reported */
+  if (rc != 0 && rc != 1) {
+    say(st, "%s failed (exit %d, see %s)", x->scenario, rc, p.log);
+    st->out->failures++;
+  }
+  run_result(st, x, &p, slot);
+  if (!strip) return;
+  load_strip(strip, p.frames);
+  if (strip->n == 0)
+    spf(strip->missing, sizeof strip->missing, "the run wrote no frames (see data/%s.stderr.txt)", x->scenario);
+  if (!st->o->quick && mmc_fs_exists(p.video)) spf(strip->video_rel, sizeof strip->video_rel, "%s.mp4", x->scenario);
+}
+
+/* 2. the experiments on the simulation: the kinds' report runs (exp/exp_kinds.c), in the table's order. */
+static void step_experiments(report_state* st) {
+  int slot = 0;
+  for (int i = 0; i < exp_kind_count(); i++)
+    for (int j = 0; j < EXP_REPORT_RUNS_MAX && exp_kind_at(i)->report[j].scenario && slot < k_runs_max; j++)
+      run_one(st, &exp_kind_at(i)->report[j], slot++);
+}
+
+/* `gnuplot --version` into data/gnuplot_version.txt and the document. */
+static void gnuplot_version(report_state* st) {
+  char vpath[PATH_MAX + 32];
+  spf(vpath, sizeof vpath, "%s/gnuplot_version.txt", st->p_data);
+  char* va[] = {"gnuplot", "--version", NULL};
+  if (report_exec(va, NULL, vpath, "/dev/null", NULL) == 0) {
+    FILE* vf = fopen(vpath, "r");
+    if (vf && fgets(st->gp_version, sizeof st->gp_version, vf)) st->gp_version[strcspn(st->gp_version, "\n")] = '\0';
+    if (vf) fclose(vf);
+  }
+  st->doc.gnuplot_version = st->gp_version[0] ? st->gp_version : "not found";
+}
+
+/* A figure without its data: why, when --quick left its run out. */
+static void fig_no_data(report_state* st, report_item* it) {
+  it->status = REPORT_FIG_NO_DATA;
+  for (int k = 0; k < st->n_skipped; k++) {
+    char pre[128];
+    spf(pre, sizeof pre, "data/%s/", st->skipped[k]);
+    if (!strncmp(it->fig->data, pre, strlen(pre)))
+      spf(it->note, sizeof it->note, "left out by --quick (scenarios/%s.yaml is there; the full report draws it)",
+          st->skipped[k]);
+  }
+  st->out->figs_not_available++;
+}
+
+/* Its script, gnuplot, and a check that the PNG is there and not blank. */
+static void fig_draw(report_state* st, report_item* it) {
+  const report_fig* fig = it->fig;
+  const char* out = st->o->out_dir;
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (report_fig_script(out, fig, &st->doc.params, &e) != 0) {
+    spf(it->note, sizeof it->note, "%s", e.msg);
+    st->out->failures++;
+    return;
+  }
+  char gp[PATH_MAX], gplog[PATH_MAX + 64], png[PATH_MAX + 64];
+  spf(gp, sizeof gp, "gp/%s.gp", fig->id);
+  spf(gplog, sizeof gplog, "%s/gp/%s.log", out, fig->id);
+  spf(png, sizeof png, "%s/fig/%s.png", out, fig->id);
+  remove(png);
+  char* ga[] = {"gnuplot", gp, NULL};
+  int rc = report_exec(ga, out, NULL, gplog, &e);
+  double var = 0;
+  if (rc < 0) {
+    spf(it->note, sizeof it->note, "%s", e.msg);
+  } else if (rc != 0) {
+    spf(it->note, sizeof it->note, "gnuplot exit %d (see gp/%s.log)", rc, fig->id);
+  } else if (!report_png_ok(png, FIG_MIN_VARIANCE, &var)) {
+    spf(it->note, sizeof it->note, "fig/%s.png missing or blank (luminance variance %.1f)", fig->id, var);
+  } else {
+    it->status = REPORT_FIG_DRAWN;
+    st->out->figs_drawn++;
+    return;
+  }
+  say(st, "%s: %s", fig->label, it->note);
+  st->out->failures++;
+}
+
+/* 3. the figures: every one of report_figs, drawn, without its data, or failed. */
+static void step_figures(report_state* st) {
+  int nf = 0;
+  const report_fig* figs = report_figs(&nf);
+  int cairo = report_have_pngcairo();
+  gnuplot_version(st);
+  if (!cairo) {
+    say(st, "gnuplot with the pngcairo terminal is not installed "
+            "(Debian: gnuplot-nox; scripts/deps.sh installs it): no figures");
+    st->out->failures++;
+  }
+  report_doc* d = &st->doc;
+  for (int i = 0; i < nf && d->n_figs < (int)(sizeof d->figs / sizeof d->figs[0]); i++) {
+    report_item* it = &d->figs[d->n_figs++];
+    it->fig = &figs[i];
+    char data[PATH_MAX + 64];
+    spf(data, sizeof data, "%s/%s", st->o->out_dir, figs[i].data);
+    if (!figs[i].script || !mmc_fs_exists(data)) {
+      fig_no_data(st, it);
+      continue;
+    }
+    it->status = REPORT_FIG_FAILED;
+    if (cairo) fig_draw(st, it);
+    else spf(it->note, sizeof it->note, "gnuplot with pngcairo is not installed");
+    if (it->status == REPORT_FIG_FAILED) st->out->figs_failed++;
+  }
+}
+
+/* 4. the page, and the frames its strips show. */
+static int step_page(report_state* st, mmc_err* e) {
+  spf(st->out->index, sizeof st->out->index, "%s/index.html", st->o->out_dir);
+  if (report_html_write(st->out->index, &st->doc, e) != 0) return -1;
+  for (int s = 0; s < st->doc.n_strips; s++) st->out->frames += st->doc.strips[s].n;
+  return 0;
+}
+
+static int check_opts(const report_opts* o, mmc_err* e) {
+  if (!o->out_dir || !o->out_dir[0]) return mmc_err_set(e, MMC_ERR_INPUT, "no output folder given");
+  if (!o->scenarios_dir || !o->scenarios_dir[0]) return mmc_err_set(e, MMC_ERR_INPUT, "no scenarios folder given");
+  if (!o->self || !o->self[0]) return mmc_err_set(e, MMC_ERR_INPUT, "no mmcsim executable given to run the experiments");
+  return 0;
+}
+
+int report_make(const report_opts* o, report_outcome* out, mmc_err* e) {
+  memset(out, 0, sizeof *out);
+  if (check_opts(o, e) != 0) return -1;
+  report_state* st = calloc(1, sizeof *st);
+  if (!st) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+  st->o = o;
+  st->out = out;
+  st->fps = o->quick ? REPORT_QUICK_FPS : REPORT_FULL_FPS;
+  st->size = o->quick ? REPORT_QUICK_SIZE : REPORT_FULL_SIZE;
+  int rc = make_dirs(st, e);
+  if (rc == 0) {
+    doc_begin(st);
+    step_analyze(st);
+    step_experiments(st);
+    step_figures(st);
+    rc = step_page(st, e);
+  }
+  cJSON_Delete(st->analyze);
+  for (int i = 0; i < k_runs_max; i++) cJSON_Delete(st->exp_json[i]);
+  free(st);
+  return rc;
+}

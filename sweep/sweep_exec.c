@@ -1,0 +1,361 @@
+/* Running a sweep: the shard's cases in threads, rows in case order, stop requests (sweep.h). */
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "mmc_fs.h"
+#include "mmc_time.h"
+#include "sim_setup.h"
+#include "sim_stop.h"
+#include "sweep_internal.h"
+
+/* ------------------------------------------------------------ threads */
+
+typedef struct sweep_shared {
+  const sweep_spec* sw;
+  long n_local;           /* cases of this shard */
+  int shard_i, shard_n;
+  case_result* res;       /* n_local slots, in case order */
+  long next;              /* next local index to take (under lock) */
+  long n_done;
+  int n_running;          /* workers not yet returned (under lock) */
+  pthread_mutex_t lock;
+  pthread_cond_t cond;
+} sweep_shared;
+
+typedef struct worker_arg {
+  sweep_shared* sh;
+  sweep_worker w;
+  int ok;
+  char err[512];
+} worker_arg;
+
+static void* worker_main(void* varg) {
+  worker_arg* a = varg;
+  sweep_shared* sh = a->sh;
+  for (;;) {
+    pthread_mutex_lock(&sh->lock);
+    long k = sh->next < sh->n_local && !sim_stop_requested() ? sh->next++ : -1; /* stop: take no more */
+    pthread_mutex_unlock(&sh->lock);
+    if (k < 0) break;
+    case_result r;
+    memset(&r, 0, sizeof r);
+    sweep_run_case(&a->w, sh->shard_i + k * (long)sh->shard_n, &r);
+    if (sim_stop_requested()) { /* the case ran while the stop came: its loop may have been cut short */
+      free(r.row);
+      free(r.metric);
+      break;
+    }
+    pthread_mutex_lock(&sh->lock);
+    sh->res[k] = r;
+    sh->res[k].done = 1;
+    sh->n_done++;
+    pthread_cond_signal(&sh->cond);
+    pthread_mutex_unlock(&sh->lock);
+  }
+  pthread_mutex_lock(&sh->lock);
+  sh->n_running--;
+  pthread_cond_signal(&sh->cond);
+  pthread_mutex_unlock(&sh->lock);
+  return NULL;
+}
+
+static int worker_init(sweep_worker* w, const sweep_spec* sw, const sim_model* model, mmc_err* e) {
+  memset(w, 0, sizeof *w);
+  w->sw = sw;
+  w->model = model;
+  w->m = mj_copyModel(NULL, model->m);
+  w->d = w->m ? mj_makeData(w->m) : NULL;
+  if (!w->m || !w->d) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for a worker's model and data");
+  return 0;
+}
+
+static void worker_free(sweep_worker* w) {
+  if (w->d) mj_deleteData(w->d);
+  if (w->m) mj_deleteModel(w->m);
+  w->d = NULL;
+  w->m = NULL;
+}
+
+static void progress(FILE* f, long done, long n, double elapsed_s) {
+  const int width = 30;
+  int fill = n > 0 ? (int)((double)width * (double)done / (double)n) : width;
+  char bar[64];
+  for (int i = 0; i < width; i++) bar[i] = i < fill ? '#' : '.';
+  bar[width] = '\0';
+  double rate = elapsed_s > 0 ? (double)done / elapsed_s : 0.0;
+  double left = rate > 0 ? (double)(n - done) / rate : NAN;
+  char eta[32];
+  if (isnan(left))
+    snprintf(eta, sizeof eta, "--");
+  else if (left >= 3600)
+    snprintf(eta, sizeof eta, "%.1f h", left / 3600);
+  else if (left >= 60)
+    snprintf(eta, sizeof eta, "%.0f min", left / 60);
+  else
+    snprintf(eta, sizeof eta, "%.0f s", left);
+  fprintf(f, "\r[%s] %ld/%ld cases  %.2f cases/s  %s left   ", bar, done, n, rate, eta);
+  fflush(f);
+}
+
+/* ------------------------------------------------------------ the run */
+
+/* One execution: the shard's rows, the threads, the file being written. */
+typedef struct sweep_run {
+  const sweep_spec* sw;
+  const sweep_opts* o;
+  sweep_stats* st;
+  sim_model model;        /* loaded once; every case copies it into its worker's model */
+  sweep_shared sh;
+  int jobs, started;
+  worker_arg* args;
+  pthread_t* th;
+  char csv[SIM_PATH_MAX + 64], sjson[SIM_PATH_MAX + 64];
+  mmc_fs_file csv_file;   /* cases*.csv through a temporary: whole or absent */
+  FILE* f;
+  long written, n_written;
+  int io_err;
+} sweep_run;
+
+/* Paths, the model, the workers, the CSV's header.  0, or -1 with e. */
+static int run_prepare(sweep_run* R, mmc_err* e) {
+  const sweep_spec* sw = R->sw;
+  const sweep_opts* o = R->o;
+  if (o->shard_n < 1 || o->shard_i < 0 || o->shard_i >= o->shard_n || o->jobs < 1)
+    return mmc_err_set(e, MMC_ERR_INPUT, "bad shard %d/%d or jobs %d", o->shard_i, o->shard_n, o->jobs);
+  if (mmc_fs_mkdir_p(o->out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_IO, "cannot create the output directory '%s': %s", o->out_dir, strerror(errno));
+  const char* tag = o->shard_n > 1 ? ".shard-" : "";
+  if (o->shard_n > 1) {
+    snprintf(R->csv, sizeof R->csv, "%s/cases%s%d-of-%d.csv", o->out_dir, tag, o->shard_i, o->shard_n);
+    snprintf(R->sjson, sizeof R->sjson, "%s/summary%s%d-of-%d.json", o->out_dir, tag, o->shard_i, o->shard_n);
+  } else {
+    snprintf(R->csv, sizeof R->csv, "%s/cases.csv", o->out_dir);
+    snprintf(R->sjson, sizeof R->sjson, "%s/summary.json", o->out_dir);
+  }
+  snprintf(R->st->csv_path, sizeof R->st->csv_path, "%s", R->csv);
+  if (sim_model_load(&R->model, sw->base.model_path, sw->base.path, e) != 0) return -1;
+  sweep_shared* sh = &R->sh;
+  sh->sw = sw;
+  sh->shard_i = o->shard_i;
+  sh->shard_n = o->shard_n;
+  sh->n_local = sw->n_cases > o->shard_i ? (sw->n_cases - o->shard_i + o->shard_n - 1) / o->shard_n : 0;
+  sh->res = calloc((size_t)(sh->n_local ? sh->n_local : 1), sizeof *sh->res);
+  R->jobs = o->jobs;
+  if (R->jobs > sh->n_local && sh->n_local > 0) R->jobs = (int)sh->n_local;
+  R->args = calloc((size_t)R->jobs, sizeof *R->args);
+  R->th = calloc((size_t)R->jobs, sizeof *R->th);
+  if (!sh->res || !R->args || !R->th) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for %ld cases", sh->n_local);
+  for (int j = 0; j < R->jobs; j++) {
+    R->args[j].sh = sh;
+    if (worker_init(&R->args[j].w, sw, &R->model, e) != 0) return -1;
+  }
+  char err[1200];
+  R->f = mmc_fs_open(&R->csv_file, R->csv, err, sizeof err);
+  if (!R->f) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  sweep_header_line(sw, R->f);
+  return 0;
+}
+
+/* Start the workers (as many as start). */
+static void run_start(sweep_run* R, mmc_err* e) {
+  sweep_shared* sh = &R->sh;
+  pthread_mutex_init(&sh->lock, NULL);
+  pthread_cond_init(&sh->cond, NULL);
+  for (int j = 0; j < R->jobs; j++) {
+    pthread_mutex_lock(&sh->lock);
+    sh->n_running++;
+    pthread_mutex_unlock(&sh->lock);
+    if (pthread_create(&R->th[j], NULL, worker_main, &R->args[j]) != 0) {
+      pthread_mutex_lock(&sh->lock);
+      sh->n_running--;
+      pthread_mutex_unlock(&sh->lock);
+      mmc_err_set(e, MMC_ERR_INTERNAL, "cannot start thread %d", j);
+      break;
+    }
+    R->started++;
+  }
+}
+
+/* Write the finished row k (freeing its text; the metrics stay, for the summary). */
+static void write_row(sweep_run* R, long k) {
+  case_result* c = &R->sh.res[k];
+  if (fprintf(R->f, "%s\n", c->row ? c->row : "") < 0) R->io_err = 1;
+  free(c->row);
+  c->row = NULL;
+  R->n_written++;
+}
+
+/* Wait until row `written` is done (or the workers stopped on a stop request), drawing the bar.
+ * Returns 1 when stopped.  Called with the lock held. */
+static int wait_row(sweep_run* R, double t0, double* last_bar) {
+  sweep_shared* sh = &R->sh;
+  while (!sh->res[R->written].done) {
+    if (sh->n_running == 0 && sim_stop_requested()) return 1;
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    ts.tv_nsec += 200000000L;
+    if (ts.tv_nsec >= 1000000000L) {
+      ts.tv_sec++;
+      ts.tv_nsec -= 1000000000L;
+    }
+    pthread_cond_timedwait(&sh->cond, &sh->lock, &ts);
+    if (R->o->progress && mmc_now_s() - *last_bar > 0.2) {
+      long d = sh->n_done;
+      pthread_mutex_unlock(&sh->lock);
+      progress(R->o->progress, d, sh->n_local, mmc_now_s() - t0);
+      *last_bar = mmc_now_s();
+      pthread_mutex_lock(&sh->lock);
+    }
+  }
+  return 0;
+}
+
+/* The main thread writes rows in case order as they complete and draws the bar; on a stop request it
+ * waits for the workers to return, then writes the finished rows that follow a gap (cases dropped by
+ * the stop) and the status line. */
+static void run_collect(sweep_run* R) {
+  sweep_shared* sh = &R->sh;
+  double t0 = mmc_now_s(), last_bar = -1.0;
+  int stopped = 0;
+  while (R->written < sh->n_local && R->started > 0 && !stopped) {
+    pthread_mutex_lock(&sh->lock);
+    stopped = wait_row(R, t0, &last_bar);
+    long upto = R->written;
+    while (upto < sh->n_local && sh->res[upto].done) upto++;
+    long d = sh->n_done;
+    pthread_mutex_unlock(&sh->lock);
+    for (; R->written < upto; R->written++) write_row(R, R->written);
+    fflush(R->f); /* rows reach the temporary as cases finish (one write per batch: what a watcher sees) */
+    if (R->o->progress) {
+      progress(R->o->progress, d, sh->n_local, mmc_now_s() - t0);
+      last_bar = mmc_now_s();
+    }
+  }
+  for (int j = 0; j < R->started; j++) pthread_join(R->th[j], NULL);
+  R->st->wall_s = mmc_now_s() - t0;
+  if (R->o->progress) fprintf(R->o->progress, "\n");
+  pthread_mutex_destroy(&sh->lock);
+  pthread_cond_destroy(&sh->cond);
+}
+
+static void interrupted_why(const sweep_run* R, char* buf, size_t n) {
+  snprintf(buf, n, "interrupted by %s at case %ld (%ld of %ld rows)", sim_signal_name(R->st->stop_signal),
+           R->st->stop_case, R->n_written, R->sh.n_local);
+}
+
+/* An interrupted shard: the rest of the finished rows, then why.  A shard whose threads did not all
+ * start and that is not whole: -1. */
+static int run_finish_rows(sweep_run* R, mmc_err* e) {
+  sweep_shared* sh = &R->sh;
+  sweep_stats* st = R->st;
+  if (R->written < sh->n_local && sim_stop_requested()) {
+    st->stop_signal = sim_stop_requested();
+    st->stop_case = R->o->shard_i + R->written * (long)R->o->shard_n;
+    for (long k = R->written; k < sh->n_local; k++)
+      if (sh->res[k].done) write_row(R, k);
+    char why[160];
+    interrupted_why(R, why, sizeof why);
+    if (fprintf(R->f, "# status: %s\n", why) < 0) R->io_err = 1;
+  } else if (R->started < R->jobs && R->written < sh->n_local) {
+    return -1; /* e says which thread did not start */
+  }
+  st->n_written = R->n_written;
+  R->f = NULL;
+  char err[1200];
+  if (R->io_err) {
+    mmc_fs_abort(&R->csv_file);
+    return mmc_err_set(e, MMC_ERR_IO, "cannot write '%s'", R->csv);
+  }
+  if (mmc_fs_commit(&R->csv_file, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  return 0;
+}
+
+/* The workers' costs, the counts, summary.json and the printed summary. */
+static int run_summary(sweep_run* R, mmc_err* e) {
+  const sweep_spec* sw = R->sw;
+  sweep_shared* sh = &R->sh;
+  sweep_stats* st = R->st;
+  for (int j = 0; j < R->jobs; j++) {
+    st->setup_s += R->args[j].w.setup_s;
+    st->sim_s += R->args[j].w.sim_s;
+    st->post_s += R->args[j].w.post_s;
+    st->case_s += R->args[j].w.case_s;
+    st->physics_steps += R->args[j].w.steps;
+  }
+  st->n_run = R->n_written;
+  const char** cols = malloc(sizeof(char*) * (size_t)(sw->n_metrics + 1));
+  const double** met = malloc(sizeof(double*) * (size_t)(sh->n_local + 1));
+  long* cidx = malloc(sizeof(long) * (size_t)(sh->n_local + 1));
+  int rc = -1;
+  if (!cols || !met || !cidx) {
+    mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+    goto done;
+  }
+  static const double k_none[SWEEP_METRICS_MAX] = {0};
+  sweep_table t = {.n_rows = R->n_written, .n_metrics = sw->n_metrics, .columns = cols, .metric = met, .case_idx = cidx};
+  for (int i = 0; i < sw->n_metrics; i++) cols[i] = sw->metrics[i].column;
+  for (long k = 0, r = 0; k < sh->n_local; k++) { /* the rows written (all of them unless interrupted) */
+    if (!sh->res[k].done) continue;
+    t.n_status[sh->res[k].status]++;
+    met[r] = sh->res[k].metric ? sh->res[k].metric : k_none;
+    cidx[r++] = R->o->shard_i + k * (long)R->o->shard_n;
+  }
+  st->n_ok = t.n_status[CASE_OK];
+  st->n_diverged = t.n_status[CASE_DIVERGED];
+  st->n_failed = t.n_status[CASE_FAILED];
+  cJSON* js = sweep_summary_build(sw, &t, st, R->jobs, R->csv, R->o->out);
+  if (js) {
+    cJSON_AddNumberToObject(js, "shard", R->o->shard_i);
+    cJSON_AddNumberToObject(js, "shards", R->o->shard_n);
+    if (st->stop_signal) {
+      char why[160];
+      interrupted_why(R, why, sizeof why);
+      cJSON_AddStringToObject(js, "interrupted", why);
+      if (R->o->out) fprintf(R->o->out, "  %s\n", why);
+    }
+  }
+  rc = js ? sweep_write_json(R->sjson, js, e) : mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+  cJSON_Delete(js);
+done:
+  free(cols), free(met), free(cidx);
+  return rc;
+}
+
+static void run_free(sweep_run* R) {
+  if (R->f) mmc_fs_abort(&R->csv_file);
+  for (int j = 0; R->args && j < R->jobs; j++) worker_free(&R->args[j].w);
+  for (long k = 0; R->sh.res && k < R->sh.n_local; k++) {
+    free(R->sh.res[k].row);
+    free(R->sh.res[k].metric);
+  }
+  free(R->sh.res);
+  free(R->args);
+  free(R->th);
+  sim_model_free(&R->model);
+}
+
+int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, mmc_err* e) {
+  memset(st, 0, sizeof *st);
+  static const sweep_run k_zero;
+  sweep_run* R = malloc(sizeof *R);
+  if (!R) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+  *R = k_zero;
+  R->sw = sw;
+  R->o = o;
+  R->st = st;
+  int rc = -1;
+  if (run_prepare(R, e) == 0) {
+    run_start(R, e);
+    run_collect(R);
+    if (run_finish_rows(R, e) == 0) rc = run_summary(R, e);
+  }
+  run_free(R);
+  free(R);
+  return rc;
+}

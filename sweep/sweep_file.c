@@ -1,0 +1,446 @@
+/* The sweep file: loading, validation, and the values of each case (sweep.h). */
+#include "sweep.h"
+
+#include <cyaml/cyaml.h>
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "exp.h"
+#include "mmc_parse.h"
+#include "mmc_rng.h"
+#include "mmc_suggest.h"
+#include "mmc_units.h"
+#include "mmc_fs.h"
+#include "mmc_yaml.h"
+
+/* ------------------------------------------------------------------ loading */
+
+typedef struct ysw_vary {
+  char* param;
+  char** values;
+  unsigned values_count;
+  char** linspace;
+  unsigned linspace_count;
+  char** logspace;
+  unsigned logspace_count;
+  char** uniform;
+  unsigned uniform_count;
+  char** normal;
+  unsigned normal_count;
+} ysw_vary;
+
+typedef struct ysw_metric {
+  char* column;
+  char* path;
+} ysw_metric;
+
+typedef struct ysw_compare {
+  char* a;
+  char* b;
+} ysw_compare;
+
+typedef struct ysw_top {
+  char* name;
+  char* base;
+  char* seed;
+  char* samples;
+  ysw_vary* vary;
+  unsigned vary_count;
+  ysw_metric* metrics;
+  unsigned metrics_count;
+  ysw_compare* compare;
+  unsigned compare_count;
+} ysw_top;
+
+static const cyaml_schema_value_t k_str_value = {
+    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, CYAML_UNLIMITED),
+};
+
+#define SW_STR_OPT(key, type, member) \
+  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, type, member, 0, CYAML_UNLIMITED)
+#define SW_STR_REQ(key, type, member) \
+  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER, type, member, 0, CYAML_UNLIMITED)
+#define SW_SEQ_OPT(key, type, member)                                                                   \
+  CYAML_FIELD_SEQUENCE(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL | CYAML_FLAG_FLOW, type, member, \
+                       &k_str_value, 0, CYAML_UNLIMITED)
+
+static const cyaml_schema_field_t k_vary_fields[] = {
+    SW_STR_REQ("param", ysw_vary, param),     SW_SEQ_OPT("values", ysw_vary, values),
+    SW_SEQ_OPT("linspace", ysw_vary, linspace), SW_SEQ_OPT("logspace", ysw_vary, logspace),
+    SW_SEQ_OPT("uniform", ysw_vary, uniform), SW_SEQ_OPT("normal", ysw_vary, normal),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t k_vary_value = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, ysw_vary, k_vary_fields),
+};
+static const cyaml_schema_field_t k_metric_fields[] = {
+    SW_STR_OPT("column", ysw_metric, column), SW_STR_REQ("path", ysw_metric, path), CYAML_FIELD_END};
+static const cyaml_schema_value_t k_metric_value = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, ysw_metric, k_metric_fields),
+};
+static const cyaml_schema_field_t k_compare_fields[] = {
+    SW_STR_REQ("a", ysw_compare, a), SW_STR_REQ("b", ysw_compare, b), CYAML_FIELD_END};
+static const cyaml_schema_value_t k_compare_value = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, ysw_compare, k_compare_fields),
+};
+static const cyaml_schema_field_t k_top_fields[] = {
+    SW_STR_OPT("name", ysw_top, name),
+    SW_STR_REQ("base", ysw_top, base),
+    SW_STR_OPT("seed", ysw_top, seed),
+    SW_STR_OPT("samples", ysw_top, samples),
+    CYAML_FIELD_SEQUENCE("vary", CYAML_FLAG_POINTER, ysw_top, vary, &k_vary_value, 1, SWEEP_VARY_MAX),
+    CYAML_FIELD_SEQUENCE("metrics", CYAML_FLAG_POINTER, ysw_top, metrics, &k_metric_value, 1,
+                         SWEEP_METRICS_MAX),
+    CYAML_FIELD_SEQUENCE("compare", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, ysw_top, compare,
+                         &k_compare_value, 0, SWEEP_COMPARE_MAX),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t k_top_value = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, ysw_top, k_top_fields),
+};
+
+#define sw_key_line mmc_yaml_key_line
+
+/* The line a message is about, from its leading field: "vary[i]..." is the i-th
+ * "param:" after "vary:", "metrics[i]" the i-th "path:" after "metrics:",
+ * "compare[i]" the i-th "a:" after "compare:", "seed:" etc. that key. */
+
+static int sw_msg_line(const char* path, const char* msg) {
+  char* text = mmc_fs_read_text(path, NULL);
+  if (!text) return 0;
+  static const char* const lists[][2] = {{"vary", "param"}, {"metrics", "path"}, {"compare", "a"}};
+  int line = 0;
+  for (int k = 0; k < 3 && !line; k++) {
+    size_t l = strlen(lists[k][0]);
+    if (strncmp(msg, lists[k][0], l) || msg[l] != '[') continue;
+    int from = sw_key_line(text, lists[k][0], 0, 1);
+    line = from ? sw_key_line(text, lists[k][1], atoi(msg + l + 1), from) : 0;
+  }
+  static const char* const keys[] = {"seed", "samples", "base", "name"};
+  for (int k = 0; k < 4 && !line; k++) {
+    size_t l = strlen(keys[k]);
+    if (!strncmp(msg, keys[k], l) && msg[l] == ':') line = sw_key_line(text, keys[k], 0, 1);
+  }
+  free(text);
+  return line;
+}
+
+/* err = "FILE:LINE: message" (LINE when the message's field is found in the file). */
+static int sw_fail(const char* path, char* err, size_t errsz, const char* fmt, ...) {
+  char msg[600];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  int line = sw_msg_line(path, msg);
+  if (line > 0)
+    snprintf(err, errsz, "%s:%d: %s", path, line, msg);
+  else
+    snprintf(err, errsz, "%s: %s", path, msg);
+  return -1;
+}
+
+static int sw_count(const char* s, long lo, long hi, long* out) {
+  double v;
+  if (mmc_parse_double(s, &v) != MMC_PARSE_OK || v != floor(v) || v < (double)lo || v > (double)hi) return -1;
+  *out = (long)v;
+  return 0;
+}
+
+/* Directory part of path (with the slash), "" if none. */
+static void dir_of(const char* path, char* out, size_t outsz) {
+  const char* slash = strrchr(path, '/');
+  size_t n = slash ? (size_t)(slash - path + 1) : 0;
+  if (n >= outsz) n = outsz - 1;
+  memcpy(out, path, n);
+  out[n] = '\0';
+}
+
+static int load_vary(const char* path, int i, const ysw_vary* y, sweep_vary* v, char* err, size_t errsz) {
+  v->param = mmc_param_find(y->param);
+  if (v->param < 0) {
+    const char* s = mmc_param_suggest(y->param);
+    return sw_fail(path, err, errsz, "vary[%d].param: '%s' is not a canonical parameter%s%s%s (see 'mmcsim params')",
+                   i, y->param, s ? " (did you mean '" : "", s ? s : "", s ? "'?)" : "");
+  }
+  const char* pname = mmc_param_table()[v->param].name;
+  int forms = (y->values != NULL) + (y->linspace != NULL) + (y->logspace != NULL) + (y->uniform != NULL) +
+              (y->normal != NULL);
+  if (forms != 1)
+    return sw_fail(path, err, errsz, "vary[%d] (%s): give exactly one of values, linspace, logspace, uniform, normal",
+                   i, pname);
+  char range[64];
+  mmc_param_range_str(v->param, range, sizeof range);
+  if (y->values) {
+    if (y->values_count < 1 || y->values_count > SWEEP_GRID_MAX)
+      return sw_fail(path, err, errsz, "vary[%d].values: 1 to %d values", i, SWEEP_GRID_MAX);
+    v->kind = SWEEP_VARY_GRID;
+    v->n_values = (int)y->values_count;
+    v->values = malloc(sizeof(double) * (size_t)v->n_values);
+    if (!v->values) return sw_fail(path, err, errsz, "out of memory");
+    for (int k = 0; k < v->n_values; k++)
+      if (mmc_parse_double(y->values[k], &v->values[k]) != MMC_PARSE_OK)
+        return sw_fail(path, err, errsz, "vary[%d].values[%d]: '%s' is not a finite number", i, k, y->values[k]);
+  } else if (y->linspace || y->logspace) {
+    char** a = y->linspace ? y->linspace : y->logspace;
+    unsigned na = y->linspace ? y->linspace_count : y->logspace_count;
+    const char* form = y->linspace ? "linspace" : "logspace";
+    double lo, hi;
+    long n;
+    if (na != 3 || mmc_parse_double(a[0], &lo) != MMC_PARSE_OK || mmc_parse_double(a[1], &hi) != MMC_PARSE_OK ||
+        sw_count(a[2], 1, SWEEP_GRID_MAX, &n) != 0)
+      return sw_fail(path, err, errsz, "vary[%d].%s: expects [first, last, count] (count 1..%d)", i, form,
+                     SWEEP_GRID_MAX);
+    if (y->logspace && !(lo > 0 && hi > 0))
+      return sw_fail(path, err, errsz, "vary[%d].logspace: first and last must be > 0", i);
+    if (n == 1 && lo != hi)
+      return sw_fail(path, err, errsz, "vary[%d].%s: count 1 needs first == last", i, form);
+    v->kind = SWEEP_VARY_GRID;
+    v->n_values = (int)n;
+    v->values = malloc(sizeof(double) * (size_t)n);
+    if (!v->values) return sw_fail(path, err, errsz, "out of memory");
+    for (long k = 0; k < n; k++) {
+      double f = n > 1 ? (double)k / (double)(n - 1) : 0.0;
+      v->values[k] = y->linspace ? lo + f * (hi - lo) : lo * pow(hi / lo, f);
+    }
+    v->values[n - 1] = hi; /* exact end point */
+  } else {
+    char** a = y->uniform ? y->uniform : y->normal;
+    unsigned na = y->uniform ? y->uniform_count : y->normal_count;
+    const char* form = y->uniform ? "uniform" : "normal";
+    if (na != 2 || mmc_parse_double(a[0], &v->a) != MMC_PARSE_OK || mmc_parse_double(a[1], &v->b) != MMC_PARSE_OK)
+      return sw_fail(path, err, errsz, "vary[%d].%s: expects [%s]", i, form, y->uniform ? "lo, hi" : "mean, sd");
+    if (y->uniform && !(v->b >= v->a))
+      return sw_fail(path, err, errsz, "vary[%d].uniform: lo %g > hi %g", i, v->a, v->b);
+    if (y->normal && !(v->b >= 0))
+      return sw_fail(path, err, errsz, "vary[%d].normal: sd %g < 0", i, v->b);
+    v->kind = y->uniform ? SWEEP_VARY_UNIFORM : SWEEP_VARY_NORMAL;
+    if (y->uniform && (!mmc_param_in_range(v->param, v->a) || !mmc_param_in_range(v->param, v->b)))
+      return sw_fail(path, err, errsz, "vary[%d].uniform: [%g, %g] leaves %s's range %s", i, v->a, v->b, pname,
+                     range);
+    if (y->normal && !mmc_param_in_range(v->param, v->a))
+      return sw_fail(path, err, errsz, "vary[%d].normal: mean %g outside %s's range %s", i, v->a, pname, range);
+    return 0;
+  }
+  for (int k = 0; k < v->n_values; k++)
+    if (!mmc_param_in_range(v->param, v->values[k]))
+      return sw_fail(path, err, errsz, "vary[%d] (%s): value %g is out of range (allowed %s)", i, pname,
+                     v->values[k], range);
+  return 0;
+}
+
+/* Did-you-mean for a key libcyaml rejected: the closest key of the sweep's
+ * schema, walked through its mappings and sequences (keys added to the schema
+ * are suggested without a list to keep), with util/mmc_suggest.h's rule of the
+ * scenario files: at most 2 edits and fewer than half the key's length. */
+static const char* sw_suggest_key(const char* key) {
+  mmc_suggester sg;
+  mmc_suggest_init(&sg, key, 2, MMC_SUGGEST_HALF);
+  mmc_yaml_suggest_walk(k_top_fields, 4, &sg);
+  return sg.best;
+}
+
+/* libcyaml's failure as "FILE:LINE: ..." in err. */
+static int load_failed(const char* path, cyaml_err_t ce, const mmc_yaml_log* lg, char* err, size_t errsz) {
+  if (ce == CYAML_ERR_FILE_OPEN) return sw_fail(path, err, errsz, "cannot open the sweep file");
+  const char* msg = strncmp(lg->text, "Load: ", 6) ? lg->text : lg->text + 6;
+  size_t n = strcspn(msg, "\n");
+  int line = mmc_yaml_log_line(lg->text);
+  char lines[32] = "";
+  if (line > 0) snprintf(lines, sizeof lines, ":%d", line);
+  const char* unk = strstr(msg, "Unexpected key: ");
+  if (unk && (size_t)(unk - msg) < n) { /* as the scenario files: the key, the closest one, what is allowed */
+    char key[64];
+    unk += strlen("Unexpected key: ");
+    snprintf(key, sizeof key, "%.*s", (int)strcspn(unk, " \n"), unk);
+    const char* hint = sw_suggest_key(key);
+    char* text = mmc_fs_read_text(path, NULL); /* libcyaml's line can be the mapping's: the key's own, from there on */
+    int kl = text ? sw_key_line(text, key, 0, line > 0 ? line : 1) : 0;
+    free(text);
+    if (kl > 0) snprintf(lines, sizeof lines, ":%d", kl);
+    snprintf(err, errsz,
+             "%s%s: unknown key '%s'%s%s%s (allowed: name base seed samples vary metrics compare; vary entries: "
+             "param values linspace logspace uniform normal; metrics entries: column path; compare entries: a b)",
+             path, lines, key, hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "");
+    return -1;
+  }
+  snprintf(err, errsz, "%s%s: %s%s%.*s (fields: name base seed samples vary metrics compare)", path, lines,
+           cyaml_strerror(ce), n ? ": " : "", (int)n, msg);
+  return -1;
+}
+
+/* base, name, seed, samples. */
+static int load_head(const char* path, const ysw_top* y, sweep_spec* sw, char* err, size_t errsz) {
+  char dir[SIM_PATH_MAX], base[SIM_PATH_MAX * 2];
+  dir_of(path, dir, sizeof dir);
+  if (y->base[0] == '/')
+    snprintf(base, sizeof base, "%s", y->base);
+  else
+    snprintf(base, sizeof base, "%s%s", dir, y->base);
+  mmc_err be;
+  if (exp_scenario_load(base, &sw->base, &be) != 0) return sw_fail(path, err, errsz, "base: %s", be.msg);
+  sw->kind = exp_kind_of(&sw->base);
+  if (y->name) {
+    snprintf(sw->name, sizeof sw->name, "%s", y->name);
+  } else {
+    const char* b = strrchr(path, '/');
+    snprintf(sw->name, sizeof sw->name, "%s", b ? b + 1 : path);
+    char* dot = strstr(sw->name, ".yaml");
+    if (dot) *dot = '\0';
+  }
+  if (y->seed) {
+    double v;
+    if (mmc_parse_double(y->seed, &v) != MMC_PARSE_OK || v < 0 || v != floor(v) || v > 9.007199254740992e15) {
+      sw_fail(path, err, errsz, "seed: '%s' is not an integer in [0, 2^53]", y->seed);
+      return -1;
+    }
+    sw->seed = (unsigned long long)v;
+  }
+  long samples = 1;
+  if (y->samples && sw_count(y->samples, 1, SWEEP_CASES_MAX, &samples) != 0) {
+    sw_fail(path, err, errsz, "samples: '%s' is not an integer in [1, %d]", y->samples, SWEEP_CASES_MAX);
+    return -1;
+  }
+  sw->samples = (int)samples;
+  return 0;
+}
+
+/* vary: the entries, and the number of cases. */
+static int load_vary_all(const char* path, const ysw_top* y, sweep_spec* sw, char* err, size_t errsz) {
+  sw->n_vary = (int)y->vary_count;
+  int n_dist = 0;
+  double cases = 1.0;
+  for (int i = 0; i < sw->n_vary; i++) {
+    if (load_vary(path, i, &y->vary[i], &sw->vary[i], err, errsz) != 0) return -1;
+    for (int j = 0; j < i; j++)
+      if (sw->vary[j].param == sw->vary[i].param) {
+        sw_fail(path, err, errsz, "vary[%d]: %s is already varied by vary[%d]", i,
+                mmc_param_table()[sw->vary[i].param].name, j);
+        return -1;
+      }
+    if (sw->vary[i].kind == SWEEP_VARY_GRID)
+      cases *= sw->vary[i].n_values;
+    else
+      n_dist++;
+  }
+  if (y->samples && !n_dist) {
+    sw_fail(path, err, errsz, "samples: given, but no vary entry is a distribution (uniform, normal)");
+    return -1;
+  }
+  cases *= sw->samples;
+  if (cases > SWEEP_CASES_MAX) {
+    sw_fail(path, err, errsz, "%.0f cases: more than %d", cases, SWEEP_CASES_MAX);
+    return -1;
+  }
+  sw->n_cases = (long)cases;
+  return 0;
+}
+
+/* metrics: columns and paths. */
+static int load_metrics(const char* path, const ysw_top* y, sweep_spec* sw, char* err, size_t errsz) {
+  sw->n_metrics = (int)y->metrics_count;
+  for (int i = 0; i < sw->n_metrics; i++) {
+    sweep_metric* m = &sw->metrics[i];
+    const char* col = y->metrics[i].column ? y->metrics[i].column : y->metrics[i].path;
+    if (strlen(y->metrics[i].path) >= sizeof m->path || strlen(col) >= sizeof m->column || !*col ||
+        strpbrk(col, ",\"\n")) {
+      sw_fail(path, err, errsz, "metrics[%d]: column '%s' / path '%s' too long, empty or with , \" in it", i, col,
+              y->metrics[i].path);
+      return -1;
+    }
+    snprintf(m->path, sizeof m->path, "%s", y->metrics[i].path);
+    snprintf(m->column, sizeof m->column, "%s", col);
+    if (!strncmp(m->path, "analysis.", 9)) sw->needs_analysis = 1;
+    for (int j = 0; j < i; j++)
+      if (!strcmp(sw->metrics[j].column, m->column)) {
+        sw_fail(path, err, errsz, "metrics[%d]: column '%s' twice", i, m->column);
+        return -1;
+      }
+  }
+  return 0;
+}
+
+/* compare: pairs of metric columns. */
+static int load_compare(const char* path, const ysw_top* y, sweep_spec* sw, char* err, size_t errsz) {
+  sw->n_compare = (int)y->compare_count;
+  for (int i = 0; i < sw->n_compare; i++) {
+    const char* ab[2] = {y->compare[i].a, y->compare[i].b};
+    int idx[2] = {-1, -1};
+    for (int k = 0; k < 2; k++)
+      for (int j = 0; j < sw->n_metrics; j++)
+        if (!strcmp(sw->metrics[j].column, ab[k])) idx[k] = j;
+    if (idx[0] < 0 || idx[1] < 0) {
+      sw_fail(path, err, errsz, "compare[%d]: '%s' is not a metrics column", i, idx[0] < 0 ? ab[0] : ab[1]);
+      return -1;
+    }
+    sw->compare[i].a = idx[0];
+    sw->compare[i].b = idx[1];
+  }
+  return 0;
+}
+
+int sweep_load(const char* path, sweep_spec* sw, mmc_err* e) {
+  memset(sw, 0, sizeof *sw);
+  snprintf(sw->path, sizeof sw->path, "%s", path);
+  mmc_yaml_log lg;
+  memset(&lg, 0, sizeof lg);
+  cyaml_config_t cfg = {.log_fn = mmc_yaml_log_fn,
+                        .log_ctx = &lg,
+                        .mem_fn = cyaml_mem,
+                        .log_level = CYAML_LOG_ERROR,
+                        .flags = CYAML_CFG_DEFAULT};
+  ysw_top* y = NULL;
+  char err[1024];
+  cyaml_err_t ce = cyaml_load_file(path, &cfg, &k_top_value, (cyaml_data_t**)&y, NULL);
+  if (ce != CYAML_OK) {
+    load_failed(path, ce, &lg, err, sizeof err);
+    return mmc_err_set(e, ce == CYAML_ERR_OOM ? MMC_ERR_NOMEM : MMC_ERR_INPUT, "%s", err);
+  }
+  int rc = load_head(path, y, sw, err, sizeof err) || load_vary_all(path, y, sw, err, sizeof err) ||
+                   load_metrics(path, y, sw, err, sizeof err) || load_compare(path, y, sw, err, sizeof err)
+               ? -1
+               : 0;
+  cyaml_free(&cfg, &k_top_value, y, 0);
+  if (rc != 0) {
+    sweep_free(sw);
+    mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
+  }
+  return rc;
+}
+
+void sweep_free(sweep_spec* sw) {
+  for (int i = 0; i < SWEEP_VARY_MAX; i++) {
+    free(sw->vary[i].values);
+    sw->vary[i].values = NULL;
+  }
+}
+
+/* ------------------------------------------------------------ case values */
+
+void sweep_case_values(const sweep_spec* sw, long idx, double* vals) {
+  long g = idx / sw->samples;
+  for (int j = sw->n_vary - 1; j >= 0; j--) {
+    const sweep_vary* v = &sw->vary[j];
+    if (v->kind != SWEEP_VARY_GRID) continue;
+    vals[j] = v->values[g % v->n_values];
+    g /= v->n_values;
+  }
+  for (int j = 0; j < sw->n_vary; j++) {
+    const sweep_vary* v = &sw->vary[j];
+    if (v->kind == SWEEP_VARY_GRID) continue;
+    /* a stream of its own per (seed, case, vary entry) */
+    uint64_t h = mmc_rng_hash(mmc_rng_hash((uint64_t)sw->seed) ^ mmc_rng_hash((uint64_t)idx * 2654435761ull + 1) ^
+                            mmc_rng_hash(0x5EED0000ull + (uint64_t)j));
+    uint64_t r1 = mmc_rng_hash(h), r2 = mmc_rng_hash(r1);
+    if (v->kind == SWEEP_VARY_UNIFORM) {
+      vals[j] = v->a + (v->b - v->a) * mmc_rng_u01(r1);
+    } else {
+      double a = 1.0 - mmc_rng_u01(r1), b = mmc_rng_u01(r2); /* a in (0, 1] */
+      vals[j] = v->a + v->b * sqrt(-2.0 * log(a)) * cos(MMC_TWO_PI * b);
+    }
+  }
+}
+

@@ -1,0 +1,52 @@
+/* sweep_internal: what the files of sweep/ share (not part of sweep.h). */
+#ifndef SWEEP_INTERNAL_H
+#define SWEEP_INTERNAL_H
+
+#include <cjson/cJSON.h>
+#include <stdio.h>
+
+#include "exp.h"
+#include "sweep.h"
+
+typedef enum case_status { CASE_OK = 0, CASE_DIVERGED, CASE_FAILED } case_status;
+extern const char* const sweep_status_name[3]; /* "ok", "diverged", "failed" */
+
+typedef struct case_result {
+  case_status status;
+  char* row;       /* the CSV line without newline (owned) */
+  double* metric;  /* n_metrics values, NaN when no number (owned) */
+  int done;
+} case_result;
+
+/* Per-thread context: its own model copy and data; nothing shared is written. */
+typedef struct sweep_worker {
+  const sweep_spec* sw;
+  const sim_model* model;   /* loaded once, read only */
+  mjModel* m;               /* this thread's working copy, re-copied per case */
+  mjData* d;                /* this thread's data */
+  double setup_s, sim_s, post_s, case_s, steps;
+} sweep_worker;
+
+/* Run case idx into r (row text, metrics, status): sweep_case.c. */
+void sweep_run_case(sweep_worker* w, long idx, case_result* r);
+
+/* The CSV header line of sw's rows (sweep_summary.c). */
+void sweep_header_line(const sweep_spec* sw, FILE* f);
+
+/* The summary over rows: counts, per-metric statistics, comparisons (sweep_summary.c). */
+typedef struct sweep_table {
+  long n_rows;
+  long n_status[3];
+  int n_metrics;
+  const char* const* columns;  /* n_metrics names */
+  const double* const* metric; /* per row: n_metrics values (NaN none) */
+  const long* case_idx;
+} sweep_table;
+
+/* The summary JSON, and printed on out (NULL: not printed). */
+cJSON* sweep_summary_build(const sweep_spec* sw, const sweep_table* t, const sweep_stats* st, int jobs,
+                           const char* csv, FILE* out);
+/* path written through a temporary: o's text and a newline.  0, or -1 with e (MMC_ERR_IO). */
+int sweep_write_json(const char* path, const cJSON* o, mmc_err* e);
+
+#endif

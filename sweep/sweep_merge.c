@@ -1,0 +1,242 @@
+/* Joining shard CSVs into one (sweep.h). */
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <stdio.h>
+
+#include "mmc_fs.h"
+#include "mmc_parse.h"
+#include "sweep_internal.h"
+
+/* ------------------------------------------------------------ merge */
+
+typedef struct merge_row {
+  long idx;
+  case_status status;
+  char* line;
+  double* metric;
+} merge_row;
+
+/* Split one CSV line into cells (quotes with "" escapes) in place; returns the count. */
+static int csv_split(char* line, char** cells, int max) {
+  int n = 0;
+  char* p = line;
+  for (;;) {
+    if (n == max) return -1;
+    if (*p == '"') {
+      char* w = ++p;
+      cells[n++] = w;
+      for (;;) {
+        if (*p == '\0') return -1;
+        if (*p == '"' && p[1] == '"') {
+          *w++ = '"';
+          p += 2;
+        } else if (*p == '"') {
+          p++;
+          break;
+        } else {
+          *w++ = *p++;
+        }
+      }
+      *w = '\0';
+      if (*p == ',') {
+        p++;
+        continue;
+      }
+      return *p == '\0' ? n : -1;
+    }
+    cells[n++] = p;
+    char* c = strchr(p, ',');
+    if (!c) return n;
+    *c = '\0';
+    p = c + 1;
+  }
+}
+
+static int cmp_row(const void* a, const void* b) {
+  long x = ((const merge_row*)a)->idx, y = ((const merge_row*)b)->idx;
+  return (x > y) - (x < y);
+}
+
+enum { k_cells_max = 2 + SWEEP_VARY_MAX + SWEEP_METRICS_MAX + 2 };
+
+/* The rows of the shards being merged. */
+typedef struct merge_set {
+  char* header;             /* the first file's header line */
+  char* cols_text;          /* its cells (split in place) */
+  char* cols[k_cells_max];
+  int n_cols, st_col;       /* columns, index of "status" */
+  merge_row* rows;
+  long n_rows, cap;
+} merge_set;
+
+/* The header of a file: the first one's becomes the set's, the others must equal it. */
+static int merge_header(merge_set* m, const char* file, const char* first_file, const char* line, mmc_err* e) {
+  if (m->header)
+    return strcmp(m->header, line) == 0
+               ? 0
+               : mmc_err_set(e, MMC_ERR_INPUT, "%s: its header differs from %s's (shards of different sweeps?)", file,
+                             first_file);
+  m->header = strdup(line);
+  m->cols_text = strdup(line);
+  m->n_cols = m->cols_text ? csv_split(m->cols_text, m->cols, k_cells_max) : -1;
+  m->st_col = -1;
+  for (int c = 0; c < m->n_cols; c++)
+    if (!strcmp(m->cols[c], "status")) m->st_col = c;
+  if (m->n_cols < 3 || strcmp(m->cols[0], "case") || m->st_col < 0 || strcmp(m->cols[m->n_cols - 1], "message"))
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s: not a sweep CSV (header '%.200s')", file, line);
+  return 0;
+}
+
+/* One data row of a file. */
+static int merge_line(merge_set* m, const char* file, const char* line, mmc_err* e) {
+  if (m->n_rows == m->cap) {
+    m->cap = m->cap ? 2 * m->cap : 256;
+    merge_row* t = realloc(m->rows, sizeof *m->rows * (size_t)m->cap);
+    if (!t) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+    m->rows = t;
+  }
+  merge_row* r = &m->rows[m->n_rows];
+  r->line = strdup(line);
+  char* work = strdup(line);
+  char* cells[k_cells_max];
+  int nc = work ? csv_split(work, cells, k_cells_max) : -1;
+  char* end = NULL;
+  r->idx = nc > 0 ? strtol(cells[0], &end, 10) : -1;
+  if (nc != m->n_cols || !end || *end || r->idx < 0 || !r->line) {
+    mmc_err_set(e, MMC_ERR_INPUT, "%s: malformed row %ld ('%.120s')", file, m->n_rows + 1, line);
+    free(work);
+    free(r->line);
+    return -1;
+  }
+  r->status = CASE_FAILED;
+  for (int k = 0; k < 3; k++)
+    if (!strcmp(cells[m->st_col], sweep_status_name[k])) r->status = (case_status)k;
+  int nm = m->n_cols - m->st_col - 2;
+  r->metric = malloc(sizeof(double) * (size_t)(nm > 0 ? nm : 1));
+  for (int k = 0; r->metric && k < nm; k++) {
+    double v;
+    r->metric[k] = mmc_parse_double(cells[m->st_col + 1 + k], &v) == MMC_PARSE_OK ? v : NAN;
+  }
+  free(work);
+  m->n_rows++;
+  return 0;
+}
+
+/* Every file's rows ('#' lines, the status of a stopped shard, skipped). */
+static int merge_read(merge_set* m, const char* const* files, int n_files, mmc_err* e) {
+  char* line = NULL;
+  size_t lcap = 0;
+  int rc = 0;
+  for (int fi = 0; fi < n_files && rc == 0; fi++) {
+    FILE* f = fopen(files[fi], "r");
+    if (!f) {
+      rc = mmc_err_set(e, MMC_ERR_INPUT, "cannot open '%s': %s", files[fi], strerror(errno));
+      break;
+    }
+    ssize_t len;
+    int first = 1;
+    while (rc == 0 && (len = getline(&line, &lcap, f)) >= 0) {
+      while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r')) line[--len] = '\0';
+      if (first) {
+        first = 0;
+        rc = merge_header(m, files[fi], files[0], line, e);
+      } else if (len > 0 && line[0] != '#') {
+        rc = merge_line(m, files[fi], line, e);
+      }
+    }
+    fclose(f);
+    if (rc == 0 && first) rc = mmc_err_set(e, MMC_ERR_INPUT, "%s: empty", files[fi]);
+  }
+  free(line);
+  if (rc == 0 && !m->header) rc = mmc_err_set(e, MMC_ERR_INPUT, "no shard files given");
+  return rc;
+}
+
+/* In case order, each case once, and (given the sweep) every case and its columns. */
+static int merge_check(merge_set* m, const sweep_spec* sw, mmc_err* e) {
+  qsort(m->rows, (size_t)m->n_rows, sizeof *m->rows, cmp_row);
+  for (long k = 1; k < m->n_rows; k++)
+    if (m->rows[k].idx == m->rows[k - 1].idx)
+      return mmc_err_set(e, MMC_ERR_INPUT, "case %ld appears twice (the same shard given twice?)", m->rows[k].idx);
+  if (!sw) return 0;
+  if (m->n_rows != sw->n_cases || (m->n_rows && m->rows[m->n_rows - 1].idx != sw->n_cases - 1)) {
+    long miss = 0;
+    for (long k = 0; k < m->n_rows && m->rows[k].idx == miss; k++) miss++;
+    return mmc_err_set(e, MMC_ERR_INPUT, "%ld of %ld cases present (first missing: case %ld); give every shard",
+                       m->n_rows, sw->n_cases, miss);
+  }
+  char expect[4096];
+  FILE* mf = fmemopen(expect, sizeof expect, "w");
+  if (mf) {
+    sweep_header_line(sw, mf);
+    fclose(mf);
+    expect[strcspn(expect, "\n")] = '\0';
+    if (strcmp(expect, m->header))
+      return mmc_err_set(e, MMC_ERR_INPUT, "the shards' columns are not those of %s", sw->path);
+  }
+  return 0;
+}
+
+/* DIR/cases.csv and DIR/summary.json. */
+static int merge_write(merge_set* m, const sweep_spec* sw, int n_files, const char* out_dir, FILE* out, mmc_err* e) {
+  if (mmc_fs_mkdir_p(out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_IO, "cannot create the output directory '%s': %s", out_dir, strerror(errno));
+  char csv[SIM_PATH_MAX + 64], sjson[SIM_PATH_MAX + 64], err[1200];
+  snprintf(csv, sizeof csv, "%s/cases.csv", out_dir);
+  snprintf(sjson, sizeof sjson, "%s/summary.json", out_dir);
+  mmc_fs_file csv_file; /* through a temporary: whole or absent */
+  FILE* f = mmc_fs_open(&csv_file, csv, err, sizeof err);
+  if (!f) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  int io = fprintf(f, "%s\n", m->header) < 0 ? -1 : 0;
+  for (long k = 0; k < m->n_rows; k++)
+    if (fprintf(f, "%s\n", m->rows[k].line) < 0) io = -1;
+  if (io) {
+    mmc_fs_abort(&csv_file);
+    return mmc_err_set(e, MMC_ERR_IO, "cannot write '%s'", csv);
+  }
+  if (mmc_fs_commit(&csv_file, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  int nm = m->n_cols - m->st_col - 2;
+  const double** met = malloc(sizeof(double*) * (size_t)(m->n_rows + 1));
+  long* cidx = malloc(sizeof(long) * (size_t)(m->n_rows + 1));
+  int rc = -1;
+  if (met && cidx) {
+    sweep_table t = {.n_rows = m->n_rows, .n_metrics = nm, .columns = (const char* const*)(m->cols + m->st_col + 1),
+                     .metric = met, .case_idx = cidx};
+    static const double k_none[SWEEP_METRICS_MAX] = {0};
+    for (long k = 0; k < m->n_rows; k++) {
+      t.n_status[m->rows[k].status]++;
+      met[k] = m->rows[k].metric ? m->rows[k].metric : k_none;
+      cidx[k] = m->rows[k].idx;
+    }
+    cJSON* js = sweep_summary_build(sw, &t, NULL, 0, csv, out);
+    if (js) cJSON_AddNumberToObject(js, "merged_files", n_files);
+    rc = js ? sweep_write_json(sjson, js, e) : mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+    cJSON_Delete(js);
+  } else {
+    mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+  }
+  free(met), free(cidx);
+  return rc;
+}
+
+int sweep_merge(const sweep_spec* sw, const char* const* files, int n_files, const char* out_dir, FILE* out,
+                mmc_err* e) {
+  merge_set m;
+  memset(&m, 0, sizeof m);
+  int rc = merge_read(&m, files, n_files, e);
+  if (rc == 0) rc = merge_check(&m, sw, e);
+  if (rc == 0) rc = merge_write(&m, sw, n_files, out_dir, out, e);
+  for (long k = 0; k < m.n_rows; k++) {
+    free(m.rows[k].line);
+    free(m.rows[k].metric);
+  }
+  free(m.rows);
+  free(m.header);
+  free(m.cols_text);
+  return rc;
+}
