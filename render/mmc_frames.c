@@ -4,7 +4,6 @@
 #include <fcntl.h>
 #include <math.h>
 #include <spawn.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "mmc_err.h"
 #include "mmc_fs.h"
 
 extern char** environ;
@@ -22,36 +22,25 @@ extern char** environ;
  * due at exactly t = 1 s is not pushed one step late by t = 0.9999999999999. */
 #define DUE_TOL_S 1e-9
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static void fmt_err(char* err, size_t errsz, const char* fmt, ...) {
-  if (!err || !errsz) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(err, errsz, fmt, ap);
-  va_end(ap);
-}
-
 int mmc_frames_init(mmc_frame_clock* c, const char* dir, double fps_hz, double t0_s, char* err,
                     size_t errsz) {
   memset(c, 0, sizeof *c);
   if (!dir || !dir[0]) {
-    fmt_err(err, errsz, "frames: empty output directory");
+    mmc_err_text(err, errsz, "frames: empty output directory");
     return -1;
   }
   if (!(fps_hz >= MMC_FRAMES_MIN_FPS && fps_hz <= MMC_FRAMES_MAX_FPS)) {
-    fmt_err(err, errsz, "frames: fps %g out of range [%g, %g]", fps_hz, MMC_FRAMES_MIN_FPS,
-            MMC_FRAMES_MAX_FPS);
+    mmc_err_text(err, errsz, "frames: fps %g out of range [%g, %g]", fps_hz, MMC_FRAMES_MIN_FPS,
+                 MMC_FRAMES_MAX_FPS);
     return -1;
   }
   /* room for "/frame_%05d.png" with up to 10 digits */
   if (strlen(dir) + 32 > sizeof c->dir) {
-    fmt_err(err, errsz, "frames: output directory name too long (%zu characters)", strlen(dir));
+    mmc_err_text(err, errsz, "frames: output directory name too long (%zu characters)", strlen(dir));
     return -1;
   }
   if (mmc_fs_mkdir_p(dir) != 0) {
-    fmt_err(err, errsz, "frames: cannot create directory %s: %s", dir, strerror(errno));
+    mmc_err_text(err, errsz, "frames: cannot create directory %s: %s", dir, strerror(errno));
     return -1;
   }
   snprintf(c->dir, sizeof c->dir, "%s", dir);
@@ -89,7 +78,7 @@ int mmc_frames_step(mmc_frame_clock* c, mmc_renderer* r, const mjModel* m, mjDat
   if (!mmc_frames_due(c, d->time)) return 0;
   char path[sizeof c->dir + 32];
   if (mmc_frames_path(c, path, sizeof path) != 0) {
-    fmt_err(err, errsz, "frames: path of frame %ld too long", c->count);
+    mmc_err_text(err, errsz, "frames: path of frame %ld too long", c->count);
     return -1;
   }
   if (mmc_render_png(r, m, d, camera, path, err, errsz) != 0) return -1;
@@ -121,25 +110,25 @@ static int find_on_path(const char* name, char* out, size_t n) {
 
 int mmc_video_encode(const char* frames_dir, int fps, const char* out_mp4, char* err, size_t errsz) {
   if (!frames_dir || !frames_dir[0] || !out_mp4 || !out_mp4[0]) {
-    fmt_err(err, errsz, "video: empty frames directory or output path");
+    mmc_err_text(err, errsz, "video: empty frames directory or output path");
     return MMC_VIDEO_ERROR;
   }
   if (fps < 1 || fps > 1000) {
-    fmt_err(err, errsz, "video: fps %d out of range [1, 1000]", fps);
+    mmc_err_text(err, errsz, "video: fps %d out of range [1, 1000]", fps);
     return MMC_VIDEO_ERROR;
   }
   char ffmpeg[4096];
   if (find_on_path("ffmpeg", ffmpeg, sizeof ffmpeg) != 0) {
-    fmt_err(err, errsz,
-            "video: ffmpeg not found on PATH; frames are in %s, no video written to %s "
-            "(install ffmpeg to get one)",
-            frames_dir, out_mp4);
+    mmc_err_text(err, errsz,
+                 "video: ffmpeg not found on PATH; frames are in %s, no video written to %s "
+                 "(install ffmpeg to get one)",
+                 frames_dir, out_mp4);
     return MMC_VIDEO_NO_FFMPEG;
   }
   char first[4200];
   snprintf(first, sizeof first, "%s/frame_00000.png", frames_dir);
   if (access(first, R_OK) != 0) {
-    fmt_err(err, errsz, "video: no frames to encode: %s: %s", first, strerror(errno));
+    mmc_err_text(err, errsz, "video: no frames to encode: %s: %s", first, strerror(errno));
     return MMC_VIDEO_ERROR;
   }
   /* ffmpeg's image-sequence pattern treats '%' specially: escape it in the
@@ -152,7 +141,7 @@ int mmc_video_encode(const char* frames_dir, int fps, const char* out_mp4, char*
   }
   pattern[j] = '\0';
   if (j + 20 >= sizeof pattern) {
-    fmt_err(err, errsz, "video: frames directory name too long");
+    mmc_err_text(err, errsz, "video: frames directory name too long");
     return MMC_VIDEO_ERROR;
   }
   strcat(pattern, "/frame_%05d.png");
@@ -163,12 +152,12 @@ int mmc_video_encode(const char* frames_dir, int fps, const char* out_mp4, char*
   const char* lead = (out_mp4[0] == '-') ? "./" : "";
   int k = snprintf(tmp, sizeof tmp, "%s%s.tmp.XXXXXX", lead, out_mp4);
   if (k < 0 || (size_t)k >= sizeof tmp) {
-    fmt_err(err, errsz, "video: output path too long");
+    mmc_err_text(err, errsz, "video: output path too long");
     return MMC_VIDEO_ERROR;
   }
   int fd = mkstemp(tmp);
   if (fd < 0) {
-    fmt_err(err, errsz, "video: cannot create %s: %s", out_mp4, strerror(errno));
+    mmc_err_text(err, errsz, "video: cannot create %s: %s", out_mp4, strerror(errno));
     return MMC_VIDEO_ERROR;
   }
   close(fd);
@@ -187,38 +176,38 @@ int mmc_video_encode(const char* frames_dir, int fps, const char* out_mp4, char*
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) {
     unlink(tmp);
-    fmt_err(err, errsz, "video: cannot start %s: %s", ffmpeg, strerror(rc));
+    mmc_err_text(err, errsz, "video: cannot start %s: %s", ffmpeg, strerror(rc));
     return MMC_VIDEO_ERROR;
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
       unlink(tmp);
-      fmt_err(err, errsz, "video: waiting for ffmpeg: %s", strerror(errno));
+      mmc_err_text(err, errsz, "video: waiting for ffmpeg: %s", strerror(errno));
       return MMC_VIDEO_ERROR;
     }
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     unlink(tmp);
     if (WIFEXITED(status))
-      fmt_err(err, errsz, "video: ffmpeg failed (exit status %d) encoding %s into %s",
-              WEXITSTATUS(status), pattern, out_mp4);
+      mmc_err_text(err, errsz, "video: ffmpeg failed (exit status %d) encoding %s into %s",
+                   WEXITSTATUS(status), pattern, out_mp4);
     else
-      fmt_err(err, errsz, "video: ffmpeg killed by signal %d encoding into %s", WTERMSIG(status),
-              out_mp4);
+      mmc_err_text(err, errsz, "video: ffmpeg killed by signal %d encoding into %s", WTERMSIG(status),
+                   out_mp4);
     return MMC_VIDEO_ERROR;
   }
   struct stat st;
   if (stat(tmp, &st) != 0 || st.st_size == 0) {
     unlink(tmp);
-    fmt_err(err, errsz, "video: ffmpeg wrote no output for %s", out_mp4);
+    mmc_err_text(err, errsz, "video: ffmpeg wrote no output for %s", out_mp4);
     return MMC_VIDEO_ERROR;
   }
   (void)chmod(tmp, 0644);
   if (rename(tmp, out_mp4) != 0) {
     int e = errno;
     unlink(tmp);
-    fmt_err(err, errsz, "video: cannot rename the temporary file onto %s: %s", out_mp4, strerror(e));
+    mmc_err_text(err, errsz, "video: cannot rename the temporary file onto %s: %s", out_mp4, strerror(e));
     return MMC_VIDEO_ERROR;
   }
   return MMC_VIDEO_OK;

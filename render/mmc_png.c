@@ -1,12 +1,12 @@
 #include "mmc_png.h"
 
 #include <errno.h>
-#include <stdarg.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_err.h"
 #include "mmc_fs.h"
 
 /* libpng reports errors through a callback that must not return; we keep the
@@ -24,17 +24,6 @@ static void on_png_error(png_structp png, png_const_charp msg) {
 static void on_png_warning(png_structp png, png_const_charp msg) {
   (void)png;
   (void)msg; /* warnings (e.g. an unknown chunk) do not make an image invalid */
-}
-
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static void set_err(char* err, size_t errsz, const char* fmt, ...) {
-  if (!err || !errsz) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(err, errsz, fmt, ap);
-  va_end(ap);
 }
 
 /* The write itself, on an open stream; 0 or -1 with ctx->msg. Kept separate
@@ -76,11 +65,11 @@ static int png_write_stream(FILE* fp, const unsigned char* rgb, int width, int h
 int mmc_png_write_rgb(const char* path, const unsigned char* rgb, int width, int height,
                       int rows_bottom_up, char* err, size_t errsz) {
   if (!path || !*path) {
-    set_err(err, errsz, "png: empty output path");
+    mmc_err_text(err, errsz, "png: empty output path");
     return -1;
   }
   if (!rgb || width <= 0 || height <= 0) {
-    set_err(err, errsz, "png: %s: no image data (width and height must be positive)", path);
+    mmc_err_text(err, errsz, "png: %s: no image data (width and height must be positive)", path);
     return -1;
   }
   /* util/mmc_fs.h: written to PATH.tmp and renamed, so a reader (ffmpeg, a
@@ -89,17 +78,17 @@ int mmc_png_write_rgb(const char* path, const unsigned char* rgb, int width, int
   mmc_fs_file a;
   FILE* fp = mmc_fs_open(&a, path, ferr, sizeof ferr);
   if (!fp) {
-    set_err(err, errsz, "png: %s", ferr);
+    mmc_err_text(err, errsz, "png: %s", ferr);
     return -1;
   }
   png_err_ctx ctx = {{0}};
   if (png_write_stream(fp, rgb, width, height, rows_bottom_up, &ctx) != 0) {
     mmc_fs_abort(&a);
-    set_err(err, errsz, "png: writing %s failed: %s", path, ctx.msg);
+    mmc_err_text(err, errsz, "png: writing %s failed: %s", path, ctx.msg);
     return -1;
   }
   if (mmc_fs_commit(&a, ferr, sizeof ferr) != 0) {
-    set_err(err, errsz, "png: %s", ferr);
+    mmc_err_text(err, errsz, "png: %s", ferr);
     return -1;
   }
   return 0;
@@ -170,13 +159,13 @@ int mmc_png_read_rgb(const char* path, unsigned char** rgb_out, int* width, int*
   *width = *height = 0;
   FILE* fp = fopen(path, "rb");
   if (!fp) {
-    set_err(err, errsz, "png: cannot open %s: %s", path, strerror(errno));
+    mmc_err_text(err, errsz, "png: cannot open %s: %s", path, strerror(errno));
     return -1;
   }
   png_err_ctx ctx = {{0}};
   int rc = png_read_stream(fp, rgb_out, width, height, &ctx);
   fclose(fp);
-  if (rc != 0) set_err(err, errsz, "png: reading %s failed: %s", path, ctx.msg);
+  if (rc != 0) mmc_err_text(err, errsz, "png: reading %s failed: %s", path, ctx.msg);
   return rc;
 }
 

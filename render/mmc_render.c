@@ -3,11 +3,11 @@
 #include <GL/osmesa.h>
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_err.h"
 #include "mmc_png.h"
 
 /* ---- camera placement (degrees, multiples of the vehicle's radius) ----------
@@ -50,17 +50,6 @@ struct mmc_renderer {
   char err[512];
 };
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static void fmt_err(char* err, size_t errsz, const char* fmt, ...) {
-  if (!err || !errsz) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(err, errsz, fmt, ap);
-  va_end(ap);
-}
-
 int mmc_render_parse_size(const char* text, int* width, int* height, char* err, size_t errsz) {
   const char* s = text ? text : "";
   char* end = NULL;
@@ -76,8 +65,8 @@ int mmc_render_parse_size(const char* text, int* width, int* height, char* err, 
   }
   if (!ok || w < MMC_RENDER_MIN_PX || w > MMC_RENDER_MAX_PX || h < MMC_RENDER_MIN_PX ||
       h > MMC_RENDER_MAX_PX) {
-    fmt_err(err, errsz, "render: bad frame size \"%s\": expected WIDTHxHEIGHT, each in [%d, %d]", s,
-            MMC_RENDER_MIN_PX, MMC_RENDER_MAX_PX);
+    mmc_err_text(err, errsz, "render: bad frame size \"%s\": expected WIDTHxHEIGHT, each in [%d, %d]", s,
+                 MMC_RENDER_MIN_PX, MMC_RENDER_MAX_PX);
     return -1;
   }
   *width = (int)w;
@@ -136,7 +125,7 @@ int mmc_render_camera_check(const mmc_renderer* r, const mjModel* m, const char*
   if (camera_resolve(m, camera, &camid) != CAM_UNKNOWN) return 0;
   char list[400];
   mmc_render_camera_list(m, list, sizeof list);
-  fmt_err(err, errsz, "render: unknown camera \"%s\"; valid cameras: %s", camera ? camera : "", list);
+  mmc_err_text(err, errsz, "render: unknown camera \"%s\"; valid cameras: %s", camera ? camera : "", list);
   return -1;
 }
 
@@ -144,7 +133,7 @@ int mmc_render_camera_check(const mmc_renderer* r, const mjModel* m, const char*
 static int make_current(mmc_renderer* r) {
   if (OSMesaGetCurrentContext() == r->osmesa) return 0;
   if (!OSMesaMakeCurrent(r->osmesa, r->osmesa_buf, GL_UNSIGNED_BYTE, r->width, r->height)) {
-    fmt_err(r->err, sizeof r->err, "render: OSMesaMakeCurrent failed");
+    mmc_err_text(r->err, sizeof r->err, "render: OSMesaMakeCurrent failed");
     return -1;
   }
   return 0;
@@ -159,18 +148,18 @@ static int gl_version_at_least(const char* v, int major, int minor) {
 
 mmc_renderer* mmc_render_create(const mjModel* m, int width, int height, char* err, size_t errsz) {
   if (!m) {
-    fmt_err(err, errsz, "render: no model");
+    mmc_err_text(err, errsz, "render: no model");
     return NULL;
   }
   if (width < MMC_RENDER_MIN_PX || width > MMC_RENDER_MAX_PX || height < MMC_RENDER_MIN_PX ||
       height > MMC_RENDER_MAX_PX) {
-    fmt_err(err, errsz, "render: frame size %dx%d out of range: width and height must be in [%d, %d]",
-            width, height, MMC_RENDER_MIN_PX, MMC_RENDER_MAX_PX);
+    mmc_err_text(err, errsz, "render: frame size %dx%d out of range: width and height must be in [%d, %d]",
+                 width, height, MMC_RENDER_MIN_PX, MMC_RENDER_MAX_PX);
     return NULL;
   }
   mmc_renderer* r = calloc(1, sizeof *r);
   if (!r) {
-    fmt_err(err, errsz, "render: out of memory");
+    mmc_err_text(err, errsz, "render: out of memory");
     return NULL;
   }
   r->width = width;
@@ -191,7 +180,7 @@ mmc_renderer* mmc_render_create(const mjModel* m, int width, int height, char* e
   r->osmesa_buf = malloc(4u * (size_t)width * (size_t)height);
   r->rgb = malloc(3u * (size_t)width * (size_t)height);
   if (!r->osmesa_buf || !r->rgb) {
-    fmt_err(err, errsz, "render: out of memory for a %dx%d frame", width, height);
+    mmc_err_text(err, errsz, "render: out of memory for a %dx%d frame", width, height);
     mmc_render_free(r);
     return NULL;
   }
@@ -199,12 +188,12 @@ mmc_renderer* mmc_render_create(const mjModel* m, int width, int height, char* e
    * reflections use the stencil), no accumulation buffer. */
   r->osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
   if (!r->osmesa) {
-    fmt_err(err, errsz, "render: OSMesaCreateContextExt failed (is libosmesa6 installed?)");
+    mmc_err_text(err, errsz, "render: OSMesaCreateContextExt failed (is libosmesa6 installed?)");
     mmc_render_free(r);
     return NULL;
   }
   if (!OSMesaMakeCurrent(r->osmesa, r->osmesa_buf, GL_UNSIGNED_BYTE, width, height)) {
-    fmt_err(err, errsz, "render: OSMesaMakeCurrent failed for a %dx%d buffer", width, height);
+    mmc_err_text(err, errsz, "render: OSMesaMakeCurrent failed for a %dx%d buffer", width, height);
     mmc_render_free(r);
     return NULL;
   }
@@ -219,16 +208,16 @@ mmc_renderer* mmc_render_create(const mjModel* m, int width, int height, char* e
   get_integerv_fn get_integerv = (get_integerv_fn)(void (*)(void))OSMesaGetProcAddress("glGetIntegerv");
   const char* version = get_string ? (const char*)get_string(GL_VERSION) : NULL;
   if (!gl_version_at_least(version, 1, 5)) {
-    fmt_err(err, errsz, "render: OpenGL 1.5 or later needed, OSMesa gives \"%s\"",
-            version ? version : "(none)");
+    mmc_err_text(err, errsz, "render: OpenGL 1.5 or later needed, OSMesa gives \"%s\"",
+                 version ? version : "(none)");
     mmc_render_free(r);
     return NULL;
   }
   GLint max_rb = 0;
   if (get_integerv) get_integerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
   if (max_rb > 0 && (width > max_rb || height > max_rb)) {
-    fmt_err(err, errsz, "render: frame size %dx%d exceeds this OpenGL's maximum renderbuffer size %d",
-            width, height, (int)max_rb);
+    mmc_err_text(err, errsz, "render: frame size %dx%d exceeds this OpenGL's maximum renderbuffer size %d",
+                 width, height, (int)max_rb);
     mmc_render_free(r);
     return NULL;
   }
@@ -247,20 +236,20 @@ mmc_renderer* mmc_render_create(const mjModel* m, int width, int height, char* e
   mjr_makeContext(&mc, &r->con, fontscale);
   mjr_setBuffer(mjFB_OFFSCREEN, &r->con);
   if (r->con.currentBuffer != mjFB_OFFSCREEN) {
-    fmt_err(err, errsz, "render: the offscreen framebuffer is not supported by this OpenGL (%s)",
-            version);
+    mmc_err_text(err, errsz, "render: the offscreen framebuffer is not supported by this OpenGL (%s)",
+                 version);
     mmc_render_free(r);
     return NULL;
   }
   if (r->con.offWidth < width || r->con.offHeight < height) {
-    fmt_err(err, errsz, "render: offscreen buffer is %dx%d, smaller than the %dx%d frame asked for",
-            r->con.offWidth, r->con.offHeight, width, height);
+    mmc_err_text(err, errsz, "render: offscreen buffer is %dx%d, smaller than the %dx%d frame asked for",
+                 r->con.offWidth, r->con.offHeight, width, height);
     mmc_render_free(r);
     return NULL;
   }
   int glerr = mjr_getError();
   if (glerr) {
-    fmt_err(err, errsz, "render: OpenGL error 0x%x while creating the context", (unsigned)glerr);
+    mmc_err_text(err, errsz, "render: OpenGL error 0x%x while creating the context", (unsigned)glerr);
     mmc_render_free(r);
     return NULL;
   }
@@ -318,12 +307,12 @@ int mmc_render_frame(mmc_renderer* r, const mjModel* m, mjData* d, const char* c
                      unsigned char* rgb_out) {
   r->err[0] = '\0';
   if (!m || !d || !rgb_out) {
-    fmt_err(r->err, sizeof r->err, "render: missing model, data or output buffer");
+    mmc_err_text(r->err, sizeof r->err, "render: missing model, data or output buffer");
     return -1;
   }
   if (m->nbody != r->nbody || m->ngeom != r->ngeom || m->ncam != r->ncam || m->ntex != r->ntex ||
       m->nmesh != r->nmesh || m->nskin != r->nskin) {
-    fmt_err(r->err, sizeof r->err, "render: the model differs from the one the renderer was created for");
+    mmc_err_text(r->err, sizeof r->err, "render: the model differs from the one the renderer was created for");
     return -1;
   }
   int camid = -1;
@@ -378,7 +367,7 @@ int mmc_render_frame(mmc_renderer* r, const mjModel* m, mjData* d, const char* c
   r->rendered = 1;
   int glerr = mjr_getError();
   if (glerr) {
-    fmt_err(r->err, sizeof r->err, "render: OpenGL error 0x%x while rendering", (unsigned)glerr);
+    mmc_err_text(r->err, sizeof r->err, "render: OpenGL error 0x%x while rendering", (unsigned)glerr);
     return -1;
   }
   return 0;
@@ -387,11 +376,11 @@ int mmc_render_frame(mmc_renderer* r, const mjModel* m, mjData* d, const char* c
 int mmc_render_png(mmc_renderer* r, const mjModel* m, mjData* d, const char* camera,
                    const char* path, char* err, size_t errsz) {
   if (mmc_render_frame(r, m, d, camera, r->rgb) != 0) {
-    fmt_err(err, errsz, "%s", r->err);
+    mmc_err_text(err, errsz, "%s", r->err);
     return -1;
   }
   if (mmc_png_write_rgb(path, r->rgb, r->width, r->height, 1, r->err, sizeof r->err) != 0) {
-    fmt_err(err, errsz, "%s", r->err);
+    mmc_err_text(err, errsz, "%s", r->err);
     return -1;
   }
   return 0;

@@ -38,6 +38,14 @@ int mmc_err_prefix(mmc_err* e, const char* fmt, ...) {
   return -1;
 }
 
+void mmc_err_text(char* err, size_t errsz, const char* fmt, ...) {
+  if (!err || !errsz) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(err, errsz, fmt, ap);
+  va_end(ap);
+}
+
 const char* mmc_status_name(mmc_status code) {
   static const char* const k_names[MMC_STATUS_COUNT] = {"ok",          "input", "io",      "nomem", "diverged",
                                                         "interrupted", "tool",  "internal"};

@@ -38,6 +38,9 @@ void mmc_err_clear(mmc_err* e);
 int mmc_err_set(mmc_err* e, mmc_status code, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
 /* Put "PREFIX: " in front of the message, keeping the kind; returns -1. */
 int mmc_err_prefix(mmc_err* e, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+/* The lower layers' convention, a caller's buffer: the message (printf format) into err[0..errsz), NUL-
+ * terminated and truncated to fit; nothing when err is NULL or errsz is 0. */
+void mmc_err_text(char* err, size_t errsz, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
 /* "input", "io", "nomem", "diverged", "interrupted", "tool", "internal" ("ok" for MMC_OK). */
 const char* mmc_status_name(mmc_status code);
 

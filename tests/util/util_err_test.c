@@ -27,6 +27,13 @@ int main(void) {
   mmc_err_prefix(&e, "%s", big);
   CHECK(strlen(e.msg) == MMC_ERR_MSG_MAX - 1);
   CHECK(mmc_err_set(NULL, MMC_ERR_IO, "ignored") == -1);
+  /* the lower layers' buffer: formatted, truncated to fit, nothing without a buffer */
+  char buf[8] = "";
+  mmc_err_text(buf, sizeof buf, "%s %d", "frames:", 42);
+  CHECK(!strcmp(buf, "frames:"));
+  mmc_err_text(buf, 0, "%s", "untouched");
+  mmc_err_text(NULL, 8, "%s", "ignored");
+  CHECK(!strcmp(buf, "frames:"));
   CHECK(!strcmp(mmc_status_name(MMC_ERR_DIVERGED), "diverged"));
   CHECK(!strcmp(mmc_status_name(MMC_OK), "ok"));
   CHECK(!strcmp(mmc_status_name(MMC_STATUS_COUNT), "?"));
