@@ -31,16 +31,10 @@ add_compile_definitions(MMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 enable_testing()
 
-add_subdirectory(util) # mmc_util: mkdir -p, atomic writes, did-you-mean
-add_subdirectory(params)
-add_subdirectory(controllers)
-add_subdirectory(analysis)
-add_subdirectory(plugin)
-add_subdirectory(render)
-add_subdirectory(sim)
-add_subdirectory(exp)
-add_subdirectory(sweep)
-add_subdirectory(report)
-add_subdirectory(lib)
-add_subdirectory(cli)
+# The layers of docs/ARCHITECTURE.md, lowest first (util: mmc_util, mkdir -p, atomic writes, did-you-mean);
+# tests/ mirrors the same folders.
+set(MMC_LAYERS util params controllers analysis plugin render sim exp sweep report lib cli)
+foreach(layer ${MMC_LAYERS})
+  add_subdirectory(${layer})
+endforeach()
 add_subdirectory(tests)

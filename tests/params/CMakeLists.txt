@@ -1,8 +1,4 @@
-add_executable(params_test params_test.c)
-target_include_directories(params_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(params_test PRIVATE mmc_params)
-add_test(NAME params COMMAND params_test)
-add_executable(params_paper_test params_paper_test.c)
-target_include_directories(params_paper_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(params_paper_test PRIVATE mmc_params)
-add_test(NAME params_paper COMMAND params_paper_test)
+# Tests of params/ (the parameter list, the paper's printed values).
+foreach(t params params_paper)
+  mmc_test(${t} LIBS mmc_params)
+endforeach()
