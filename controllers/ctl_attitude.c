@@ -50,21 +50,13 @@ double ctl_attitude_step(ctl_attitude* a, double ref_rad, double angle_rad, doub
 }
 
 int ctl_attitude_set_Kp_out(ctl_attitude* a, double Kp_out) {
-  if (ctl_pid_set_Kp(&a->outer, Kp_out) != 0) return -1;
-  a->cfg.Kp_out = Kp_out;
-  return 0;
+  return ctl_pid_set_Kp(&a->outer, Kp_out) == 0 ? ctl_gain_set(&a->cfg.Kp_out, Kp_out) : -1;
 }
 
 int ctl_attitude_set_Ki_out(ctl_attitude* a, double Ki_out) {
-  if (ctl_pid_set_Ki(&a->outer, Ki_out) != 0) return -1;
-  a->cfg.Ki_out = Ki_out;
-  return 0;
+  return ctl_pid_set_Ki(&a->outer, Ki_out) == 0 ? ctl_gain_set(&a->cfg.Ki_out, Ki_out) : -1;
 }
 
-int ctl_attitude_set_Kp_in(ctl_attitude* a, double Kp_in) {
-  if (!ctl_gain_ok(Kp_in)) return -1;
-  a->cfg.Kp_in = Kp_in;
-  return 0;
-}
+int ctl_attitude_set_Kp_in(ctl_attitude* a, double Kp_in) { return ctl_gain_set(&a->cfg.Kp_in, Kp_in); }
 
 void ctl_attitude_set_outer_open(ctl_attitude* a, int open) { a->outer_open = open != 0; }

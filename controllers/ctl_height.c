@@ -38,26 +38,16 @@ double ctl_height_step(ctl_height* h, double ref_height_m, double height_m, doub
   return (k->omega_hover_rad_s + h->domega_rad_s) * h->tilt_factor;
 }
 
-int ctl_height_set_Kp_z(ctl_height* h, double Kp_z) {
-  if (!ctl_gain_ok(Kp_z)) return -1;
-  h->cfg.Kp_z = Kp_z;
-  return 0;
-}
+int ctl_height_set_Kp_z(ctl_height* h, double Kp_z) { return ctl_gain_set(&h->cfg.Kp_z, Kp_z); }
 
 int ctl_height_set_Kp_vz(ctl_height* h, double Kp_vz) {
-  if (ctl_pid_set_Kp(&h->vz_pid, Kp_vz) != 0) return -1;
-  h->cfg.Kp_vz = Kp_vz;
-  return 0;
+  return ctl_pid_set_Kp(&h->vz_pid, Kp_vz) == 0 ? ctl_gain_set(&h->cfg.Kp_vz, Kp_vz) : -1;
 }
 
 int ctl_height_set_Ki_vz(ctl_height* h, double Ki_vz) {
-  if (ctl_pid_set_Ki(&h->vz_pid, Ki_vz) != 0) return -1;
-  h->cfg.Ki_vz = Ki_vz;
-  return 0;
+  return ctl_pid_set_Ki(&h->vz_pid, Ki_vz) == 0 ? ctl_gain_set(&h->cfg.Ki_vz, Ki_vz) : -1;
 }
 
 int ctl_height_set_Kd_vz(ctl_height* h, double Kd_vz) {
-  if (ctl_pid_set_Kd(&h->vz_pid, Kd_vz) != 0) return -1;
-  h->cfg.Kd_vz = Kd_vz;
-  return 0;
+  return ctl_pid_set_Kd(&h->vz_pid, Kd_vz) == 0 ? ctl_gain_set(&h->cfg.Kd_vz, Kd_vz) : -1;
 }

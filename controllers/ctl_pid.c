@@ -64,20 +64,8 @@ double ctl_pid_step(ctl_pid* c, double ref, double meas) {
   return u;
 }
 
-int ctl_pid_set_Kp(ctl_pid* c, double Kp) {
-  if (!ctl_gain_ok(Kp)) return -1;
-  c->cfg.Kp = Kp;
-  return 0;
-}
+int ctl_pid_set_Kp(ctl_pid* c, double Kp) { return ctl_gain_set(&c->cfg.Kp, Kp); }
 
-int ctl_pid_set_Ki(ctl_pid* c, double Ki) {
-  if (!ctl_gain_ok(Ki)) return -1;
-  c->cfg.Ki = Ki;
-  return 0;
-}
+int ctl_pid_set_Ki(ctl_pid* c, double Ki) { return ctl_gain_set(&c->cfg.Ki, Ki); }
 
-int ctl_pid_set_Kd(ctl_pid* c, double Kd) {
-  if (!ctl_gain_ok(Kd)) return -1;
-  c->cfg.Kd = Kd;
-  return 0;
-}
+int ctl_pid_set_Kd(ctl_pid* c, double Kd) { return ctl_gain_set(&c->cfg.Kd, Kd); }

@@ -75,5 +75,12 @@ int ctl_pid_set_Kd(ctl_pid* c, double Kd);
 /* 1 when g is a usable gain (finite, >= 0), else 0; shared by the setters. */
 static inline int ctl_gain_ok(double g) { return g >= 0.0 && isfinite(g); }
 
+/* A setter's body: *gain = g and 0 when g is usable (ctl_gain_ok), else -1 and *gain unchanged. */
+static inline int ctl_gain_set(double* gain, double g) {
+  if (!ctl_gain_ok(g)) return -1;
+  *gain = g;
+  return 0;
+}
+
 
 #endif

@@ -30,14 +30,6 @@ double ctl_yaw_step(ctl_yaw* y, double ref_rad, double yaw_rad, double yaw_rate_
   return y->domega_rad_s;
 }
 
-int ctl_yaw_set_Kp_yaw(ctl_yaw* y, double Kp_yaw) {
-  if (!ctl_gain_ok(Kp_yaw)) return -1;
-  y->cfg.Kp_yaw = Kp_yaw;
-  return 0;
-}
+int ctl_yaw_set_Kp_yaw(ctl_yaw* y, double Kp_yaw) { return ctl_gain_set(&y->cfg.Kp_yaw, Kp_yaw); }
 
-int ctl_yaw_set_Kp_yaw_rate(ctl_yaw* y, double Kp_yaw_rate) {
-  if (!ctl_gain_ok(Kp_yaw_rate)) return -1;
-  y->cfg.Kp_yaw_rate = Kp_yaw_rate;
-  return 0;
-}
+int ctl_yaw_set_Kp_yaw_rate(ctl_yaw* y, double Kp_yaw_rate) { return ctl_gain_set(&y->cfg.Kp_yaw_rate, Kp_yaw_rate); }
