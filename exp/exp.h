@@ -70,6 +70,23 @@ typedef struct exp_kind {
   exp_report_run report[EXP_REPORT_RUNS_MAX]; /* ends at the first .scenario == NULL */
 } exp_kind;
 
+/* The fields of a row every kind fills: its decl (name, SIM_MODEL_* models, block), its result's type, run,
+ * print, json and its --help line; the row adds the others after it:
+ *   const exp_kind exp_kind_x = {EXP_KIND("x", SIM_MODEL_FREE, NULL, x_result, ..., "what it does"), .write = ...}; */
+#define EXP_KIND(name_, models_, block_, result_type, run_, print_, json_, summary_)                    \
+  .decl = {.name = (name_), .models = (models_), .block = (block_)}, .summary = (summary_),             \
+  .result_size = sizeof(result_type), .run = (run_), .print = (print_), .json = (json_)
+
+/* A kind's print and json from its typed NAME_print(FILE*, const R*) and NAME_json(const R*): the
+ * functions its row points at, NAME_print_any and NAME_json_any; EXP_KIND_ADAPT adds NAME_run_any from
+ * NAME(const exp_ctx*, R*, mmc_err*). */
+#define EXP_KIND_OUTPUT(name)                                                    \
+  static void name##_print_any(FILE* f, const void* r) { name##_print(f, r); } \
+  static cJSON* name##_json_any(const void* r) { return name##_json(r); }
+#define EXP_KIND_ADAPT(name)                                                                     \
+  static int name##_run_any(const exp_ctx* c, void* r, mmc_err* e) { return name(c, r, e); } \
+  EXP_KIND_OUTPUT(name)
+
 int exp_kind_count(void);
 const exp_kind* exp_kind_at(int i);
 const exp_kind* exp_kind_find(const char* name);
@@ -95,11 +112,8 @@ const void* exp_block(const exp_ctx* c, const sim_block* b);
 /* For the kinds' blocks: "BLOCK.axis: roll | pitch" into *axis (absent text keeps it). */
 int exp_block_axis(const mmc_yaml_doc* d, const char* block, const char* text, int* axis, char* err, size_t errsz);
 /* A key of a block loaded as text (libcyaml schema field), optional; a list of texts. */
-#define EXP_FIELD_STR(key, type, member) \
-  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, type, member, 0, CYAML_UNLIMITED)
-extern const cyaml_schema_value_t exp_str_value;
-#define EXP_FIELD_LIST(key, type, member) \
-  CYAML_FIELD_SEQUENCE(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, type, member, &exp_str_value, 1, EXP_LIST_MAX)
+#define EXP_FIELD_STR MMC_YAML_STR_OPT
+#define EXP_FIELD_LIST(key, type, member) MMC_YAML_STR_LIST(key, 0, type, member, 1, EXP_LIST_MAX)
 /* Ranges the blocks share. */
 extern const mmc_num_rule exp_rule_pos;   /* (0, 1e6] */
 

@@ -153,13 +153,9 @@ static cJSON* flight_sweep_doc(const void* result, int with_analysis) {
 }
 
 const exp_kind exp_kind_flight = {
-    .decl = {.name = "flight", .models = SIM_MODEL_FREE, .block = NULL},
-    .summary = "free flight: the schedule's reference steps, DIR/log.csv and the step summary",
-    .result_size = sizeof(exp_flight_result),
+    EXP_KIND("flight", SIM_MODEL_FREE, NULL, exp_flight_result, flight_run, flight_print, flight_json,
+             "free flight: the schedule's reference steps, DIR/log.csv and the step summary"),
     .takes_hooks = 1,
-    .run = flight_run,
-    .print = flight_print,
-    .json = flight_json,
     .sweep_doc = flight_sweep_doc,
     .ended = flight_ended,
     .free = flight_free,
@@ -276,14 +272,10 @@ static cJSON* gimbal_json(const void* result) {
 }
 
 const exp_kind exp_kind_gimbal_steps = {
-    .decl = {.name = "gimbal_steps", .models = SIM_MODEL_GIMBAL, .block = NULL},
-    .summary = "the schedule's steps on the gimbal testbed (summary as for flight), and again with the angle "
-               "integrator the other way",
-    .result_size = sizeof(exp_flight_result),
+    EXP_KIND("gimbal_steps", SIM_MODEL_GIMBAL, NULL, exp_flight_result, gimbal_run, gimbal_print, gimbal_json,
+             "the schedule's steps on the gimbal testbed (summary as for flight), and again with the angle "
+             "integrator the other way"),
     .takes_hooks = 1,
-    .run = gimbal_run,
-    .print = gimbal_print,
-    .json = gimbal_json,
     .sweep_doc = flight_sweep_doc,
     .ended = flight_ended,
     .free = flight_free,

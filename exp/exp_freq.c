@@ -402,29 +402,18 @@ static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, cons
   return 0;
 }
 
-const sim_block exp_freq_block = {
-    .key = "frequency_response",
-    .fields = k_fields,
-    .raw_size = sizeof(yaml_freq),
-    .cfg_size = sizeof(exp_freq_cfg),
-    .defaults = block_defaults,
-    .convert = block_convert,
-    .help = "    frequency_response: {axis: pitch, amplitude: 0.005, w_rad_s: [1, 2, 4, 8],\n"
-            "                         settle_s: 6, periods: 3, refine: 2}\n",
-};
+const sim_block exp_freq_block =
+    SIM_BLOCK("frequency_response", k_fields, yaml_freq, exp_freq_cfg, block_defaults, block_convert,
+              "    frequency_response: {axis: pitch, amplitude: 0.005, w_rad_s: [1, 2, 4, 8],\n"
+              "                         settle_s: 6, periods: 3, refine: 2}\n");
 
-static int kind_run(const exp_ctx* c, void* r, mmc_err* e) { return exp_freq(c, r, e); }
-static void kind_print(FILE* f, const void* r) { exp_freq_print(f, r); }
+EXP_KIND_ADAPT(exp_freq)
 static int kind_write(const void* r, const char* out_dir, mmc_err* e) { return exp_freq_csv(r, out_dir, e); }
-static cJSON* kind_json(const void* r) { return exp_freq_json(r); }
 
 const exp_kind exp_kind_frequency_response = {
-    .decl = {.name = "frequency_response", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_freq_block},
-    .summary = "sinusoids of u in hover, G = Y/U by DFT, crossover |G| = 1",
-    .result_size = sizeof(exp_freq_result),
-    .run = kind_run,
-    .print = kind_print,
+    EXP_KIND("frequency_response", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, &exp_freq_block, exp_freq_result,
+             exp_freq_run_any, exp_freq_print_any, exp_freq_json_any,
+             "sinusoids of u in hover, G = Y/U by DFT, crossover |G| = 1"),
     .write = kind_write,
-    .json = kind_json,
     .report = {{"crossover_mmc", NULL, NULL, 1}, {"crossover_rotor", NULL, NULL, 1}},
 };

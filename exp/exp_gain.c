@@ -469,25 +469,13 @@ static int convert_critical(const mmc_yaml_doc* d, const void* raw, void* cfg, c
   return convert(d, "critical_gain", raw, cfg, err, errsz);
 }
 
-const sim_block exp_gain_ramp_block = {
-    .key = "gain_ramp",
-    .fields = k_fields,
-    .raw_size = sizeof(yaml_gain),
-    .cfg_size = sizeof(exp_gain_cfg),
-    .defaults = block_defaults,
-    .convert = convert_ramp,
-    .help = "    gain_ramp: {axis: pitch, k_start: 1.4, k_step: 1, period_s: 10, ref_deg: 1}\n",
-};
+const sim_block exp_gain_ramp_block =
+    SIM_BLOCK("gain_ramp", k_fields, yaml_gain, exp_gain_cfg, block_defaults, convert_ramp,
+              "    gain_ramp: {axis: pitch, k_start: 1.4, k_step: 1, period_s: 10, ref_deg: 1}\n");
 
-const sim_block exp_critical_gain_block = {
-    .key = "critical_gain",
-    .fields = k_fields,
-    .raw_size = sizeof(yaml_gain),
-    .cfg_size = sizeof(exp_gain_cfg),
-    .defaults = block_defaults,
-    .convert = convert_critical,
-    .help = "    critical_gain: {axis: pitch, k_lo: 4, k_hi: 16, rel_tol: 0.01, ref_deg: 0.2, window_s: 30}\n",
-};
+const sim_block exp_critical_gain_block =
+    SIM_BLOCK("critical_gain", k_fields, yaml_gain, exp_gain_cfg, block_defaults, convert_critical,
+              "    critical_gain: {axis: pitch, k_lo: 4, k_hi: 16, rel_tol: 0.01, ref_deg: 0.2, window_s: 30}\n");
 
 int exp_gain(const exp_ctx* c, exp_gain_result* r, mmc_err* e) {
   return gain_run(c, exp_kind_of(c->sc) == &exp_kind_gain_ramp, r, e);
@@ -495,25 +483,18 @@ int exp_gain(const exp_ctx* c, exp_gain_result* r, mmc_err* e) {
 
 static int run_ramp(const exp_ctx* c, void* r, mmc_err* e) { return gain_run(c, 1, r, e); }
 static int run_critical(const exp_ctx* c, void* r, mmc_err* e) { return gain_run(c, 0, r, e); }
-static void kind_print(FILE* f, const void* r) { exp_gain_print(f, r); }
-static cJSON* kind_json(const void* r) { return exp_gain_json(r); }
+EXP_KIND_OUTPUT(exp_gain)
 
 const exp_kind exp_kind_gain_ramp = {
-    .decl = {.name = "gain_ramp", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_gain_ramp_block},
-    .summary = "Kp_out from k_start, +k_step every period_s (Figs. 17, 18)",
-    .result_size = sizeof(exp_gain_result),
-    .run = run_ramp,
-    .print = kind_print,
-    .json = kind_json,
+    EXP_KIND("gain_ramp", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, &exp_gain_ramp_block, exp_gain_result, run_ramp,
+             exp_gain_print_any, exp_gain_json_any,
+             "Kp_out from k_start, +k_step every period_s (Figs. 17, 18)"),
     .report = {{"gain_ramp", NULL, NULL, 1}}, /* ~1 s */
 };
 
 const exp_kind exp_kind_critical_gain = {
-    .decl = {.name = "critical_gain", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_critical_gain_block},
-    .summary = "fixed-gain runs, stable/unstable, bisected to rel_tol",
-    .result_size = sizeof(exp_gain_result),
-    .run = run_critical,
-    .print = kind_print,
-    .json = kind_json,
+    EXP_KIND("critical_gain", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, &exp_critical_gain_block, exp_gain_result,
+             run_critical, exp_gain_print_any, exp_gain_json_any,
+             "fixed-gain runs, stable/unstable, bisected to rel_tol"),
     .report = {{"critical_gain", NULL, NULL, 0}}, /* ~3.5 s of bisection runs: the full report only */
 };

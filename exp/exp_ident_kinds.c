@@ -49,15 +49,9 @@ static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, cons
   return 0;
 }
 
-const sim_block exp_ident_block = {
-    .key = "identify",
-    .fields = k_fields,
-    .raw_size = sizeof(yaml_identify),
-    .cfg_size = sizeof(exp_ident_block_cfg),
-    .defaults = block_defaults,
-    .convert = block_convert,
-    .help = "    identify: {runs: 4, hold_s: 1, window_s: 0.8, step_m: 0.1}\n",
-};
+const sim_block exp_ident_block =
+    SIM_BLOCK("identify", k_fields, yaml_identify, exp_ident_block_cfg, block_defaults, block_convert,
+              "    identify: {runs: 4, hold_s: 1, window_s: 0.8, step_m: 0.1}\n");
 
 /* ---- DIR/fit.csv through a temporary (mmc_fs): the series of the fits, for the report's Figs. 20-21 ---- */
 
@@ -174,12 +168,8 @@ static cJSON* inertia_json(const void* result) {
 }
 
 const exp_kind exp_kind_identify_inertia = {
-    .decl = {.name = "identify_inertia", .models = SIM_MODEL_GIMBAL, .block = &exp_ident_block},
-    .summary = "A12: masses to +-dl, release, fit (62): I_xx, I_yy with spread",
-    .result_size = sizeof(inertia_result),
-    .run = inertia_run,
-    .print = inertia_print,
-    .json = inertia_json,
+    EXP_KIND("identify_inertia", SIM_MODEL_GIMBAL, &exp_ident_block, inertia_result, inertia_run, inertia_print, inertia_json,
+             "A12: masses to +-dl, release, fit (62): I_xx, I_yy with spread"),
     .report = {{"identify_inertia", NULL, NULL, 1}},
 };
 
@@ -259,11 +249,7 @@ static cJSON* servo_json(const void* result) {
 }
 
 const exp_kind exp_kind_identify_servo = {
-    .decl = {.name = "identify_servo", .models = SIM_MODEL_GIMBAL, .block = &exp_ident_block},
-    .summary = "A13: a step on each mass reference, fit PT2S (omega, zeta)",
-    .result_size = sizeof(servo_result),
-    .run = servo_run,
-    .print = servo_print,
-    .json = servo_json,
+    EXP_KIND("identify_servo", SIM_MODEL_GIMBAL, &exp_ident_block, servo_result, servo_run, servo_print, servo_json,
+             "A13: a step on each mass reference, fit PT2S (omega, zeta)"),
     .report = {{"identify_servo", NULL, NULL, 1}},
 };

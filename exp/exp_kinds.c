@@ -101,8 +101,4 @@ int exp_block_axis(const mmc_yaml_doc* d, const char* block, const char* text, i
   return 0;
 }
 
-const cyaml_schema_value_t exp_str_value = {
-    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, CYAML_UNLIMITED),
-};
-
 const mmc_num_rule exp_rule_pos = {0.0, 1.0e6, 1, 0, ""};

@@ -445,15 +445,10 @@ cJSON* exp_lin_json(const exp_lin_result* r) {
   return o;
 }
 
-static int kind_run(const exp_ctx* c, void* r, mmc_err* e) { return exp_lin(c, r, e); }
-static void kind_print(FILE* f, const void* r) { exp_lin_print(f, r); }
-static cJSON* kind_json(const void* r) { return exp_lin_json(r); }
+EXP_KIND_ADAPT(exp_lin)
 
 const exp_kind exp_kind_linearize = {
-    .decl = {.name = "linearize", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = NULL},
-    .summary = "mjd_transitionFD about hover: poles, zeros, DC slope vs (38) (axis from frequency_response:)",
-    .result_size = sizeof(exp_lin_result),
-    .run = kind_run,
-    .print = kind_print,
-    .json = kind_json,
+    EXP_KIND("linearize", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, NULL, exp_lin_result, exp_lin_run_any, exp_lin_print_any,
+             exp_lin_json_any,
+             "mjd_transitionFD about hover: poles, zeros, DC slope vs (38) (axis from frequency_response:)"),
 };

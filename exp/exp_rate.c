@@ -266,26 +266,15 @@ static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, cons
   return 0;
 }
 
-const sim_block exp_rate_block = {
-    .key = "rate_steps",
-    .fields = k_fields,
-    .raw_size = sizeof(yaml_rate),
-    .cfg_size = sizeof(exp_rate_cfg),
-    .defaults = block_defaults,
-    .convert = block_convert,
-    .help = "    rate_steps: {axis: pitch, Kp_rate: 1.5, rate_deg_s: 1, z_m: [-0.2, 0, 0.2]}\n",
-};
+const sim_block exp_rate_block =
+    SIM_BLOCK("rate_steps", k_fields, yaml_rate, exp_rate_cfg, block_defaults, block_convert,
+              "    rate_steps: {axis: pitch, Kp_rate: 1.5, rate_deg_s: 1, z_m: [-0.2, 0, 0.2]}\n");
 
-static int kind_run(const exp_ctx* c, void* r, mmc_err* e) { return exp_rate(c, r, e); }
-static void kind_print(FILE* f, const void* r) { exp_rate_print(f, r); }
-static cJSON* kind_json(const void* r) { return exp_rate_json(r); }
+EXP_KIND_ADAPT(exp_rate)
 
 const exp_kind exp_kind_rate_steps = {
-    .decl = {.name = "rate_steps", .models = SIM_MODEL_FREE | SIM_MODEL_GIMBAL, .block = &exp_rate_block},
-    .summary = "rate-loop P steps over z_m, angle loop open (Fig. 13)",
-    .result_size = sizeof(exp_rate_result),
-    .run = kind_run,
-    .print = kind_print,
-    .json = kind_json,
+    EXP_KIND("rate_steps", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, &exp_rate_block, exp_rate_result, exp_rate_run_any,
+             exp_rate_print_any, exp_rate_json_any,
+             "rate-loop P steps over z_m, angle loop open (Fig. 13)"),
     .report = {{"rate_steps_zm", NULL, NULL, 1}},
 };

@@ -52,10 +52,8 @@ typedef struct yaml_scenario {
   void* block[SIM_BLOCKS_MAX]; /* the raw text of each block of the schema, NULL when absent */
 } yaml_scenario;
 
-#define STR_OPT(key, type, member) \
-  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, type, member, 0, CYAML_UNLIMITED)
-#define STR_REQ(key, type, member) \
-  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER, type, member, 0, CYAML_UNLIMITED)
+#define STR_OPT MMC_YAML_STR_OPT
+#define STR_REQ MMC_YAML_STR_REQ
 
 /* The params: mapping's keys are exactly the canonical names (X-macro). */
 static const cyaml_schema_field_t k_params_fields[] = {

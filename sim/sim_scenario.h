@@ -87,6 +87,12 @@ typedef struct sim_block {
   const char* help;                     /* its format, for --help (lines "  key: {...}  what") */
 } sim_block;
 
+/* The initialiser of a block: its key, its fields filling the raw struct raw_type, its configuration
+ * cfg_type, its defaults and converter, its help text. */
+#define SIM_BLOCK(key_, fields_, raw_type, cfg_type, defaults_, convert_, help_)                             \
+  {.key = (key_), .fields = (fields_), .raw_size = sizeof(raw_type), .cfg_size = sizeof(cfg_type),          \
+   .defaults = (defaults_), .convert = (convert_), .help = (help_)}
+
 /* A kind a loader accepts: its name, the models it runs on, its block (NULL: none). */
 typedef struct sim_kind_decl {
   const char* name;

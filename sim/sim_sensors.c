@@ -64,13 +64,8 @@ typedef struct yaml_sensors {
   char* vib_freq_hz;
 } yaml_sensors;
 
-static const cyaml_schema_value_t k_str_value = {
-    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, CYAML_UNLIMITED),
-};
-#define STR_OPT(key, member) \
-  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_sensors, member, 0, CYAML_UNLIMITED)
-#define STR_SEQ(key, member) \
-  CYAML_FIELD_SEQUENCE(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_sensors, member, &k_str_value, 1, 32)
+#define STR_OPT(key, member) MMC_YAML_STR_OPT(key, yaml_sensors, member)
+#define STR_SEQ(key, member) MMC_YAML_STR_LIST(key, 0, yaml_sensors, member, 1, 32)
 
 static const cyaml_schema_field_t k_fields[] = {
     STR_OPT("gyro_noise_rad_s", gyro_noise_rad_s), STR_SEQ("gyro_bias_rad_s", gyro_bias_rad_s),
@@ -110,18 +105,12 @@ static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, cons
   return 0;
 }
 
-const sim_block sim_sensors_block = {
-    .key = "sensors",
-    .fields = k_fields,
-    .raw_size = sizeof(yaml_sensors),
-    .cfg_size = sizeof(sim_sensors_cfg),
-    .defaults = block_defaults,
-    .convert = block_convert,
-    .help = "  sensors: {att_noise_rad: 0.0005, att_bias_rad: [0, 0, 0], gyro_noise_rad_s: 0.005,\n"
-            "            gyro_bias_rad_s: [0, 0, 0], vib_gain: 0.003, vib_freq_hz: 25}\n"
-            "    any kind: seeded noise, bias, and a rate vibration driven by the masses' acceleration\n"
-            "    in what the controller measures (the log keeps the truth)\n",
-};
+const sim_block sim_sensors_block =
+    SIM_BLOCK("sensors", k_fields, yaml_sensors, sim_sensors_cfg, block_defaults, block_convert,
+              "  sensors: {att_noise_rad: 0.0005, att_bias_rad: [0, 0, 0], gyro_noise_rad_s: 0.005,\n"
+              "            gyro_bias_rad_s: [0, 0, 0], vib_gain: 0.003, vib_freq_hz: 25}\n"
+              "    any kind: seeded noise, bias, and a rate vibration driven by the masses' acceleration\n"
+              "    in what the controller measures (the log keeps the truth)\n");
 
 /* ---- the sensors module (sim_modules.h): the sensors between the state and the controller ---- */
 

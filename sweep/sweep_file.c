@@ -57,17 +57,9 @@ typedef struct ysw_top {
   unsigned compare_count;
 } ysw_top;
 
-static const cyaml_schema_value_t k_str_value = {
-    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, CYAML_UNLIMITED),
-};
-
-#define SW_STR_OPT(key, type, member) \
-  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, type, member, 0, CYAML_UNLIMITED)
-#define SW_STR_REQ(key, type, member) \
-  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER, type, member, 0, CYAML_UNLIMITED)
-#define SW_SEQ_OPT(key, type, member)                                                                   \
-  CYAML_FIELD_SEQUENCE(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL | CYAML_FLAG_FLOW, type, member, \
-                       &k_str_value, 0, CYAML_UNLIMITED)
+#define SW_STR_OPT MMC_YAML_STR_OPT
+#define SW_STR_REQ MMC_YAML_STR_REQ
+#define SW_SEQ_OPT(key, type, member) MMC_YAML_STR_LIST(key, CYAML_FLAG_FLOW, type, member, 0, CYAML_UNLIMITED)
 
 static const cyaml_schema_field_t k_vary_fields[] = {
     SW_STR_REQ("param", ysw_vary, param),     SW_SEQ_OPT("values", ysw_vary, values),

@@ -6,6 +6,10 @@
 
 #include "mmc_parse.h"
 
+const cyaml_schema_value_t mmc_yaml_str_value = {
+    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, CYAML_UNLIMITED),
+};
+
 void mmc_yaml_log_fn(cyaml_log_t level, void* ctx, const char* fmt, va_list args) {
   mmc_yaml_log* c = ctx;
   (void)level;

@@ -47,6 +47,19 @@ typedef struct mmc_yaml_doc {
 int mmc_yaml_fail(const mmc_yaml_doc* d, int line, char* err, size_t errsz, const char* fmt, ...)
     __attribute__((format(printf, 5, 6)));
 
+/* libcyaml fields of a struct whose scalars load as text (a char* member; the converters parse it):
+ * optional, required, and an optional list of texts (a char** member with its unsigned _count; flags:
+ * more CYAML_FLAG_*, n_min..n_max entries). */
+#define MMC_YAML_STR_OPT(key, type, member) \
+  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, type, member, 0, CYAML_UNLIMITED)
+#define MMC_YAML_STR_REQ(key, type, member) \
+  CYAML_FIELD_STRING_PTR(key, CYAML_FLAG_POINTER, type, member, 0, CYAML_UNLIMITED)
+#define MMC_YAML_STR_LIST(key, flags, type, member, n_min, n_max)                                    \
+  CYAML_FIELD_SEQUENCE(key, CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL | (flags), type, member,      \
+                       &mmc_yaml_str_value, n_min, n_max)
+/* A list entry loaded as text. */
+extern const cyaml_schema_value_t mmc_yaml_str_value;
+
 /* A number's allowed range [lo, hi]; lo_open / hi_open make an end open. */
 typedef struct mmc_num_rule {
   double lo, hi;
