@@ -114,6 +114,8 @@ int exp_block_axis(const mmc_yaml_doc* d, const char* block, const char* text, i
 /* A key of a block loaded as text (libcyaml schema field), optional; a list of texts. */
 #define EXP_FIELD_STR MMC_YAML_STR_OPT
 #define EXP_FIELD_LIST(key, type, member) MMC_YAML_STR_LIST(key, 0, type, member, 1, EXP_LIST_MAX)
+/* A kind's JSON document, {"kind": kind} so far; NULL without memory. */
+cJSON* exp_json_doc(const char* kind);
 /* Ranges the blocks share. */
 extern const mmc_num_rule exp_rule_pos;   /* (0, 1e6] */
 

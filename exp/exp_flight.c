@@ -173,8 +173,11 @@ static double pendulum_stiffness(const mmc_params* p) {
   return tb.k_nm_rad;
 }
 
+/* The P loop's static gain K = 2 m g Kp_in Kp_out (N m/rad) against the testbed's moments. */
+static double static_gain(const mmc_params* p) { return 2 * p->m * p->g * p->Kp_in * p->Kp_out; }
+
 void exp_gimbal_static_error(const mmc_params* p, int axis, double r_deg, double* e_deg, double* band_deg) {
-  double K = 2 * p->m * p->g * p->Kp_in * p->Kp_out;
+  double K = static_gain(p);
   double k = pendulum_stiffness(p);
   double tau = axis == SIM_AXIS_PITCH ? p->M * p->g * p->x_b : -p->M * p->g * p->y_b;
   *e_deg = -(k * r_deg / MMC_DEG_PER_RAD + tau) / (K - k) * MMC_DEG_PER_RAD;
@@ -211,6 +214,22 @@ static void gimbal_pair(const exp_flight_result* r, const sim_summary** with, co
   *without = had ? r->other : &r->sum;
 }
 
+/* Step i of the pair when it is a roll or pitch step (else 0): its metrics with and without the
+ * integrator, and the statics' error and friction band of the P-only loop. */
+typedef struct gimbal_row {
+  const sim_step_metrics *a, *b;
+  double e, band;
+} gimbal_row;
+
+static int gimbal_row_at(const sim_summary* with, const sim_summary* without, const mmc_params* p, int i,
+                         gimbal_row* w) {
+  w->a = &with->steps[i];
+  w->b = &without->steps[i];
+  if (w->a->axis != SIM_AXIS_ROLL && w->a->axis != SIM_AXIS_PITCH) return 0;
+  exp_gimbal_static_error(p, w->a->axis, w->a->ref_to, &w->e, &w->band);
+  return 1;
+}
+
 static void gimbal_print(FILE* t, const void* result) {
   const exp_flight_result* r = result;
   sim_summary_print(t, &r->sum);
@@ -219,19 +238,17 @@ static void gimbal_print(FILE* t, const void* result) {
   const sim_summary *with, *without;
   gimbal_pair(r, &with, &without);
   const mmc_params* p = &r->sum.params;
-  double K = 2 * p->m * p->g * p->Kp_in * p->Kp_out;
+  double K = static_gain(p);
   double k = pendulum_stiffness(p);
   fprintf(t, "\nthe integrator (Ki_out = %g vs 0), static error = ref - final value per step, deg:\n",
           with->params.Ki_out);
   fprintf(t, "%4s %-6s %8s %12s %12s %20s\n", "step", "axis", "to", "with PI", "P only", "P only, statics");
   for (int i = 0; i < with->n_steps && i < without->n_steps; i++) {
-    const sim_step_metrics* a = &with->steps[i];
-    const sim_step_metrics* b = &without->steps[i];
-    if (a->axis != SIM_AXIS_ROLL && a->axis != SIM_AXIS_PITCH) continue;
-    double e, band;
-    exp_gimbal_static_error(p, a->axis, a->ref_to, &e, &band);
-    fprintf(t, "%4d %-6s %8.3g %12.4f %12.4f %11.4f +- %.4f\n", i + 1, a->axis == SIM_AXIS_ROLL ? "roll" : "pitch",
-            a->ref_to, a->resp.ss_error, b->resp.ss_error, e, band);
+    gimbal_row w;
+    if (!gimbal_row_at(with, without, p, i, &w)) continue;
+    fprintf(t, "%4d %-6s %8.3g %12.4f %12.4f %11.4f +- %.4f\n", i + 1,
+            sim_axis_name(w.a->axis), w.a->ref_to, w.a->resp.ss_error, w.b->resp.ss_error, w.e,
+            w.band);
   }
   fprintf(t, "  statics: K = 2 m g Kp_in Kp_out = %.4g N m/rad against the offset's moment, the friction band and the\n"
              "  pendulum stiffness k = g (4 m z_m + M z_b) + 2 m g^2 / omega_mm^2 = %.4g N m/rad (sensor bias not included)%s\n",
@@ -247,24 +264,21 @@ static cJSON* gimbal_json(const void* result) {
   const mmc_params* p = &r->sum.params;
   cJSON* o = cJSON_CreateObject();
   cJSON_AddNumberToObject(o, "Ki_out", with->params.Ki_out);
-  cJSON_AddNumberToObject(o, "static_gain_nm_rad", 2 * p->m * p->g * p->Kp_in * p->Kp_out);
+  cJSON_AddNumberToObject(o, "static_gain_nm_rad", static_gain(p));
   cJSON_AddNumberToObject(o, "pendulum_stiffness_nm_rad", pendulum_stiffness(p));
   cJSON_AddBoolToObject(o, "without_diverged", without->diverged);
   cJSON* arr = cJSON_AddArrayToObject(o, "steps");
   for (int i = 0; i < with->n_steps && i < without->n_steps; i++) {
-    const sim_step_metrics* a = &with->steps[i];
-    const sim_step_metrics* b = &without->steps[i];
-    if (a->axis != SIM_AXIS_ROLL && a->axis != SIM_AXIS_PITCH) continue;
-    double e, band;
-    exp_gimbal_static_error(p, a->axis, a->ref_to, &e, &band);
+    gimbal_row w;
+    if (!gimbal_row_at(with, without, p, i, &w)) continue;
     cJSON* s = cJSON_CreateObject();
     cJSON_AddNumberToObject(s, "step", i + 1);
-    cJSON_AddStringToObject(s, "axis", a->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
-    cJSON_AddNumberToObject(s, "ref_deg", a->ref_to);
-    if (isfinite(a->resp.ss_error)) cJSON_AddNumberToObject(s, "ss_error_pi_deg", a->resp.ss_error);
-    if (isfinite(b->resp.ss_error)) cJSON_AddNumberToObject(s, "ss_error_p_deg", b->resp.ss_error);
-    cJSON_AddNumberToObject(s, "ss_error_p_statics_deg", e);
-    cJSON_AddNumberToObject(s, "friction_band_deg", band);
+    cJSON_AddStringToObject(s, "axis", sim_axis_name(w.a->axis));
+    cJSON_AddNumberToObject(s, "ref_deg", w.a->ref_to);
+    if (isfinite(w.a->resp.ss_error)) cJSON_AddNumberToObject(s, "ss_error_pi_deg", w.a->resp.ss_error);
+    if (isfinite(w.b->resp.ss_error)) cJSON_AddNumberToObject(s, "ss_error_p_deg", w.b->resp.ss_error);
+    cJSON_AddNumberToObject(s, "ss_error_p_statics_deg", w.e);
+    cJSON_AddNumberToObject(s, "friction_band_deg", w.band);
     cJSON_AddItemToArray(arr, s);
   }
   cJSON_AddItemToObject(root, "integrator", o);
@@ -272,7 +286,8 @@ static cJSON* gimbal_json(const void* result) {
 }
 
 const exp_kind exp_kind_gimbal_steps = {
-    EXP_KIND("gimbal_steps", SIM_MODEL_GIMBAL, NULL, exp_flight_result, gimbal_run, gimbal_print, gimbal_json,
+    EXP_KIND("gimbal_steps", SIM_MODEL_GIMBAL, NULL, exp_flight_result, gimbal_run, gimbal_print,
+             gimbal_json,
              "the schedule's steps on the gimbal testbed (summary as for flight), and again with the angle "
              "integrator the other way"),
     .takes_hooks = 1,

@@ -30,6 +30,7 @@
 #include "exp_freq.h"
 #include "exp_lin.h"
 #include "mmc_paper.h"
+#include "sim_metrics.h"
 
 typedef struct freq_ctx {
   int axis;
@@ -267,7 +268,7 @@ static double rel(double a, double b) { return (a - b) / b; }
 void exp_freq_print(FILE* f, const exp_freq_result* r) {
   const int rotor = r->rotor;
   fprintf(f, "frequency response, %s axis, %s controller (u in %s, y = body rate in rad/s)\n",
-          r->axis == SIM_AXIS_ROLL ? "roll" : "pitch", rotor ? "rotor" : "mmc", rotor ? "rad/s" : "m");
+          sim_axis_name(r->axis), rotor ? "rotor" : "mmc", rotor ? "rad/s" : "m");
   fprintf(f, "  %s\n", r->note);
   fprintf(f, "  %10s %10s %10s %10s %10s %10s %9s", "w rad/s", "|G| sim", "|G| ana", "|G| lin", "ph sim", "ph ana",
           "|G| rel");
@@ -314,11 +315,10 @@ int exp_freq_csv(const exp_freq_result* r, const char* out_dir, mmc_err* e) {
 
 
 cJSON* exp_freq_json(const exp_freq_result* r) {
-  cJSON* o = cJSON_CreateObject();
+  cJSON* o = exp_json_doc("frequency_response");
   if (!o) return NULL;
-  cJSON_AddStringToObject(o, "kind", "frequency_response");
   cJSON_AddStringToObject(o, "controller", r->rotor ? "rotor" : "mmc");
-  cJSON_AddStringToObject(o, "axis", r->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
+  cJSON_AddStringToObject(o, "axis", sim_axis_name(r->axis));
   mmc_json_add(o, "crossover_rad_s", r->crossover_rad_s);
   mmc_json_add(o, "analytical_crossover_rad_s", r->crossover_ana_rad_s);
   mmc_json_add(o, "rel_diff", r->rel_diff);

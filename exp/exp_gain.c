@@ -31,6 +31,7 @@
 #include "exp_gain.h"
 #include "exp_lin.h"
 #include "mmc_paper.h"
+#include "sim_metrics.h"
 
 
 typedef struct gain_ctx {
@@ -319,7 +320,7 @@ static int gain_run(const exp_ctx* ctx, int ramp, exp_gain_result* r, mmc_err* e
 static double rel(double a, double b) { return (a - b) / b; }
 
 void exp_gain_print(FILE* f, const exp_gain_result* r) {
-  const char* ax = r->axis == SIM_AXIS_ROLL ? "roll" : "pitch";
+  const char* ax = sim_axis_name(r->axis);
   if (r->ramp) {
     fprintf(f, "gain ramp (Fig. 17), %s axis: Kp_out per level, oscillation decay (last / second quarter), masses\n", ax);
     fprintf(f, "  %8s %8s %10s %12s %6s\n", "t0 s", "Kp_out", "decay", "p2p deg", "stop");
@@ -358,10 +359,9 @@ void exp_gain_print(FILE* f, const exp_gain_result* r) {
 
 
 cJSON* exp_gain_json(const exp_gain_result* r) {
-  cJSON* o = cJSON_CreateObject();
+  cJSON* o = exp_json_doc(r->ramp ? "gain_ramp" : "critical_gain");
   if (!o) return NULL;
-  cJSON_AddStringToObject(o, "kind", r->ramp ? "gain_ramp" : "critical_gain");
-  cJSON_AddStringToObject(o, "axis", r->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
+  cJSON_AddStringToObject(o, "axis", sim_axis_name(r->axis));
   if (r->ramp) {
     mmc_json_add(o, "onset_gain", r->onset_gain);
     mmc_json_add(o, "onset_t_s", r->onset_t_s);

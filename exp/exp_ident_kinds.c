@@ -82,6 +82,19 @@ static int ident_params(const exp_ctx* c, mmc_params* p, mmc_err* e) {
   return sim_scenario_check_timing(c->sc, p->T_s, e);
 }
 
+/* The identification fit(c, result, e) with *series writing DIR/fit.csv (when c has a folder), committed
+ * after it or removed; an error names the scenario. */
+static int ident_fit(const exp_ctx* c, FILE** series, int (*fit)(const exp_ctx*, void*, mmc_err*), void* result,
+                     mmc_err* e) {
+  mmc_fs_file f;
+  *series = series_open(&f, c->out_dir, e);
+  if (c->out_dir && !*series) return -1;
+  int rc = fit(c, result, e);
+  if (rc != 0) mmc_err_prefix(e, "%s", c->sc->path);
+  *series = NULL;
+  return series_end(&f, rc, e);
+}
+
 /* ---- identify_inertia ---- */
 
 typedef struct inertia_result {
@@ -90,6 +103,11 @@ typedef struct inertia_result {
   exp_ident_inertia_cfg cfg;
   exp_ident_inertia_result r;
 } inertia_result;
+
+static int inertia_fit(const exp_ctx* c, void* result, mmc_err* e) {
+  inertia_result* x = result;
+  return exp_ident_inertia(c->model, &x->p, &x->cfg, &x->r, e);
+}
 
 static int inertia_run(const exp_ctx* c, void* result, mmc_err* e) {
   inertia_result* x = result;
@@ -104,13 +122,7 @@ static int inertia_run(const exp_ctx* c, void* result, mmc_err* e) {
   cfg->timestep_s = sc->timestep_s;
   cfg->sensors = *(const sim_sensors_cfg*)exp_block(c, &sim_sensors_block);
   cfg->sensors.seed = sc->seed;
-  mmc_fs_file f;
-  cfg->series = series_open(&f, c->out_dir, e);
-  if (c->out_dir && !cfg->series) return -1;
-  int rc = exp_ident_inertia(c->model, &x->p, cfg, &x->r, e);
-  if (rc != 0) mmc_err_prefix(e, "%s", sc->path);
-  cfg->series = NULL;
-  return series_end(&f, rc, e);
+  return ident_fit(c, &cfg->series, inertia_fit, x, e);
 }
 
 static void inertia_print(FILE* t, const void* result) {
@@ -141,9 +153,8 @@ static cJSON* inertia_json(const void* result) {
   const inertia_result* x = result;
   const exp_ident_inertia_result* r = &x->r;
   const char* names[2] = {"I_xx", "I_yy"};
-  cJSON* o = cJSON_CreateObject();
+  cJSON* o = exp_json_doc("identify_inertia");
   if (!o) return NULL;
-  cJSON_AddStringToObject(o, "kind", "identify_inertia");
   cJSON_AddStringToObject(o, "scenario", x->sc->name);
   for (int a = 0; a < 2; a++) {
     const exp_ident_axis* A = &r->axis[a];
@@ -168,7 +179,8 @@ static cJSON* inertia_json(const void* result) {
 }
 
 const exp_kind exp_kind_identify_inertia = {
-    EXP_KIND("identify_inertia", SIM_MODEL_GIMBAL, &exp_ident_block, inertia_result, inertia_run, inertia_print, inertia_json,
+    EXP_KIND("identify_inertia", SIM_MODEL_GIMBAL, &exp_ident_block, inertia_result, inertia_run, inertia_print,
+             inertia_json,
              "A12: masses to +-dl, release, fit (62): I_xx, I_yy with spread"),
     .report = {{"identify_inertia", NULL, NULL, 1}},
 };
@@ -182,6 +194,11 @@ typedef struct servo_result {
   exp_ident_servo_result r;
 } servo_result;
 
+static int servo_fit(const exp_ctx* c, void* result, mmc_err* e) {
+  servo_result* x = result;
+  return exp_ident_servo(c->model, &x->p, &x->cfg, &x->r, e);
+}
+
 static int servo_run(const exp_ctx* c, void* result, mmc_err* e) {
   servo_result* x = result;
   const sim_scenario* sc = c->sc;
@@ -190,13 +207,7 @@ static int servo_run(const exp_ctx* c, void* result, mmc_err* e) {
   if (ident_params(c, &x->p, e) != 0) return -1;
   x->cfg = (exp_ident_servo_cfg){.step_m = id->step_m, .hold_s = id->hold_s,
                                  .window_s = isnan(id->window_s) ? 1.0 : id->window_s, .timestep_s = sc->timestep_s};
-  mmc_fs_file f;
-  x->cfg.series = series_open(&f, c->out_dir, e);
-  if (c->out_dir && !x->cfg.series) return -1;
-  int rc = exp_ident_servo(c->model, &x->p, &x->cfg, &x->r, e);
-  if (rc != 0) mmc_err_prefix(e, "%s", sc->path);
-  x->cfg.series = NULL;
-  return series_end(&f, rc, e);
+  return ident_fit(c, &x->cfg.series, servo_fit, x, e);
 }
 
 static void servo_print(FILE* t, const void* result) {
@@ -225,8 +236,7 @@ static void servo_print(FILE* t, const void* result) {
 static cJSON* servo_json(const void* result) {
   const servo_result* x = result;
   const exp_ident_servo_result* r = &x->r;
-  cJSON* o = cJSON_CreateObject();
-  cJSON_AddStringToObject(o, "kind", "identify_servo");
+  cJSON* o = exp_json_doc("identify_servo");
   cJSON_AddStringToObject(o, "scenario", x->sc->name);
   cJSON* om = cJSON_AddArrayToObject(o, "omega_fit_rad_s");
   cJSON* ze = cJSON_AddArrayToObject(o, "zeta_fit");

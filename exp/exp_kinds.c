@@ -101,4 +101,10 @@ int exp_block_axis(const mmc_yaml_doc* d, const char* block, const char* text, i
   return 0;
 }
 
+cJSON* exp_json_doc(const char* kind) {
+  cJSON* o = cJSON_CreateObject();
+  if (o) cJSON_AddStringToObject(o, "kind", kind);
+  return o;
+}
+
 const mmc_num_rule exp_rule_pos = {0.0, 1.0e6, 1, 0, ""};

@@ -29,6 +29,7 @@
 #include "ana_vehicle.h"
 #include "exp_lin.h"
 #include "exp_freq.h" /* the axis of the frequency_response: block */
+#include "sim_metrics.h"
 
 typedef struct lin_sys {
   int n;        /* 2 nv + na */
@@ -402,7 +403,7 @@ static void print_roots(FILE* f, const char* what, int n, const double* re, cons
 
 void exp_lin_print(FILE* f, const exp_lin_result* r) {
   fprintf(f, "linearisation of the MuJoCo model about hover (mjd_transitionFD, h = %g s), %s mass input -> body rate\n",
-          r->h_s, r->axis == SIM_AXIS_ROLL ? "roll" : "pitch");
+          r->h_s, sim_axis_name(r->axis));
   fprintf(f, "  states: %d in the transition, %d in the reduced channel\n", r->n_full, r->n_red);
   print_roots(f, "poles, linearised", r->n_poles, r->pole_re, r->pole_im);
   print_roots(f, "poles, (38)", r->n_poles_ana, r->pole_ana_re, r->pole_ana_im);
@@ -428,9 +429,8 @@ static cJSON* roots_json(int n, const double* re, const double* im) {
 }
 
 cJSON* exp_lin_json(const exp_lin_result* r) {
-  cJSON* o = cJSON_CreateObject();
+  cJSON* o = exp_json_doc("linearize");
   if (!o) return NULL;
-  cJSON_AddStringToObject(o, "kind", "linearize");
   cJSON_AddNumberToObject(o, "h_s", r->h_s);
   cJSON_AddNumberToObject(o, "states_full", r->n_full);
   cJSON_AddNumberToObject(o, "states_reduced", r->n_red);

@@ -200,9 +200,8 @@ void exp_rate_print(FILE* f, const exp_rate_result* r) {
 }
 
 cJSON* exp_rate_json(const exp_rate_result* r) {
-  cJSON* o = cJSON_CreateObject();
+  cJSON* o = exp_json_doc("rate_steps");
   if (!o) return NULL;
-  cJSON_AddStringToObject(o, "kind", "rate_steps");
   cJSON* a = cJSON_AddArrayToObject(o, "cases");
   for (int i = 0; a && i < r->n; i++) {
     const exp_rate_case* k = &r->c[i];
