@@ -28,72 +28,14 @@
 #ifndef MMC_PAPER_H
 #define MMC_PAPER_H
 
-/* One id per printed value, in table order (row i has id i).  An id is
- * MMC_PAPER_ followed by the row's name in capitals. */
+/* One id per printed value, in table order (row i has id i): MMC_PAPER_ followed by the row's name in
+ * capitals, from mmc_paper_list.h (A1 the ZOH plant (39), A2 the crossovers (49), A3 the arm-length
+ * design, A4 the Fig. 7 criteria, A5 the servo demand, A7-A10 the rate and cascade loops and (61), A11
+ * free flight, A12-A13 the identifications). */
 typedef enum mmc_paper_id {
-  /* A1: ZOH of (38) at T_s = 0.01 s, (39), highest power first, monic */
-  MMC_PAPER_EQ39_NUM_Z2,
-  MMC_PAPER_EQ39_NUM_Z1,
-  MMC_PAPER_EQ39_NUM_Z0,
-  MMC_PAPER_EQ39_DEN_Z3,
-  MMC_PAPER_EQ39_DEN_Z2,
-  MMC_PAPER_EQ39_DEN_Z1,
-  MMC_PAPER_EQ39_DEN_Z0,
-  /* A2: crossovers (49), PT1 servo */
-  MMC_PAPER_CROSSOVER_MMC_RAD_S,
-  MMC_PAPER_CROSSOVER_ROTOR_RAD_S,
-  MMC_PAPER_GAIN_MARGIN_MMC_PT1,
-  /* A3: arm-length design (53)-(57) */
-  MMC_PAPER_KAPPA_1,
-  MMC_PAPER_LAMBDA_3,
-  MMC_PAPER_LAMBDA_1,
-  MMC_PAPER_MAX_ANG_ACC_RAD_S2,
-  MMC_PAPER_OPTIMAL_ARM_LENGTH_M,
-  /* A4: margins vs omega_mm (Fig. 7) */
-  MMC_PAPER_A4_ZETA_MM,
-  MMC_PAPER_A4_I_YY_KGM2,
-  MMC_PAPER_A4_GAIN_MARGIN_MIN,
-  MMC_PAPER_A4_PHASE_MARGIN_MIN_DEG,
-  MMC_PAPER_A4_OMEGA_MM_LO_RAD_S,
-  MMC_PAPER_A4_OMEGA_MM_HI_RAD_S,
-  MMC_PAPER_A4_I_YY_LO_KGM2,
-  MMC_PAPER_A4_I_YY_HI_KGM2,
-  MMC_PAPER_OMEGA_MM_MIN_RAD_S,
-  /* A5: servo speed-torque demand (58)-(59) */
-  MMC_PAPER_A5_STEP_M,
-  MMC_PAPER_SERVO_INSIDE_CURVE,
-  /* A7: rate-loop root loci vs z_m (Figs. 10-12) */
-  MMC_PAPER_A7_Z_M_LO_M,
-  MMC_PAPER_A7_Z_M_HI_M,
-  MMC_PAPER_A7_Z_M_ABS_MIN_M,
-  /* A8: rate-loop steps (Fig. 13) */
-  MMC_PAPER_A8_RATE_KP,
-  MMC_PAPER_A8_Z_M_DESIGN_M,
-  MMC_PAPER_A8_Z_M_STABLE_M,
-  MMC_PAPER_A8_Z_M_BOUNDARY_M,
-  /* A9: cascade design, outer plant (61), highest power first, monic */
-  MMC_PAPER_DESIGN_KP_IN,
-  MMC_PAPER_DESIGN_KP_OUT,
-  MMC_PAPER_EQ61_NUM_Z2,
-  MMC_PAPER_EQ61_NUM_Z1,
-  MMC_PAPER_EQ61_NUM_Z0,
-  MMC_PAPER_EQ61_DEN_Z4,
-  MMC_PAPER_EQ61_DEN_Z3,
-  MMC_PAPER_EQ61_DEN_Z2,
-  MMC_PAPER_EQ61_DEN_Z1,
-  MMC_PAPER_EQ61_DEN_Z0,
-  /* A10: critical outer gain; the ramp of Figs. 17, 18 */
-  MMC_PAPER_OUTER_CRITICAL_GAIN,
-  MMC_PAPER_OUTER_CRITICAL_GAIN_SIMULATION,
-  MMC_PAPER_A10_RAMP_STEP,
-  MMC_PAPER_A10_RAMP_PERIOD_S,
-  /* A11: free flight (Figs. 15, 16) */
-  MMC_PAPER_CASCADE_RISE_S_SIMULATION,
-  /* A12, A13: identification results */
-  MMC_PAPER_IDENTIFIED_I_XX_KGM2,
-  MMC_PAPER_IDENTIFIED_I_YY_KGM2,
-  MMC_PAPER_IDENTIFIED_OMEGA_MM_RAD_S,
-  MMC_PAPER_IDENTIFIED_ZETA_MM,
+#define MMC_PAPER_ROW(id, name, value, unit, where, what) MMC_PAPER_##id,
+#include "mmc_paper_list.h"
+#undef MMC_PAPER_ROW
   MMC_PAPER_COUNT /* number of rows; not an id */
 } mmc_paper_id;
 
