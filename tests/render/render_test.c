@@ -20,13 +20,6 @@
 
 static char outdir[4096];
 
-static mjModel* load_scene(void) {
-  char err[1000] = "";
-  mjModel* m = mj_loadXML(SCENE, NULL, err, sizeof err);
-  if (!m) fprintf(stderr, "cannot load %s: %s\n", SCENE, err);
-  return m;
-}
-
 /* A fresh per-case output directory under the working directory (ctest runs
  * in the build tree). */
 static void make_outdir(const char* name) {
@@ -35,11 +28,59 @@ static void make_outdir(const char* name) {
   mkdir(outdir, 0777);
 }
 
+/* What a case renders: a model, its data and a renderer (each NULL until made). */
+typedef struct scene {
+  mjModel* m;
+  mjData* d;
+  mmc_renderer* r;
+} scene;
+
+/* The case's output directory render_out/<dir> (when dir is not NULL), the model at path (NULL: the
+ * test scene) and its data, mj_forward'ed when forward; the model is CHECKed.  0, or -1 when it cannot
+ * be loaded. */
+static int scene_load(scene* s, const char* dir, const char* path, int forward) {
+  char err[1000] = "";
+  memset(s, 0, sizeof *s);
+  if (dir) make_outdir(dir);
+  s->m = mj_loadXML(path ? path : SCENE, NULL, err, sizeof err);
+  if (!s->m) fprintf(stderr, "cannot load %s: %s\n", path ? path : SCENE, err);
+  CHECK(s->m != NULL);
+  if (!s->m) return -1;
+  s->d = mj_makeData(s->m);
+  if (forward) mj_forward(s->m, s->d);
+  return 0;
+}
+
 static mmc_renderer* make_renderer(const mjModel* m, int w, int h) {
   char err[512] = "";
   mmc_renderer* r = mmc_render_create(m, w, h, err, sizeof err);
   if (!r) fprintf(stderr, "mmc_render_create: %s\n", err);
   return r;
+}
+
+/* A w x h renderer of s's model, CHECKed; 0, or -1 without one. */
+static int scene_renderer(scene* s, int w, int h) {
+  s->r = make_renderer(s->m, w, h);
+  CHECK(s->r != NULL);
+  return s->r ? 0 : -1;
+}
+
+/* The test scene (scene_load), then a W x H renderer; 0, or -1 without either. */
+static int scene_open(scene* s, const char* dir, int forward) {
+  return scene_load(s, dir, NULL, forward) == 0 ? scene_renderer(s, W, H) : -1;
+}
+
+/* Free what the scene holds. */
+static void scene_free(scene* s) {
+  mmc_render_free(s->r);
+  if (s->d) mj_deleteData(s->d);
+  if (s->m) mj_deleteModel(s->m);
+}
+
+/* The end of a case: scene_free, and the case's result. */
+static int scene_close(scene* s) {
+  scene_free(s);
+  return TEST_SUMMARY();
 }
 
 /* ---- a frame is a valid, non-blank PNG ---------------------------------------
@@ -54,21 +95,14 @@ static mmc_renderer* make_renderer(const mjModel* m, int w, int h) {
 #define MIN_VARIANCE 200.0
 
 static int case_png(void) {
-  make_outdir("png");
-  mjModel* m = load_scene();
-  CHECK(m != NULL);
-  if (!m) return TEST_SUMMARY();
-  mjData* d = mj_makeData(m);
-  mj_forward(m, d);
-  mmc_renderer* r = make_renderer(m, W, H);
-  CHECK(r != NULL);
-  if (!r) return TEST_SUMMARY();
+  scene s;
+  if (scene_open(&s, "png", 1) != 0) return TEST_SUMMARY();
   const char* cams[] = {"chase", "side", "top"};
   for (int i = 0; i < 3; i++) {
     char path[4200], err[512] = "";
     snprintf(path, sizeof path, "%s/%s.png", outdir, cams[i]);
     unlink(path);
-    int rc = mmc_render_png(r, m, d, cams[i], path, err, sizeof err);
+    int rc = mmc_render_png(s.r, s.m, s.d, cams[i], path, err, sizeof err);
     if (rc) fprintf(stderr, "%s: %s\n", cams[i], err);
     CHECK(rc == 0);
     unsigned char* rgb = NULL;
@@ -97,7 +131,7 @@ static int case_png(void) {
     char path[4200], err[512] = "";
     snprintf(path, sizeof path, "%s/chase.png", outdir);
     unsigned char* frame = malloc(3u * W * H);
-    CHECK(mmc_render_frame(r, m, d, "chase", frame) == 0);
+    CHECK(mmc_render_frame(s.r, s.m, s.d, "chase", frame) == 0);
     unsigned char* rgb = NULL;
     int w = 0, h = 0;
     CHECK(mmc_png_read_rgb(path, &rgb, &w, &h, err, sizeof err) == 0);
@@ -114,38 +148,35 @@ static int case_png(void) {
    * which MuJoCo puts at the centre of the view. */
   {
     double x = 0, y = 0;
-    CHECK(mmc_render_frame(r, m, d, "chase", (unsigned char*)mmc_render_pixels(r)) == 0);
-    int body = mj_name2id(m, mjOBJ_BODY, "vehicle");
-    CHECK(mmc_render_project(r, d->subtree_com + 3 * body, &x, &y) == 0);
+    CHECK(mmc_render_frame(s.r, s.m, s.d, "chase", (unsigned char*)mmc_render_pixels(s.r)) == 0);
+    int body = mj_name2id(s.m, mjOBJ_BODY, "vehicle");
+    CHECK(mmc_render_project(s.r, s.d->subtree_com + 3 * body, &x, &y) == 0);
     CHECK_NEAR(x, W / 2.0, 1.0); /* float camera math: well under a pixel */
     CHECK_NEAR(y, H / 2.0, 1.0);
   }
-  mmc_render_free(r);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return TEST_SUMMARY();
+  return scene_close(&s);
 }
 
 /* ---- the masses visibly move -------------------------------------------------
  * Mass 2 (on the +y arm) at -dl, then +dl (dl = 0.25 m), nothing else changed.
  * Pixels near the mass's two projected positions must change; pixels far from
  * the vehicle must not. */
-static double window_diff(const unsigned char* a, const unsigned char* b, int x0, int y0, int x1,
-                          int y1, int* changed) {
-  double sum = 0.0;
-  *changed = 0;
+/* The pixels of the window [x0, x1) x [y0, y1), clipped to the w x h frames a and b, whose RGB
+ * differences sum to more than level (0: any difference). */
+static int window_changed(const unsigned char* a, const unsigned char* b, int w, int h, int x0, int y0, int x1,
+                          int y1, int level) {
+  int changed = 0;
   if (x0 < 0) x0 = 0;
   if (y0 < 0) y0 = 0;
-  if (x1 > W) x1 = W;
-  if (y1 > H) y1 = H;
+  if (x1 > w) x1 = w;
+  if (y1 > h) y1 = h;
   for (int y = y0; y < y1; y++)
     for (int x = x0; x < x1; x++) {
-      size_t i = 3u * ((size_t)y * W + x);
+      size_t i = 3u * ((size_t)y * w + x);
       int dsum = abs(a[i] - b[i]) + abs(a[i + 1] - b[i + 1]) + abs(a[i + 2] - b[i + 2]);
-      sum += dsum;
-      if (dsum > 30) (*changed)++;
+      changed += dsum > level;
     }
-  return sum;
+  return changed;
 }
 
 static int render_to(mmc_renderer* r, const mjModel* m, mjData* d, const char* cam, const char* name,
@@ -160,40 +191,34 @@ static int render_to(mmc_renderer* r, const mjModel* m, mjData* d, const char* c
 }
 
 static int case_masses(void) {
-  make_outdir("masses");
-  mjModel* m = load_scene();
-  CHECK(m != NULL);
-  if (!m) return TEST_SUMMARY();
-  mjData* d = mj_makeData(m);
-  mmc_renderer* r = make_renderer(m, W, H);
-  CHECK(r != NULL);
-  if (!r) return TEST_SUMMARY();
-  mmc_render_set_overlay(r, 0);
+  scene s;
+  if (scene_open(&s, "masses", 0) != 0) return TEST_SUMMARY();
+  mmc_render_set_overlay(s.r, 0);
   /* chase (azimuth 30 deg) and top see mass 2 (+y arm) move across the view;
    * side looks along +y, so it watches mass 1 (+x arm) instead. */
   const char* cams[] = {"chase", "side", "top"};
   const char* masses[] = {"mass2", "mass1", "mass2"};
   for (int c = 0; c < 3; c++) {
-    int jnt = mj_name2id(m, mjOBJ_JOINT, masses[c]);
-    int body = mj_name2id(m, mjOBJ_BODY, masses[c]);
+    int jnt = mj_name2id(s.m, mjOBJ_JOINT, masses[c]);
+    int body = mj_name2id(s.m, mjOBJ_BODY, masses[c]);
     CHECK(jnt >= 0 && body >= 0);
     if (jnt < 0 || body < 0) continue;
-    const double dl_m = m->jnt_range[2 * jnt + 1]; /* +dl from the joint's range */
+    const double dl_m = s.m->jnt_range[2 * jnt + 1]; /* +dl from the joint's range */
     CHECK_NEAR(dl_m, 0.25, 1e-12);                 /* the scene's travel, as MODEL.md's dl */
-    mj_resetData(m, d);
+    mj_resetData(s.m, s.d);
     unsigned char *a = NULL, *b = NULL;
     double pa[2], pb[2];
     char name[64];
-    d->qpos[m->jnt_qposadr[jnt]] = -dl_m;
-    mj_forward(m, d);
+    s.d->qpos[s.m->jnt_qposadr[jnt]] = -dl_m;
+    mj_forward(s.m, s.d);
     snprintf(name, sizeof name, "%s_minus", cams[c]);
-    CHECK(render_to(r, m, d, cams[c], name, &a) == 0);
-    CHECK(mmc_render_project(r, d->xpos + 3 * body, &pa[0], &pa[1]) == 0);
-    d->qpos[m->jnt_qposadr[jnt]] = +dl_m;
-    mj_forward(m, d);
+    CHECK(render_to(s.r, s.m, s.d, cams[c], name, &a) == 0);
+    CHECK(mmc_render_project(s.r, s.d->xpos + 3 * body, &pa[0], &pa[1]) == 0);
+    s.d->qpos[s.m->jnt_qposadr[jnt]] = +dl_m;
+    mj_forward(s.m, s.d);
     snprintf(name, sizeof name, "%s_plus", cams[c]);
-    CHECK(render_to(r, m, d, cams[c], name, &b) == 0);
-    CHECK(mmc_render_project(r, d->xpos + 3 * body, &pb[0], &pb[1]) == 0);
+    CHECK(render_to(s.r, s.m, s.d, cams[c], name, &b) == 0);
+    CHECK(mmc_render_project(s.r, s.d->xpos + 3 * body, &pb[0], &pb[1]) == 0);
     if (!a || !b) {
       free(a);
       free(b);
@@ -203,11 +228,11 @@ static int case_masses(void) {
      * with f = (H/2) / tan(fovy/2) the focal length in pixels and z its depth
      * along the view axis (distance from the camera is within a few % of it). */
     double cam_pos[3];
-    CHECK(mmc_render_camera_pos(r, cam_pos) == 0);
-    double rel[3] = {d->xpos[3 * body] - cam_pos[0], d->xpos[3 * body + 1] - cam_pos[1],
-                     d->xpos[3 * body + 2] - cam_pos[2]};
-    double fovy_deg = strcmp(cams[c], "top") == 0 ? m->cam_fovy[mj_name2id(m, mjOBJ_CAMERA, "top")]
-                                                  : m->vis.global.fovy;
+    CHECK(mmc_render_camera_pos(s.r, cam_pos) == 0);
+    double rel[3] = {s.d->xpos[3 * body] - cam_pos[0], s.d->xpos[3 * body + 1] - cam_pos[1],
+                     s.d->xpos[3 * body + 2] - cam_pos[2]};
+    double fovy_deg = strcmp(cams[c], "top") == 0 ? s.m->cam_fovy[mj_name2id(s.m, mjOBJ_CAMERA, "top")]
+                                                  : s.m->vis.global.fovy;
     double f_px = 0.5 * H / tan(0.5 * fovy_deg * mjPI / 180.0);
     double side_px = 0.12 * f_px / sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
     double area_px = side_px * side_px;
@@ -225,8 +250,7 @@ static int case_masses(void) {
      * hide behind the hub. */
     for (int k = 0; k < 2; k++) {
       const double* p = k ? pb : pa;
-      int changed = 0;
-      window_diff(a, b, (int)p[0] - 12, (int)p[1] - 12, (int)p[0] + 13, (int)p[1] + 13, &changed);
+      int changed = window_changed(a, b, W, H, (int)p[0] - 12, (int)p[1] - 12, (int)p[0] + 13, (int)p[1] + 13, 30);
       printf("  window at (%.0f, %.0f): %d pixels changed (cube area %.0f px)\n", p[0], p[1], changed,
              area_px);
       CHECK(changed >= 0.5 * area_px);
@@ -239,102 +263,83 @@ static int case_masses(void) {
      * at (-0.3, 0.3, -1) casts within 0.5 m) and, for side, the sky strip at
      * the top, must not change at all. */
     if (c > 0) {
-      int c1, c2, c3 = 0;
-      window_diff(a, b, 0, H - 40, 40, H, &c1);
-      window_diff(a, b, W - 40, H - 40, W, H, &c2);
-      if (c == 1) window_diff(a, b, 0, 0, W, 20, &c3);
+      int c1 = window_changed(a, b, W, H, 0, H - 40, 40, H, 30);
+      int c2 = window_changed(a, b, W, H, W - 40, H - 40, W, H, 30);
+      int c3 = c == 1 ? window_changed(a, b, W, H, 0, 0, W, 20, 30) : 0;
       CHECK(c1 + c2 + c3 == 0);
     }
     free(a);
     free(b);
   }
-  mmc_render_free(r);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return TEST_SUMMARY();
+  return scene_close(&s);
 }
 
 /* ---- rendering leaves the simulation untouched ------------------------------ */
 static int case_state(void) {
-  make_outdir("state");
-  mjModel* m = load_scene();
-  CHECK(m != NULL);
-  if (!m) return TEST_SUMMARY();
-  mjData* d = mj_makeData(m);
+  scene s;
+  if (scene_load(&s, "state", NULL, 0) != 0) return TEST_SUMMARY();
   /* A state with motion: masses displaced, a velocity, a few steps taken, so
    * qvel, act-free derived fields and contacts are non-trivial. */
   for (int i = 1; i <= 4; i++) {
     char name[8];
     snprintf(name, sizeof name, "mass%d", i);
-    int j = mj_name2id(m, mjOBJ_JOINT, name);
-    d->qpos[m->jnt_qposadr[j]] = 0.05 * i;
+    int j = mj_name2id(s.m, mjOBJ_JOINT, name);
+    s.d->qpos[s.m->jnt_qposadr[j]] = 0.05 * i;
   }
-  d->qvel[0] = 0.3;
-  d->qvel[5] = 0.2;
-  for (int i = 0; i < 20; i++) mj_step(m, d);
+  s.d->qvel[0] = 0.3;
+  s.d->qvel[5] = 0.2;
+  for (int i = 0; i < 20; i++) mj_step(s.m, s.d);
 
-  size_t nqpos = sizeof(mjtNum) * m->nq, nqvel = sizeof(mjtNum) * m->nv;
-  size_t nact = sizeof(mjtNum) * m->na;
+  size_t nqpos = sizeof(mjtNum) * s.m->nq, nqvel = sizeof(mjtNum) * s.m->nv;
+  size_t nact = sizeof(mjtNum) * s.m->na;
   mjtNum* qpos = malloc(nqpos + 1);
   mjtNum* qvel = malloc(nqvel + 1);
   mjtNum* act = malloc(nact + 1);
-  void* buffer = malloc((size_t)d->nbuffer);
-  void* stack = malloc(sizeof(mjtNum) * (size_t)d->nstack);
+  void* buffer = malloc((size_t)s.d->nbuffer);
+  void* stack = malloc(sizeof(mjtNum) * (size_t)s.d->nstack);
   mjData before;
-  memcpy(qpos, d->qpos, nqpos);
-  memcpy(qvel, d->qvel, nqvel);
-  if (nact) memcpy(act, d->act, nact);
-  memcpy(buffer, d->buffer, (size_t)d->nbuffer);
-  memcpy(stack, d->stack, sizeof(mjtNum) * (size_t)d->nstack);
-  memcpy(&before, d, sizeof before);
-  mjtNum time = d->time;
+  memcpy(qpos, s.d->qpos, nqpos);
+  memcpy(qvel, s.d->qvel, nqvel);
+  if (nact) memcpy(act, s.d->act, nact);
+  memcpy(buffer, s.d->buffer, (size_t)s.d->nbuffer);
+  memcpy(stack, s.d->stack, sizeof(mjtNum) * (size_t)s.d->nstack);
+  memcpy(&before, s.d, sizeof before);
+  mjtNum time = s.d->time;
 
-  mmc_renderer* r = make_renderer(m, W, H);
-  CHECK(r != NULL);
-  if (r) {
+  if (scene_renderer(&s, W, H) == 0) {
     const char* cams[] = {"chase", "side", "top"};
     for (int i = 0; i < 3; i++) {
       char path[4200], err[512];
       snprintf(path, sizeof path, "%s/%s.png", outdir, cams[i]);
-      CHECK(mmc_render_png(r, m, d, cams[i], path, err, sizeof err) == 0);
+      CHECK(mmc_render_png(s.r, s.m, s.d, cams[i], path, err, sizeof err) == 0);
     }
   }
   /* Bit-identical: no tolerance, rendering must not write. */
-  CHECK(memcmp(qpos, d->qpos, nqpos) == 0);
-  CHECK(memcmp(qvel, d->qvel, nqvel) == 0);
-  CHECK(nact == 0 || memcmp(act, d->act, nact) == 0);
-  CHECK(memcmp(&time, &d->time, sizeof time) == 0);
+  CHECK(memcmp(qpos, s.d->qpos, nqpos) == 0);
+  CHECK(memcmp(qvel, s.d->qvel, nqvel) == 0);
+  CHECK(nact == 0 || memcmp(act, s.d->act, nact) == 0);
+  CHECK(memcmp(&time, &s.d->time, sizeof time) == 0);
   /* Stronger: every array of mjData (the main buffer), the scratch stack and
    * every scalar field (warnings, timers, stack pointer). */
-  CHECK(memcmp(buffer, d->buffer, (size_t)d->nbuffer) == 0);
-  CHECK(memcmp(stack, d->stack, sizeof(mjtNum) * (size_t)d->nstack) == 0);
-  CHECK(memcmp(&before, d, sizeof before) == 0);
-  mmc_render_free(r);
+  CHECK(memcmp(buffer, s.d->buffer, (size_t)s.d->nbuffer) == 0);
+  CHECK(memcmp(stack, s.d->stack, sizeof(mjtNum) * (size_t)s.d->nstack) == 0);
+  CHECK(memcmp(&before, s.d, sizeof before) == 0);
   free(qpos);
   free(qvel);
   free(act);
   free(buffer);
   free(stack);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return TEST_SUMMARY();
+  return scene_close(&s);
 }
 
 /* ---- unknown camera ------------------------------------------------------------ */
 static int case_camera(void) {
-  make_outdir("camera");
-  mjModel* m = load_scene();
-  CHECK(m != NULL);
-  if (!m) return TEST_SUMMARY();
-  mjData* d = mj_makeData(m);
-  mj_forward(m, d);
-  mmc_renderer* r = make_renderer(m, W, H);
-  CHECK(r != NULL);
-  if (!r) return TEST_SUMMARY();
+  scene s;
+  if (scene_open(&s, "camera", 1) != 0) return TEST_SUMMARY();
   char err[512] = "", path[4200];
   snprintf(path, sizeof path, "%s/nope.png", outdir);
   unlink(path);
-  CHECK(mmc_render_png(r, m, d, "nope", path, err, sizeof err) != 0);
+  CHECK(mmc_render_png(s.r, s.m, s.d, "nope", path, err, sizeof err) != 0);
   printf("error: %s\n", err);
   CHECK(strstr(err, "nope") != NULL);
   CHECK(strstr(err, "chase") != NULL);
@@ -342,9 +347,9 @@ static int case_camera(void) {
   CHECK(strstr(err, "top") != NULL); /* the MJCF's own camera */
   CHECK(access(path, F_OK) != 0);     /* nothing written */
   err[0] = '\0';
-  CHECK(mmc_render_camera_check(r, m, "top", err, sizeof err) == 0);
-  CHECK(mmc_render_camera_check(r, m, NULL, err, sizeof err) == 0); /* default: chase */
-  CHECK(mmc_render_camera_check(r, m, "Chase", err, sizeof err) != 0); /* names are exact */
+  CHECK(mmc_render_camera_check(s.r, s.m, "top", err, sizeof err) == 0);
+  CHECK(mmc_render_camera_check(s.r, s.m, NULL, err, sizeof err) == 0); /* default: chase */
+  CHECK(mmc_render_camera_check(s.r, s.m, "Chase", err, sizeof err) != 0); /* names are exact */
   /* A model without body "vehicle" has no chase/side camera: the list says so. */
   mjModel* bare = mj_loadXML(MMC_SOURCE_DIR "/tests/render/render_bare.xml", NULL, err, sizeof err);
   CHECK(bare != NULL);
@@ -356,32 +361,23 @@ static int case_camera(void) {
     CHECK(strstr(err, "none") != NULL);
     mj_deleteModel(bare);
   }
-  mmc_render_free(r);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return TEST_SUMMARY();
+  return scene_close(&s);
 }
 
 /* ---- unwritable output, bad sizes, bad PNGs ------------------------------------ */
 static int case_errors(void) {
-  make_outdir("errors");
-  mjModel* m = load_scene();
-  CHECK(m != NULL);
-  if (!m) return TEST_SUMMARY();
-  mjData* d = mj_makeData(m);
-  mj_forward(m, d);
+  scene s;
+  if (scene_load(&s, "errors", NULL, 1) != 0) return TEST_SUMMARY();
   char err[512] = "";
   /* frame size out of range: named with the allowed range */
-  CHECK(mmc_render_create(m, 0, 100, err, sizeof err) == NULL);
+  CHECK(mmc_render_create(s.m, 0, 100, err, sizeof err) == NULL);
   CHECK(strstr(err, "0x100") != NULL && strstr(err, "8192") != NULL);
-  CHECK(mmc_render_create(m, 100, 100000, err, sizeof err) == NULL);
+  CHECK(mmc_render_create(s.m, 100, 100000, err, sizeof err) == NULL);
 
-  mmc_renderer* r = make_renderer(m, W, H);
-  CHECK(r != NULL);
-  if (!r) return TEST_SUMMARY();
+  if (scene_renderer(&s, W, H) != 0) return TEST_SUMMARY();
   const char* bad = "render_out/errors/no/such/dir/frame.png";
   err[0] = '\0';
-  CHECK(mmc_render_png(r, m, d, "chase", bad, err, sizeof err) != 0);
+  CHECK(mmc_render_png(s.r, s.m, s.d, "chase", bad, err, sizeof err) != 0);
   printf("error: %s\n", err);
   CHECK(strstr(err, bad) != NULL);
   CHECK(strstr(err, strerror(ENOENT)) != NULL);
@@ -389,7 +385,7 @@ static int case_errors(void) {
    * is left behind */
   mkdir("render_out/errors/adir.png", 0777);
   err[0] = '\0';
-  CHECK(mmc_render_png(r, m, d, "chase", "render_out/errors/adir.png", err, sizeof err) != 0);
+  CHECK(mmc_render_png(s.r, s.m, s.d, "chase", "render_out/errors/adir.png", err, sizeof err) != 0);
   printf("error: %s\n", err);
   CHECK(strstr(err, "render_out/errors/adir.png") != NULL);
   {
@@ -434,10 +430,7 @@ static int case_errors(void) {
     CHECK(mmc_png_luma_variance(px, 1, 1) == 0.0); /* one pixel: no spread */
     free(rgb);
   }
-  mmc_render_free(r);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return TEST_SUMMARY();
+  return scene_close(&s);
 }
 
 /* ---- frame schedule ----------------------------------------------------------- */
@@ -494,27 +487,21 @@ static int case_clock(void) {
 
   /* mmc_frames_step with a real renderer and simulation: 10 fps over 0.35 s of
    * the scene's 2 ms steps gives frames at 0, 0.1, 0.2, 0.3: four files. */
-  mjModel* m = load_scene();
-  CHECK(m != NULL);
-  if (m) {
-    mjData* d = mj_makeData(m);
-    mj_forward(m, d);
-    mmc_renderer* r = make_renderer(m, 64, 48);
-    CHECK(r != NULL);
-    CHECK(mmc_frames_init(&c, "render_out/clock/sim", 10.0, d->time, err, sizeof err) == 0);
+  scene s;
+  if (scene_load(&s, NULL, NULL, 1) == 0) {
+    scene_renderer(&s, 64, 48);
+    CHECK(mmc_frames_init(&c, "render_out/clock/sim", 10.0, s.d->time, err, sizeof err) == 0);
     int written = 0;
-    while (r && d->time < 0.35) {
-      int rc = mmc_frames_step(&c, r, m, d, "chase", err, sizeof err);
+    while (s.r && s.d->time < 0.35) {
+      int rc = mmc_frames_step(&c, s.r, s.m, s.d, "chase", err, sizeof err);
       CHECK(rc >= 0);
       written += rc == 1;
-      mj_step(m, d);
+      mj_step(s.m, s.d);
     }
     CHECK(written == 4);
     CHECK(access("render_out/clock/sim/frame_00003.png", R_OK) == 0);
     CHECK(access("render_out/clock/sim/frame_00004.png", F_OK) != 0);
-    mmc_render_free(r);
-    mj_deleteData(d);
-    mj_deleteModel(m);
+    scene_free(&s);
   }
   /* a file where the directory should be */
   FILE* f = fopen("render_out/clock/file", "w");
@@ -655,25 +642,21 @@ static void* thread_render(void* arg) {
 }
 
 static int case_threads(void) {
-  mjModel* m = load_scene();
-  CHECK(m != NULL);
-  if (!m) return TEST_SUMMARY();
-  mjData* d = mj_makeData(m);
-  mj_forward(m, d);
+  scene s;
+  if (scene_load(&s, NULL, NULL, 1) != 0) return TEST_SUMMARY();
   thread_job jobs[2];
   pthread_t th[2];
   for (int i = 0; i < 2; i++) {
-    jobs[i].m = m;
-    jobs[i].d = d;
+    jobs[i].m = s.m;
+    jobs[i].d = s.d;
     jobs[i].rgb = calloc(3u * W * H, 1);
     jobs[i].rc = -1;
     CHECK(pthread_create(&th[i], NULL, thread_render, &jobs[i]) == 0);
   }
   for (int i = 0; i < 2; i++) pthread_join(th[i], NULL);
   unsigned char* mine = malloc(3u * W * H);
-  mmc_renderer* r = make_renderer(m, W, H);
-  CHECK(r != NULL);
-  CHECK(r && mmc_render_frame(r, m, d, "chase", mine) == 0);
+  scene_renderer(&s, W, H);
+  CHECK(s.r && mmc_render_frame(s.r, s.m, s.d, "chase", mine) == 0);
   for (int i = 0; i < 2; i++) {
     CHECK(jobs[i].rc == 0);
     CHECK(memcmp(jobs[i].rgb, mine, 3u * W * H) == 0);
@@ -681,10 +664,7 @@ static int case_threads(void) {
     free(jobs[i].rgb);
   }
   free(mine);
-  mmc_render_free(r);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return TEST_SUMMARY();
+  return scene_close(&s);
 }
 
 /* ---- --size parsing ----------------------------------------------------------- */
@@ -719,22 +699,17 @@ static int case_size(void) {
  * does shift: 2 m 2 dl / M = 2.9 cm, so it gets the mass check only). */
 static int vehicle_view(const char* camera) {
   char err[1000] = "";
-  mjModel* m = mj_loadXML(MMC_SOURCE_DIR "/models/mmc_quad.xml", NULL, err, sizeof err);
-  if (!m) fprintf(stderr, "models/mmc_quad.xml: %s\n", err);
-  CHECK(m != NULL);
-  if (!m) return TEST_SUMMARY();
-  mjData* d = mj_makeData(m);
+  scene s;
   const int w = 640, h = 480;
-  mmc_renderer* r = make_renderer(m, w, h);
-  CHECK(r != NULL);
-  if (!r) return TEST_SUMMARY();
-  mmc_render_set_overlay(r, 0);
+  if (scene_load(&s, NULL, MMC_SOURCE_DIR "/models/mmc_quad.xml", 0) != 0 || scene_renderer(&s, w, h) != 0)
+    return TEST_SUMMARY();
+  mmc_render_set_overlay(s.r, 0);
   const char* names[2] = {"mass1", "mass3"};
   int jnt[2], body[2], geom[2];
   for (int i = 0; i < 2; i++) {
-    jnt[i] = mj_name2id(m, mjOBJ_JOINT, names[i]);
-    body[i] = mj_name2id(m, mjOBJ_BODY, names[i]);
-    geom[i] = body[i] >= 0 ? m->body_geomadr[body[i]] : -1;
+    jnt[i] = mj_name2id(s.m, mjOBJ_JOINT, names[i]);
+    body[i] = mj_name2id(s.m, mjOBJ_BODY, names[i]);
+    geom[i] = body[i] >= 0 ? s.m->body_geomadr[body[i]] : -1;
     CHECK(jnt[i] >= 0 && body[i] >= 0 && geom[i] >= 0);
   }
   if (jnt[0] < 0 || jnt[1] < 0 || geom[0] < 0 || geom[1] < 0) return TEST_SUMMARY();
@@ -744,31 +719,31 @@ static int vehicle_view(const char* camera) {
   double foot_px[4][2];
   int nfeet = 0;
   for (int k = 0; k < 2; k++) {
-    mj_resetData(m, d);
+    mj_resetData(s.m, s.d);
     for (int i = 0; i < 2; i++) {
-      double dl_m = m->jnt_range[2 * jnt[i] + 1];
-      d->qpos[m->jnt_qposadr[jnt[i]]] = k ? dl_m : -dl_m;
+      double dl_m = s.m->jnt_range[2 * jnt[i] + 1];
+      s.d->qpos[s.m->jnt_qposadr[jnt[i]]] = k ? dl_m : -dl_m;
     }
-    mj_forward(m, d);
+    mj_forward(s.m, s.d);
     char path[4200];
     snprintf(path, sizeof path, "%s/%s_%s.png", outdir, camera, k ? "plus" : "minus");
-    CHECK(mmc_render_png(r, m, d, camera, path, err, sizeof err) == 0);
-    memcpy(frame[k], mmc_render_pixels(r), 3u * w * h);
+    CHECK(mmc_render_png(s.r, s.m, s.d, camera, path, err, sizeof err) == 0);
+    memcpy(frame[k], mmc_render_pixels(s.r), 3u * w * h);
     double cam[3];
-    CHECK(mmc_render_camera_pos(r, cam) == 0);
-    for (int g = 0; g < m->ngeom && k == 0 && nfeet < 4; g++) {
-      const char* gname = m->names + m->name_geomadr[g];
+    CHECK(mmc_render_camera_pos(s.r, cam) == 0);
+    for (int g = 0; g < s.m->ngeom && k == 0 && nfeet < 4; g++) {
+      const char* gname = s.m->names + s.m->name_geomadr[g];
       if (strncmp(gname, "foot", 4) == 0 &&
-          mmc_render_project(r, d->geom_xpos + 3 * g, &foot_px[nfeet][0], &foot_px[nfeet][1]) == 0)
+          mmc_render_project(s.r, s.d->geom_xpos + 3 * g, &foot_px[nfeet][0], &foot_px[nfeet][1]) == 0)
         nfeet++;
     }
     for (int i = 0; i < 2; i++) {
-      CHECK(mmc_render_project(r, d->xpos + 3 * body[i], &px[k][i][0], &px[k][i][1]) == 0);
+      CHECK(mmc_render_project(s.r, s.d->xpos + 3 * body[i], &px[k][i][0], &px[k][i][1]) == 0);
       double rel[3];
-      mju_sub3(rel, d->xpos + 3 * body[i], cam);
+      mju_sub3(rel, s.d->xpos + 3 * body[i], cam);
       /* cube edge 2 * geom half-size, times focal length (H/2)/tan(fovy/2), over distance */
-      double f_px = 0.5 * h / tan(0.5 * m->vis.global.fovy * mjPI / 180.0);
-      double s_px = 2.0 * m->geom_size[3 * geom[i]] * f_px / mju_norm3(rel);
+      double f_px = 0.5 * h / tan(0.5 * s.m->vis.global.fovy * mjPI / 180.0);
+      double s_px = 2.0 * s.m->geom_size[3 * geom[i]] * f_px / mju_norm3(rel);
       if (s_px > side_px[i]) side_px[i] = s_px;
     }
   }
@@ -782,17 +757,9 @@ static int vehicle_view(const char* camera) {
   for (int i = 0; i < 2; i++) {
     for (int k = 0; k < 2; k++) {
       const double* p = px[k][i];
-      int changed = 0, half = (int)ceil(side_px[i]) + 4;
-      double sum = 0.0;
-      for (int y = (int)p[1] - half; y <= (int)p[1] + half; y++)
-        for (int x = (int)p[0] - half; x <= (int)p[0] + half; x++) {
-          if (x < 0 || y < 0 || x >= w || y >= h) continue;
-          size_t o = 3u * ((size_t)y * w + x);
-          int dsum = abs(frame[0][o] - frame[1][o]) + abs(frame[0][o + 1] - frame[1][o + 1]) +
-                     abs(frame[0][o + 2] - frame[1][o + 2]);
-          sum += dsum;
-          changed += dsum > 30;
-        }
+      int half = (int)ceil(side_px[i]) + 4;
+      int changed = window_changed(frame[0], frame[1], w, h, (int)p[0] - half, (int)p[1] - half,
+                                   (int)p[0] + half + 1, (int)p[1] + half + 1, 30);
       printf("%s %s at (%.0f, %.0f): %d pixels changed, cube %.1f px\n", camera, names[i], p[0], p[1],
              changed, side_px[i]);
       CHECK(changed >= 0.5 * side_px[i] * side_px[i]);
@@ -801,23 +768,15 @@ static int vehicle_view(const char* camera) {
   if (strcmp(camera, "side") == 0) {
     CHECK(nfeet == 4); /* the model's four landing feet, "foot1".."foot4" */
     for (int f = 0; f < nfeet; f++) {
-      int changed = 0;
-      for (int y = (int)foot_px[f][1] - 6; y <= (int)foot_px[f][1] + 6; y++)
-        for (int x = (int)foot_px[f][0] - 6; x <= (int)foot_px[f][0] + 6; x++) {
-          if (x < 0 || y < 0 || x >= w || y >= h) continue;
-          size_t o = 3u * ((size_t)y * w + x);
-          changed += memcmp(frame[0] + o, frame[1] + o, 3) != 0;
-        }
+      int fx = (int)foot_px[f][0], fy = (int)foot_px[f][1];
+      int changed = window_changed(frame[0], frame[1], w, h, fx - 6, fy - 6, fx + 7, fy + 7, 0);
       printf("side foot at (%.0f, %.0f): %d pixels changed\n", foot_px[f][0], foot_px[f][1], changed);
       CHECK(changed == 0);
     }
   }
   free(frame[0]);
   free(frame[1]);
-  mmc_render_free(r);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return TEST_SUMMARY();
+  return scene_close(&s);
 }
 
 static int case_vehicle(void) {
