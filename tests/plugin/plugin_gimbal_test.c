@@ -118,52 +118,42 @@ static void test_numerics(void) {
 
 /* Hinge angles are the Euler angles; the vehicle origin stays at the rotation point (x_b = ... = 0). */
 static void test_joints(void) {
-  mjModel* m = pt_load_or_die("models/mmc_gimbal.xml");
-  mmc_params p;
-  mmc_vehicle v;
+  pt_rig r;
   mmc_gimbal gb;
-  mmc_plugin* pl = pt_setup(m, &p, &v);
-  CHECK(v.jnt_free == -1);
-  CHECK(mmc_gimbal_find(m, &gb) == 0);
-  CHECK(m->nv == 6); /* two hinges + four slides: yaw and translation locked */
-  mjData* d = mj_makeData(m);
-  d->qpos[gb.qpos_pitch] = 0.3;
-  d->qpos[gb.qpos_roll] = -0.2;
-  mj_forward(m, d);
+  pt_rig_open(&r, "models/mmc_gimbal.xml");
+  CHECK(r.v.jnt_free == -1);
+  CHECK(mmc_gimbal_find(r.m, &gb) == 0);
+  CHECK(r.m->nv == 6); /* two hinges + four slides: yaw and translation locked */
+  r.d->qpos[gb.qpos_pitch] = 0.3;
+  r.d->qpos[gb.qpos_roll] = -0.2;
+  mj_forward(r.m, r.d);
   mmc_state s;
-  mmc_state_read(m, d, &v, &p, &s);
+  mmc_state_read(r.m, r.d, &r.v, &r.p, &s);
   CHECK_NEAR(s.euler_rad[0], -0.2, 1e-12); /* exact by construction: R = R_y(theta) R_x(phi) */
   CHECK_NEAR(s.euler_rad[1], 0.3, 1e-12);
   CHECK_NEAR(s.euler_rad[2], 0.0, 1e-12);
-  const double* pivot = d->xpos + 3 * gb.body_ring;
-  for (int k = 0; k < 3; k++) CHECK_NEAR(d->xpos[3 * v.body + k], pivot[k], 1e-12);
-  mj_deleteData(d);
-  mmc_plugin_detach(pl);
-  mj_deleteModel(m);
+  const double* pivot = r.d->xpos + 3 * gb.body_ring;
+  for (int k = 0; k < 3; k++) CHECK_NEAR(r.d->xpos[3 * r.v.body + k], pivot[k], 1e-12);
+  pt_rig_close(&r);
 }
 
 /* Pitch after 0.5 s with rotor 3 faster than rotor 1 by 100 rad/s, masses centred. */
 static double pitch_from_rotors(double thrust_scale) {
-  mjModel* m = pt_load_or_die("models/mmc_gimbal.xml");
-  mmc_params p;
-  mmc_vehicle v;
-  pt_read_params_or_die(m, &p);
-  p.thrust_scale = thrust_scale;
-  mmc_plugin* pl = pt_apply_attach(m, &p, &v);
-  mjData* d = mj_makeData(m);
-  double w = mmc_params_hover_omega(&p);
-  mmc_state_set_rotors(d, &v, w);
+  pt_rig r;
+  pt_rig_load(&r, "models/mmc_gimbal.xml");
+  r.p.thrust_scale = thrust_scale;
+  pt_rig_attach(&r);
+  double w = mmc_params_hover_omega(&r.p);
+  mmc_state_set_rotors(r.d, &r.v, w);
   double om[4] = {w - 50, w, w + 50, w};
-  for (int j = 0; j < 4; j++) d->act[v.actadr_rotor[j]] = om[j];
-  mmc_command_write(d, &v, NULL, om);
-  for (int i = 0; i < 500; i++) mj_step(m, d);
-  mj_forward(m, d);
+  for (int j = 0; j < 4; j++) r.d->act[r.v.actadr_rotor[j]] = om[j];
+  mmc_command_write(r.d, &r.v, NULL, om);
+  for (int i = 0; i < 500; i++) mj_step(r.m, r.d);
+  mj_forward(r.m, r.d);
   mmc_state s;
-  mmc_state_read(m, d, &v, &p, &s);
+  mmc_state_read(r.m, r.d, &r.v, &r.p, &s);
   if (thrust_scale == 0.0) CHECK(s.thrust_n[0] == 0.0);
-  mj_deleteData(d);
-  mmc_plugin_detach(pl);
-  mj_deleteModel(m);
+  pt_rig_close(&r);
   return s.euler_rad[1];
 }
 
@@ -185,29 +175,27 @@ static double i_pitch_by_hand(const mmc_params* p) {
 }
 
 /* Gravity moment about the pitch hinge at rest, level, masses 1, 3 at +dl (servo references too). */
-static double pitch_acc(mmc_params* p, double* i_axis) {
-  mjModel* m = pt_load_or_die("models/mmc_gimbal.xml");
-  mmc_vehicle v;
+static double pitch_acc(const mmc_params* p, double* i_axis) {
+  pt_rig r;
   mmc_gimbal gb;
-  mmc_plugin* pl = pt_apply_attach(m, p, &v);
-  CHECK(mmc_gimbal_find(m, &gb) == 0);
-  mjData* d = mj_makeData(m);
-  mmc_state_set_rotors(d, &v, 0.0);
+  pt_rig_load(&r, "models/mmc_gimbal.xml");
+  r.p = *p;
+  pt_rig_attach(&r);
+  CHECK(mmc_gimbal_find(r.m, &gb) == 0);
+  mmc_state_set_rotors(r.d, &r.v, 0.0);
   double ref[4] = {p->dl, 0, p->dl, 0};
-  for (int j = 0; j < 4; j++) d->qpos[v.qpos_mass[j]] = ref[j];
-  mmc_command_write(d, &v, ref, NULL);
-  mj_forward(m, d);
-  double* M = malloc(sizeof(double) * (size_t)(m->nv * m->nv));
-  mj_fullM(m, M, d->qM);
-  *i_axis = M[gb.dof_pitch * m->nv + gb.dof_pitch];
+  for (int j = 0; j < 4; j++) r.d->qpos[r.v.qpos_mass[j]] = ref[j];
+  mmc_command_write(r.d, &r.v, ref, NULL);
+  mj_forward(r.m, r.d);
+  double* M = malloc(sizeof(double) * (size_t)(r.m->nv * r.m->nv));
+  mj_fullM(r.m, M, r.d->qM);
+  *i_axis = M[gb.dof_pitch * r.m->nv + gb.dof_pitch];
   free(M);
   /* gravity's generalised force on the pitch hinge (at rest qfrc_bias is gravity alone): the
    * moment about the axis.  (qacc would mix in the slides' coupling: a mass at height z_m above the
    * axis is pushed along its rail by the angular acceleration, 0.1-0.3 % here.) */
-  double a = -d->qfrc_bias[gb.dof_pitch];
-  mj_deleteData(d);
-  mmc_plugin_detach(pl);
-  mj_deleteModel(m);
+  double a = -r.d->qfrc_bias[gb.dof_pitch];
+  pt_rig_close(&r);
   return a;
 }
 
@@ -245,27 +233,22 @@ static void test_gravity_moment(void) {
 
 /* Pitch after 1 s released from level with masses 1, 3 at +dl, given friction / damping. */
 static double released_pitch(double friction, double damping) {
-  mjModel* m = pt_load_or_die("models/mmc_gimbal.xml");
-  mmc_params p;
-  mmc_vehicle v;
+  pt_rig r;
   mmc_gimbal gb;
-  pt_read_params_or_die(m, &p);
-  p.gimbal_friction = friction;
-  p.gimbal_damping = damping;
-  mmc_plugin* pl = pt_apply_attach(m, &p, &v);
-  CHECK(mmc_gimbal_find(m, &gb) == 0);
-  CHECK(m->dof_frictionloss[gb.dof_pitch] == friction && m->dof_frictionloss[gb.dof_roll] == friction);
-  CHECK(m->dof_damping[gb.dof_pitch] == damping && m->dof_damping[gb.dof_roll] == damping);
-  mjData* d = mj_makeData(m);
-  mmc_state_set_rotors(d, &v, 0.0);
-  double ref[4] = {p.dl, 0, p.dl, 0};
-  for (int j = 0; j < 4; j++) d->qpos[v.qpos_mass[j]] = ref[j];
-  mmc_command_write(d, &v, ref, NULL);
-  for (int i = 0; i < 1000; i++) mj_step(m, d);
-  double th = d->qpos[gb.qpos_pitch];
-  mj_deleteData(d);
-  mmc_plugin_detach(pl);
-  mj_deleteModel(m);
+  pt_rig_load(&r, "models/mmc_gimbal.xml");
+  r.p.gimbal_friction = friction;
+  r.p.gimbal_damping = damping;
+  pt_rig_attach(&r);
+  CHECK(mmc_gimbal_find(r.m, &gb) == 0);
+  CHECK(r.m->dof_frictionloss[gb.dof_pitch] == friction && r.m->dof_frictionloss[gb.dof_roll] == friction);
+  CHECK(r.m->dof_damping[gb.dof_pitch] == damping && r.m->dof_damping[gb.dof_roll] == damping);
+  mmc_state_set_rotors(r.d, &r.v, 0.0);
+  double ref[4] = {r.p.dl, 0, r.p.dl, 0};
+  for (int j = 0; j < 4; j++) r.d->qpos[r.v.qpos_mass[j]] = ref[j];
+  mmc_command_write(r.d, &r.v, ref, NULL);
+  for (int i = 0; i < 1000; i++) mj_step(r.m, r.d);
+  double th = r.d->qpos[gb.qpos_pitch];
+  pt_rig_close(&r);
   return th;
 }
 

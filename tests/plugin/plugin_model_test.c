@@ -35,6 +35,21 @@ static void overall_inertia(const mjModel* m, const mjData* d, int vehicle, doub
   }
 }
 
+/* A different vehicle: I_yy = 4 (and I_zz 9 so the rigid body stays physical), z_m below the CoG,
+ * longer arms, heavier masses and vehicle. */
+static mmc_params other_vehicle(const mmc_params* p) {
+  mmc_params q = *p;
+  q.I_yy = 4.0;
+  q.I_zz = 9.0;
+  q.z_m = -0.1;
+  q.L = 1.0;
+  q.m = 1.5;
+  q.M = 40.0;
+  q.z_r = 0.2;
+  q.dl = 0.3;
+  return q;
+}
+
 static void test_params_and_inertia(void) {
   mjModel* m = pt_load_or_die("models/mmc_quad.xml");
   mmc_params p;
@@ -76,17 +91,8 @@ static void test_params_and_inertia(void) {
   CHECK_REL(I[4], 6.5, 1e-12);
   CHECK_NEAR(I[1], 0.0, 1e-12); /* symmetric vehicle: no products of inertia */
 
-  /* A different vehicle: I_yy = 4 (and I_zz 9 so the rigid body stays physical), z_m below the CoG,
-   * longer arms, heavier masses and vehicle.  The compiled model must follow. */
-  mmc_params q = p;
-  q.I_yy = 4.0;
-  q.I_zz = 9.0;
-  q.z_m = -0.1;
-  q.L = 1.0;
-  q.m = 1.5;
-  q.M = 40.0;
-  q.z_r = 0.2;
-  q.dl = 0.3;
+  /* A different vehicle (other_vehicle): the compiled model must follow. */
+  mmc_params q = other_vehicle(&p);
   CHECK(mmc_model_apply(m, &q, err, sizeof err) == 0);
   mj_resetData(m, d);
   mj_forward(m, d);
@@ -123,15 +129,7 @@ static void test_params_and_inertia(void) {
   overall_inertia(m, d, v.body, &mass, com, I);
   CHECK_REL(I[4], 4.0, 1e-12);
   CHECK_REL(I[8], 12.0, 1e-12);
-  q = p;
-  q.I_yy = 4.0;
-  q.I_zz = 9.0;
-  q.z_m = -0.1;
-  q.L = 1.0;
-  q.m = 1.5;
-  q.M = 40.0;
-  q.z_r = 0.2;
-  q.dl = 0.3;
+  q = other_vehicle(&p);
   CHECK(mmc_model_apply(m, &q, err, sizeof err) == 0);
   /* the numerics now hold the values in force */
   mmc_params back;
@@ -187,33 +185,30 @@ static void test_missing(void) {
 
 /* Euler angles ZYX and body rates from a known free-joint state. */
 static void test_state_read(void) {
-  mjModel* m = pt_load_or_die("models/mmc_quad.xml");
-  mmc_params p;
-  mmc_vehicle v;
-  mmc_plugin* pl = pt_setup(m, &p, &v);
-  mjData* d = mj_makeData(m);
+  pt_rig r;
+  pt_rig_open(&r, "models/mmc_quad.xml");
   const double phi = 0.3, theta = -0.4, psi = 1.2;
   /* q = qz(psi) qy(theta) qx(phi): yaw, then pitch about the new y, then roll about the new x */
   double qz[4] = {cos(psi / 2), 0, 0, sin(psi / 2)}, qy[4] = {cos(theta / 2), 0, sin(theta / 2), 0};
   double qx[4] = {cos(phi / 2), sin(phi / 2), 0, 0}, t[4], q[4];
   mju_mulQuat(t, qz, qy);
   mju_mulQuat(q, t, qx);
-  int a = m->jnt_qposadr[v.jnt_free], dv = m->jnt_dofadr[v.jnt_free];
-  d->qpos[a] = 1.0;
-  d->qpos[a + 1] = -2.0;
-  d->qpos[a + 2] = 3.0;
-  for (int k = 0; k < 4; k++) d->qpos[a + 3 + k] = q[k];
+  int a = r.m->jnt_qposadr[r.v.jnt_free], dv = r.m->jnt_dofadr[r.v.jnt_free];
+  r.d->qpos[a] = 1.0;
+  r.d->qpos[a + 1] = -2.0;
+  r.d->qpos[a + 2] = 3.0;
+  for (int k = 0; k < 4; k++) r.d->qpos[a + 3 + k] = q[k];
   const double vel[3] = {0.5, -0.25, 0.125}, rate[3] = {0.1, -0.2, 0.3};
   for (int k = 0; k < 3; k++) {
-    d->qvel[dv + k] = vel[k];      /* free joint: linear velocity of the body origin, world frame */
-    d->qvel[dv + 3 + k] = rate[k]; /* free joint: angular velocity, body frame */
+    r.d->qvel[dv + k] = vel[k];      /* free joint: linear velocity of the body origin, world frame */
+    r.d->qvel[dv + 3 + k] = rate[k]; /* free joint: angular velocity, body frame */
   }
-  mmc_state_set_rotors(d, &v, 400.0);
-  d->qpos[v.qpos_mass[2]] = 0.1;
-  d->qvel[v.dof_mass[3]] = -0.2;
-  mj_forward(m, d);
+  mmc_state_set_rotors(r.d, &r.v, 400.0);
+  r.d->qpos[r.v.qpos_mass[2]] = 0.1;
+  r.d->qvel[r.v.dof_mass[3]] = -0.2;
+  mj_forward(r.m, r.d);
   mmc_state s;
-  mmc_state_read(m, d, &v, &p, &s);
+  mmc_state_read(r.m, r.d, &r.v, &r.p, &s);
   CHECK_NEAR(s.euler_rad[0], phi, 1e-12); /* exact up to rounding */
   CHECK_NEAR(s.euler_rad[1], theta, 1e-12);
   CHECK_NEAR(s.euler_rad[2], psi, 1e-12);
@@ -225,33 +220,28 @@ static void test_state_read(void) {
   CHECK_NEAR(s.pos_w_m[2], 3.0, 1e-12);
   CHECK(s.mass_pos_m[2] == 0.1 && s.mass_vel_m_s[3] == -0.2 && s.mass_pos_m[0] == 0.0);
   CHECK(s.omega_rad_s[1] == 400.0);
-  CHECK_REL(s.thrust_n[1], p.b_f * 400.0 * 400.0, 1e-15);
+  CHECK_REL(s.thrust_n[1], r.p.b_f * 400.0 * 400.0, 1e-15);
   double mr[4] = {0.1, -0.2, 0.05, 0.3}, wr[4] = {1, 2, 3, 4};
-  mmc_command_write(d, &v, mr, wr);
-  for (int j = 0; j < 4; j++) CHECK(d->ctrl[v.act_servo[j]] == mr[j] && d->ctrl[v.act_rotor[j]] == wr[j]);
+  mmc_command_write(r.d, &r.v, mr, wr);
+  for (int j = 0; j < 4; j++) CHECK(r.d->ctrl[r.v.act_servo[j]] == mr[j] && r.d->ctrl[r.v.act_rotor[j]] == wr[j]);
   /* the model's actuator order: servos 1-4 (stateless), then rotors 1-4 (MuJoCo 2.2.2 keeps the
    * stateful ones last); act holds the four rotor speeds */
-  for (int j = 0; j < 4; j++) CHECK(v.act_servo[j] == j && v.act_rotor[j] == 4 + j && v.actadr_rotor[j] == j);
-  mmc_plugin_detach(pl);
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  for (int j = 0; j < 4; j++) CHECK(r.v.act_servo[j] == j && r.v.act_rotor[j] == 4 + j && r.v.actadr_rotor[j] == j);
+  pt_rig_close(&r);
 }
 
 /* Without a free joint (the vehicle welded to the world) the state comes from body-level quantities:
  * level, at rest, at the body's position, while the masses move. */
 static void test_state_welded(void) {
-  mjModel* m = pt_load_or_die("tests/plugin/welded.xml");
-  mmc_params p;
-  mmc_vehicle v;
-  mmc_plugin* pl = pt_setup(m, &p, &v);
-  mjData* d = mj_makeData(m);
-  mmc_state_set_rotors(d, &v, 300.0);
+  pt_rig r;
+  pt_rig_open(&r, "tests/plugin/welded.xml");
+  mmc_state_set_rotors(r.d, &r.v, 300.0);
   double mr[4] = {0.1, 0.1, 0.1, 0.1};
-  mmc_command_write(d, &v, mr, NULL);
-  for (int i = 0; i < 300; i++) mj_step(m, d);
-  mj_forward(m, d);
+  mmc_command_write(r.d, &r.v, mr, NULL);
+  for (int i = 0; i < 300; i++) mj_step(r.m, r.d);
+  mj_forward(r.m, r.d);
   mmc_state s;
-  mmc_state_read(m, d, &v, &p, &s);
+  mmc_state_read(r.m, r.d, &r.v, &r.p, &s);
   for (int k = 0; k < 3; k++) {
     CHECK(s.euler_rad[k] == 0.0 && s.rate_b_rad_s[k] == 0.0 && s.vel_w_m_s[k] == 0.0);
   }
@@ -262,11 +252,9 @@ static void test_state_welded(void) {
   CHECK_NEAR(s.mass_pos_m[0], 0.1, 0.01);
   CHECK(s.omega_rad_s[0] == 300.0);       /* reference = speed: the filter holds it exactly */
   /* Only the rotors carry an activation (their speed): the servos are stateless. */
-  CHECK(m->na == 4);
-  for (int j = 0; j < 4; j++) CHECK(d->act[v.actadr_rotor[j]] == s.omega_rad_s[j]);
-  mmc_plugin_detach(pl);
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  CHECK(r.m->na == 4);
+  for (int j = 0; j < 4; j++) CHECK(r.d->act[r.v.actadr_rotor[j]] == s.omega_rad_s[j]);
+  pt_rig_close(&r);
 }
 
 /* The literal numbers of the XML are the derivations of mmc_model_apply for the nominal numerics:
