@@ -6,6 +6,7 @@
 #include "mmc_units.h"
 #include "mmc_plugin.h"
 #include "plugin_test_util.h"
+#include "test_pt2s.h"
 #include "test_util.h"
 
 /* Rotor speed step: T_r dOmega/dt + Omega = Omega_ref (17) reaches 1 - 1/e = 63.2% of the step at
@@ -122,23 +123,6 @@ static void hover(void) {
 }
 
 
-/* Closed-form PT2S unit step (z < 1). */
-static double pt2s(double t, double w, double z) {
-  double wd = w * sqrt(1.0 - z * z);
-  return 1.0 - exp(-z * w * t) * (cos(wd * t) + z / sqrt(1.0 - z * z) * sin(wd * t));
-}
-
-/* First time the closed-form response reaches level y (bisection on [0, first peak], where it rises). */
-static double pt2s_time_to(double y, double w, double z) {
-  double lo = 0.0, hi = MMC_PI / (w * sqrt(1.0 - z * z));
-  for (int i = 0; i < 200; i++) {
-    double mid = 0.5 * (lo + hi);
-    if (pt2s(mid, w, z) < y) lo = mid;
-    else hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 /* Servo step on the welded vehicle: 10-90% rise time within 3% and overshoot within 0.3 percentage
  * points of the PT2S(omega_mm, zeta_mm) values (0.63% overshoot for zeta 0.85), for all four masses;
  * steps of +0.1 m on masses 1, 2 and -0.1 m on 3, 4. */
@@ -146,7 +130,7 @@ static void servo_step(void) {
   pt_rig r;
   pt_rig_open(&r, "tests/plugin/welded.xml");
   const double w = r.p.omega_mm, z = r.p.zeta_mm, step = 0.1;
-  double tr_exact = pt2s_time_to(0.9, w, z) - pt2s_time_to(0.1, w, z);
+  double tr_exact = test_pt2s_time_to(0.9, w, z) - test_pt2s_time_to(0.1, w, z);
   double os_exact = exp(-MMC_PI * z / sqrt(1.0 - z * z)); /* 0.00629 */
   CHECK_NEAR(os_exact, 0.0063, 0.00005); /* the brief's 0.63% for zeta 0.85 */
   mmc_state_set_rotors(r.d, &r.v, 0.0);

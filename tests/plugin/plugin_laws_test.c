@@ -5,6 +5,7 @@
 
 #include "mmc_rotor.h"
 #include "mmc_servo.h"
+#include "test_pt2s.h"
 #include "test_util.h"
 
 /* Table 1 values used here (the physics fixes the expected results; the values only set the scale). */
@@ -22,20 +23,6 @@
 #define TAU_MAX 4.0
 #define SPEED_MAX 300.0
 #define DL 0.25
-
-/* Unit step response of the PT2S 1 / (s^2/w^2 + 2 z s/w + 1), z < 1, and its derivative. */
-static double pt2s_step(double t, double w, double z) {
-  double wd = w * sqrt(1.0 - z * z);
-  return 1.0 - exp(-z * w * t) * (cos(wd * t) + z / sqrt(1.0 - z * z) * sin(wd * t));
-}
-static double pt2s_step_dot(double t, double w, double z) {
-  double wd = w * sqrt(1.0 - z * z);
-  return w / sqrt(1.0 - z * z) * exp(-z * w * t) * sin(wd * t);
-}
-static double pt2s_step_ddot(double t, double w, double z) {
-  /* y'' = w^2 (1 - y) - 2 z w y' */
-  return w * w * (1.0 - pt2s_step(t, w, z)) - 2.0 * z * w * pt2s_step_dot(t, w, z);
-}
 
 static void test_rotor(void) {
   mmc_rotor_cfg c = {T_R, W_MAX, B_F, B_M};
@@ -114,7 +101,7 @@ static void test_servo_closed_loop_is_pt2s(void) {
 #undef ACC
     x += h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
     v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    double e = fabs(x - xr * pt2s_step(i * h, W_MM, Z_MM));
+    double e = fabs(x - xr * test_pt2s_step(i * h, W_MM, Z_MM));
     if (e > max_err) max_err = e;
   }
   /* RK4 global error ~ (w h)^4 ~ 1e-12 of the step; 1e-9 of the step is a generous bound */
@@ -131,8 +118,8 @@ static void test_quarter_metre_step_not_limited(void) {
   double worst_ratio = 0.0;
   for (int i = 0; i <= 2000; i++) {
     double t = i * 1e-3;
-    double x = step * pt2s_step(t, W_MM, Z_MM), v = step * pt2s_step_dot(t, W_MM, Z_MM);
-    double need = MASS * step * pt2s_step_ddot(t, W_MM, Z_MM) + C_D * v;
+    double x = step * test_pt2s_step(t, W_MM, Z_MM), v = step * test_pt2s_step_dot(t, W_MM, Z_MM);
+    double need = MASS * step * test_pt2s_step_ddot(t, W_MM, Z_MM) + C_D * v;
     double pd = s.kp_n_m * (step - x) - s.kd_n_s_m * v;
     CHECK_NEAR(pd, need, 1e-9 * s.f_stall_n); /* the PD law is exactly what the PT2S needs */
     double ratio = fabs(need) / mmc_servo_force_max(&s, v);

@@ -6,6 +6,7 @@
 
 #include "mmc_units.h"
 #include "sim_metrics.h"
+#include "test_pt2s.h"
 #include "test_util.h"
 
 enum { N = 10001 };
@@ -18,22 +19,6 @@ static const double dt = 1e-3; /* 1 ms sampling, 10 s window */
  * Times of a sampled extremum are exact only to dt / 2. */
 static const double tol_cross_s = 1e-4;
 static const double tol_peak_s = 0.5e-3;
-
-static double pt2(double tt, double z, double wn) {
-  double wd = wn * sqrt(1.0 - z * z);
-  return 1.0 - exp(-z * wn * tt) * (cos(wd * tt) + z / sqrt(1.0 - z * z) * sin(wd * tt));
-}
-
-/* First time pt2 reaches level, by bisection on the analytic formula within
- * [0, t_peak] where it is monotonic; independent of the metric's sampling. */
-static double pt2_cross(double level, double z, double wn) {
-  double lo = 0.0, hi = MMC_PI / (wn * sqrt(1.0 - z * z));
-  for (int i = 0; i < 200; i++) {
-    double mid = 0.5 * (lo + hi);
-    if (pt2(mid, z, wn) < level) lo = mid; else hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 static void test_first_order(void) {
   /* y = y0 + A (1 - exp(-t/tau)): rise tau ln 9, settling (2 %) tau ln 50, no overshoot. */
@@ -74,7 +59,7 @@ static void test_pt2(void) {
   const double z = 0.5, wn = 2.0, A = -10.0; /* a -10 deg step */
   for (int i = 0; i < N; i++) {
     t[i] = i * dt;
-    y[i] = A * pt2(t[i], z, wn);
+    y[i] = A * test_pt2s_step(t[i], wn, z);
   }
   sim_step_response r;
   CHECK(sim_step_response_compute(t, sizeof(double), y, sizeof(double), N, A, &r) == 0);
@@ -84,9 +69,9 @@ static void test_pt2(void) {
    * ~ y'' (dt/2)^2 / 2 ~ 1e-6 of the step, so 1e-3 percentage points is ample */
   CHECK_NEAR(r.overshoot_pct, os, 1e-3);
   CHECK_NEAR(r.peak_time_s, tp, tol_peak_s);
-  CHECK_NEAR(r.t10_s, pt2_cross(0.1, z, wn), tol_cross_s);
-  CHECK_NEAR(r.t90_s, pt2_cross(0.9, z, wn), tol_cross_s);
-  CHECK_NEAR(r.rise_time_s, pt2_cross(0.9, z, wn) - pt2_cross(0.1, z, wn), 2 * tol_cross_s);
+  CHECK_NEAR(r.t10_s, test_pt2s_time_to(0.1, wn, z), tol_cross_s);
+  CHECK_NEAR(r.t90_s, test_pt2s_time_to(0.9, wn, z), tol_cross_s);
+  CHECK_NEAR(r.rise_time_s, test_pt2s_time_to(0.9, wn, z) - test_pt2s_time_to(0.1, wn, z), 2 * tol_cross_s);
   /* Settling: after the peak (16 % > 2 % outside the band) and no later than the
    * envelope bound exp(-z wn t) / sqrt(1-z^2) = 0.02. */
   double t_env = -log(0.02 * sqrt(1.0 - z * z)) / (z * wn);
