@@ -35,13 +35,22 @@ static void write_file(const char* path, const char* text) {
   }
 }
 
+/* `mmcsim run` of DIR/bad.yaml, a scenario of kind on models/mmc_quad.xml (10 s, mmc) and then tail, with
+ * stderr into out; the exit code. */
+static int run_bad(const char* kind, const char* tail, char* out, size_t outsz) {
+  char path[600], text[1200], args[700];
+  snprintf(path, sizeof path, "%s/bad.yaml", g_dir);
+  snprintf(text, sizeof text,
+           "kind: %s\nmodel: %s/models/mmc_quad.xml\nduration_s: 10\ntimestep_s: 0.001\ncontroller: mmc\n%s", kind,
+           MMC_SOURCE_DIR, tail);
+  write_file(path, text);
+  snprintf(args, sizeof args, "run '%s'", path);
+  return run(args, out, outsz, 1);
+}
+
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    fprintf(stderr, "usage: %s MMCSIM\n", argv[0]);
-    return 2;
-  }
+  if (test_cli_begin(argc, argv, g_dir) != 0) return 2;
   g_exe = argv[1];
-  if (!mkdtemp(g_dir)) return 2;
   static char out[1 << 20];
   char args[2048], path[512];
 
@@ -99,40 +108,16 @@ int main(int argc, char** argv) {
   cJSON_Delete(o);
 
   /* bad experiment blocks: exit 2, file:line: block.field and the allowed values */
-  char bad[600];
-  snprintf(bad, sizeof bad, "%s/bad.yaml", g_dir);
-  char model[600];
-  snprintf(model, sizeof model,
-           "kind: frequency_response\nmodel: %s/models/mmc_quad.xml\nduration_s: 10\ntimestep_s: 0.001\n"
-           "controller: mmc\nfrequency_response:\n  axis: yaw\n  w_rad_s: [1, 2]\n",
-           MMC_SOURCE_DIR);
-  write_file(bad, model);
-  snprintf(args, sizeof args, "run '%s'", bad);
-  CHECK(run(args, out, sizeof out, 1) == 2);
+  const char* fr = "frequency_response";
+  CHECK(run_bad(fr, "frequency_response:\n  axis: yaw\n  w_rad_s: [1, 2]\n", out, sizeof out) == 2);
   CHECK(strstr(out, "bad.yaml:7:") && strstr(out, "frequency_response.axis") && strstr(out, "roll, pitch"));
-  snprintf(model, sizeof model,
-           "kind: frequency_response\nmodel: %s/models/mmc_quad.xml\nduration_s: 10\ntimestep_s: 0.001\n"
-           "controller: mmc\nfrequency_response:\n  axis: pitch\n  w_rad_s: [1, 2x]\n",
-           MMC_SOURCE_DIR);
-  write_file(bad, model);
-  CHECK(run(args, out, sizeof out, 1) == 2);
+  CHECK(run_bad(fr, "frequency_response:\n  axis: pitch\n  w_rad_s: [1, 2x]\n", out, sizeof out) == 2);
   CHECK(strstr(out, "bad.yaml:8:") && strstr(out, "frequency_response.w_rad_s[1]") && strstr(out, "not a finite"));
-  snprintf(model, sizeof model,
-           "kind: frequency_respons\nmodel: %s/models/mmc_quad.xml\nduration_s: 10\ntimestep_s: 0.001\n"
-           "controller: mmc\n",
-           MMC_SOURCE_DIR);
-  write_file(bad, model);
-  CHECK(run(args, out, sizeof out, 1) == 2);
+  CHECK(run_bad("frequency_respons", "", out, sizeof out) == 2);
   CHECK(strstr(out, "bad.yaml:1:") && strstr(out, "frequency_response") && strstr(out, "critical_gain"));
   /* one frequency is not a frequency response */
-  snprintf(model, sizeof model,
-           "kind: frequency_response\nmodel: %s/models/mmc_quad.xml\nduration_s: 10\ntimestep_s: 0.001\n"
-           "controller: mmc\nfrequency_response: {w_rad_s: [2]}\n",
-           MMC_SOURCE_DIR);
-  write_file(bad, model);
-  CHECK(run(args, out, sizeof out, 1) != 0 && strstr(out, "at least 2"));
+  CHECK(run_bad(fr, "frequency_response: {w_rad_s: [2]}\n", out, sizeof out) != 0 && strstr(out, "at least 2"));
 
-  snprintf(args, sizeof args, "rm -rf '%s'", g_dir);
-  if (system(args) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+  test_cli_remove(g_dir);
   return TEST_SUMMARY();
 }

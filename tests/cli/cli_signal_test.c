@@ -14,14 +14,10 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "test_cli.h"
 #include "test_util.h"
 
 static char g_dir[] = "/tmp/mmc_signal_XXXXXX";
-
-static void sleep_ms(long ms) {
-  struct timespec ts = {ms / 1000, (ms % 1000) * 1000000L};
-  nanosleep(&ts, NULL);
-}
 
 static void one(const char* exe, int sig, const char* name) {
   char scen[512], out[700], tmp[800], logp[800], jsonp[800];
@@ -30,25 +26,18 @@ static void one(const char* exe, int sig, const char* name) {
   snprintf(tmp, sizeof tmp, "%s/.log.csv.tmp", out);
   snprintf(logp, sizeof logp, "%s/log.csv", out);
   snprintf(jsonp, sizeof jsonp, "%s/summary.json", out);
-  pid_t pid = fork();
-  if (pid == 0) {
-    if (!freopen("/dev/null", "w", stdout)) _exit(126);
-    execl(exe, exe, "run", scen, "--out", out, (char*)NULL);
-    _exit(127);
-  }
+  char* args[] = {(char*)exe, "run", scen, "--out", out, NULL};
+  pid_t pid = test_cli_spawn(args, NULL);
   CHECK(pid > 0);
   /* wait until the loop is writing (the temporary log exists), then a little more */
   int waited = 0;
   while (access(tmp, F_OK) != 0 && waited < 20000) {
-    sleep_ms(1);
+    test_cli_sleep_ms(1);
     waited++;
   }
   CHECK(access(tmp, F_OK) == 0);
-  sleep_ms(50);
-  kill(pid, sig);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 128 + sig);
+  test_cli_sleep_ms(50);
+  CHECK(test_cli_wait(pid, sig) == 128 + sig);
   CHECK(access(tmp, F_OK) != 0); /* renamed, not left behind */
 
   char* log = test_slurp(logp);
@@ -78,27 +67,14 @@ static void one(const char* exe, int sig, const char* name) {
     }
   }
   free(log);
-  char* js = test_slurp(jsonp);
-  cJSON* o = js ? cJSON_Parse(js) : NULL;
+  cJSON* o = test_json_load(jsonp);
   CHECK(o != NULL);
   const cJSON* s = cJSON_GetObjectItemCaseSensitive(o, "status");
   CHECK(cJSON_IsString(s) && strstr(s->valuestring, "interrupted by") && strstr(s->valuestring, name));
   cJSON_Delete(o);
-  free(js);
 }
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    fprintf(stderr, "usage: run_signal_test MMCSIM\n");
-    return 2;
-  }
-  if (!mkdtemp(g_dir)) return 2;
-  one(argv[1], SIGINT, "SIGINT");
-  one(argv[1], SIGTERM, "SIGTERM");
-  if (test_failures == 0) {
-    char cmd[700];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
-  }
-  return TEST_SUMMARY();
+  int rc = test_cli_stop_signals(argc, argv, g_dir, one);
+  return rc ? rc : TEST_SUMMARY();
 }

@@ -15,6 +15,7 @@
 
 #include "exp_flight.h"
 #include "sim.h"
+#include "test_cli.h"
 #include "test_exp.h"
 #include "test_util.h"
 
@@ -43,29 +44,20 @@ static long count_rows(const char* path) {
   return rows;
 }
 
-static int sh(const char* cmd) {
-  int st = system(cmd);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    fprintf(stderr, "usage: run_determinism_test MMCSIM\n");
-    return 2;
-  }
-  if (!mkdtemp(g_dir)) return 2;
+  if (test_cli_begin(argc, argv, g_dir) != 0) return 2;
   char scen[512], cmd[4096], a[600], b[600], c[600], d[600], e[600];
   mmc_err err;
   snprintf(scen, sizeof scen, "%s/tests/data/determinism.yaml", MMC_SOURCE_DIR);
 
   /* the command line, twice, then with frames (small and few: only the log matters) */
   snprintf(cmd, sizeof cmd, "'%s' run '%s' --out '%s/a' > /dev/null", argv[1], scen, g_dir);
-  CHECK(sh(cmd) == 0);
+  CHECK(test_cli_system(cmd) == 0);
   snprintf(cmd, sizeof cmd, "'%s' run '%s' --out '%s/b' > /dev/null", argv[1], scen, g_dir);
-  CHECK(sh(cmd) == 0);
+  CHECK(test_cli_system(cmd) == 0);
   snprintf(cmd, sizeof cmd, "'%s' run '%s' --out '%s/c' --frames '%s/c/frames' --fps 2 --size 64x48 > /dev/null 2>&1",
            argv[1], scen, g_dir, g_dir);
-  CHECK(sh(cmd) == 0);
+  CHECK(test_cli_system(cmd) == 0);
   snprintf(a, sizeof a, "%s/a/log.csv", g_dir);
   snprintf(b, sizeof b, "%s/b/log.csv", g_dir);
   snprintf(c, sizeof c, "%s/c/log.csv", g_dir);
@@ -78,7 +70,7 @@ int main(int argc, char** argv) {
   char scen8[512], f8[600];
   snprintf(scen8, sizeof scen8, "%s/tests/data/determinism_seed8.yaml", MMC_SOURCE_DIR);
   snprintf(cmd, sizeof cmd, "'%s' run '%s' --out '%s/f' > /dev/null", argv[1], scen8, g_dir);
-  CHECK(sh(cmd) == 0);
+  CHECK(test_cli_system(cmd) == 0);
   snprintf(f8, sizeof f8, "%s/f/log.csv", g_dir);
   CHECK(count_rows(f8) == 601);
   size_t l1 = 0, l2 = 0;
@@ -104,7 +96,6 @@ int main(int argc, char** argv) {
   /* the runs moved: the roll step is in the log (a log of constants would be trivially equal) */
   CHECK(sum.n_steps >= 2 && sum.steps[0].resp.rise_time_s > 0.0);
 
-  snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-  if (test_failures == 0) sh(cmd);
+  if (test_failures == 0) test_cli_remove(g_dir);
   return TEST_SUMMARY();
 }

@@ -14,6 +14,7 @@
 #include "sim.h"
 #include "sim_summary.h"
 #include "sweep.h"
+#include "test_cli.h"
 #include "test_exp.h"
 #include "test_util.h"
 
@@ -49,17 +50,8 @@ static int cell(const char* csv, int r, int col, char* out, size_t outsz) {
   return 0;
 }
 
-static int run_cmd(const char* cmd) {
-  int st = system(cmd);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    fprintf(stderr, "usage: run_sweep_run_test MMCSIM\n");
-    return 2;
-  }
-  if (!mkdtemp(g_dir)) return 2;
+  if (test_cli_begin(argc, argv, g_dir) != 0) return 2;
   char text[2048], path[512], out1[512], out2[512], outs[512], cmd[2048];
   mmc_err err;
 
@@ -317,26 +309,25 @@ int main(int argc, char** argv) {
 
   /* the command line: exit codes, shards, merge */
   snprintf(cmd, sizeof cmd, "%s sweep %s/line.yaml --shard 3/3 2>/dev/null", argv[1], g_dir);
-  CHECK(run_cmd(cmd) == 2);
+  CHECK(test_cli_system(cmd) == 2);
   snprintf(cmd, sizeof cmd, "%s sweep %s/nothere.yaml 2>/dev/null", argv[1], g_dir);
-  CHECK(run_cmd(cmd) == 2);
+  CHECK(test_cli_system(cmd) == 2);
   snprintf(cmd, sizeof cmd, "%s sweep --jobs 0 %s/line.yaml 2>/dev/null", argv[1], g_dir);
-  CHECK(run_cmd(cmd) == 2);
+  CHECK(test_cli_system(cmd) == 2);
   snprintf(cmd, sizeof cmd, "%s sweep %s/div.yaml --out %s/cli --jobs 2 --shard 1/2 --quiet", argv[1], g_dir, g_dir);
-  CHECK(run_cmd(cmd) == 0);
+  CHECK(test_cli_system(cmd) == 0);
   snprintf(cmd, sizeof cmd, "%s sweep %s/div.yaml --merge --out %s/cli --quiet %s/cli/cases.shard-1-of-2.csv 2>/dev/null",
            argv[1], g_dir, g_dir, g_dir);
-  CHECK(run_cmd(cmd) == 2); /* shard 0 is missing: the shard files given are incomplete (bad input) */
+  CHECK(test_cli_system(cmd) == 2); /* shard 0 is missing: the shard files given are incomplete (bad input) */
   snprintf(cmd, sizeof cmd, "%s sweep %s/div.yaml --out %s/cli --shard 0/2 --quiet --no-progress", argv[1], g_dir,
            g_dir);
-  CHECK(run_cmd(cmd) == 0);
+  CHECK(test_cli_system(cmd) == 0);
   snprintf(cmd, sizeof cmd,
            "%s sweep %s/div.yaml --merge --out %s/cli --quiet %s/cli/cases.shard-0-of-2.csv "
            "%s/cli/cases.shard-1-of-2.csv && cmp -s %s/cli/cases.csv %s",
            argv[1], g_dir, g_dir, g_dir, g_dir, g_dir, p1);
-  CHECK(run_cmd(cmd) == 0); /* the CLI's merged shards = the in-process run above */
+  CHECK(test_cli_system(cmd) == 0); /* the CLI's merged shards = the in-process run above */
 
-  snprintf(cmd, sizeof cmd, "rm -rf %s", g_dir);
-  if (run_cmd(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+  test_cli_remove(g_dir);
   return TEST_SUMMARY();
 }

@@ -16,6 +16,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "test_cli.h"
 #include "test_util.h"
 
 static char g_dir[] = "/tmp/mmc_sweep_signal_XXXXXX";
@@ -24,25 +25,6 @@ static char g_dir[] = "/tmp/mmc_sweep_signal_XXXXXX";
 #define N_CASES 80
 #define Z_LAST_M 0.08
 
-static void sleep_ms(long ms) {
-  struct timespec ts = {ms / 1000, (ms % 1000) * 1000000L};
-  nanosleep(&ts, NULL);
-}
-
-/* Run args, stderr into err_path; the exit code. */
-static int run_wait(char* const* args, const char* err_path) {
-  pid_t pid = fork();
-  if (pid == 0) {
-    if (!freopen("/dev/null", "w", stdout)) _exit(126);
-    if (!freopen(err_path, "w", stderr)) _exit(126);
-    execv(args[0], args);
-    _exit(127);
-  }
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 static void one(const char* exe, int sig, const char* name) {
   char sweep[512], out[700], tmp[800], csv[800], jsonp[800];
   snprintf(sweep, sizeof sweep, "%s/tests/data/signal_sweep.yaml", MMC_SOURCE_DIR);
@@ -50,20 +32,15 @@ static void one(const char* exe, int sig, const char* name) {
   snprintf(tmp, sizeof tmp, "%s/cases.csv.tmp", out);
   snprintf(csv, sizeof csv, "%s/cases.csv", out);
   snprintf(jsonp, sizeof jsonp, "%s/summary.json", out);
-  pid_t pid = fork();
-  if (pid == 0) {
-    if (!freopen("/dev/null", "w", stdout)) _exit(126);
-    if (!freopen("/dev/null", "w", stderr)) _exit(126);
-    execl(exe, exe, "sweep", sweep, "--jobs", "2", "--no-progress", "--out", out, (char*)NULL);
-    _exit(127);
-  }
+  char* args[] = {(char*)exe, "sweep", sweep, "--jobs", "2", "--no-progress", "--out", out, NULL};
+  pid_t pid = test_cli_spawn(args, "/dev/null");
   CHECK(pid > 0);
   /* wait until the temporary CSV holds the header and two rows (rows are
    * flushed as cases finish; a case is ~65 ms of loop here, the whole sweep
    * ~2.5 s; 60 s allows for a sanitizer build), then stop it */
   int waited = 0, lines = 0;
   while (lines < 3 && waited < 60000) {
-    sleep_ms(2);
+    test_cli_sleep_ms(2);
     waited += 2;
     char* t = test_slurp(tmp);
     lines = 0;
@@ -71,10 +48,7 @@ static void one(const char* exe, int sig, const char* name) {
     free(t);
   }
   CHECK(lines >= 3);
-  kill(pid, sig);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 128 + sig);
+  CHECK(test_cli_wait(pid, sig) == 128 + sig);
   CHECK(access(tmp, F_OK) != 0); /* committed, not left behind */
 
   char* text = test_slurp(csv);
@@ -125,8 +99,7 @@ static void one(const char* exe, int sig, const char* name) {
   CHECK(k_status == first_missing);    /* it names the first case without a row */
   free(text);
 
-  char* js = test_slurp(jsonp);
-  cJSON* o = js ? cJSON_Parse(js) : NULL;
+  cJSON* o = test_json_load(jsonp);
   CHECK(o != NULL);
   const cJSON* rows = cJSON_GetObjectItemCaseSensitive(o, "rows");
   const cJSON* okc = cJSON_GetObjectItemCaseSensitive(o, "ok");
@@ -137,14 +110,13 @@ static void one(const char* exe, int sig, const char* name) {
   snprintf(at, sizeof at, "at case %ld", first_missing);
   CHECK(cJSON_IsString(why) && strstr(why->valuestring, name) && strstr(why->valuestring, at));
   cJSON_Delete(o);
-  free(js);
 
   /* the interrupted CSV merged against its sweep: incomplete, naming the first missing case */
   char mout[800], merr[800];
   snprintf(mout, sizeof mout, "%s/merged", out);
   snprintf(merr, sizeof merr, "%s/merge.err", out);
   char* margs[] = {(char*)exe, "sweep", "--merge", sweep, "--out", mout, csv, NULL};
-  CHECK(run_wait(margs, merr) == 2); /* incomplete shard files: bad input */
+  CHECK(test_cli_wait(test_cli_spawn(margs, merr), 0) == 2); /* incomplete shard files: bad input */
   char* et = test_slurp(merr);
   char miss[96];
   snprintf(miss, sizeof miss, "%ld of %d cases present (first missing: case %ld)", n_rows, N_CASES, first_missing);
@@ -154,17 +126,6 @@ static void one(const char* exe, int sig, const char* name) {
 }
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    fprintf(stderr, "usage: run_sweep_signal_test MMCSIM\n");
-    return 2;
-  }
-  if (!mkdtemp(g_dir)) return 2;
-  one(argv[1], SIGINT, "SIGINT");
-  one(argv[1], SIGTERM, "SIGTERM");
-  if (test_failures == 0) {
-    char cmd[700];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
-  }
-  return TEST_SUMMARY();
+  int rc = test_cli_stop_signals(argc, argv, g_dir, one);
+  return rc ? rc : TEST_SUMMARY();
 }
