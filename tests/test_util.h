@@ -53,6 +53,29 @@ static inline char* test_slurp_len(const char* path, size_t* len) { return mmc_f
 
 static inline char* test_slurp(const char* path) { return test_slurp_len(path, NULL); }
 
+/* Write text as the file dir/name; a file the test cannot write ends it (exit 2). */
+static inline void test_write_in(const char* dir, const char* name, const char* text) {
+  char p[1200];
+  snprintf(p, sizeof p, "%s/%s", dir, name);
+  FILE* f = fopen(p, "w");
+  if (!f) {
+    perror(p);
+    exit(2);
+  }
+  fputs(text, f);
+  fclose(f);
+}
+
+/* Write dir/name: a scenario of kind on models/<model> for duration_s of 1 ms steps under the mmc
+ * controller, then rest (its other fields and blocks); as test_write_in. */
+static inline void test_write_scenario(const char* dir, const char* name, const char* kind, const char* model,
+                                       double duration_s, const char* rest) {
+  char text[4096];
+  snprintf(text, sizeof text, "kind: %s\nmodel: %s/models/%s\nduration_s: %g\ntimestep_s: 0.001\ncontroller: mmc\n%s",
+           kind, MMC_SOURCE_DIR, model, duration_s, rest);
+  test_write_in(dir, name, text);
+}
+
 /* Call at the end of main.  A test that made no check fails: it tested nothing. */
 #define TEST_SUMMARY()                                                                  \
   (printf("%s: %d checks, %d failed%s\n", __FILE__, test_checks, test_failures,        \

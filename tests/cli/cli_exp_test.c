@@ -27,24 +27,12 @@ static int run(const char* args, char* out, size_t outsz, int merge) {
 /* cJSON prints doubles to ~1e-15 relative (see run_cli_test.c) */
 static int same(double a, double b) { return a == b || fabs(a - b) <= 1e-14 * fabs(b); }
 
-static void write_file(const char* path, const char* text) {
-  FILE* f = fopen(path, "w");
-  if (f) {
-    fputs(text, f);
-    fclose(f);
-  }
-}
-
 /* `mmcsim run` of DIR/bad.yaml, a scenario of kind on models/mmc_quad.xml (10 s, mmc) and then tail, with
  * stderr into out; the exit code. */
 static int run_bad(const char* kind, const char* tail, char* out, size_t outsz) {
-  char path[600], text[1200], args[700];
-  snprintf(path, sizeof path, "%s/bad.yaml", g_dir);
-  snprintf(text, sizeof text,
-           "kind: %s\nmodel: %s/models/mmc_quad.xml\nduration_s: 10\ntimestep_s: 0.001\ncontroller: mmc\n%s", kind,
-           MMC_SOURCE_DIR, tail);
-  write_file(path, text);
-  snprintf(args, sizeof args, "run '%s'", path);
+  char args[700];
+  test_write_scenario(g_dir, "bad.yaml", kind, "mmc_quad.xml", 10, tail);
+  snprintf(args, sizeof args, "run '%s/bad.yaml'", g_dir);
   return run(args, out, outsz, 1);
 }
 

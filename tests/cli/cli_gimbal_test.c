@@ -86,17 +86,11 @@ int main(int argc, char** argv) {
   cJSON_Delete(o);
   /* kind gimbal_steps on the free-flight model, kind flight on the testbed: bad input */
   snprintf(yaml, sizeof yaml, "%s/wrong.yaml", dir);
-  FILE* f = fopen(yaml, "w");
-  fprintf(f, "kind: gimbal_steps\nmodel: %s/models/mmc_quad.xml\nduration_s: 1\ntimestep_s: 0.001\ncontroller: mmc\n",
-          MMC_SOURCE_DIR);
-  fclose(f);
+  test_write_scenario(dir, "wrong.yaml", "gimbal_steps", "mmc_quad.xml", 1, "");
   snprintf(args, sizeof args, "run %s --out %s/w1", yaml, dir);
   CHECK(run(args, 1) == 2);
   CHECK(strstr(g_out, "gimbal testbed model") != NULL);
-  f = fopen(yaml, "w");
-  fprintf(f, "kind: flight\nmodel: %s/models/mmc_gimbal.xml\nduration_s: 1\ntimestep_s: 0.001\ncontroller: mmc\n",
-          MMC_SOURCE_DIR);
-  fclose(f);
+  test_write_scenario(dir, "wrong.yaml", "flight", "mmc_gimbal.xml", 1, "");
   snprintf(args, sizeof args, "run %s --out %s/w2", yaml, dir);
   CHECK(run(args, 1) == 2);
   CHECK(strstr(g_out, "use kind gimbal_steps") != NULL);

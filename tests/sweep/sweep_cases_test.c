@@ -11,30 +11,9 @@
 
 static char g_dir[] = "/tmp/mmc_sweep_casesXXXXXX";
 
-static void write_file(const char* name, const char* text) {
-  char p[256];
-  snprintf(p, sizeof p, "%s/%s", g_dir, name);
-  FILE* f = fopen(p, "w");
-  if (!f) {
-    perror(p);
-    exit(2);
-  }
-  fputs(text, f);
-  fclose(f);
-}
-
-static void write_base(void) {
-  char t[512];
-  snprintf(t, sizeof t,
-           "kind: flight\nmodel: %s/models/mmc_quad.xml\nduration_s: 2\ntimestep_s: 0.001\ncontroller: mmc\n"
-           "initial: {height_m: 5}\nschedule:\n  - {t_s: 1, pitch_deg: 1}\n",
-           MMC_SOURCE_DIR);
-  write_file("base.yaml", t);
-}
-
 /* Load sweep text; returns sweep_load's code, err filled. */
 static int load(const char* text, sweep_spec* sw, char* err, size_t errsz) {
-  write_file("s.yaml", text);
+  test_write_in(g_dir, "s.yaml", text);
   char p[256];
   snprintf(p, sizeof p, "%s/s.yaml", g_dir);
   mmc_err e;
@@ -57,7 +36,8 @@ static void expect_error(const char* text, const char* needle) {
 
 int main(void) {
   if (!mkdtemp(g_dir)) return 2;
-  write_base();
+  test_write_scenario(g_dir, "base.yaml", "flight", "mmc_quad.xml", 2,
+                      "initial: {height_m: 5}\nschedule:\n  - {t_s: 1, pitch_deg: 1}\n");
   static sweep_spec sw;
   char err[1024];
 

@@ -20,18 +20,6 @@
 
 static char g_dir[] = "/tmp/mmc_sweep_runXXXXXX";
 
-static void write_file(const char* name, const char* text) {
-  char p[256];
-  snprintf(p, sizeof p, "%s/%s", g_dir, name);
-  FILE* f = fopen(p, "w");
-  if (!f) {
-    perror(p);
-    exit(2);
-  }
-  fputs(text, f);
-  fclose(f);
-}
-
 /* Cell col (0-based) of data row r (0-based) of a CSV without quoted commas before col. */
 static int cell(const char* csv, int r, int col, char* out, size_t outsz) {
   const char* p = strchr(csv, '\n');
@@ -50,24 +38,33 @@ static int cell(const char* csv, int r, int col, char* out, size_t outsz) {
   return 0;
 }
 
+/* sweep_load of the sweep file DIR/name. */
+static int load(const char* name, sweep_spec* sw, mmc_err* err) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s", g_dir, name);
+  return sweep_load(path, sw, err);
+}
+
+/* The whole sweep (one shard), in jobs threads, into out_dir, quietly. */
+static sweep_opts opts(int jobs, const char* out_dir) {
+  return (sweep_opts){.jobs = jobs, .shard_i = 0, .shard_n = 1, .out_dir = out_dir, .progress = NULL, .out = NULL};
+}
+
 int main(int argc, char** argv) {
   if (test_cli_begin(argc, argv, g_dir) != 0) return 2;
-  char text[2048], path[512], out1[512], out2[512], outs[512], cmd[2048];
+  char out1[512], out2[512], outs[512], cmd[2048];
   mmc_err err;
 
   /* A 0.5 deg pitch step, 20 s: small enough that the masses stay inside their travel up to
    * Kp_out = 11 (0.7 * 11 * 0.0087 = 0.067 m << dl = 0.25 m), so the loop is the linear one. */
-  snprintf(text, sizeof text,
-           "kind: flight\nmodel: %s/models/mmc_quad.xml\nduration_s: 20\ntimestep_s: 0.001\ncontroller: mmc\n"
-           "params: {z_m: 0.05, Kp_in: 0.7, Kp_out: 1.4}\ninitial: {height_m: 5}\n"
-           "schedule:\n  - {t_s: 1, pitch_deg: 0.5}\n",
-           MMC_SOURCE_DIR);
-  write_file("base.yaml", text);
+  test_write_scenario(g_dir, "base.yaml", "flight", "mmc_quad.xml", 20,
+                      "params: {z_m: 0.05, Kp_in: 0.7, Kp_out: 1.4}\ninitial: {height_m: 5}\n"
+                      "schedule:\n  - {t_s: 1, pitch_deg: 0.5}\n");
   /* Kp_out on both sides of the critical gain, at least 8 % away from it (8.72, see below):
    * there the closed loop's envelope changes by >= 20 % per 4.75 s quarter, far from the
    * verdict's 5 % threshold.  The last two cases: dl beyond the rail (failed), and a valid one. */
-  write_file("line.yaml",
-             "name: line\nbase: base.yaml\n"
+  test_write_in(g_dir, "line.yaml",
+                "name: line\nbase: base.yaml\n"
              "vary:\n  - {param: Kp_out, values: [2, 5, 8, 9.5, 11]}\n  - {param: dl, values: [0.25, 0.5]}\n"
              "metrics:\n"
              "  - {column: stable, path: response.stable}\n"
@@ -78,8 +75,7 @@ int main(int argc, char** argv) {
              "  - {column: nothing, path: steps.7.rise_time_s}\n"
              "compare:\n  - {a: stable, b: lin_stable}\n");
   static sweep_spec sw;
-  snprintf(path, sizeof path, "%s/line.yaml", g_dir);
-  int rc = sweep_load(path, &sw, &err);
+  int rc = load("line.yaml", &sw, &err);
   CHECK(rc == 0);
   if (rc) {
     fprintf(stderr, "%s\n", err.msg);
@@ -90,7 +86,7 @@ int main(int argc, char** argv) {
   snprintf(out1, sizeof out1, "%s/j1", g_dir);
   snprintf(out2, sizeof out2, "%s/j2", g_dir);
   snprintf(outs, sizeof outs, "%s/sh", g_dir);
-  sweep_opts o = {.jobs = 1, .shard_i = 0, .shard_n = 1, .out_dir = out1, .progress = NULL, .out = NULL};
+  sweep_opts o = opts(1, out1);
   sweep_stats st;
   rc = sweep_execute(&sw, &o, &st, &err);
   CHECK(rc == 0);
@@ -192,17 +188,13 @@ int main(int argc, char** argv) {
   /* a diverging case is a row: from 60 deg pitch, a 19.9 deg step with the nominal loop's ~10 %
    * overshoot (sim/README.md) peaks near 82 deg, beyond the 80 deg divergence limit; with
    * Kp_out = 0 there is no angle feedback: the run completes, the error never decays */
-  snprintf(text, sizeof text,
-           "kind: flight\nmodel: %s/models/mmc_quad.xml\nduration_s: 10\ntimestep_s: 0.001\ncontroller: mmc\n"
-           "initial: {height_m: 50, pitch_deg: 60}\nschedule:\n  - {t_s: 0.5, pitch_deg: 79.9}\n",
-           MMC_SOURCE_DIR);
-  write_file("steep.yaml", text);
-  write_file("div.yaml",
-             "base: steep.yaml\nvary:\n  - {param: Kp_out, values: [0, 1.4]}\n"
+  test_write_scenario(g_dir, "steep.yaml", "flight", "mmc_quad.xml", 10,
+                      "initial: {height_m: 50, pitch_deg: 60}\nschedule:\n  - {t_s: 0.5, pitch_deg: 79.9}\n");
+  test_write_in(g_dir, "div.yaml",
+                "base: steep.yaml\nvary:\n  - {param: Kp_out, values: [0, 1.4]}\n"
              "metrics:\n  - {path: response.stable}\n  - {path: diverged}\n");
-  snprintf(path, sizeof path, "%s/div.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, &err) == 0);
-  o = (sweep_opts){.jobs = 2, .shard_i = 0, .shard_n = 1, .out_dir = out1, .progress = NULL, .out = NULL};
+  CHECK(load("div.yaml", &sw, &err) == 0);
+  o = opts(2, out1);
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
   CHECK(st.n_ok == 1 && st.n_diverged == 1);
   c1 = test_slurp(p1);
@@ -215,18 +207,14 @@ int main(int argc, char** argv) {
 
   /* a sweep case is the same simulation as `mmcsim run` with --set: same numbers to the last
    * printed digit, with seeded sensor noise too (exp_fly opens the model its own way) */
-  snprintf(text, sizeof text,
-           "kind: flight\nmodel: %s/models/mmc_quad.xml\nduration_s: 4\ntimestep_s: 0.001\ncontroller: mmc\n"
-           "seed: 3\nsensors: {gyro_noise_rad_s: 0.005, att_noise_rad: 0.0005}\n"
-           "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n",
-           MMC_SOURCE_DIR);
-  write_file("noisy.yaml", text);
-  write_file("same.yaml",
-             "base: noisy.yaml\nvary:\n  - {param: Kp_out, values: [1.4, 3]}\n  - {param: z_m, values: [0.1]}\n"
+  test_write_scenario(g_dir, "noisy.yaml", "flight", "mmc_quad.xml", 4,
+                      "seed: 3\nsensors: {gyro_noise_rad_s: 0.005, att_noise_rad: 0.0005}\n"
+                      "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n");
+  test_write_in(g_dir, "same.yaml",
+                "base: noisy.yaml\nvary:\n  - {param: Kp_out, values: [1.4, 3]}\n  - {param: z_m, values: [0.1]}\n"
              "metrics:\n  - {path: steps.0.overshoot_pct}\n  - {path: hold.pitch_dev_deg}\n");
-  snprintf(path, sizeof path, "%s/same.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, &err) == 0);
-  o = (sweep_opts){.jobs = 2, .shard_i = 0, .shard_n = 1, .out_dir = out2, .progress = NULL, .out = NULL};
+  CHECK(load("same.yaml", &sw, &err) == 0);
+  o = opts(2, out2);
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0 && st.n_ok == 2);
   {
     static sim_summary sum, sum0;
@@ -250,22 +238,18 @@ int main(int argc, char** argv) {
 
   /* Monte Carlo rows: the same seed gives the same rows whatever the threads (the draws depend
    * only on seed and case index); another seed gives other values */
-  snprintf(text, sizeof text,
-           "kind: flight\nmodel: %s/models/mmc_quad.xml\nduration_s: 2\ntimestep_s: 0.001\ncontroller: mmc\n"
-           "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n",
-           MMC_SOURCE_DIR);
-  write_file("short.yaml", text);
-  write_file("mc.yaml",
-             "base: short.yaml\nseed: 5\nsamples: 6\nvary:\n  - {param: z_m, uniform: [-0.1, 0.1]}\n"
+  test_write_scenario(g_dir, "short.yaml", "flight", "mmc_quad.xml", 2,
+                      "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n");
+  test_write_in(g_dir, "mc.yaml",
+                "base: short.yaml\nseed: 5\nsamples: 6\nvary:\n  - {param: z_m, uniform: [-0.1, 0.1]}\n"
              "  - {param: I_yy, normal: [6.5, 0.5]}\nmetrics:\n  - {path: steps.0.overshoot_pct}\n");
-  snprintf(path, sizeof path, "%s/mc.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, &err) == 0);
+  CHECK(load("mc.yaml", &sw, &err) == 0);
   char mc1[600], mc2[600], mcf1[700], mcf2[700];
   snprintf(mc1, sizeof mc1, "%s/mc1", g_dir); /* out1 holds the diverging sweep, for the CLI check */
   snprintf(mc2, sizeof mc2, "%s/mc2", g_dir);
   snprintf(mcf1, sizeof mcf1, "%s/cases.csv", mc1);
   snprintf(mcf2, sizeof mcf2, "%s/cases.csv", mc2);
-  o = (sweep_opts){.jobs = 1, .shard_i = 0, .shard_n = 1, .out_dir = mc1, .progress = NULL, .out = NULL};
+  o = opts(1, mc1);
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0 && st.n_ok == 6);
   o.jobs = 2;
   o.out_dir = mc2;
@@ -285,16 +269,12 @@ int main(int argc, char** argv) {
   /* an experiment kind: the case document is the kind's JSON.  linearize: MuJoCo's
    * linearisation about hover; its low-frequency slope of s G(s) is 2 m g / I_yy (38) whatever
    * z_m, 2 * 1 * 9.81 / I_yy; 1 % covers the terms (38) neglects (its "dominant terms") */
-  snprintf(text, sizeof text,
-           "kind: linearize\nmodel: %s/models/mmc_quad.xml\nduration_s: 1\ntimestep_s: 0.001\ncontroller: mmc\n"
-           "initial: {height_m: 5}\n",
-           MMC_SOURCE_DIR);
-  write_file("lin.yaml", text);
-  write_file("lin_sweep.yaml",
-             "base: lin.yaml\nvary:\n  - {param: I_yy, values: [4, 9]}\n"
+  test_write_scenario(g_dir, "lin.yaml", "linearize", "mmc_quad.xml", 1,
+                      "initial: {height_m: 5}\n");
+  test_write_in(g_dir, "lin_sweep.yaml",
+                "base: lin.yaml\nvary:\n  - {param: I_yy, values: [4, 9]}\n"
              "metrics:\n  - {column: slope, path: dc_slope_linearised}\n  - {column: nope, path: no.such.field}\n");
-  snprintf(path, sizeof path, "%s/lin_sweep.yaml", g_dir);
-  CHECK(sweep_load(path, &sw, &err) == 0);
+  CHECK(load("lin_sweep.yaml", &sw, &err) == 0);
   o.out_dir = out2; /* out1 holds the diverging sweep, compared with the CLI below */
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
   CHECK(st.n_ok == 2);
