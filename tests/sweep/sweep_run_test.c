@@ -65,15 +65,15 @@ int main(int argc, char** argv) {
    * verdict's 5 % threshold.  The last two cases: dl beyond the rail (failed), and a valid one. */
   test_write_in(g_dir, "line.yaml",
                 "name: line\nbase: base.yaml\n"
-             "vary:\n  - {param: Kp_out, values: [2, 5, 8, 9.5, 11]}\n  - {param: dl, values: [0.25, 0.5]}\n"
-             "metrics:\n"
-             "  - {column: stable, path: response.stable}\n"
-             "  - {column: lin_stable, path: analysis.stable}\n"
-             "  - {column: kp_crit, path: analysis.kp_out_crit}\n"
-             "  - {column: over, path: steps.axis=pitch.overshoot_pct}\n"
-             "  - {column: status_text, path: status}\n"
-             "  - {column: nothing, path: steps.7.rise_time_s}\n"
-             "compare:\n  - {a: stable, b: lin_stable}\n");
+                "vary:\n  - {param: Kp_out, values: [2, 5, 8, 9.5, 11]}\n  - {param: dl, values: [0.25, 0.5]}\n"
+                "metrics:\n"
+                "  - {column: stable, path: response.stable}\n"
+                "  - {column: lin_stable, path: analysis.stable}\n"
+                "  - {column: kp_crit, path: analysis.kp_out_crit}\n"
+                "  - {column: over, path: steps.axis=pitch.overshoot_pct}\n"
+                "  - {column: status_text, path: status}\n"
+                "  - {column: nothing, path: steps.7.rise_time_s}\n"
+                "compare:\n  - {a: stable, b: lin_stable}\n");
   static sweep_spec sw;
   int rc = load("line.yaml", &sw, &err);
   CHECK(rc == 0);
@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
                       "initial: {height_m: 50, pitch_deg: 60}\nschedule:\n  - {t_s: 0.5, pitch_deg: 79.9}\n");
   test_write_in(g_dir, "div.yaml",
                 "base: steep.yaml\nvary:\n  - {param: Kp_out, values: [0, 1.4]}\n"
-             "metrics:\n  - {path: response.stable}\n  - {path: diverged}\n");
+                "metrics:\n  - {path: response.stable}\n  - {path: diverged}\n");
   CHECK(load("div.yaml", &sw, &err) == 0);
   o = opts(2, out1);
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
                       "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n");
   test_write_in(g_dir, "same.yaml",
                 "base: noisy.yaml\nvary:\n  - {param: Kp_out, values: [1.4, 3]}\n  - {param: z_m, values: [0.1]}\n"
-             "metrics:\n  - {path: steps.0.overshoot_pct}\n  - {path: hold.pitch_dev_deg}\n");
+                "metrics:\n  - {path: steps.0.overshoot_pct}\n  - {path: hold.pitch_dev_deg}\n");
   CHECK(load("same.yaml", &sw, &err) == 0);
   o = opts(2, out2);
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0 && st.n_ok == 2);
@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
                       "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n");
   test_write_in(g_dir, "mc.yaml",
                 "base: short.yaml\nseed: 5\nsamples: 6\nvary:\n  - {param: z_m, uniform: [-0.1, 0.1]}\n"
-             "  - {param: I_yy, normal: [6.5, 0.5]}\nmetrics:\n  - {path: steps.0.overshoot_pct}\n");
+                "  - {param: I_yy, normal: [6.5, 0.5]}\nmetrics:\n  - {path: steps.0.overshoot_pct}\n");
   CHECK(load("mc.yaml", &sw, &err) == 0);
   char mc1[600], mc2[600], mcf1[700], mcf2[700];
   snprintf(mc1, sizeof mc1, "%s/mc1", g_dir); /* out1 holds the diverging sweep, for the CLI check */
@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
                       "initial: {height_m: 5}\n");
   test_write_in(g_dir, "lin_sweep.yaml",
                 "base: lin.yaml\nvary:\n  - {param: I_yy, values: [4, 9]}\n"
-             "metrics:\n  - {column: slope, path: dc_slope_linearised}\n  - {column: nope, path: no.such.field}\n");
+                "metrics:\n  - {column: slope, path: dc_slope_linearised}\n  - {column: nope, path: no.such.field}\n");
   CHECK(load("lin_sweep.yaml", &sw, &err) == 0);
   o.out_dir = out2; /* out1 holds the diverging sweep, compared with the CLI below */
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
