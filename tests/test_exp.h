@@ -11,12 +11,23 @@
 #include "exp_flight.h"
 #include "sim_setup.h"
 #include "sim_summary.h"
+#include "test_util.h"
 
 /* exp_scenario_load; 0, or -1 after printing the error. */
 static inline int test_scenario(const char* path, sim_scenario* sc) {
   mmc_err e;
   if (exp_scenario_load(path, sc, &e) == 0) return 0;
   fprintf(stderr, "%s\n", e.msg);
+  return -1;
+}
+
+/* Load the model at path for the whole test (sim_model_free it); 0, or -1 after printing the error and
+ * failing a check. */
+static inline int test_model_load(sim_model* mdl, const char* path) {
+  mmc_err e;
+  if (sim_model_load(mdl, path, NULL, &e) == 0) return 0;
+  fprintf(stderr, "%s\n", e.msg);
+  CHECK(0);
   return -1;
 }
 

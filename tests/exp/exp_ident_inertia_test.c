@@ -98,11 +98,7 @@ int main(void) {
   exp_ident_inertia_result r;
   mmc_params p0;
   mmc_err err;
-  if (sim_model_load(&g_mdl, k_model, NULL, &err) != 0) {
-    fprintf(stderr, "%s\n", err.msg);
-    CHECK(0);
-    return TEST_SUMMARY();
-  }
+  if (test_model_load(&g_mdl, k_model) != 0) return TEST_SUMMARY();
   CHECK(test_model_params(&g_mdl, NULL, 0, &p0, &err) == 0);
 
   run(NULL, 0, 0.0, 2, &r);

@@ -73,12 +73,7 @@ static void test_series(void) {
 int main(void) {
   exp_ident_servo_result r;
   mmc_params p;
-  mmc_err lerr;
-  if (sim_model_load(&g_mdl, k_model, NULL, &lerr) != 0) {
-    fprintf(stderr, "%s\n", lerr.msg);
-    CHECK(0);
-    return TEST_SUMMARY();
-  }
+  if (test_model_load(&g_mdl, k_model) != 0) return TEST_SUMMARY();
   run(NULL, 0, &r, &p);
   CHECK(fabs(r.err_omega_rel) < 0.03); /* required: within 3 % */
   CHECK(fabs(r.err_zeta_rel) < 0.03);
