@@ -21,6 +21,13 @@ static inline int test_scenario(const char* path, sim_scenario* sc) {
   return -1;
 }
 
+/* exp_scenario_load of the source tree's file rel; 0, or -1 after printing the error. */
+static inline int test_source_scenario(const char* rel, sim_scenario* sc) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
+  return test_scenario(path, sc);
+}
+
 /* Load the model at path for the whole test (sim_model_free it); 0, or -1 after printing the error and
  * failing a check. */
 static inline int test_model_load(sim_model* mdl, const char* path) {
@@ -84,6 +91,20 @@ static inline int test_ctx_open(test_ctx* t, const sim_scenario* sc, const char*
 }
 
 static inline void test_ctx_close(test_ctx* t) { sim_model_free(&t->model); }
+
+/* Defines static int NAME(sc, sets, n, out_dir, r, err): the kind's own function
+ * FN(const exp_ctx*, RESULT*, mmc_err*) on sc with the --set strings sets[0..n) and its files into out_dir
+ * (NULL: none), in a context of its own (test_ctx); 0, or -1 with *err. */
+#define TEST_EXP_RUNNER(name, fn, result_type)                                                               \
+  static int name(const sim_scenario* sc, const char* const* sets, int n, const char* out_dir, result_type* r, \
+                  mmc_err* err) {                                                                           \
+    test_ctx t;                                                                                             \
+    int rc = test_ctx_open(&t, sc, sets, n, out_dir);                                                       \
+    if (rc == 0) rc = fn(&t.c, r, &t.e);                                                                    \
+    if (rc != 0) *err = t.e;                                                                                \
+    test_ctx_close(&t);                                                                                     \
+    return rc;                                                                                              \
+  }
 
 /* Open a simulation of sc with the --set strings (the kind's own setup, exp_open).  0, or -1 with
  * the message in err. */

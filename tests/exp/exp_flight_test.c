@@ -43,12 +43,6 @@ static double linear_undershoot_pct(double Iv, const mmc_params* p) {
   return -100.0 * smin;
 }
 
-static int load(const char* rel) {
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
-  return test_scenario(path, &sc); /* prints the error */
-}
-
 static int fly(const char* const* sets, int n) {
   mmc_err err;
   if (exp_fly(&sc, sets, n, NULL, &sum, &err) != 0) {
@@ -60,7 +54,7 @@ static int fly(const char* const* sets, int n) {
 }
 
 static void test_flight_steps(void) {
-  if (load("scenarios/flight_steps.yaml")) {
+  if (test_source_scenario("scenarios/flight_steps.yaml", &sc)) {
     CHECK(0);
     return;
   }
@@ -130,7 +124,7 @@ static void test_flight_steps(void) {
 }
 
 static void test_hover(void) {
-  if (load("scenarios/hover.yaml")) {
+  if (test_source_scenario("scenarios/hover.yaml", &sc)) {
     CHECK(0);
     return;
   }
@@ -146,7 +140,7 @@ static void test_hover(void) {
 
 /* --set I_yy=4 must make the overall I_yy of the compiled, edited model 4. */
 static void test_set_inertia(void) {
-  if (load("scenarios/hover.yaml")) {
+  if (test_source_scenario("scenarios/hover.yaml", &sc)) {
     CHECK(0);
     return;
   }

@@ -25,21 +25,7 @@
 
 static sim_scenario sc;
 
-static int load(const char* rel) {
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
-  return test_scenario(path, &sc); /* prints the error */
-}
-
-/* exp_freq of sc with the --set strings sets[0..n): 0, or -1 with err. */
-static int run_freq(const char* const* sets, int n, exp_freq_result* r, mmc_err* err) {
-  test_ctx t;
-  int rc = test_ctx_open(&t, &sc, sets, n, NULL);
-  if (rc == 0) rc = exp_freq(&t.c, r, &t.e);
-  if (rc != 0) *err = t.e;
-  test_ctx_close(&t);
-  return rc;
-}
+TEST_EXP_RUNNER(run_freq, exp_freq, exp_freq_result)
 
 /* The matching analytical crossover, built here from the parameters of the run. */
 static double ana_crossover(const mmc_params* p, int rotor) {
@@ -63,11 +49,11 @@ int main(void) {
   const char* sets_list[3][1] = {{NULL}, {"z_m=-0.1"}, {"I_yy=4"}};
   double wc_nominal[2] = {NAN, NAN};
   for (int rotor = 0; rotor < 2; rotor++) {
-    if (load(rotor ? "scenarios/crossover_rotor.yaml" : "scenarios/crossover_mmc.yaml") != 0) return 1;
+    if (test_source_scenario(rotor ? "scenarios/crossover_rotor.yaml" : "scenarios/crossover_mmc.yaml", &sc) != 0) return 1;
     CHECK(!strcmp(sc.kind_name, "frequency_response") && exp_kind_of(&sc) == exp_kind_find("frequency_response"));
     for (int k = 0; k < 3; k++) {
       int n = k == 0 ? 0 : 1;
-      int rc = run_freq((const char* const*)sets_list[k], n, &r, &err);
+      int rc = run_freq(&sc, (const char* const*)sets_list[k], n, NULL, &r, &err);
       CHECK(rc == 0);
       if (rc != 0) {
         fprintf(stderr, "%s\n", err.msg);
@@ -92,11 +78,11 @@ int main(void) {
   /* roll: the same experiment on the other axis, (38) with I_xx; checks the roll
    * mixer's sign (y2 = y4 = -u) end to end: a wrong sign would make the loop
    * positive feedback and the vehicle diverge */
-  if (load("scenarios/crossover_mmc.yaml") == 0) {
+  if (test_source_scenario("scenarios/crossover_mmc.yaml", &sc) == 0) {
     exp_freq_cfg* fc = test_block(&sc, &exp_freq_block);
     CHECK(fc != NULL);
     if (fc) fc->axis = SIM_AXIS_ROLL;
-    int rc = fc ? run_freq(NULL, 0, &r, &err) : -1;
+    int rc = fc ? run_freq(&sc, NULL, 0, NULL, &r, &err) : -1;
     CHECK(rc == 0);
     if (rc == 0) {
       mmc_params q = r.p;

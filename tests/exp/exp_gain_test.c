@@ -14,22 +14,8 @@
 
 static sim_scenario sc;
 
-static int load(const char* rel) {
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", MMC_SOURCE_DIR, rel);
-  return test_scenario(path, &sc); /* prints the error */
-}
-
-/* exp_gain of sc (its kind: gain_ramp or critical_gain) with the --set strings sets[0..n), no
- * output directory: 0, or -1 with err. */
-static int run_gain(const char* const* sets, int n, exp_gain_result* r, mmc_err* err) {
-  test_ctx t;
-  int rc = test_ctx_open(&t, &sc, sets, n, NULL);
-  if (rc == 0) rc = exp_gain(&t.c, r, &t.e);
-  if (rc != 0) *err = t.e;
-  test_ctx_close(&t);
-  return rc;
-}
+/* exp_gain of sc (its kind: gain_ramp or critical_gain) */
+TEST_EXP_RUNNER(run_gain, exp_gain, exp_gain_result)
 
 /* The exact sampled-data critical gain, computed here from the run's parameters. */
 static double exact_critical(const mmc_params* p) {
@@ -44,13 +30,13 @@ int main(void) {
   mmc_err err;
 
   /* (b) bisection, at Table 1 and at z_m = -0.1 */
-  if (load("scenarios/critical_gain.yaml") != 0) return 1;
+  if (test_source_scenario("scenarios/critical_gain.yaml", &sc) != 0) return 1;
   const exp_gain_cfg* gc = sim_scenario_block(&sc, &exp_critical_gain_block, NULL);
   CHECK(!strcmp(sc.kind_name, "critical_gain") && exp_kind_of(&sc) == &exp_kind_critical_gain && gc &&
         gc->rel_tol == 0.01);
   const char* sets[2] = {NULL, "z_m=-0.1"};
   for (int k = 0; k < 2; k++) {
-    int rc = run_gain(k ? &sets[k] : NULL, k, &r, &err);
+    int rc = run_gain(&sc, k ? &sets[k] : NULL, k, NULL, &r, &err);
     CHECK(rc == 0);
     if (rc != 0) {
       fprintf(stderr, "%s\n", err.msg);
@@ -83,11 +69,11 @@ int main(void) {
   }
 
   /* (a) the paper's ramp (Fig. 17, 18), Table 1 */
-  if (load("scenarios/gain_ramp.yaml") != 0) return 1;
+  if (test_source_scenario("scenarios/gain_ramp.yaml", &sc) != 0) return 1;
   const exp_gain_cfg* gr = sim_scenario_block(&sc, &exp_gain_ramp_block, NULL);
   CHECK(!strcmp(sc.kind_name, "gain_ramp") && exp_kind_of(&sc) == &exp_kind_gain_ramp && gr && gr->k_start == 1.4 &&
         gr->k_step == 1.0);
-  int rc = run_gain(NULL, 0, &r, &err);
+  int rc = run_gain(&sc, NULL, 0, NULL, &r, &err);
   CHECK(rc == 0);
   if (rc != 0) {
     fprintf(stderr, "%s\n", err.msg);

@@ -26,22 +26,14 @@
 #include "test_exp.h"
 #include "test_util.h"
 
-/* exp_freq of sc with the --set strings sets[0..n): 0, or -1 with err. */
-static int freq(const sim_scenario* sc, const char* const* sets, int n, exp_freq_result* r, mmc_err* err) {
-  test_ctx t;
-  int rc = test_ctx_open(&t, sc, sets, n, NULL);
-  if (rc == 0) rc = exp_freq(&t.c, r, &t.e);
-  if (rc != 0) *err = t.e;
-  test_ctx_close(&t);
-  return rc;
-}
+TEST_EXP_RUNNER(freq, exp_freq, exp_freq_result)
 
 static void run(const char* model, const char* const* sets, int n, exp_freq_result* r) {
   static sim_scenario sc;
   mmc_err err;
   CHECK(test_scenario(MMC_SOURCE_DIR "/tests/data/gimbal_freq.yaml", &sc) == 0);
   snprintf(sc.model_path, sizeof sc.model_path, "%s/models/%s", MMC_SOURCE_DIR, model);
-  int rc = freq(&sc, sets, n, r, &err);
+  int rc = freq(&sc, sets, n, NULL, r, &err);
   if (rc) fprintf(stderr, "%s\n", err.msg);
   CHECK(rc == 0 && r->n == 4);
 }
@@ -68,7 +60,7 @@ int main(void) {
     mmc_err err;
     CHECK(test_scenario(MMC_SOURCE_DIR "/tests/data/gimbal_freq.yaml", &sc) == 0);
     const char* zb0[] = {"z_b=0.05"};
-    CHECK(freq(&sc, zb0, 1, &fall, &err) != 0 && strstr(err.msg, "diverged") != NULL);
+    CHECK(freq(&sc, zb0, 1, NULL, &fall, &err) != 0 && strstr(err.msg, "diverged") != NULL);
   }
   const char* zb[] = {"z_b=0.05", "Kp_out=3"};
   run(("mmc_gimbal.xml"), zb, 2, &gz);

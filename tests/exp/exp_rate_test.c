@@ -14,15 +14,7 @@
 
 static sim_scenario sc;
 
-/* exp_rate of scenario s (no --set), its files into out_dir (NULL: none): 0, or -1 with err. */
-static int run_rate(const sim_scenario* s, const char* out_dir, exp_rate_result* r, mmc_err* err) {
-  test_ctx t;
-  int rc = test_ctx_open(&t, s, NULL, 0, out_dir);
-  if (rc == 0) rc = exp_rate(&t.c, r, &t.e);
-  if (rc != 0) *err = t.e;
-  test_ctx_close(&t);
-  return rc;
-}
+TEST_EXP_RUNNER(run_rate, exp_rate, exp_rate_result)
 
 int main(void) {
   char path[512];
@@ -34,7 +26,7 @@ int main(void) {
   CHECK(!strcmp(sc.kind_name, "rate_steps") && exp_kind_of(&sc) == exp_kind_find("rate_steps") && rc_cfg &&
         rc_cfg->n_z == 3 && rc_cfg->Kp_rate == 1.5);
   static exp_rate_result r;
-  int rc = run_rate(&sc, NULL, &r, &err);
+  int rc = run_rate(&sc, NULL, 0, NULL, &r, &err);
   CHECK(rc == 0 && r.n == 3);
   if (rc != 0 || r.n != 3) {
     fprintf(stderr, "%s\n", err.msg);
@@ -78,7 +70,7 @@ int main(void) {
   snprintf(csv, sizeof csv, "%s/rate_steps.csv", dir);
   snprintf(tmp, sizeof tmp, "%s.tmp", csv);
   static exp_rate_result r2;
-  CHECK(run_rate(&sc, dir, &r2, &err) == 0);
+  CHECK(run_rate(&sc, NULL, 0, dir, &r2, &err) == 0);
   CHECK(access(tmp, F_OK) != 0);
   FILE* f = fopen(csv, "r");
   CHECK(f != NULL);
@@ -109,11 +101,11 @@ int main(void) {
   CHECK(bad_cfg != NULL);
   if (!bad_cfg) return TEST_SUMMARY();
   bad_cfg->z_m[2] = 50.0;
-  CHECK(run_rate(&bad, dir, &r2, &err) != 0);
+  CHECK(run_rate(&bad, NULL, 0, dir, &r2, &err) != 0);
   CHECK(strstr(err.msg, "z_m") != NULL);
   CHECK(access(csv, F_OK) != 0 && access(tmp, F_OK) != 0);
   CHECK(mkdir(csv, 0755) == 0); /* a directory where the CSV goes: the rename fails */
-  CHECK(run_rate(&sc, dir, &r2, &err) != 0);
+  CHECK(run_rate(&sc, NULL, 0, dir, &r2, &err) != 0);
   CHECK(strstr(err.msg, "rate_steps.csv") != NULL);
   CHECK(access(tmp, F_OK) != 0);
   rmdir(csv);
