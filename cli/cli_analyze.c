@@ -99,6 +99,15 @@ static cJSON* jtriple(double mmc, double pt1, double rotor) {
   return o;
 }
 
+/* The margins of the three loops (MMC, MMC with a PT1 servo, rotor), one object per quantity. */
+static void jmargins(cJSON* o, const ana_margins* mmc, const ana_margins* pt1, const ana_margins* rotor) {
+  cJSON_AddItemToObject(o, "crossover_rad_s", jtriple(mmc->gc_rad_s, pt1->gc_rad_s, rotor->gc_rad_s));
+  cJSON_AddItemToObject(o, "phase_margin_deg", jtriple(mmc->pm_deg, pt1->pm_deg, rotor->pm_deg));
+  cJSON_AddItemToObject(o, "gain_margin", jtriple(mmc->gm, pt1->gm, rotor->gm));
+  cJSON_AddItemToObject(o, "gain_margin_db", jtriple(mmc->gm_db, pt1->gm_db, rotor->gm_db));
+  cJSON_AddItemToObject(o, "phase_crossover_rad_s", jtriple(mmc->pc_rad_s, pt1->pc_rad_s, rotor->pc_rad_s));
+}
+
 static cJSON* jstep(const ana_step_info* s) {
   cJSON* o = cJSON_CreateObject();
   jnum(o, "rise_s", s->rise_s);
@@ -192,19 +201,8 @@ static cJSON* build_json(const ana_results* r) {
     jnum(pt, "crossover_rad_s", tp.gc_rad_s);
     jnum(pt, "mag_ratio_to_47_at_1_rad_s", tp.ratio_1_rad_s);
   }
-  cJSON_AddItemToObject(o, "crossover_rad_s", jtriple(r->m_mmc.gc_rad_s, r->m_pt1.gc_rad_s, r->m_rotor.gc_rad_s));
-  cJSON_AddItemToObject(o, "phase_margin_deg", jtriple(r->m_mmc.pm_deg, r->m_pt1.pm_deg, r->m_rotor.pm_deg));
-  cJSON_AddItemToObject(o, "gain_margin", jtriple(r->m_mmc.gm, r->m_pt1.gm, r->m_rotor.gm));
-  cJSON_AddItemToObject(o, "gain_margin_db", jtriple(r->m_mmc.gm_db, r->m_pt1.gm_db, r->m_rotor.gm_db));
-  cJSON_AddItemToObject(o, "phase_crossover_rad_s",
-                        jtriple(r->m_mmc.pc_rad_s, r->m_pt1.pc_rad_s, r->m_rotor.pc_rad_s));
-  cJSON* c = cJSON_AddObjectToObject(o, "continuous");
-  cJSON_AddItemToObject(c, "crossover_rad_s", jtriple(r->mc_mmc.gc_rad_s, r->mc_pt1.gc_rad_s, r->mc_rotor.gc_rad_s));
-  cJSON_AddItemToObject(c, "phase_margin_deg", jtriple(r->mc_mmc.pm_deg, r->mc_pt1.pm_deg, r->mc_rotor.pm_deg));
-  cJSON_AddItemToObject(c, "gain_margin", jtriple(r->mc_mmc.gm, r->mc_pt1.gm, r->mc_rotor.gm));
-  cJSON_AddItemToObject(c, "gain_margin_db", jtriple(r->mc_mmc.gm_db, r->mc_pt1.gm_db, r->mc_rotor.gm_db));
-  cJSON_AddItemToObject(c, "phase_crossover_rad_s",
-                        jtriple(r->mc_mmc.pc_rad_s, r->mc_pt1.pc_rad_s, r->mc_rotor.pc_rad_s));
+  jmargins(o, &r->m_mmc, &r->m_pt1, &r->m_rotor);
+  jmargins(cJSON_AddObjectToObject(o, "continuous"), &r->mc_mmc, &r->mc_pt1, &r->mc_rotor);
   jnum(o, "inner_critical_gain", r->inner_critical_gain);
   cJSON_AddItemToObject(o, "outer_plant", jtf(&r->outer));
   jnum(o, "outer_critical_gain", r->outer_critical_gain);
