@@ -5,6 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "mmc_json.h"
+
 static void fmt(char* buf, size_t n, const char* f, double v) {
   if (isnan(v))
     snprintf(buf, n, "-");
@@ -54,8 +56,6 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
   if (s->log_path[0]) fprintf(f, "log: %s\n", s->log_path);
 }
 
-static cJSON* num(double v) { return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull(); }
-
 cJSON* sim_summary_json(const sim_summary* s) {
   cJSON* o = cJSON_CreateObject();
   if (!o) return NULL;
@@ -66,9 +66,9 @@ cJSON* sim_summary_json(const sim_summary* s) {
   cJSON_AddStringToObject(o, "controller", s->sc->controller->name);
   cJSON_AddStringToObject(o, "status", s->status);
   cJSON_AddBoolToObject(o, "diverged", s->diverged);
-  cJSON_AddItemToObject(o, "t_end_s", num(s->t_end_s));
-  cJSON_AddItemToObject(o, "duration_s", num(s->sc->duration_s));
-  cJSON_AddItemToObject(o, "timestep_s", num(s->sc->timestep_s));
+  mmc_json_add(o, "t_end_s", s->t_end_s);
+  mmc_json_add(o, "duration_s", s->sc->duration_s);
+  mmc_json_add(o, "timestep_s", s->sc->timestep_s);
   if (s->log_path[0])
     cJSON_AddStringToObject(o, "log", s->log_path);
   else
@@ -76,7 +76,7 @@ cJSON* sim_summary_json(const sim_summary* s) {
 
   cJSON* p = cJSON_AddObjectToObject(o, "params");
   for (int i = 0; p && i < mmc_param_count(); i++)
-    cJSON_AddItemToObject(p, mmc_param_table()[i].name, num(mmc_param_get(&s->params, i)));
+    mmc_json_add(p, mmc_param_table()[i].name, mmc_param_get(&s->params, i));
 
   cJSON* steps = cJSON_AddArrayToObject(o, "steps");
   for (int i = 0; steps && i < s->n_steps; i++) {
@@ -85,44 +85,43 @@ cJSON* sim_summary_json(const sim_summary* s) {
     if (!e) break;
     cJSON_AddStringToObject(e, "axis", sim_axis_name(m->axis));
     cJSON_AddNumberToObject(e, "entry", m->entry);
-    cJSON_AddItemToObject(e, "t_s", num(m->t_step_s));
-    cJSON_AddItemToObject(e, "t_end_s", num(m->t_end_s));
-    cJSON_AddItemToObject(e, "from", num(m->ref_from));
-    cJSON_AddItemToObject(e, "to", num(m->ref_to));
-    cJSON_AddItemToObject(e, "rise_time_s", num(m->resp.rise_time_s));
-    cJSON_AddItemToObject(e, "overshoot_pct", num(m->resp.overshoot_pct));
-    cJSON_AddItemToObject(e, "peak_time_s", num(m->resp.peak_time_s));
-    cJSON_AddItemToObject(e, "settling_time_s", num(m->resp.settling_time_s));
-    cJSON_AddItemToObject(e, "ss_error", num(m->resp.ss_error));
-    cJSON_AddItemToObject(e, "undershoot", num(m->resp.undershoot));
-    cJSON_AddItemToObject(e, "undershoot_pct", num(m->resp.undershoot_pct));
+    mmc_json_add(e, "t_s", m->t_step_s);
+    mmc_json_add(e, "t_end_s", m->t_end_s);
+    mmc_json_add(e, "from", m->ref_from);
+    mmc_json_add(e, "to", m->ref_to);
+    mmc_json_add(e, "rise_time_s", m->resp.rise_time_s);
+    mmc_json_add(e, "overshoot_pct", m->resp.overshoot_pct);
+    mmc_json_add(e, "peak_time_s", m->resp.peak_time_s);
+    mmc_json_add(e, "settling_time_s", m->resp.settling_time_s);
+    mmc_json_add(e, "ss_error", m->resp.ss_error);
+    mmc_json_add(e, "undershoot", m->resp.undershoot);
+    mmc_json_add(e, "undershoot_pct", m->resp.undershoot_pct);
     if (m->cross_axis >= 0)
       cJSON_AddStringToObject(e, "cross_axis", sim_axis_name(m->cross_axis));
     else
       cJSON_AddNullToObject(e, "cross_axis");
-    cJSON_AddItemToObject(e, "cross_dev_deg", num(m->cross_dev_deg));
-    cJSON_AddItemToObject(e, "altitude_dev_m", num(m->altitude_dev_m));
+    mmc_json_add(e, "cross_dev_deg", m->cross_dev_deg);
+    mmc_json_add(e, "altitude_dev_m", m->altitude_dev_m);
     cJSON_AddBoolToObject(e, "mass_at_stop", m->mass_at_stop);
-    cJSON_AddItemToObject(e, "mass_stop_t_s", num(m->mass_stop_t_s));
+    mmc_json_add(e, "mass_stop_t_s", m->mass_stop_t_s);
     cJSON_AddItemToArray(steps, e);
   }
 
   cJSON* h = cJSON_AddObjectToObject(o, "hold");
   if (h) {
-    cJSON_AddItemToObject(h, "altitude_dev_m", num(s->hold.altitude_dev_m));
-    cJSON_AddItemToObject(h, "roll_dev_deg", num(s->hold.roll_dev_deg));
-    cJSON_AddItemToObject(h, "pitch_dev_deg", num(s->hold.pitch_dev_deg));
-    cJSON_AddItemToObject(h, "yaw_dev_deg", num(s->hold.yaw_dev_deg));
-    cJSON_AddItemToObject(h, "horiz_drift_m", num(s->hold.horiz_drift_m));
-    cJSON_AddItemToObject(h, "mass_max_m", num(s->hold.mass_max_m));
+    mmc_json_add(h, "altitude_dev_m", s->hold.altitude_dev_m);
+    mmc_json_add(h, "roll_dev_deg", s->hold.roll_dev_deg);
+    mmc_json_add(h, "pitch_dev_deg", s->hold.pitch_dev_deg);
+    mmc_json_add(h, "yaw_dev_deg", s->hold.yaw_dev_deg);
+    mmc_json_add(h, "horiz_drift_m", s->hold.horiz_drift_m);
+    mmc_json_add(h, "mass_max_m", s->hold.mass_max_m);
   }
   cJSON* perf = cJSON_AddObjectToObject(o, "performance");
   if (perf) {
     cJSON_AddNumberToObject(perf, "physics_steps", (double)s->physics_steps);
-    cJSON_AddItemToObject(perf, "wall_s", num(s->wall_s));
-    cJSON_AddItemToObject(perf, "steps_per_s", num(s->wall_s > 0 ? s->physics_steps / s->wall_s : NAN));
-    cJSON_AddItemToObject(perf, "realtime_factor",
-                          num(s->wall_s > 0 ? s->physics_steps * s->sc->timestep_s / s->wall_s : NAN));
+    mmc_json_add(perf, "wall_s", s->wall_s);
+    mmc_json_add(perf, "steps_per_s", s->wall_s > 0 ? s->physics_steps / s->wall_s : NAN);
+    mmc_json_add(perf, "realtime_factor", s->wall_s > 0 ? s->physics_steps * s->sc->timestep_s / s->wall_s : NAN);
   }
   return o;
 }
