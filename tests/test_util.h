@@ -23,29 +23,26 @@ static int test_checks = 0;
     }                                                                        \
   } while (0)
 
-/* |a - b| <= tol */
-#define CHECK_NEAR(a, b, tol)                                                           \
-  do {                                                                                  \
-    double a_ = (a), b_ = (b), t_ = (tol);                                              \
-    test_checks++;                                                                      \
-    if (!(fabs(a_ - b_) <= t_)) {                                                       \
-      test_failures++;                                                                  \
-      fprintf(stderr, "%s:%d: CHECK_NEAR failed: %s = %.10g, %s = %.10g, |diff| %.3g > %.3g\n", \
-              __FILE__, __LINE__, #a, a_, #b, b_, fabs(a_ - b_), t_);                   \
-    }                                                                                   \
+/* CHECK_NEAR and CHECK_REL: a_, b_ and l_ (the limit) hold the arguments, evaluated once; ok is the
+ * condition, diff and what the number (and its name) a failure prints against the limit. */
+#define CHECK_CLOSE_(macro, sa, sb, a, b, lim, ok, diff, what)                                           \
+  do {                                                                                                  \
+    double a_ = (a), b_ = (b), l_ = (lim);                                                              \
+    test_checks++;                                                                                      \
+    if (!(ok)) {                                                                                        \
+      test_failures++;                                                                                  \
+      fprintf(stderr, "%s:%d: " macro " failed: %s = %.10g, %s = %.10g, " what " %.3g > %.3g\n", __FILE__, \
+              __LINE__, sa, a_, sb, b_, diff, l_);                                                      \
+    }                                                                                                   \
   } while (0)
 
+/* |a - b| <= tol */
+#define CHECK_NEAR(a, b, tol) \
+  CHECK_CLOSE_("CHECK_NEAR", #a, #b, a, b, tol, fabs(a_ - b_) <= l_, fabs(a_ - b_), "|diff|")
+
 /* |a - b| <= rel * |b| */
-#define CHECK_REL(a, b, rel)                                                               \
-  do {                                                                                     \
-    double a_ = (a), b_ = (b), r_ = (rel);                                                 \
-    test_checks++;                                                                         \
-    if (!(fabs(a_ - b_) <= r_ * fabs(b_))) {                                               \
-      test_failures++;                                                                     \
-      fprintf(stderr, "%s:%d: CHECK_REL failed: %s = %.10g, %s = %.10g, rel diff %.3g > %.3g\n", \
-              __FILE__, __LINE__, #a, a_, #b, b_, fabs(a_ - b_) / fabs(b_), r_);           \
-    }                                                                                      \
-  } while (0)
+#define CHECK_REL(a, b, rel) \
+  CHECK_CLOSE_("CHECK_REL", #a, #b, a, b, rel, fabs(a_ - b_) <= l_ * fabs(b_), fabs(a_ - b_) / fabs(b_), "rel diff")
 
 /* The whole file at path, NUL-terminated, malloc'd (free it); NULL when it cannot be read whole
  * (util/mmc_fs.h's reader: every test links mmc_util). *len (when not NULL) gets its length. */
