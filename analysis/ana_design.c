@@ -1,8 +1,6 @@
 #include "ana_design.h"
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_poly.h>
-#include <gsl/gsl_roots.h>
 #include <math.h>
 
 #include "ana_vehicle.h"
@@ -85,21 +83,7 @@ int ana_omega_mm_min(const mmc_params* p, double I_yy, double zeta_mm, double gm
     return 0;
   }
   double a = w_lo + last_fail * step, b = fmin(a + step, w_hi);
-  gsl_function F = {criterion, &c};
-  gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (!s) return -1;
-  gsl_error_handler_t* old = gsl_set_error_handler_off();
-  int st = gsl_root_fsolver_set(s, &F, a, b);
-  for (int it = 0; st == GSL_SUCCESS && it < 100; it++) {
-    st = gsl_root_fsolver_iterate(s);
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0.0, 1e-10) ==
-        GSL_SUCCESS)
-      break;
-  }
-  gsl_set_error_handler(old);
-  *omega_mm_min = gsl_root_fsolver_root(s);
-  gsl_root_fsolver_free(s);
-  return st == GSL_SUCCESS ? 0 : -1;
+  return ana_brent(criterion, &c, a, b, 1e-10, 100, omega_mm_min);
 }
 
 int ana_servo_demand_compute(const mmc_params* p, double step_m, int n, double dt_s, double* t_s,

@@ -243,17 +243,18 @@ static double f_sinphase(double w, void* v) {
   return cimag(z) / cabs(z);
 }
 
-static int brent(double (*f)(double, void*), void* ctx, double lo, double hi, double* root) {
+int ana_brent(double (*f)(double, void*), void* ctx, double lo, double hi, double abs_tol, int max_iter,
+              double* root) {
   gsl_function F = {f, ctx};
   gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!s) return -1;
   gsl_error_handler_t* old = gsl_set_error_handler_off();
   int st = gsl_root_fsolver_set(s, &F, lo, hi);
-  for (int it = 0; st == GSL_SUCCESS && it < 200; it++) {
+  for (int it = 0; st == GSL_SUCCESS && it < max_iter; it++) {
     st = gsl_root_fsolver_iterate(s);
     if (st != GSL_SUCCESS) break;
     double a = gsl_root_fsolver_x_lower(s), b = gsl_root_fsolver_x_upper(s);
-    if (gsl_root_test_interval(a, b, 0.0, 1e-13) == GSL_SUCCESS) break;
+    if (gsl_root_test_interval(a, b, 0.0, abs_tol) == GSL_SUCCESS) break;
   }
   gsl_set_error_handler(old);
   *root = gsl_root_fsolver_root(s);
@@ -321,7 +322,7 @@ int ana_margins_compute(const ana_tf* L, ana_margins* m) {
     /* gain crossover */
     if (isfinite(f) && isfinite(f_prev) && ((f_prev < 0) != (f < 0) || f == 0.0)) {
       double wc = w;
-      if (f != 0.0) brent(f_logmag, &ctx, w_prev, w, &wc);
+      if (f != 0.0) ana_brent(f_logmag, &ctx, w_prev, w, 1e-13, 200, &wc);
       double complex z = ana_tf_freq(L, wc);
       double pm = 180.0 + carg(z) * 180.0 / MMC_PI;
       while (pm > 180.0) pm -= 360.0;
@@ -336,7 +337,7 @@ int ana_margins_compute(const ana_tf* L, ana_margins* m) {
     /* phase crossover: Im L changes sign (or is zero) with Re L < 0 */
     if (isfinite(g) && isfinite(g_prev) && ((g_prev < 0) != (g < 0) || g == 0.0)) {
       double wp = w;
-      if (g != 0.0) brent(f_sinphase, &ctx, w_prev, w, &wp);
+      if (g != 0.0) ana_brent(f_sinphase, &ctx, w_prev, w, 1e-13, 200, &wp);
       double complex z = at_nyquist && g == 0.0 && wp == w ? ana_tf_eval(L, -1.0) : ana_tf_freq(L, wp);
       double a = cabs(z);
       if (creal(z) < 0.0 && isfinite(a) && a > 0.0 && a < 1e12) {

@@ -106,6 +106,12 @@ int ana_critical_gain(const ana_tf* L, double* k_crit);
 typedef int (*ana_stable_fn)(const void* ctx, double k);
 int ana_stability_limit(ana_stable_fn stable, const void* ctx, double k_lo, double k_hi, double* k_crit);
 
+/* A root of f(x, ctx) in [lo, hi], where f changes sign, by GSL's Brent solver: iterations until the
+ * bracket is abs_tol wide, at most max_iter.  0, or -1 when the solver failed (*root then holds its last
+ * estimate) or could not be made (*root untouched). */
+int ana_brent(double (*f)(double, void*), void* ctx, double lo, double hi, double abs_tol, int max_iter,
+              double* root);
+
 /* ---- time domain ---- */
 /* Unit-step response of a discrete g, n samples (y[0] at t = 0). */
 int ana_step_response(const ana_tf* g, int n, double* y);
