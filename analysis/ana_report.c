@@ -172,11 +172,14 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
 
 /* Each plot-data CSV is written through a temporary and renamed (util/mmc_fs.h):
  * a failed or interrupted run leaves no half-written file. */
-static FILE* open_csv(mmc_fs_file* a, const char* dir, const char* name, char* err, size_t errsz) {
+/* DIR/name opened through a temporary (mmc_fs), its header line written (NULL: the caller writes one). */
+static FILE* open_csv(mmc_fs_file* a, const char* dir, const char* name, const char* header, char* err,
+                      size_t errsz) {
   char path[4096], ferr[1200];
   snprintf(path, sizeof(path), "%s/%s", dir, name);
   FILE* f = mmc_fs_open(a, path, ferr, sizeof ferr);
   if (!f) snprintf(err, errsz, "--plot-data: %s", ferr);
+  else if (header) fputs(header, f);
   return f;
 }
 
@@ -200,10 +203,11 @@ static double unwrap_deg(double complex z, double prev) {
 
 static int write_bode(const ana_results* r, const char* dir, char* err, size_t errsz) {
   mmc_fs_file a;
-  FILE* f = open_csv(&a, dir, "fig4_bode.csv", err, errsz);
+  FILE* f = open_csv(&a, dir, "fig4_bode.csv",
+                     "w_rad_s,mmc_db,mmc_deg,mmc_pt1_db,mmc_pt1_deg,rotor_db,rotor_deg,"
+                     "mmc_zoh_db,mmc_zoh_deg,mmc_pt1_zoh_db,mmc_pt1_zoh_deg,rotor_zoh_db,rotor_zoh_deg\n",
+                     err, errsz);
   if (!f) return -1;
-  fprintf(f, "w_rad_s,mmc_db,mmc_deg,mmc_pt1_db,mmc_pt1_deg,rotor_db,rotor_deg,"
-             "mmc_zoh_db,mmc_zoh_deg,mmc_pt1_zoh_db,mmc_pt1_zoh_deg,rotor_zoh_db,rotor_zoh_deg\n");
   const ana_tf* g[6] = {&r->plant_c, &r->pt1_c, &r->rotor_c, &r->plant_d, &r->pt1_d, &r->rotor_d};
   double prev[6];
   for (int j = 0; j < 6; j++) prev[j] = NAN;
@@ -227,9 +231,8 @@ static int write_bode(const ana_results* r, const char* dir, char* err, size_t e
 
 static int write_surface(const ana_results* r, const char* dir, char* err, size_t errsz) {
   mmc_fs_file a;
-  FILE* f = open_csv(&a, dir, "fig5_surface.csv", err, errsz);
+  FILE* f = open_csv(&a, dir, "fig5_surface.csv", "m_kg,L_m,max_ang_acc_rad_s2\n", err, errsz);
   if (!f) return -1;
-  fprintf(f, "m_kg,L_m,max_ang_acc_rad_s2\n");
   for (int i = 0; i <= 30; i++)
     for (int j = 0; j <= 40; j++) {
       double m = 0.1 + i * 0.1, L = 0.2 + j * 0.05;
@@ -240,10 +243,11 @@ static int write_surface(const ana_results* r, const char* dir, char* err, size_
 
 static int write_sweep(const ana_results* r, const char* dir, char* err, size_t errsz) {
   mmc_fs_file a;
-  FILE* f = open_csv(&a, dir, "fig7_sweep.csv", err, errsz);
+  FILE* f = open_csv(&a, dir, "fig7_sweep.csv",
+                     "z_m,I_yy_kgm2,omega_mm_rad_s,gain_margin,gain_margin_db,phase_margin_deg,crossover_rad_s\n", err,
+                     errsz);
   if (!f) return -1;
   /* the parameter set's z_m and z_m = 0 (what the paper's Fig. 7 evidently used, README A4) */
-  fprintf(f, "z_m,I_yy_kgm2,omega_mm_rad_s,gain_margin,gain_margin_db,phase_margin_deg,crossover_rad_s\n");
   double zs[2] = {r->p.z_m, 0.0};
   /* the paper's inertias and omega_mm range (ANA_A4_*), our grid: NI curves, omega_mm every W_STEP */
   enum { NI = 5 };
@@ -273,9 +277,9 @@ static int write_servo(const ana_results* r, const char* dir, char* err, size_t 
   ana_servo_demand sd;
   if (ana_servo_demand_compute(&r->p, r->p.dl, N, 1e-3, t, sp, tq, &sd)) return -1;
   mmc_fs_file a;
-  FILE* f = open_csv(&a, dir, "fig8_speed_torque.csv", err, errsz);
+  FILE* f = open_csv(&a, dir, "fig8_speed_torque.csv", "t_s,speed_rad_s,torque_nm,curve_torque_nm_at_speed\n", err,
+                     errsz);
   if (!f) return -1;
-  fprintf(f, "t_s,speed_rad_s,torque_nm,curve_torque_nm_at_speed\n");
   for (int i = 0; i < N; i++)
     fprintf(f, "%.6g,%.6g,%.6g,%.6g\n", t[i], sp[i], tq[i],
             r->p.servo_torque_max * (1.0 - sp[i] / r->p.servo_speed_max));
@@ -284,7 +288,7 @@ static int write_servo(const ana_results* r, const char* dir, char* err, size_t 
 
 static int write_sensitivity(const ana_results* r, const char* dir, char* err, size_t errsz) {
   mmc_fs_file a;
-  FILE* f = open_csv(&a, dir, "fig9_sensitivity.csv", err, errsz);
+  FILE* f = open_csv(&a, dir, "fig9_sensitivity.csv", NULL, err, errsz);
   if (!f) return -1;
   const double zs[6] = {-0.2, -0.1, -0.05, 0.05, 0.1, 0.2};
   ana_tf s[6];
@@ -320,11 +324,12 @@ static void locus_rows(FILE* f, const char* tag, double tagval, const ana_tf* L,
   free(im);
 }
 
+static const char k_loci_header[] = "loop,z_m,k,pole,re,im\n";
+
 static int write_loci(const ana_results* r, const char* dir, char* err, size_t errsz) {
   mmc_fs_file a;
-  FILE* f = open_csv(&a, dir, "fig10_12_root_loci.csv", err, errsz);
+  FILE* f = open_csv(&a, dir, "fig10_12_root_loci.csv", k_loci_header, err, errsz);
   if (!f) return -1;
-  fprintf(f, "loop,z_m,k,pole,re,im\n");
   double zs[LOCI_NZ];
   int nz = root_locus_z_m(1, zs);
   for (int i = 0; i < nz; i++) {
@@ -335,9 +340,8 @@ static int write_loci(const ana_results* r, const char* dir, char* err, size_t e
     locus_rows(f, "rate", zs[i], &gd, 1.0);
   }
   if (close_csv(&a, err, errsz)) return -1;
-  f = open_csv(&a, dir, "fig14_root_loci_design.csv", err, errsz);
+  f = open_csv(&a, dir, "fig14_root_loci_design.csv", k_loci_header, err, errsz);
   if (!f) return -1;
-  fprintf(f, "loop,z_m,k,pole,re,im\n");
   locus_rows(f, "inner", r->p.z_m, &r->plant_d, 1.0);
   locus_rows(f, "outer", r->p.z_m, &r->outer, 10.0);
   return close_csv(&a, err, errsz);
@@ -358,7 +362,7 @@ static int write_steps(const ana_results* r, const char* dir, char* err, size_t 
     ana_step_response(&cl, N, y[j]);
   }
   mmc_fs_file a;
-  FILE* f = open_csv(&a, dir, "fig13_rate_steps.csv", err, errsz);
+  FILE* f = open_csv(&a, dir, "fig13_rate_steps.csv", NULL, err, errsz);
   if (!f) return -1;
   fprintf(f, "t_s");
   for (int j = 0; j < ANA_A8_NZ; j++) fprintf(f, ",omega_zm_%g", r->a8_z_m[j]);
