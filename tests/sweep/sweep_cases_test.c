@@ -23,6 +23,15 @@ static int load(const char* text, sweep_spec* sw, char* err, size_t errsz) {
   return rc;
 }
 
+/* load, which must succeed (checked; the error printed when it does not); 0, or -1. */
+static int load_ok(const char* text, sweep_spec* sw) {
+  char err[1024] = "";
+  int rc = load(text, sw, err, sizeof err);
+  CHECK(rc == 0);
+  if (rc) fprintf(stderr, "%s\n", err);
+  return rc;
+}
+
 static void expect_error(const char* text, const char* needle) {
   static sweep_spec sw;
   char err[1024] = "";
@@ -39,18 +48,14 @@ int main(void) {
   test_write_scenario(g_dir, "base.yaml", "flight", "mmc_quad.xml", 2,
                       "initial: {height_m: 5}\nschedule:\n  - {t_s: 1, pitch_deg: 1}\n");
   static sweep_spec sw;
-  char err[1024];
 
   /* grid: the first entry varies slowest; linspace and logspace end points exact */
-  int rc = load("base: base.yaml\n"
-                "vary:\n"
-                "  - {param: Kp_in, values: [0.5, 0.7]}\n"
-                "  - {param: Kp_out, linspace: [1, 3, 5]}\n"
-                "  - {param: I_yy, logspace: [4, 9, 3]}\n"
-                "metrics:\n  - {column: rise, path: steps.0.rise_time_s}\n",
-                &sw, err, sizeof err);
-  CHECK(rc == 0);
-  if (rc) fprintf(stderr, "%s\n", err);
+  load_ok("base: base.yaml\n"
+          "vary:\n"
+          "  - {param: Kp_in, values: [0.5, 0.7]}\n"
+          "  - {param: Kp_out, linspace: [1, 3, 5]}\n"
+          "  - {param: I_yy, logspace: [4, 9, 3]}\n"
+          "metrics:\n  - {column: rise, path: steps.0.rise_time_s}\n", &sw);
   CHECK(sw.n_cases == 2 * 5 * 3);
   CHECK(sw.samples == 1);
   CHECK(!strcmp(sw.name, "s"));
@@ -71,14 +76,11 @@ int main(void) {
   sweep_free(&sw);
 
   /* Monte Carlo: reproducible per (seed, case), moments of the distributions */
-  rc = load("name: mc\nbase: base.yaml\nseed: 11\nsamples: 20000\n"
-            "vary:\n"
-            "  - {param: z_m, uniform: [-0.1, 0.3]}\n"
-            "  - {param: I_yy, normal: [6.5, 0.5]}\n"
-            "metrics:\n  - {path: analysis.stable}\n",
-            &sw, err, sizeof err);
-  CHECK(rc == 0);
-  if (rc) fprintf(stderr, "%s\n", err);
+  load_ok("name: mc\nbase: base.yaml\nseed: 11\nsamples: 20000\n"
+          "vary:\n"
+          "  - {param: z_m, uniform: [-0.1, 0.3]}\n"
+          "  - {param: I_yy, normal: [6.5, 0.5]}\n"
+          "metrics:\n  - {path: analysis.stable}\n", &sw);
   CHECK(sw.n_cases == 20000);
   CHECK(sw.needs_analysis);
   CHECK(!strcmp(sw.name, "mc"));
@@ -114,10 +116,8 @@ int main(void) {
   sweep_free(&sw);
 
   /* grid x samples: the sample index is innermost, grid values shared by a block */
-  rc = load("base: base.yaml\nsamples: 3\nvary:\n  - {param: Kp_out, values: [1, 2]}\n"
-            "  - {param: z_m, normal: [0, 0.01]}\nmetrics:\n  - {path: diverged}\n",
-            &sw, err, sizeof err);
-  CHECK(rc == 0);
+  load_ok("base: base.yaml\nsamples: 3\nvary:\n  - {param: Kp_out, values: [1, 2]}\n"
+          "  - {param: z_m, normal: [0, 0.01]}\nmetrics:\n  - {path: diverged}\n", &sw);
   CHECK(sw.n_cases == 6);
   sweep_case_values(&sw, 2, a);
   sweep_case_values(&sw, 3, b);

@@ -45,6 +45,12 @@ static int load(const char* name, sweep_spec* sw, mmc_err* err) {
   return sweep_load(path, sw, err);
 }
 
+/* Write the sweep file DIR/name (text) and load it. */
+static int load_text(const char* name, const char* text, sweep_spec* sw, mmc_err* err) {
+  test_write_in(g_dir, name, text);
+  return load(name, sw, err);
+}
+
 /* The whole sweep (one shard), in jobs threads, into out_dir, quietly. */
 static sweep_opts opts(int jobs, const char* out_dir) {
   return (sweep_opts){.jobs = jobs, .shard_i = 0, .shard_n = 1, .out_dir = out_dir, .progress = NULL, .out = NULL};
@@ -190,10 +196,10 @@ int main(int argc, char** argv) {
    * Kp_out = 0 there is no angle feedback: the run completes, the error never decays */
   test_write_scenario(g_dir, "steep.yaml", "flight", "mmc_quad.xml", 10,
                       "initial: {height_m: 50, pitch_deg: 60}\nschedule:\n  - {t_s: 0.5, pitch_deg: 79.9}\n");
-  test_write_in(g_dir, "div.yaml",
-                "base: steep.yaml\nvary:\n  - {param: Kp_out, values: [0, 1.4]}\n"
-                "metrics:\n  - {path: response.stable}\n  - {path: diverged}\n");
-  CHECK(load("div.yaml", &sw, &err) == 0);
+  CHECK(load_text("div.yaml",
+                  "base: steep.yaml\nvary:\n  - {param: Kp_out, values: [0, 1.4]}\n"
+                  "metrics:\n  - {path: response.stable}\n  - {path: diverged}\n",
+                  &sw, &err) == 0);
   o = opts(2, out1);
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
   CHECK(st.n_ok == 1 && st.n_diverged == 1);
@@ -210,10 +216,10 @@ int main(int argc, char** argv) {
   test_write_scenario(g_dir, "noisy.yaml", "flight", "mmc_quad.xml", 4,
                       "seed: 3\nsensors: {gyro_noise_rad_s: 0.005, att_noise_rad: 0.0005}\n"
                       "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n");
-  test_write_in(g_dir, "same.yaml",
-                "base: noisy.yaml\nvary:\n  - {param: Kp_out, values: [1.4, 3]}\n  - {param: z_m, values: [0.1]}\n"
-                "metrics:\n  - {path: steps.0.overshoot_pct}\n  - {path: hold.pitch_dev_deg}\n");
-  CHECK(load("same.yaml", &sw, &err) == 0);
+  CHECK(load_text("same.yaml",
+                  "base: noisy.yaml\nvary:\n  - {param: Kp_out, values: [1.4, 3]}\n  - {param: z_m, values: [0.1]}\n"
+                  "metrics:\n  - {path: steps.0.overshoot_pct}\n  - {path: hold.pitch_dev_deg}\n",
+                  &sw, &err) == 0);
   o = opts(2, out2);
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0 && st.n_ok == 2);
   {
@@ -240,10 +246,10 @@ int main(int argc, char** argv) {
    * only on seed and case index); another seed gives other values */
   test_write_scenario(g_dir, "short.yaml", "flight", "mmc_quad.xml", 2,
                       "initial: {height_m: 5}\nschedule:\n  - {t_s: 0.5, pitch_deg: 2}\n");
-  test_write_in(g_dir, "mc.yaml",
-                "base: short.yaml\nseed: 5\nsamples: 6\nvary:\n  - {param: z_m, uniform: [-0.1, 0.1]}\n"
-                "  - {param: I_yy, normal: [6.5, 0.5]}\nmetrics:\n  - {path: steps.0.overshoot_pct}\n");
-  CHECK(load("mc.yaml", &sw, &err) == 0);
+  CHECK(load_text("mc.yaml",
+                  "base: short.yaml\nseed: 5\nsamples: 6\nvary:\n  - {param: z_m, uniform: [-0.1, 0.1]}\n"
+                  "  - {param: I_yy, normal: [6.5, 0.5]}\nmetrics:\n  - {path: steps.0.overshoot_pct}\n",
+                  &sw, &err) == 0);
   char mc1[600], mc2[600], mcf1[700], mcf2[700];
   snprintf(mc1, sizeof mc1, "%s/mc1", g_dir); /* out1 holds the diverging sweep, for the CLI check */
   snprintf(mc2, sizeof mc2, "%s/mc2", g_dir);
@@ -271,10 +277,10 @@ int main(int argc, char** argv) {
    * z_m, 2 * 1 * 9.81 / I_yy; 1 % covers the terms (38) neglects (its "dominant terms") */
   test_write_scenario(g_dir, "lin.yaml", "linearize", "mmc_quad.xml", 1,
                       "initial: {height_m: 5}\n");
-  test_write_in(g_dir, "lin_sweep.yaml",
-                "base: lin.yaml\nvary:\n  - {param: I_yy, values: [4, 9]}\n"
-                "metrics:\n  - {column: slope, path: dc_slope_linearised}\n  - {column: nope, path: no.such.field}\n");
-  CHECK(load("lin_sweep.yaml", &sw, &err) == 0);
+  CHECK(load_text("lin_sweep.yaml",
+                  "base: lin.yaml\nvary:\n  - {param: I_yy, values: [4, 9]}\n"
+                  "metrics:\n  - {column: slope, path: dc_slope_linearised}\n  - {column: nope, path: no.such.field}\n",
+                  &sw, &err) == 0);
   o.out_dir = out2; /* out1 holds the diverging sweep, compared with the CLI below */
   CHECK(sweep_execute(&sw, &o, &st, &err) == 0);
   CHECK(st.n_ok == 2);
