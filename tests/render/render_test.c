@@ -790,17 +790,15 @@ int main(int argc, char** argv) {
     fprintf(stderr, "usage: render_test png|masses|state|camera|errors|clock|video|threads|size|vehicle\n");
     return 2;
   }
+  static const struct {
+    const char* name;
+    int (*run)(void);
+  } k_cases[] = {{"png", case_png},     {"masses", case_masses},   {"state", case_state}, {"camera", case_camera},
+                 {"errors", case_errors}, {"clock", case_clock},   {"video", case_video}, {"threads", case_threads},
+                 {"size", case_size},   {"vehicle", case_vehicle}};
   const char* c = argv[1];
-  if (!strcmp(c, "png")) return case_png();
-  if (!strcmp(c, "masses")) return case_masses();
-  if (!strcmp(c, "state")) return case_state();
-  if (!strcmp(c, "camera")) return case_camera();
-  if (!strcmp(c, "errors")) return case_errors();
-  if (!strcmp(c, "clock")) return case_clock();
-  if (!strcmp(c, "video")) return case_video();
-  if (!strcmp(c, "threads")) return case_threads();
-  if (!strcmp(c, "size")) return case_size();
-  if (!strcmp(c, "vehicle")) return case_vehicle();
+  for (size_t i = 0; i < sizeof k_cases / sizeof k_cases[0]; i++)
+    if (!strcmp(c, k_cases[i].name)) return k_cases[i].run();
   fprintf(stderr, "unknown case %s\n", c);
   return 2;
 }
