@@ -287,8 +287,8 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
     return -1;
   if (sc->timestep_s > sc->duration_s)
     return fail(c, find_key_line(c->text, "timestep_s", 0, 1), err, errsz,
-                "timestep_s = %g is longer than duration_s = %g (allowed (0, duration_s] s)", sc->timestep_s,
-                sc->duration_s);
+                "timestep_s = %s is longer than duration_s = %s (allowed (0, duration_s] s)",
+                mmc_num_str(sc->timestep_s).s, mmc_num_str(sc->duration_s).s);
 
   sc->seed = 0;
   if (y->seed) {
@@ -320,7 +320,7 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
       double v;
       if (get_number(c, find_key_line(c->text, t->name, 0, pline), field, val, &r, &v, err, errsz)) return -1;
       if (!mmc_param_in_range(i, v))
-        return fail(c, find_key_line(c->text, t->name, 0, pline), err, errsz, "%s = %g is out of range", field, v);
+        return fail(c, find_key_line(c->text, t->name, 0, pline), err, errsz, "%s = %s is out of range", field, mmc_num_str(v).s);
       sc->param_set[i] = 1;
       sc->param_value[i] = v;
     }
@@ -373,13 +373,17 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
 }
 
 /* The closest key of the schema, walked through every mapping and sequence (so a key added to the
- * schema, a block's too, is suggested without a list to keep), then the canonical parameter names:
- * util/mmc_suggest.h's distance, accepted when at most 2 and less than half the key's length. */
+ * schema, a block's too, is suggested without a list to keep), then the canonical parameter names
+ * (a parameter written outside params:): util/mmc_suggest.h's distance, accepted when at most 2 and
+ * less than half the key's length, for both. */
 static const char* suggest_key(const load_ctx* c, const char* key) {
   mmc_suggester sg;
   mmc_suggest_init(&sg, key, 2, MMC_SUGGEST_HALF);
   mmc_yaml_suggest_walk(c->fields, 6, &sg);
-  return sg.best ? sg.best : mmc_param_suggest(key);
+  if (sg.best) return sg.best;
+  const mmc_param_info* t = mmc_param_table();
+  for (int i = 0; i < mmc_param_count(); i++) mmc_suggest_offer(&sg, t[i].name);
+  return sg.best;
 }
 
 static int load_failed(load_ctx* c, cyaml_err_t ce, char* err, size_t errsz) {
@@ -389,33 +393,28 @@ static int load_failed(load_ctx* c, cyaml_err_t ce, char* err, size_t errsz) {
   const char* unk = strstr(msg, "Unexpected key: ");
   if (unk) {
     const char* key = unk + strlen("Unexpected key: ");
-    const char* hint = suggest_key(c, key);
+    const char* best = suggest_key(c, key);
+    char hint[96] = "";
+    if (mmc_param_find(key) >= 0) /* a parameter outside params: */
+      snprintf(hint, sizeof hint, " ('%s' is a parameter: write it under params:)", key);
+    else if (best)
+      snprintf(hint, sizeof hint, " (did you mean '%s'?)", best);
     int kl = find_key_line(c->text, key, 0, log_line);
     char blocks[256] = "";
     for (int i = 0; i < c->n_blocks; i++)
       snprintf(blocks + strlen(blocks), sizeof blocks - strlen(blocks), " %s", c->blocks[i]->key);
     return fail(c, kl ? kl : log_line, err, errsz,
-                "unknown key '%s'%s%s%s (allowed: name kind model duration_s timestep_s controller seed params "
+                "unknown key '%s'%s (allowed: name kind model duration_s timestep_s controller seed params "
                 "initial schedule%s; params: the names of 'mmcsim params'; initial: height_m roll_deg pitch_deg "
                 "yaw_deg; schedule entries: t_s roll_deg pitch_deg yaw_deg height_m)",
-                key, hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "", blocks);
+                key, hint, blocks);
   }
-  char fpath[128];
-  mmc_yaml_log_field_path(c->log.text, fpath, sizeof fpath);
-  if (strstr(msg, "Missing required mapping field: ")) {
-    /* name the missing key and its mapping (libcyaml's path ends at the last key seen) */
-    const char* key = strstr(msg, "Missing required mapping field: ") + strlen("Missing required mapping field: ");
-    char* dot = strrchr(fpath, '.');
-    char* br = strrchr(fpath, '[');
-    if (dot && (!br || dot > br))
-      *dot = '\0';
-    else if (!br)
-      fpath[0] = '\0';
-    return fail(c, log_line, err, errsz, "%s%sMissing required key '%s' (required: %s)", fpath, fpath[0] ? ": " : "",
-                key, fpath[0] ? "t_s in every schedule entry" : "kind model duration_s timestep_s controller");
-  }
-  return fail(c, log_line, err, errsz, "%s%s%s (%s)", fpath[0] ? fpath : "", fpath[0] ? ": " : "",
-              msg[0] ? msg : cyaml_strerror(ce), cyaml_strerror(ce));
+  char what[512];
+  mmc_yaml_describe(c->log.text, ce, what, sizeof what);
+  if (ce == CYAML_ERR_MAPPING_FIELD_MISSING) /* what the mapping needs: a schedule entry's t_s, or the top level's */
+    return fail(c, log_line, err, errsz, "%s (required: %s)", what,
+                strncmp(what, "required", 8) ? "t_s in every schedule entry" : "kind model duration_s timestep_s controller");
+  return fail(c, log_line, err, errsz, "%s", what);
 }
 
 int sim_scenario_load(const char* path, const sim_scenario_schema* schema, sim_scenario* sc, mmc_err* e) {
@@ -438,7 +437,7 @@ int sim_scenario_load(const char* path, const sim_scenario_schema* schema, sim_s
   c->doc.text = c->text;
   if (!c->text) {
     mmc_err_set(e, MMC_ERR_INPUT, /* the input the user named */
-                "%s: cannot read the scenario file: %s", path, strerror(errno));
+                "%s: cannot read the scenario file: %s", path, mmc_err_reason(errno));
     goto done;
   }
   cyaml_config_t cfg = {

@@ -1,8 +1,10 @@
 #include "sim_setup.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "mmc_parse.h"
 #include "mmc_plugin.h"
 #include "sim_scenario.h"
 
@@ -30,8 +32,8 @@ int sim_overrides_add(sim_overrides* ov, int param, double value, mmc_err* e) {
     return mmc_err_set(e, MMC_ERR_INTERNAL, "parameter index %d is not a canonical parameter", param);
   if (!mmc_param_in_range(param, value)) {
     char range[64];
-    return mmc_err_set(e, MMC_ERR_INPUT, "%s = %.9g is out of range (allowed %s)", mmc_param_table()[param].name,
-                       value, mmc_param_range_str(param, range, sizeof range));
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s = %s is out of range (allowed %s)", mmc_param_table()[param].name,
+                       mmc_num_str(value).s, mmc_param_range_str(param, range, sizeof range));
   }
   if (room(ov, e) != 0) return -1;
   ov->o[ov->n++] = (sim_override){param, value};
@@ -45,6 +47,12 @@ int sim_overrides_append(sim_overrides* ov, const sim_overrides* src, mmc_err* e
 }
 
 mjModel* sim_load_model(const char* path, char* err, size_t errsz) {
+  FILE* f = fopen(path, "rb"); /* the reason a file cannot be read: MuJoCo says "file not found" for all */
+  if (!f) {
+    snprintf(err, errsz, "cannot read '%.500s': %s", path, mmc_err_reason(errno));
+    return NULL;
+  }
+  fclose(f);
   char lerr[1024] = "";
   mjModel* m = mj_loadXML(path, NULL, lerr, sizeof lerr);
   if (!m) {

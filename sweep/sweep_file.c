@@ -219,8 +219,8 @@ static int load_vary(const char* path, int i, const ysw_vary* y, sweep_vary* v, 
   }
   for (int k = 0; k < v->n_values; k++)
     if (!mmc_param_in_range(v->param, v->values[k]))
-      return sw_fail(path, err, errsz, "vary[%d] (%s): value %g is out of range (allowed %s)", i, pname,
-                     v->values[k], range);
+      return sw_fail(path, err, errsz, "vary[%d] (%s): value %s is out of range (allowed %s)", i, pname,
+                     mmc_num_str(v->values[k]).s, range);
   return 0;
 }
 
@@ -237,7 +237,12 @@ static const char* sw_suggest_key(const char* key) {
 
 /* libcyaml's failure as "FILE:LINE: ..." in err. */
 static int load_failed(const char* path, cyaml_err_t ce, const mmc_yaml_log* lg, char* err, size_t errsz) {
-  if (ce == CYAML_ERR_FILE_OPEN) return sw_fail(path, err, errsz, "cannot open the sweep file");
+  if (ce == CYAML_ERR_FILE_OPEN) { /* libcyaml keeps no reason: ask again */
+    FILE* f = fopen(path, "rb");
+    int why = f ? 0 : errno;
+    if (f) fclose(f);
+    return sw_fail(path, err, errsz, "cannot open the sweep file%s%s", why ? ": " : "", why ? mmc_err_reason(why) : "");
+  }
   const char* msg = strncmp(lg->text, "Load: ", 6) ? lg->text : lg->text + 6;
   size_t n = strcspn(msg, "\n");
   int line = mmc_yaml_log_line(lg->text);
@@ -259,8 +264,9 @@ static int load_failed(const char* path, cyaml_err_t ce, const mmc_yaml_log* lg,
              path, lines, key, hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "");
     return -1;
   }
-  snprintf(err, errsz, "%s%s: %s%s%.*s (fields: name base seed samples vary metrics compare)", path, lines,
-           cyaml_strerror(ce), n ? ": " : "", (int)n, msg);
+  char what[512];
+  mmc_yaml_describe(lg->text, ce, what, sizeof what);
+  snprintf(err, errsz, "%s%s: %s (fields: name base seed samples vary metrics compare)", path, lines, what);
   return -1;
 }
 
@@ -383,7 +389,7 @@ int sweep_load(const char* path, sweep_spec* sw, mmc_err* e) {
                         .log_ctx = &lg,
                         .mem_fn = cyaml_mem,
                         .log_level = CYAML_LOG_ERROR,
-                        .flags = CYAML_CFG_DEFAULT};
+                        .flags = CYAML_CFG_NO_ALIAS}; /* as the scenarios: no alias bombs */
   ysw_top* y = NULL;
   char err[1024];
   cyaml_err_t ce = cyaml_load_file(path, &cfg, &k_top_value, (cyaml_data_t**)&y, NULL);

@@ -1,5 +1,6 @@
 #include "mmc_err.h"
 
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -50,4 +51,10 @@ const char* mmc_status_name(mmc_status code) {
   static const char* const k_names[MMC_STATUS_COUNT] = {"ok",          "input", "io",      "nomem", "diverged",
                                                         "interrupted", "tool",  "internal"};
   return code >= 0 && code < MMC_STATUS_COUNT ? k_names[code] : "?";
+}
+
+const char* mmc_err_reason(int errnum) {
+  if (errnum == ELOOP) return "a loop of symbolic links (a link that leads back to itself)";
+  if (errnum == ENOSPC) return "no space left on device";
+  return strerror(errnum);
 }

@@ -41,6 +41,9 @@ int mmc_err_prefix(mmc_err* e, const char* fmt, ...) __attribute__((format(print
 /* The lower layers' convention, a caller's buffer: the message (printf format) into err[0..errsz), NUL-
  * terminated and truncated to fit; nothing when err is NULL or errsz is 0. */
 void mmc_err_text(char* err, size_t errsz, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+/* strerror(errnum) in the words a user needs where they differ: ELOOP is "a loop of symbolic links
+ * (a link that leads back to itself)", ENOSPC "no space left on device". */
+const char* mmc_err_reason(int errnum);
 /* "input", "io", "nomem", "diverged", "interrupted", "tool", "internal" ("ok" for MMC_OK). */
 const char* mmc_status_name(mmc_status code);
 

@@ -10,8 +10,17 @@ enum {
   MMC_PARSE_NOT_FINITE = -2,   /* "nan", "inf", "infinity": numbers to strtod, never to us */
 };
 
-/* Parse s as a finite double: the whole string (trailing blanks or tabs allowed), no ERANGE.
- * Returns MMC_PARSE_OK and sets *out, or a negative code and leaves *out alone. */
+/* Parse s as a finite double: the whole string (trailing blanks or tabs allowed), not beyond
+ * double's range (1e400); an underflow is the nearest double (4.9e-324, the smallest denormal, is a
+ * number).  Returns MMC_PARSE_OK and sets *out, or a negative code and leaves *out alone. */
 int mmc_parse_double(const char* s, double* out);
+
+/* v as text with as few digits as read back to v exactly (at least %g's 6, at most 17), for
+ * messages: "1000000.0000001 is out of range (allowed (0, 1e+06])" shows why.  In an argument list:
+ * printf("%s", mmc_num_str(v).s) (C11: the temporary lives to the end of the full expression). */
+typedef struct mmc_num_text {
+  char s[32];
+} mmc_num_text;
+mmc_num_text mmc_num_str(double v);
 
 #endif

@@ -53,6 +53,59 @@ void mmc_yaml_log_first_message(const char* log, char* out, size_t outsz) {
   out[n] = '\0';
 }
 
+/* What a libcyaml "Expecting X, got event: Y" names, in words. */
+static const char* yaml_kind_words(const char* t) {
+  if (!strncmp(t, "MAPPING", 7)) return "a mapping (key: value)";
+  if (!strncmp(t, "SEQUENCE", 8)) return "a list";
+  if (!strncmp(t, "ALIAS", 5)) return "an alias";
+  return "a single value"; /* SCALAR, STRING, INT, FLOAT, ... */
+}
+
+/* "a.b[2].c" -> "a.b[2]", "a[1]" stays, "a" -> "". */
+static void strip_last_key(char* path) {
+  char* dot = strrchr(path, '.');
+  char* br = strrchr(path, '[');
+  if (dot && (!br || dot > br))
+    *dot = '\0';
+  else if (!br)
+    path[0] = '\0';
+}
+
+void mmc_yaml_describe(const char* log, cyaml_err_t ce, char* out, size_t outsz) {
+  char msg[256], path[128], what[320];
+  mmc_yaml_log_first_message(log, msg, sizeof msg);
+  mmc_yaml_log_field_path(log, path, sizeof path);
+  unsigned a = 0, b = 0;
+  const char* p;
+  if (ce == CYAML_ERR_ALIAS || ce == CYAML_ERR_INVALID_ALIAS) {
+    snprintf(what, sizeof what, "YAML anchors and aliases (&name, *name) are not accepted: write the value out");
+  } else if ((p = strstr(msg, "Expecting ")) != NULL) {
+    const char* got = strstr(p, "got event: ");
+    snprintf(what, sizeof what, "expected %s, found %s", yaml_kind_words(p + 10),
+             got ? yaml_kind_words(got + 11) : "something else");
+  } else if ((p = strstr(msg, "Mapping field already seen: ")) != NULL) {
+    snprintf(what, sizeof what, "key '%s' given twice", p + 28);
+    strip_last_key(path); /* libcyaml's path ends at the repeated key itself */
+  } else if (sscanf(msg, "Excessive entries (%u max)", &a) == 1) {
+    /* libcyaml's path names the last entry it kept: the first one too many is the next */
+    char* br = strrchr(path, '[');
+    if (br) snprintf(br, sizeof path - (size_t)(br - path), "[%u]", a);
+    snprintf(what, sizeof what, "one entry too many: at most %u entries ([0] to [%u])", a, a - 1);
+  } else if (sscanf(msg, "Insufficient entries (%u of %u min)", &a, &b) == 2) {
+    snprintf(what, sizeof what, "%u entries, at least %u needed", a, b);
+  } else if ((p = strstr(msg, "Missing required mapping field: ")) != NULL) {
+    snprintf(what, sizeof what, "required key '%s' missing", p + 32);
+    strip_last_key(path); /* libcyaml's path ends at the last key it read, not the mapping's */
+  } else if ((p = strstr(msg, "libyaml: ")) != NULL) {
+    snprintf(what, sizeof what, "YAML syntax error: %s", p + 9);
+  } else if (msg[0] && strncmp(msg, "Backtrace", 9) != 0) {
+    snprintf(what, sizeof what, "%s", msg);
+  } else {
+    snprintf(what, sizeof what, "%s", cyaml_strerror(ce));
+  }
+  snprintf(out, outsz, "%s%s%s", path, path[0] ? ": " : "", what);
+}
+
 static int is_key_char(char ch) {
   return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
 }
@@ -117,7 +170,7 @@ int mmc_yaml_number(const mmc_yaml_doc* d, int line, const char* field, const ch
     return mmc_yaml_fail(d, line, err, errsz, "%s: '%s' is not a finite number (allowed %c%g, %g%c %s)", field, text,
                          r->lo_open ? '(' : '[', r->lo, r->hi, r->hi_open ? ')' : ']', r->unit);
   if (!mmc_num_rule_ok(r, v))
-    return mmc_yaml_fail(d, line, err, errsz, "%s = %g is out of range (allowed %c%g, %g%c %s)", field, v,
+    return mmc_yaml_fail(d, line, err, errsz, "%s = %s is out of range (allowed %c%g, %g%c %s)", field, mmc_num_str(v).s,
                          r->lo_open ? '(' : '[', r->lo, r->hi, r->hi_open ? ')' : ']', r->unit);
   *out = v;
   return 0;

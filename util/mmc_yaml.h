@@ -29,6 +29,10 @@ int mmc_yaml_log_line(const char* log);
 void mmc_yaml_log_field_path(const char* log, char* out, size_t outsz);
 /* The first message without its "Load: " prefix and newline. */
 void mmc_yaml_log_first_message(const char* log, char* out, size_t outsz);
+/* libcyaml's failure ce in our words, with its field path first: "schedule[256]: more than 256
+ * entries (at most 256 allowed)", "duration_s: expected a single value, found a list", "seed: key
+ * given twice", "duration_s: YAML aliases (*name) are not accepted: write the value out". */
+void mmc_yaml_describe(const char* log, cyaml_err_t ce, char* out, size_t outsz);
 
 /* Line (1-based) of the occurrence-th (0-based) "key:" outside comments, counted from line
  * from_line on; 0 if not found or text is NULL. */

@@ -15,6 +15,7 @@ src=$(cd "$here/../.." && pwd)
 # changed body never makes them fail for the wrong reason:
 #   no_freejoint.xml  models/mmc_quad.xml without its free joint
 #   no_mass3.xml      every <numeric> of models/ around models/no_mass3_body.xml.in
+#   loop_a, loop_b    symbolic links to each other (and loop_a.yaml, loop_b.yaml)
 gen=$(mktemp -d /tmp/mmc_bad_models_XXXXXX)
 trap 'rm -rf "$gen"' EXIT
 rel=$(realpath --relative-to="$gen" "$src/models") # MuJoCo 2.2.2 takes includes relative to the model's dir
@@ -27,6 +28,8 @@ sed -e "s#file=\"vehicle_#file=\"$rel/vehicle_#" -e '/<freejoint/d' "$src/models
   cat "$here/models/no_mass3_body.xml.in"
 } > "$gen/no_mass3.xml"
 cp "$here"/models/model_no_mass3.yaml "$here"/models/model_no_freejoint.yaml "$gen/" # their scenarios
+ln -s loop_b "$gen/loop_a" && ln -s loop_a "$gen/loop_b" # a loop of symbolic links, as a scenario and a model
+ln -s loop_b.yaml "$gen/loop_a.yaml" && ln -s loop_a.yaml "$gen/loop_b.yaml" # and as a sweep file
 # every case line of the file must run: the count of the file's case lines (neither blank nor a
 # comment) is what the loop below must reach, else a malformed line was skipped silently
 expected=$(grep -cv -e '^[[:space:]]*$' -e '^#' "$cases")

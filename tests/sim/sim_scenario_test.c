@@ -39,6 +39,8 @@ static const char* k_good =
     "    pitch_deg: -10\n"
     "  - {t_s: 14, roll_deg: 0, height_m: 6}\n";
 
+static char e_last[1024]; /* expect_error's last message */
+
 /* Load text expecting failure; every fragment must be in the message. */
 static void expect_error(const char* text, const char* f1, const char* f2, const char* f3) {
   const char* path = write_file("bad.yaml", text);
@@ -46,6 +48,7 @@ static void expect_error(const char* text, const char* f1, const char* f2, const
   int rc = exp_scenario_load(path, &sc, &e);
   CHECK(rc == -1);
   const char* err = rc == -1 ? e.msg : "";
+  snprintf(e_last, sizeof e_last, "%s", err);
   int ok = strstr(err, path) && (!f1 || strstr(err, f1)) && (!f2 || strstr(err, f2)) && (!f3 || strstr(err, f3));
   if (!ok) fprintf(stderr, "unexpected message: %s\n  (wanted '%s' '%s' '%s')\n", err, f1, f2 ? f2 : "", f3 ? f3 : "");
   CHECK(ok);
@@ -126,13 +129,19 @@ int main(void) {
   expect_error(mutate("  Kp_in: 0.7", "  Kp_in: -0.7"), ":9:", "params.Kp_in", "[0, 1000]");
   expect_error(mutate("  z_m: -0.1", "  z_m: inf"), ":10:", "params.z_m", "not a finite number");
   expect_error(mutate("  Kp_in: 0.7", "  Kp_inn: 0.7"), ":9:", "unknown key 'Kp_inn'", "did you mean 'Kp_in'");
+  /* a short top-level key gets no guess among the parameters ('x' is 1 edit from 'm', 'L', 'g', 'r') */
+  expect_error(mutate("seed: 42\n", "seed: 42\nx: 1\n"), "unknown key 'x' (allowed:", NULL, NULL);
+  CHECK(strstr(e_last, "did you mean") == NULL);
+  /* a parameter written at the top level is named as one */
+  expect_error(mutate("seed: 42\n", "seed: 42\nKp_in: 1\n"), "'Kp_in' is a parameter: write it under params:", NULL,
+               NULL);
   expect_error(mutate("initial: {height_m: 5", "initial: {height_m: 5, roll_deg: 90"), ":11:", "initial.roll_deg",
                "(-80, 80)");
   expect_error(mutate("  - {t_s: 14,", "  - {t_s: 7,"), ":16:", "schedule[2].t_s = 7", "strictly increasing");
   expect_error(mutate("  - {t_s: 14,", "  - {t_s: 21,"), ":16:", "schedule[2].t_s = 21", "[0, 20]");
   expect_error(mutate("    pitch_deg: -10", "    pitch_deg: -10 deg"), ":14:", "schedule[1].pitch_deg", NULL);
   expect_error(mutate("    pitch_deg: -10", "    pich_deg: -10"), ":15:", "unknown key 'pich_deg'", NULL);
-  expect_error(mutate("model: ../models/mmc_quad.xml\n", ""), "model", "Missing", NULL);
+  expect_error(mutate("model: ../models/mmc_quad.xml\n", ""), "required key 'model' missing", NULL, NULL);
   expect_error(mutate("duration_s: 20", "duration_s: [20]"), ":4:", "duration_s", NULL);
   expect_error(mutate("timestep_s: 0.001", "timestep_s: 30"), ":5:", "timestep_s", NULL);
 

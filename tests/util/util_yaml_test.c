@@ -28,6 +28,21 @@ int main(void) {
   mmc_yaml_log_first_message(log, buf, sizeof buf);
   CHECK(!strcmp(buf, "Invalid value"));
 
+  /* libcyaml's failures in our words, the field path first (as libcyaml 1.3.1 logs them) */
+  mmc_yaml_describe("Load: Excessive entries (256 max) in sequence.\n  in sequence entry '256' (line: 300)\n"
+                    "  in mapping field 'schedule' (line: 8)\n",
+                    CYAML_ERR_SEQUENCE_ENTRIES_MAX, buf, sizeof buf);
+  CHECK(!strcmp(buf, "schedule[256]: one entry too many: at most 256 entries ([0] to [255])"));
+  mmc_yaml_describe("Load: Mapping field already seen: kind\n  in mapping field 'kind' (line: 6)\n",
+                    CYAML_ERR_UNEXPECTED_EVENT, buf, sizeof buf);
+  CHECK(!strcmp(buf, "key 'kind' given twice"));
+  mmc_yaml_describe("Load: Expecting STRING, got event: SEQUENCE_START\n  in mapping field 'Kp_in' (line: 7)\n"
+                    "  in mapping field 'params' (line: 6)\n",
+                    CYAML_ERR_INVALID_VALUE, buf, sizeof buf);
+  CHECK(!strcmp(buf, "params.Kp_in: expected a single value, found a list"));
+  mmc_yaml_describe("Load: Backtrace:\n  in mapping field 'duration_s' (line: 4)\n", CYAML_ERR_ALIAS, buf, sizeof buf);
+  CHECK(!strncmp(buf, "duration_s: YAML anchors and aliases", 36) && !strstr(buf, "Backtrace"));
+
   mmc_yaml_doc d = {"s.yaml", text};
   char err[256];
   double v = -1;
