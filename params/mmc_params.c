@@ -120,7 +120,7 @@ int mmc_params_validate(const mmc_params* p, char* err, size_t errsz) {
   for (int i = 0; i < k_count; i++) {
     double v = mmc_param_get(p, i);
     if (!mmc_param_in_range(i, v)) {
-      snprintf(err, errsz, "parameter %s = %g is out of range, allowed %s %s", k_table[i].name, v,
+      snprintf(err, errsz, "parameter %s = %s is out of range, allowed %s %s", k_table[i].name, mmc_num_str(v).s,
                mmc_param_range_str(i, range, sizeof(range)), k_table[i].unit);
       return -1;
     }
@@ -129,6 +129,20 @@ int mmc_params_validate(const mmc_params* p, char* err, size_t errsz) {
     snprintf(err, errsz, "parameters M = %g and m = %g: the vehicle must weigh more than its four masses (M > 4 m)",
              p->M, p->m);
     return -1;
+  }
+  /* A rigid body's principal moments obey the triangle rule: each at most the sum of the other two
+   * (I_zz = sum m (x^2 + y^2) <= I_xx + I_yy = sum m (x^2 + y^2 + 2 z^2), and so on). */
+  static const char* const k_axis[3] = {"I_xx", "I_yy", "I_zz"};
+  double I[3] = {p->I_xx, p->I_yy, p->I_zz};
+  for (int a = 0; a < 3; a++) {
+    int b = (a + 1) % 3, c = (a + 2) % 3;
+    if (I[a] > I[b] + I[c]) {
+      snprintf(err, errsz,
+               "parameters %s = %g kg m^2 > %s + %s = %g + %g = %g kg m^2: no rigid body has these moments of "
+               "inertia (each must be at most the sum of the other two)",
+               k_axis[a], I[a], k_axis[b], k_axis[c], I[b], I[c], I[b] + I[c]);
+      return -1;
+    }
   }
   if (!(p->dl < 0.5 * p->L)) {
     snprintf(err, errsz, "parameter dl = %g is beyond the rail: allowed (0, L/2) = (0, %g) m", p->dl, 0.5 * p->L);

@@ -170,6 +170,20 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
       return -1;
     }
   }
+  /* The overall moments obey the triangle rule (mmc_params_validate); the rigid body without the
+   * masses must as well (the masses' own and offset inertia take some of the margin: 0.022 kg m^2
+   * for Table 1's vehicle) */
+  for (int k = 0; k < 3; k++) {
+    int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    if (i_rb[k] > i_rb[k1] + i_rb[k2]) {
+      snprintf(err, errsz,
+               "parameters I_xx, I_yy, I_zz = %g, %g, %g kg m^2: the rigid body without the masses would have "
+               "principal moments %.6g, %.6g, %.6g kg m^2, and its %c moment exceeds the sum of the other two "
+               "(no rigid body has these)",
+               p->I_xx, p->I_yy, p->I_zz, i_rb[0], i_rb[1], i_rb[2], axis[k]);
+      return -1;
+    }
+  }
   /* Every numeric must exist before anything is edited, so a failure leaves the model untouched. */
   mmc_params probe;
   if (mmc_params_from_model(m, &probe, err, errsz) != 0) return -1;

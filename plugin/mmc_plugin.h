@@ -70,11 +70,12 @@ int mmc_params_from_model(const mjModel* m, mmc_params* p, char* err, size_t err
  * the masses at rest is (I_xx, I_yy, I_zz), joint ranges +-dl, rotor time
  * constant and speed range, servo gains derived from omega_mm, zeta_mm, m,
  * gravity g, and the numerics themselves; then mj_setConst.
- * Validates p first (mmc_params_validate), and refuses an I_xx / I_yy / I_zz
- * smaller than the masses alone contribute (the rigid body's moment would be
- * <= 0).  It does not enforce the triangle inequality on the rigid body's
- * principal moments (MuJoCo's dynamics only need them positive), so e.g.
- * I_yy = 4 with I_zz = 12 is accepted.  On error the model is left unchanged. */
+ * Validates p first (mmc_params_validate: the overall moments obey the
+ * triangle rule, each at most the sum of the other two), and refuses an
+ * I_xx / I_yy / I_zz smaller than the masses alone contribute (the rigid body's
+ * moment would be <= 0) or one that leaves the rigid body without the masses
+ * breaking the triangle rule (e.g. I_yy = 4 with I_zz = 12 is refused; with
+ * I_zz = 10 it is a real body).  On error the model is left unchanged. */
 int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz);
 
 /* Attach: register model m with its plugin data so the global mjcb_* callbacks

@@ -7,9 +7,12 @@ model: ../models/mmc_quad.xml
 duration_s: 9
 timestep_s: 0.001
 controller: mmc
+# I_zz 10 (12 in the model): the studies take I_yy down to 4 kg m^2, and a real body has
+# I_zz <= I_xx + I_yy = 10.8 (mmcsim refuses less); I_zz plays no part in a pitch step.
 params:
   Kp_in: 0.7
   Kp_out: 1.4
+  I_zz: 10
 initial:
   height_m: 5
 schedule:

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_parse.h"
+#include "mmc_servo.h"
 #include "mmc_time.h"
 #include "mmc_units.h"
 #include "sim_modules.h"
@@ -30,12 +32,141 @@ static void euler_to_quat(double roll, double pitch, double yaw, double q[4]) {
 static int check_servo_step(const char* where, double timestep_s, const mmc_params* p, mmc_err* e) {
   double z = p->zeta_mm, h = p->omega_mm * timestep_s;
   double h_max = 2.0 * (sqrt(z * z + 1.0) - z);
-  if (h < h_max) return 0;
+  /* The speed-torque curve is a drag of its own on a saturated mass, m v' = F (1 - v / v_max), F =
+   * servo_torque_max / r, v_max = r servo_speed_max: rate F / (m v_max), the explicit step's factor
+   * 1 - timestep_s F / (m v_max), which must not be negative (else one step overshoots the no-load
+   * speed, the torque curve no longer bounds the mass's speed) */
+  double f_n = p->servo_torque_max / p->r, v_max = p->r * p->servo_speed_max;
+  double h_curve = timestep_s * f_n / (p->m * v_max);
+  if (h < h_max && h_curve <= 1.0) {
+    return 0;
+  } else if (h < h_max) {
+    return mmc_err_set(e, MMC_ERR_INPUT,
+                       "%s%stimestep_s = %g s is too coarse for the servo's speed-torque curve: timestep_s "
+                       "servo_torque_max / (r^2 m servo_speed_max) = %.4g > 1 (one step would take the mass past "
+                       "its no-load speed r servo_speed_max = %g m/s); use timestep_s <= %.3g s, or a larger "
+                       "servo_speed_max (>= %.4g rad/s) or smaller servo_torque_max (<= %.4g N m)",
+                       where ? where : "", where ? ": " : "", timestep_s, h_curve, v_max, timestep_s / h_curve,
+                       p->servo_speed_max * h_curve, p->servo_torque_max / h_curve);
+  }
   return mmc_err_set(e, MMC_ERR_INPUT,
                      "%s%stimestep_s = %g s is too coarse for the mass servo: omega_mm * timestep_s = %g >= %.4g, the "
                      "stability limit of MuJoCo's Euler step on it (2 (sqrt(zeta_mm^2 + 1) - zeta_mm), zeta_mm = %g); "
                      "use timestep_s < %.3g s",
                      where ? where : "", where ? ": " : "", timestep_s, h, h_max, z, h_max / p->omega_mm);
+}
+
+/* The rotor lag T_r Omega' = Omega_ref - Omega is MuJoCo's filter actuator, integrated by the explicit
+ * Euler step: Omega <- Omega + (dt / T_r) (Omega_ref - Omega), the factor 1 - dt / T_r per step.  For
+ * dt > T_r it is negative, the rotor speed overshoots and alternates around its reference every step
+ * (and blows up beyond dt = 2 T_r): a first-order lag never does that, so refuse it. */
+static int check_rotor_step(const char* where, double timestep_s, const mmc_params* p, mmc_err* e) {
+  if (timestep_s <= p->T_r) return 0;
+  return mmc_err_set(e, MMC_ERR_INPUT,
+                     "%s%sT_r = %s s is shorter than the physics step timestep_s = %g s: the explicit step "
+                     "integrates the rotor lag with the factor 1 - timestep_s / T_r = %.3g per step, which must "
+                     "not be negative; use T_r >= %g s or timestep_s <= %s s",
+                     where ? where : "", where ? ": " : "", mmc_num_str(p->T_r).s, timestep_s,
+                     1.0 - timestep_s / p->T_r, timestep_s, mmc_num_str(p->T_r).s);
+}
+
+/* In free flight with thrust (thrust_scale > 0) the four rotors at omega_max must carry the weight:
+ * 4 b_f omega_max^2 thrust_scale > M g, or the vehicle can only fall. */
+static int check_hover(const sim* s, const char* where, mmc_err* e) {
+  const mmc_params* p = &s->p;
+  if (!where) where = "simulation";
+  if (s->v.jnt_free < 0 || !(p->thrust_scale > 0.0)) return 0;
+  double weight_n = p->M * p->g, thrust_max_n = 4.0 * p->b_f * p->omega_max * p->omega_max * p->thrust_scale;
+  if (thrust_max_n > weight_n) return 0;
+  return mmc_err_set(e, MMC_ERR_INPUT,
+                     "%s: the vehicle cannot hover: its weight M g = %g kg * %g m/s^2 = %.6g N is not below the "
+                     "rotors' largest thrust 4 b_f omega_max^2 thrust_scale = %.6g N (omega_max = %g rad/s; hover "
+                     "needs omega = sqrt(M g / (4 b_f thrust_scale)) = %.6g rad/s)",
+                     where, p->M, p->g, weight_n, thrust_max_n, p->omega_max,
+                     sqrt(weight_n / (4.0 * p->b_f * p->thrust_scale)));
+}
+
+/* The rails' end stops are the slide joints' limits, soft in MuJoCo.  What a stop must hold is the
+ * largest step the controller can command, mass at -dl at rest and the reference at +dl (the servo
+ * clamps it there): stop_overtravel flies that one mass alone, relative to a body held still, with
+ * the servo law itself (plugin/mmc_servo.h: PD, force and speed limits, the rail's drag) under
+ * MuJoCo's Euler step (velocity first), and past +dl the limit as MuJoCo 2.2.2 solves a lone
+ * constraint: a = (1 - d) a0 + d aref, aref = -b v - k d x, b = 2 / (d tc), k = 1 / (d^2 tc^2 zeta^2)
+ * (solref tc, zeta; solimp's d at depth, solimp[1]).  The limit engages at the first step that
+ * starts past +dl, so the depth depends on where the steps fall: the first step is a fraction
+ * `phase` of dt.  Returns the deepest overtravel x (m) and the speed at the stop (m/s); a mass that
+ * has not reached the stop within k_steps steps (a servo slower than ~0.01 rad/s) hits it at no
+ * speed. */
+static double stop_overtravel(const mmc_params* p, double dt, double phase, double tc, double zeta, double d,
+                              double* v_hit_m_s) {
+  enum { k_steps = 200000 };
+  mmc_servo_cfg cfg;
+  mmc_servo_cfg_from_params(p, &cfg);
+  double x = -p->dl, v = 0.0, deepest = 0.0;
+  double b = 2.0 / (d * tc), k = 1.0 / (d * d * tc * tc * zeta * zeta);
+  *v_hit_m_s = 0.0;
+  for (int i = 0; i < k_steps; i++) {
+    double h = i == 0 ? phase * dt : dt;
+    double a0 = (mmc_servo_force(&cfg, p->dl, x, v) - p->c_d * v) / p->m;
+    double over = x - p->dl, a = a0;
+    if (over > 0.0) a = (1.0 - d) * a0 + d * (-b * v - k * d * over);
+    v += a * h;
+    x += v * h;
+    if (x > p->dl && *v_hit_m_s == 0.0) *v_hit_m_s = v;
+    if (x - p->dl > deepest) deepest = x - p->dl;
+    if (x > p->dl && v <= 0.0) break; /* turned back */
+  }
+  return deepest;
+}
+
+/* Refuse a parameter set whose stops cannot hold that step within SIM_RAIL_OVERTRAVEL_M (the run's
+ * own check, sim_tick).  A critically damped limit (zeta 1) stops a mass arriving at v within
+ * v tc / e: the speed it holds is SIM_RAIL_OVERTRAVEL_M e / tc. */
+/* The limit's time constant as MuJoCo uses it (at least 2 timestep_s by its refsafe), or 0 when the
+ * limit is not of the time-constant form (negative solref: direct stiffness and damping). */
+static double stop_timeconst(const mjModel* m, int jn) {
+  double tc = m->jnt_solref[mjNREF * jn], zeta = m->jnt_solref[mjNREF * jn + 1];
+  if (!(tc > 0.0) || !(zeta > 0.0)) return 0.0;
+  if (!(m->opt.disableflags & mjDSBL_REFSAFE) && tc < 2.0 * m->opt.timestep) tc = 2.0 * m->opt.timestep;
+  return tc;
+}
+
+double sim_stop_overtravel(const sim* s, double* v_hit_m_s, double* shallowest_m) {
+  const mjModel* m = s->m;
+  int jn = s->v.jnt_mass[0]; /* the four rails are alike (mmc_model_apply) */
+  double tc = stop_timeconst(m, jn);
+  *v_hit_m_s = NAN;
+  if (shallowest_m) *shallowest_m = NAN;
+  if (!(tc > 0.0)) return NAN;
+  enum { k_phases = 16 }; /* where the steps fall against the stop: 1/16 of a step apart */
+  double deepest = 0.0, shallowest = INFINITY, zeta = m->jnt_solref[mjNREF * jn + 1];
+  double d = m->jnt_solimp[mjNIMP * jn + 1];
+  for (int i = 1; i <= k_phases; i++) {
+    double v_hit, x = stop_overtravel(&s->p, m->opt.timestep, (double)i / k_phases, tc, zeta, d, &v_hit);
+    if (x > deepest) {
+      deepest = x;
+      *v_hit_m_s = v_hit;
+    }
+    if (x < shallowest) shallowest = x;
+  }
+  if (shallowest_m) *shallowest_m = shallowest;
+  return deepest;
+}
+
+static int check_stops(const sim* s, const char* where, mmc_err* e) {
+  if (!where) where = "simulation";
+  double v_hit, over = sim_stop_overtravel(s, &v_hit, NULL);
+  double tc = stop_timeconst(s->m, s->v.jnt_mass[0]);
+  if (!(over > SIM_RAIL_OVERTRAVEL_M)) return 0; /* NaN: a limit of another form, not judged */
+  return mmc_err_set(e, MMC_ERR_INPUT,
+                     "%s: the rails' end stops cannot hold the masses: a full-rail step (-dl to +dl, dl = %g m) "
+                     "with omega_mm = %g rad/s, zeta_mm = %g, servo_torque_max = %g N m, servo_speed_max = %g rad/s "
+                     "hits the stop at %.3g m/s and goes %.3g mm through it, more than %g mm (MuJoCo's soft joint "
+                     "limit, time constant tc = %g s, holds impacts up to about %.2g m/s = %g mm e / tc): slow the "
+                     "servo (omega_mm, servo_torque_max, servo_speed_max) or damp it (zeta_mm)",
+                     where, s->p.dl, s->p.omega_mm, s->p.zeta_mm, s->p.servo_torque_max, s->p.servo_speed_max, v_hit,
+                     1e3 * over, 1e3 * SIM_RAIL_OVERTRAVEL_M, tc, SIM_RAIL_OVERTRAVEL_M * exp(1.0) / tc,
+                     1e3 * SIM_RAIL_OVERTRAVEL_M);
 }
 
 /* A free joint (flight), or the gimbal testbed's hinges, as the kind requires (models: SIM_MODEL_*). */
@@ -59,7 +190,8 @@ static int check_mounting(sim* s, const char* where, const char* kind, unsigned 
 static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const char* where, const char* kind,
                         unsigned models, mjModel* m_work, mjData* d_work, mmc_err* e) {
   char lerr[512] = "";
-  if (check_servo_step(where, timestep_s, &s->p, e) != 0) return -1;
+  if (check_servo_step(where, timestep_s, &s->p, e) != 0 || check_rotor_step(where, timestep_s, &s->p, e) != 0)
+    return -1;
   s->steps_per_tick = (int)floor(s->p.T_s / timestep_s + 0.5);
   s->m = m_work ? mj_copyModel(m_work, mdl->m) : mj_copyModel(NULL, mdl->m);
   s->own_m = m_work == NULL;
@@ -67,7 +199,9 @@ static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const c
   s->m->opt.timestep = timestep_s;
   if (mmc_model_apply(s->m, &s->p, lerr, sizeof lerr) != 0 || mmc_vehicle_find(s->m, &s->v, lerr, sizeof lerr) != 0)
     return mmc_err_set(e, MMC_ERR_INPUT, "%s: %s", mdl->path, lerr);
-  if (check_mounting(s, where, kind, models, mdl->path, e) != 0) return -1;
+  if (check_mounting(s, where, kind, models, mdl->path, e) != 0 || check_hover(s, where, e) != 0 ||
+      check_stops(s, where, e) != 0)
+    return -1;
   s->plugin = mmc_plugin_attach(s->m, &s->p, lerr, sizeof lerr);
   if (!s->plugin) return mmc_err_set(e, MMC_ERR_INPUT, "%s: plugin: %s", mdl->path, lerr);
   s->d = d_work ? d_work : mj_makeData(s->m);
@@ -188,7 +322,7 @@ int sim_set_ref(sim* s, int axis, double value, mmc_err* e) {
     return mmc_err_set(e, MMC_ERR_INPUT, "reference axis %d: allowed 0..%d", axis, SIM_AXIS_COUNT - 1);
   int open = axis <= SIM_AXIS_PITCH;
   if (!(open ? fabs(value) < k_lim[axis] : fabs(value) <= k_lim[axis]))
-    return mmc_err_set(e, MMC_ERR_INPUT, "reference %g is out of range (allowed %c-%g, %g%c %s)", value, open ? '(' : '[',
+    return mmc_err_set(e, MMC_ERR_INPUT, "reference %s is out of range (allowed %c-%g, %g%c %s)", mmc_num_str(value).s, open ? '(' : '[',
                        k_lim[axis], k_lim[axis], open ? ')' : ']', axis == SIM_AXIS_HEIGHT ? "m" : "deg");
   s->run.ref_hold[axis] = value;
   s->run.ref_hold_mask |= 1u << axis;
@@ -207,11 +341,48 @@ static const char* const k_warn_name[mjNWARNING] = {
     "mjWARN_BADQPOS (bad qpos)",         "mjWARN_BADQVEL (bad qvel)", "mjWARN_BADQACC (bad qacc)",
     "mjWARN_BADCTRL (bad ctrl)"};
 
+/* 1 if body b is b0 or below it. */
+static int in_subtree(const mjModel* m, int b, int b0) {
+  while (b > 0 && b != b0) b = m->body_parentid[b];
+  return b == b0;
+}
+
+/* The deepest contact between the vehicle and anything else (the ground) in d's contacts (of the last
+ * mj_step1 or mj_forward): 1 with its distance (negative: penetration) and the vehicle's geom, or 0. */
+static int ground_contact(const sim* s, double* dist_m, int* geom) {
+  const mjModel* m = s->m;
+  const mjData* d = s->d;
+  int found = 0;
+  for (int i = 0; i < d->ncon; i++) {
+    const mjContact* c = &d->contact[i];
+    int in1 = in_subtree(m, m->geom_bodyid[c->geom1], s->v.body);
+    int in2 = in_subtree(m, m->geom_bodyid[c->geom2], s->v.body);
+    if (in1 == in2) continue;
+    if (!found || c->dist < *dist_m) {
+      *dist_m = c->dist;
+      *geom = in1 ? c->geom1 : c->geom2;
+    }
+    found = 1;
+  }
+  return found;
+}
+
+/* A MuJoCo warning since the run began (MuJoCo resets the state of a bad qpos, qvel or qacc in the
+ * step that finds it, and says so with the warning): 1 with a message, or 0. */
+static int warned(const sim* s, double t, char* msg, size_t msgsz) {
+  const mjData* d = s->d;
+  for (int i = 0; i < mjNWARNING; i++)
+    if (d->warning[i].number > s->run.warn0[i])
+      return snprintf(msg, msgsz, "diverged at t = %.3f s: MuJoCo warning %s (info %d)", t, k_warn_name[i],
+                      d->warning[i].lastinfo),
+             1;
+  return 0;
+}
+
 /* Divergence check of one tick: 1 with a message, or 0. */
 static int diverged(const sim* s, const mmc_state* st, double t, char* msg, size_t msgsz) {
   const mjModel* m = s->m;
   const mjData* d = s->d;
-  const int* warn0 = s->run.warn0;
   int i;
   if ((i = first_bad(d->qpos, m->nq)) >= 0)
     return snprintf(msg, msgsz, "diverged at t = %.3f s: qpos[%d] = %g", t, i, d->qpos[i]), 1;
@@ -219,16 +390,30 @@ static int diverged(const sim* s, const mmc_state* st, double t, char* msg, size
     return snprintf(msg, msgsz, "diverged at t = %.3f s: qvel[%d] = %g", t, i, d->qvel[i]), 1;
   if ((i = first_bad(d->act, m->na)) >= 0)
     return snprintf(msg, msgsz, "diverged at t = %.3f s: act[%d] = %g", t, i, d->act[i]), 1;
-  for (i = 0; i < mjNWARNING; i++)
-    if (d->warning[i].number > warn0[i])
-      return snprintf(msg, msgsz, "diverged at t = %.3f s: MuJoCo warning %s (info %d)", t, k_warn_name[i],
-                      d->warning[i].lastinfo),
-             1;
+  if (warned(s, t, msg, msgsz)) return 1;
   static const char* const axis[2] = {"roll", "pitch"};
   for (i = 0; i < 2; i++)
     if (!(fabs(st->euler_rad[i]) * MMC_DEG_PER_RAD <= SIM_DIVERGE_ANGLE_DEG))
       return snprintf(msg, msgsz, "diverged at t = %.3f s: %s = %.1f deg beyond +-%g deg", t, axis[i],
                       st->euler_rad[i] * MMC_DEG_PER_RAD, SIM_DIVERGE_ANGLE_DEG),
+             1;
+  double dist;
+  int geom;
+  /* the speed of the touchdown: the ground has been braking since the contact began, up to a tick
+   * ago, so the descent of the tick before counts as well */
+  double descent = fmax(-st->vel_w_m_s[2], s->run.descent_prev_m_s);
+  if (s->free_qpos >= 0 && descent > SIM_TOUCHDOWN_MAX_M_S && ground_contact(s, &dist, &geom))
+    return snprintf(msg, msgsz,
+                    "crashed at t = %.3f s: hit the ground at %.2f m/s (geom '%s'; a landing touches down at "
+                    "most at %g m/s)",
+                    t, descent, mj_id2name(m, mjOBJ_GEOM, geom) ? mj_id2name(m, mjOBJ_GEOM, geom) : "?",
+                    SIM_TOUCHDOWN_MAX_M_S),
+           1;
+  for (i = 0; i < 4; i++)
+    if (!(fabs(st->mass_pos_m[i]) <= s->p.dl + SIM_RAIL_OVERTRAVEL_M))
+      return snprintf(msg, msgsz,
+                      "diverged at t = %.3f s: mass %d at %.4f m, through its end stop at +-%g m (by more than %g mm)",
+                      t, i + 1, st->mass_pos_m[i], s->p.dl, 1e3 * SIM_RAIL_OVERTRAVEL_M),
              1;
   static const char* const rate[3] = {"roll rate p", "pitch rate q", "yaw rate r"};
   for (i = 0; i < 3; i++)
@@ -289,6 +474,16 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
   }
   memset(r, 0, sizeof *r);
   sim_reset(s);
+  double dist;
+  int geom;
+  if (s->free_qpos >= 0 && ground_contact(s, &dist, &geom) && dist < -SIM_GROUND_START_TOL_M) {
+    const char* gn = mj_id2name(s->m, mjOBJ_GEOM, geom);
+    return mmc_err_set(e, MMC_ERR_INPUT,
+                       "%s: initial.height_m = %g m starts the vehicle %.1f mm inside the ground (geom '%s'); "
+                       "standing on it is height_m = %.4g m, anything lower is refused",
+                       s->sc ? s->sc->path : "simulation", s->d->qpos[s->free_qpos + 2], -1e3 * dist, gn ? gn : "?",
+                       s->d->qpos[s->free_qpos + 2] - dist);
+  }
   snprintf(r->res.status, sizeof r->res.status, "ok");
   r->n_ticks = n_ticks > 0 ? n_ticks : s->n_ticks;
   size_t cap = (size_t)r->n_ticks + 1;
@@ -368,6 +563,7 @@ int sim_tick(sim* s, mmc_err* e) {
     res->end = MMC_ERR_DIVERGED;
     return end_tick(s);
   }
+  r->descent_prev_m_s = -st.vel_w_m_s[2];
   if (sim_stop_requested()) { /* stop at this tick; the log keeps it and says why */
     int sig = sim_stop_requested();
     snprintf(res->status, sizeof res->status, "interrupted by %s at t = %.3f s", sim_signal_name(sig), t);
@@ -385,6 +581,12 @@ int sim_tick(sim* s, mmc_err* e) {
       mj_step2(m, d);
     else
       mj_step(m, d);
+    if (warned(s, tj, res->status, sizeof res->status)) { /* the log ends with the state before the reset */
+      res->physics_steps += j + 1;
+      res->diverged = 1;
+      res->end = MMC_ERR_DIVERGED;
+      return end_tick(s);
+    }
   }
   res->physics_steps += s->steps_per_tick;
   return 1;
@@ -403,7 +605,7 @@ int sim_end(sim* s, int aborted, sim_result* out, mmc_err* e) {
       sim_log_abort(r->log);
     } else if (r->io_error) {
       sim_log_abort(r->log);
-      mmc_err_set(e, MMC_ERR_IO, "error writing the log '%s'", r->log->file.path);
+      mmc_err_set(e, MMC_ERR_IO, "%s", sim_log_error(r->log, lerr, sizeof lerr)); /* the reason, the bytes */
       rc = -1;
     } else if (sim_log_close(r->log, r->res.status, lerr, sizeof lerr) != 0) {
       mmc_err_set(e, MMC_ERR_IO, "%s", lerr);
@@ -450,11 +652,6 @@ void sim_result_free(sim_result* r) {
   r->n_rows = 0;
 }
 
-/* 1 if body b is b0 or below it. */
-static int in_subtree(const mjModel* m, int b, int b0) {
-  while (b > 0 && b != b0) b = m->body_parentid[b];
-  return b == b0;
-}
 
 void sim_vehicle_inertia(const mjModel* m, const mjData* d, const mmc_vehicle* v, double* mass_kg,
                          double inertia_b[9]) {

@@ -3,11 +3,14 @@
  * Open (sim_open): a working copy of the loaded model (sim_setup.h) edited to the run's parameters
  * (mmc_model_apply, then mj_setConst), the physics step timestep_s (a step too coarse for the mass
  * servo, omega_mm timestep_s >= 2 (sqrt(zeta_mm^2 + 1) - zeta_mm), is refused: the explicit step
- * would make the masses chatter on their rails, bounded, unseen by the divergence checks), the
- * vehicle (a free joint, or the gimbal testbed's hinges), the plugin, the data, the control law
+ * would make the masses chatter on their rails, bounded, unseen by the divergence checks; so is a
+ * step longer than the rotor lag T_r), the vehicle (a free joint, or the gimbal testbed's hinges;
+ * refused: a free flight whose rotors at omega_max cannot carry M g, a servo whose full-rail step
+ * goes more than SIM_RAIL_OVERTRAVEL_M through the end stop), the plugin, the data, the control law
  * (controllers/ctl_law.h), the modules whose blocks the scenario has (sim_modules.h: the sensors
  * of a sensors: block), and the initial state
- * (height, attitude, rotors at the hover speed sqrt(M g / (4 b_f)), masses at rest).
+ * (height, attitude, rotors at the hover speed sqrt(M g / (4 b_f)), masses at rest; a free flight
+ * starting more than SIM_GROUND_START_TOL_M inside the ground is refused by sim_begin).
  *
  * A tick (sim_tick), every T_s, in this order; the hooks run at the named points:
  *   1. mj_step1: kinematics of the state at t = k T_s
@@ -18,10 +21,14 @@
  *   3. the control law's step, the commands written to d->ctrl (mmc_command_write)
  *      -> after_control hooks
  *   4. the log row (sim_log.h); the checks: NaN/Inf in qpos, qvel or act, a MuJoCo warning,
- *      |roll| or |pitch| > 80 deg, a body rate > 1000 deg/s (diverged), a stop request (SIGINT,
- *      SIGTERM: sim_stop.h); either ends the run at this tick, the log keeping every row
+ *      touching the ground faster than SIM_TOUCHDOWN_MAX_M_S (crashed, free flight), a mass more
+ *      than SIM_RAIL_OVERTRAVEL_M through its stop, |roll| or |pitch| > 80 deg, a body rate > 1000
+ *      deg/s (diverged), a stop request (a termination signal: sim_stop.h); either ends the run at
+ *      this tick, the log keeping every row
  *   5. the physics sub-steps with the commands held (zero-order hold): before each of them
- *      -> substep hooks; then mj_step2 (the first), mj_step (T_s / timestep_s - 1 more)
+ *      -> substep hooks; then mj_step2 (the first), mj_step (T_s / timestep_s - 1 more); a MuJoCo
+ *      warning after any of them ends the run there (diverged): MuJoCo has reset the state it found
+ *      bad, so the log's last row and the metrics are the state before the reset
  * Nothing is allocated inside a tick (rows and the log's buffer are allocated by sim_begin).
  *
  * THE HOOK TABLE, and what each point may write (MuJoCo's mjdata.h style):
@@ -63,6 +70,17 @@
 /* Body rate (|p|, |q|, |r|) beyond which a run counts as diverged, deg/s: about 2.8 turns a second,
  * far beyond the attitude steps a 34 kg vehicle flies; only a numerical blow-up or a spin gets there. */
 #define SIM_DIVERGE_RATE_DEG_S 1000.0
+
+/* A mass further than this beyond its end stop (+-dl) ends the run (diverged): MuJoCo's joint limit
+ * is soft, a mass hitting it at 2 m/s goes about 4 mm in (models/vehicle_body.xml), the gain ramp's
+ * masses on their rails 0.1 mm; 10 mm past it the stop no longer holds the mass. */
+#define SIM_RAIL_OVERTRAVEL_M 0.01
+/* A free flight touching the ground while descending faster than this has crashed (a multirotor
+ * lands at 0.5 to 1 m/s; PX4's default landing speed is 0.7 m/s); slower is a landing. */
+#define SIM_TOUCHDOWN_MAX_M_S 1.0
+/* A free flight may start standing on the ground (its contacts at most this deep: MuJoCo's contact
+ * margin and the legs' capsule ends); deeper into it is refused. */
+#define SIM_GROUND_START_TOL_M 0.005
 
 enum { SIM_HOOKS_MAX = 8 };
 
@@ -127,6 +145,7 @@ typedef struct sim {
     int warn0[mjNWARNING];   /* MuJoCo's warning counters at the start */
     sim_log* log;            /* NULL: no file */
     sim_log_row last;        /* the row of the last tick */
+    double descent_prev_m_s; /* -vz of the tick before (the touchdown's speed) */
     double ref_hold[SIM_AXIS_COUNT]; /* references set with sim_set_ref */
     unsigned ref_hold_mask;          /* 1 << axis: set, the schedule no longer moves it */
     double t0_wall_s;
@@ -187,6 +206,15 @@ int sim_run(sim* s, const char* out_dir, sim_result* r, mmc_err* e);
 /* The same for n_ticks ticks (an experiment's own length), no log, rows kept when keep_rows. */
 int sim_run_for(sim* s, long n_ticks, int keep_rows, sim_result* r, mmc_err* e);
 void sim_result_free(sim_result* r);
+
+/* The end stops' test (sim_open refuses more than SIM_RAIL_OVERTRAVEL_M): one mass alone, at -dl at
+ * rest, its reference stepped to +dl, flown with the servo law, the rail's drag and MuJoCo's
+ * soft joint limit (the working model's solref and solimp) at the physics step, relative to a body
+ * held still, for 16 positions of the physics steps against the stop (the limit engages at the
+ * first step that starts past it: the depth varies by up to a step's travel).  The deepest
+ * overtravel past +dl (m) with its speed at the stop (m/s), and the shallowest (NULL: not wanted);
+ * NaN for a limit given as direct stiffness and damping (negative solref). */
+double sim_stop_overtravel(const sim* s, double* v_hit_m_s, double* shallowest_m);
 
 /* Overall mass and inertia of the vehicle about its system CoG, from the compiled model and d's
  * current kinematics (parallel-axis sum over body 'vehicle' and its descendants, in the rigid body's

@@ -127,7 +127,7 @@ static void test_json_default(void) {
 static void test_set_and_gimbal(void) {
   int rc;
   /* z_m = 0: (38) loses its zeros, num = 2 m g w_mm^2 / I_yy (den monic) */
-  char* out = run("--json --set z_m=0 --set I_yy=4", 0, &rc);
+  char* out = run("--json --set z_m=0 --set I_yy=4 --set I_zz=10", 0, &rc); /* I_zz <= I_xx + I_yy */
   CHECK(rc == 0);
   cJSON* o = out ? cJSON_Parse(out) : NULL;
   CHECK(o != NULL);

@@ -37,7 +37,7 @@ static void test_json(void) {
   char args[1024], path[512];
   mmc_err err;
   snprintf(path, sizeof path, "%s/tests/data/short_step.yaml", MMC_SOURCE_DIR);
-  snprintf(args, sizeof args, "run '%s' --json --out '%s/json' --set I_yy=4", path, g_dir);
+  snprintf(args, sizeof args, "run '%s' --json --out '%s/json' --set I_yy=4 --set I_zz=10", path, g_dir);
   CHECK(run(args, out, sizeof out, 0) == 0);
   cJSON* o = cJSON_Parse(out);
   CHECK(o != NULL);
@@ -48,8 +48,8 @@ static void test_json(void) {
   /* the same run in-process: the simulation is deterministic, so every number
    * must agree up to cJSON's printing precision (see same()) */
   CHECK(test_scenario(path, &sc) == 0);
-  const char* sets[] = {"I_yy=4"};
-  CHECK(exp_fly(&sc, sets, 1, NULL, &sum, &err) == 0);
+  const char* sets[] = {"I_yy=4", "I_zz=10"}; /* I_zz <= I_xx + I_yy: a real body */
+  CHECK(exp_fly(&sc, sets, 2, NULL, &sum, &err) == 0);
   const cJSON* status = cJSON_GetObjectItemCaseSensitive(o, "status");
   CHECK(cJSON_IsString(status) && !strcmp(status->valuestring, "ok"));
   CHECK(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(o, "diverged")));

@@ -138,7 +138,8 @@ static void test_hover(void) {
   CHECK(sum.hold.pitch_dev_deg < 0.1);
 }
 
-/* --set I_yy=4 must make the overall I_yy of the compiled, edited model 4. */
+/* --set I_yy=4 must make the overall I_yy of the compiled, edited model 4 (with I_zz = 10, so that the
+ * body is a real one: I_zz <= I_xx + I_yy = 10.8). */
 static void test_set_inertia(void) {
   if (test_source_scenario("scenarios/hover.yaml", &sc)) {
     CHECK(0);
@@ -159,8 +160,8 @@ static void test_set_inertia(void) {
   sim_close(&sim);
   test_ctx_close(&t);
 
-  const char* sets[] = {"I_yy=4", "z_m=-0.1"};
-  rc = test_sim_open(&sim, &sc, sets, 2, &t);
+  const char* sets[] = {"I_yy=4", "I_zz=10", "z_m=-0.1"};
+  rc = test_sim_open(&sim, &sc, sets, 3, &t);
   if (rc) fprintf(stderr, "%s\n", t.e.msg);
   CHECK(rc == 0);
   if (rc) return;
@@ -168,6 +169,7 @@ static void test_set_inertia(void) {
   sim_vehicle_inertia(sim.m, sim.d, &sim.v, &mass, Iv);
   printf("--set I_yy=4 z_m=-0.1: overall I_xx %.6f I_yy %.6f I_zz %.6f, mass %.6f\n", Iv[0], Iv[4], Iv[8], mass);
   CHECK_REL(Iv[4], 4.0, 5e-3); /* required: really 4 (0.5 %, the model's tolerance) */
+  CHECK_REL(Iv[8], 10.0, 5e-3);
   CHECK_REL(Iv[0], 6.8, 5e-3); /* the others untouched */
   CHECK_REL(mass, 34.0, 5e-3);
   /* the masses really sit at z_m = -0.1 relative to the rigid body's origin */

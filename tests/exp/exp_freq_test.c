@@ -46,13 +46,14 @@ static double ana_crossover(const mmc_params* p, int rotor) {
 int main(void) {
   static exp_freq_result r;
   mmc_err err;
-  const char* sets_list[3][1] = {{NULL}, {"z_m=-0.1"}, {"I_yy=4"}};
+  /* I_yy = 4 with I_zz = 10: a real body (I_zz <= I_xx + I_yy = 10.8); I_zz plays no part in pitch */
+  const char* sets_list[3][2] = {{NULL}, {"z_m=-0.1"}, {"I_yy=4", "I_zz=10"}};
   double wc_nominal[2] = {NAN, NAN};
   for (int rotor = 0; rotor < 2; rotor++) {
     if (test_source_scenario(rotor ? "scenarios/crossover_rotor.yaml" : "scenarios/crossover_mmc.yaml", &sc) != 0) return 1;
     CHECK(!strcmp(sc.kind_name, "frequency_response") && exp_kind_of(&sc) == exp_kind_find("frequency_response"));
     for (int k = 0; k < 3; k++) {
-      int n = k == 0 ? 0 : 1;
+      int n = k;
       int rc = run_freq(&sc, (const char* const*)sets_list[k], n, NULL, &r, &err);
       CHECK(rc == 0);
       if (rc != 0) {

@@ -19,10 +19,11 @@ int main(void) {
   if (test_scenario(path, &sc) != 0) return 1;
   CHECK(!strcmp(sc.kind_name, "linearize") && exp_kind_of(&sc) == exp_kind_find("linearize"));
   static exp_lin_result r;
-  const char* sets[3] = {NULL, "z_m=-0.1", "I_yy=4"};
+  /* I_yy = 4 with I_zz = 10: a real body (I_zz <= I_xx + I_yy = 10.8); I_zz plays no part in pitch */
+  const char* sets[3][2] = {{NULL}, {"z_m=-0.1"}, {"I_yy=4", "I_zz=10"}};
   for (int k = 0; k < 3; k++) {
     test_ctx t;
-    int rc = test_ctx_open(&t, &sc, k ? &sets[k] : NULL, k ? 1 : 0, NULL);
+    int rc = test_ctx_open(&t, &sc, k ? sets[k] : NULL, k, NULL);
     if (rc == 0) rc = exp_lin(&t.c, &r, &t.e);
     test_ctx_close(&t);
     CHECK(rc == 0);

@@ -118,17 +118,12 @@ static void test_params_and_inertia(void) {
     CHECK(m->jnt_range[2 * v.jnt_mass[j]] == -0.3 && m->jnt_range[2 * v.jnt_mass[j] + 1] == 0.3);
     CHECK(m->actuator_ctrlrange[2 * v.act_servo[j] + 1] == 0.3);
   }
-  /* I_yy = 4 alone (the runner's --set I_yy=4 example): the rigid body's principal moments then break
-   * the triangle inequality (I_rb,xx + I_rb,yy < I_rb,zz), which no real body does, but MuJoCo's
-   * dynamics only need them positive, so mmc_model_apply accepts it (documented in mmc_plugin.h) */
+  /* I_yy = 4 alone: the overall moments break the triangle rule (I_zz = 12 > I_xx + I_yy = 10.8),
+   * which no real body does: refused with the rule, the model left alone */
   q = p;
   q.I_yy = 4.0;
-  CHECK(mmc_model_apply(m, &q, err, sizeof err) == 0);
-  mj_resetData(m, d);
-  mj_forward(m, d);
-  overall_inertia(m, d, v.body, &mass, com, I);
-  CHECK_REL(I[4], 4.0, 1e-12);
-  CHECK_REL(I[8], 12.0, 1e-12);
+  CHECK(mmc_model_apply(m, &q, err, sizeof err) == -1);
+  CHECK(strstr(err, "I_zz = 12 kg m^2 > I_xx + I_yy = 6.8 + 4 = 10.8 kg m^2") != NULL);
   q = other_vehicle(&p);
   CHECK(mmc_model_apply(m, &q, err, sizeof err) == 0);
   /* the numerics now hold the values in force */

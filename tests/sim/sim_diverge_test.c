@@ -5,8 +5,11 @@
  * per-tick hook at t = 1 s (after mj_step1, before the checks of that tick):
  *   - qvel[0] = NaN: caught at the same tick, "qvel[0] = nan";
  *   - qpos[0] = 1e11 (beyond mjMAXVAL = 1e10): MuJoCo's mj_checkPos raises
- *     mjWARN_BADQPOS in the next mj_step and resets the state; the warning is
- *     seen at the next tick, t = 1.01 s (T_s = 0.01);
+ *     mjWARN_BADQPOS in the next mj_step (the tick's second physics step, at
+ *     t = 1.001 s: the first is mj_step2, which checks only the acceleration)
+ *     and resets the state; the run stops right there, so the log's last row
+ *     and the summary are the state before the reset (t = 1 s, x = 1e11), not
+ *     the model's initial state MuJoCo put in its place;
  *   - the free joint's yaw rate set to 30 rad/s = 1719 deg/s (> 1000): caught at
  *     the same tick, "yaw rate r". */
 #include <math.h>
@@ -55,6 +58,26 @@ static char g_dir[] = "/tmp/mmc_diverge_XXXXXX";
 static sim_scenario g_sc;
 static sim_summary g_sum;
 
+static double g_last_z_m = NAN;
+
+/* Column name of the log's header: its value in row (a CSV line), NaN if absent. */
+static double row_column(const char* row, const char* name, const char* path) {
+  FILE* f = fopen(path, "r");
+  char head[8192] = "";
+  if (!f) return NAN;
+  if (!fgets(head, sizeof head, f)) head[0] = '\0';
+  fclose(f);
+  int col = 0;
+  for (char* tok = strtok(head, ",\n"); tok; tok = strtok(NULL, ",\n"), col++)
+    if (!strcmp(tok, name)) break;
+  const char* p = row;
+  for (int i = 0; i < col && p; i++) {
+    p = strchr(p, ',');
+    if (p) p++;
+  }
+  return p ? atof(p) : NAN;
+}
+
 static void last_two_lines(const char* path, char* status, size_t n1, double* t_last_row) {
   FILE* f = fopen(path, "r");
   status[0] = '\0';
@@ -68,9 +91,12 @@ static void last_two_lines(const char* path, char* status, size_t n1, double* t_
   fclose(f);
   snprintf(status, n1, "%s", cur);
   *t_last_row = atof(prev);
+  g_last_z_m = row_column(prev, "pos_z_m", path);
 }
 
-static void one(fault kind, const char* name, const char* what, double t_expect) {
+/* t_stop: the time in the status; t_row: the log's last row (the tick before the stop when the
+ * physics found the fault). */
+static void one(fault kind, const char* name, const char* what, double t_stop, double t_row_expect) {
   char out[700], logp[800], status[512];
   mmc_err err;
   snprintf(out, sizeof out, "%s/%s", g_dir, name);
@@ -83,24 +109,23 @@ static void one(fault kind, const char* name, const char* what, double t_expect)
   CHECK(g_sum.diverged);
   CHECK(strstr(g_sum.status, what) != NULL);
   char when[64];
-  snprintf(when, sizeof when, "diverged at t = %.3f s", t_expect);
+  snprintf(when, sizeof when, "diverged at t = %.3f s", t_stop);
   CHECK(strstr(g_sum.status, when) != NULL);
   if (!strstr(g_sum.status, what) || !strstr(g_sum.status, when)) fprintf(stderr, "status: %s\n", g_sum.status);
-  /* t_end is the tick of the stop: exactly at the injection tick or the next one */
-  CHECK_NEAR(g_sum.t_end_s, t_expect, 1e-9); /* tick times are k * T_s, exact to rounding */
+  /* t_end is the last logged tick: the injection tick */
+  CHECK_NEAR(g_sum.t_end_s, t_row_expect, 1e-9); /* tick times are k * T_s, exact to rounding */
   double t_row;
   last_two_lines(logp, status, sizeof status, &t_row);
   CHECK(strncmp(status, "# status: diverged at t = ", 26) == 0);
-  CHECK_NEAR(t_row, t_expect, 1e-9); /* the log's last row is the tick that stopped the run */
+  CHECK_NEAR(t_row, t_row_expect, 1e-9); /* the log's last row is the tick that stopped the run */
 }
 
-/* Stiff cases without any injection (whether MuJoCo's checks are live in this
- * build, and the servo's step limit):
+/* Stiff cases without any injection (the step limits):
  *   - T_r = 1e-5 s with timestep 1 ms: the rotor lag under the explicit step has
- *     the factor 1 - dt / T_r = -99 per step, so the rotor speeds blow up within
- *     a few steps after the roll step at 1 s; MuJoCo's mj_checkAcc raises
- *     mjWARN_BADQACC (its non-finite checks are on) and the run stops diverged
- *     before the end (5 s);
+ *     the factor 1 - dt / T_r = -99 per step (the rotor speeds blew up within a
+ *     few steps, MuJoCo reset the state with mjWARN_BADQACC): refused at open;
+ *     T_r = dt exactly (factor 0: the lag reaches its reference in one step)
+ *     opens and flies;
  *   - the mass servo under MuJoCo's Euler step is stable iff omega_mm dt <
  *     2 (sqrt(zeta^2 + 1) - zeta) (sim.c): 2 % above the limit the run is
  *     refused at open (before: at omega_mm dt = 10 it ran "ok" with the masses
@@ -114,9 +139,15 @@ static void stiff(void) {
   mmc_err_clear(&err);
   const char* rotor[] = {"T_r=1e-5"};
   int rc = exp_fly(&g_sc, rotor, 1, NULL, &g_sum, &err);
-  CHECK(rc == 0);
-  CHECK(g_sum.diverged && strstr(g_sum.status, "mjWARN_BADQACC") && g_sum.t_end_s < 5.0 - 1e-9);
-  if (!strstr(g_sum.status, "mjWARN_BADQACC")) fprintf(stderr, "status: %s\n", g_sum.status);
+  CHECK(rc == -1 && err.code == MMC_ERR_INPUT);
+  CHECK(strstr(err.msg, "T_r = 1e-05 s is shorter than the physics step timestep_s = 0.001 s") != NULL);
+  CHECK(strstr(err.msg, "-99 per step") != NULL);
+  if (rc != -1) fprintf(stderr, "status: %s\n", g_sum.status);
+  const char* rotor_ok[] = {"T_r=0.001"};
+  mmc_err_clear(&err);
+  rc = exp_fly(&g_sc, rotor_ok, 1, NULL, &g_sum, &err);
+  CHECK(rc == 0 && !g_sum.diverged);
+  if (rc != 0 || g_sum.diverged) fprintf(stderr, "T_r = dt: %s %s\n", err.msg, g_sum.status);
 
   double z = 0.85, dt = 0.001; /* models/vehicle_defs.xml zeta_mm, short_step.yaml timestep_s */
   double h_max = 2.0 * (sqrt(z * z + 1.0) - z);
@@ -131,8 +162,10 @@ static void stiff(void) {
 
   sim s;
   test_ctx t;
-  const char* su[] = {under};
-  rc = test_sim_open(&s, &g_sc, su, 1, &t);
+  /* servo_torque_max = 1 N m: the end stops hold that servo (sim.c check_stops: its full-rail step
+   * hits them at under 5 m/s); with the 4 N m of Table 1 a servo this fast would go 11.6 mm through */
+  const char* su[] = {under, "servo_torque_max=1"};
+  rc = test_sim_open(&s, &g_sc, su, 2, &t);
   CHECK(rc == 0);
   if (rc) {
     fprintf(stderr, "%s\n", t.e.msg);
@@ -152,10 +185,12 @@ int main(void) {
   char scen[512];
   snprintf(scen, sizeof scen, "%s/tests/data/short_step.yaml", MMC_SOURCE_DIR);
   CHECK(test_scenario(scen, &g_sc) == 0);
-  one(FAULT_NAN, "nan", "qvel[0] = nan", 1.0);
-  one(FAULT_QPOS, "qpos", "mjWARN_BADQPOS", 1.01);
+  one(FAULT_NAN, "nan", "qvel[0] = nan", 1.0, 1.0);
+  one(FAULT_QPOS, "qpos", "mjWARN_BADQPOS", 1.001, 1.0);
   CHECK(g_mj_warnings >= 1); /* MuJoCo itself reported the bad qpos */
-  one(FAULT_SPIN, "spin", "yaw rate r = 1719 deg/s beyond +-1000 deg/s", 1.0);
+  /* the last row is the flight (5 m, short_step.yaml), not MuJoCo's reset state (the model's body at 2 m) */
+  CHECK_NEAR(g_last_z_m, 5.0, 0.05); /* a 5 deg roll step holds the height within cm (hover_test: 1 cm) */
+  one(FAULT_SPIN, "spin", "yaw rate r = 1719 deg/s beyond +-1000 deg/s", 1.0, 1.0);
   stiff();
   if (test_failures == 0) {
     char cmd[700];

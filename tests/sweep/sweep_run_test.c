@@ -276,7 +276,7 @@ int main(int argc, char** argv) {
    * linearisation about hover; its low-frequency slope of s G(s) is 2 m g / I_yy (38) whatever
    * z_m, 2 * 1 * 9.81 / I_yy; 1 % covers the terms (38) neglects (its "dominant terms") */
   test_write_scenario(g_dir, "lin.yaml", "linearize", "mmc_quad.xml", 1,
-                      "initial: {height_m: 5}\n");
+                      "initial: {height_m: 5}\nparams: {I_zz: 10}\n"); /* I_yy 4 is then a real body */
   CHECK(load_text("lin_sweep.yaml",
                   "base: lin.yaml\nvary:\n  - {param: I_yy, values: [4, 9]}\n"
                   "metrics:\n  - {column: slope, path: dc_slope_linearised}\n  - {column: nope, path: no.such.field}\n",
