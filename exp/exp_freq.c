@@ -299,8 +299,9 @@ void exp_freq_print(FILE* f, const exp_freq_result* r) {
 int exp_freq_csv(const exp_freq_result* r, const char* out_dir, mmc_err* e) {
   char err[1200];
   size_t errsz = sizeof err;
-  char path[1200];
-  snprintf(path, sizeof path, "%s/frequency_response.csv", out_dir);
+  char path[MMC_FS_PATH_MAX];
+  if (mmc_fs_path(path, sizeof path, "%s/frequency_response.csv", out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
   mmc_fs_file a;
   FILE* f = mmc_fs_open(&a, path, err, errsz);
   if (!f) return mmc_err_set(e, MMC_ERR_IO, "%s", err);

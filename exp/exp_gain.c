@@ -223,14 +223,15 @@ static int ramp_levels(sim* s, const exp_gain_cfg* g, const char* out_dir, exp_g
     }
     r->predicted_onset_gain = predicted_onset(&s->p, g, g->axis, r->n_levels);
     if (out_dir) {
-      char path[1200];
-      snprintf(path, sizeof path, "%s/gain_ramp.csv", out_dir);
+      char path[MMC_FS_PATH_MAX];
       mmc_fs_file a; /* through a temporary: the CSV is whole or absent */
       char err[1200];
-      FILE* f = mmc_fs_open(&a, path, err, sizeof err);
-      if (!f) {
+      FILE* f = NULL;
+      if (mmc_fs_path(path, sizeof path, "%s/gain_ramp.csv", out_dir) != 0)
+        rc = mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
+      else if (!(f = mmc_fs_open(&a, path, err, sizeof err)))
         rc = mmc_err_set(e, MMC_ERR_IO, "%s", err);
-      } else {
+      if (f) {
         fprintf(f, "t_s,Kp_out,angle_deg,ref_deg,mass_a_m,mass_b_m\n");
         for (long i = 0; i < n; i++)
           fprintf(f, "%.4f,%.4g,%.7g,%.4g,%.7g,%.7g\n", (double)i * s->p.T_s, c.gain[i], c.angle_deg[i],

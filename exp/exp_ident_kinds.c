@@ -58,8 +58,11 @@ const sim_block exp_ident_block =
 static FILE* series_open(mmc_fs_file* f, const char* out_dir, mmc_err* e) {
   memset(f, 0, sizeof *f);
   if (!out_dir) return NULL;
-  char path[1100], err[1200];
-  snprintf(path, sizeof path, "%s/fit.csv", out_dir);
+  char path[MMC_FS_PATH_MAX], err[1200];
+  if (mmc_fs_path(path, sizeof path, "%s/fit.csv", out_dir) != 0) {
+    mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
+    return NULL;
+  }
   FILE* s = mmc_fs_open(f, path, err, sizeof err);
   if (!s) mmc_err_set(e, MMC_ERR_IO, "%s", err);
   return s;

@@ -159,8 +159,12 @@ int exp_rate(const exp_ctx* ctx, exp_rate_result* r, mmc_err* e) {
     }
     if (out_dir) {
       if (!csv) {
-        char path[1200];
-        snprintf(path, sizeof path, "%s/rate_steps.csv", out_dir);
+        char path[MMC_FS_PATH_MAX];
+        if (mmc_fs_path(path, sizeof path, "%s/rate_steps.csv", out_dir) != 0) {
+          sim_close(&s);
+          ret = mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
+          break;
+        }
         csv = mmc_fs_open(&csv_file, path, err, errsz);
         if (!csv) {
           sim_close(&s);

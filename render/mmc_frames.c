@@ -34,9 +34,10 @@ int mmc_frames_init(mmc_frame_clock* c, const char* dir, double fps_hz, double t
                  MMC_FRAMES_MAX_FPS);
     return -1;
   }
-  /* room for "/frame_%05d.png" with up to 10 digits */
-  if (strlen(dir) + 32 > sizeof c->dir) {
-    mmc_err_text(err, errsz, "frames: output directory name too long (%zu characters)", strlen(dir));
+  /* room for "/frame_%05d.png" with up to 10 digits and its temporary (util/mmc_fs.h) */
+  char ferr[600];
+  if (mmc_fs_dir_fits(dir, 0, "frames: output directory", ferr, sizeof ferr) != 0) {
+    mmc_err_text(err, errsz, "%s", ferr);
     return -1;
   }
   if (mmc_fs_mkdir_p(dir) != 0) {
@@ -61,8 +62,7 @@ int mmc_frames_due(const mmc_frame_clock* c, double t_s) {
 }
 
 int mmc_frames_path(const mmc_frame_clock* c, char* buf, size_t n) {
-  int k = snprintf(buf, n, "%s/frame_%05ld.png", c->dir, c->count);
-  return (k < 0 || (size_t)k >= n) ? -1 : 0;
+  return mmc_fs_path(buf, n, "%s/frame_%05ld.png", c->dir, c->count);
 }
 
 void mmc_frames_advance(mmc_frame_clock* c, double t_s) {
@@ -125,8 +125,11 @@ int mmc_video_encode(const char* frames_dir, int fps, const char* out_mp4, char*
                  frames_dir, out_mp4);
     return MMC_VIDEO_NO_FFMPEG;
   }
-  char first[4200];
-  snprintf(first, sizeof first, "%s/frame_00000.png", frames_dir);
+  char first[MMC_FS_PATH_MAX];
+  if (mmc_fs_path(first, sizeof first, "%s/frame_00000.png", frames_dir) != 0) {
+    mmc_err_text(err, errsz, "video: frames directory '%.64s...': path too long", frames_dir);
+    return MMC_VIDEO_ERROR;
+  }
   if (access(first, R_OK) != 0) {
     mmc_err_text(err, errsz, "video: no frames to encode: %s: %s", first, strerror(errno));
     return MMC_VIDEO_ERROR;
@@ -146,13 +149,16 @@ int mmc_video_encode(const char* frames_dir, int fps, const char* out_mp4, char*
   }
   strcat(pattern, "/frame_%05d.png");
 
-  /* Temporary output beside the target; "./" keeps a name starting with '-'
-   * from being read as an option. */
-  char tmp[4200];
-  const char* lead = (out_mp4[0] == '-') ? "./" : "";
-  int k = snprintf(tmp, sizeof tmp, "%s%s.tmp.XXXXXX", lead, out_mp4);
-  if (k < 0 || (size_t)k >= sizeof tmp) {
-    mmc_err_text(err, errsz, "video: output path too long");
+  /* Temporary output beside the target, named as incomplete (util/mmc_fs.h: DIR/.NAME.incomplete-PID,
+   * here with mkstemp's unique suffix; O_EXCL, so never through a planted link); "./" keeps a name
+   * starting with '-' from being read as an option. */
+  char tmp[MMC_FS_PATH_MAX];
+  const char* slash = strrchr(out_mp4, '/');
+  int dlen = slash ? (int)(slash - out_mp4 + 1) : 0;
+  if (mmc_fs_path(tmp, sizeof tmp, "%s%.*s.%s.incomplete-%ld-XXXXXX", out_mp4[0] == '-' ? "./" : "", dlen, out_mp4,
+                  slash ? slash + 1 : out_mp4, (long)getpid()) != 0) {
+    mmc_err_text(err, errsz, "video: output path '%.64s...' too long (at most %d bytes with its temporary)", out_mp4,
+                 MMC_FS_PATH_MAX - 1);
     return MMC_VIDEO_ERROR;
   }
   int fd = mkstemp(tmp);

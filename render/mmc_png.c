@@ -72,7 +72,7 @@ int mmc_png_write_rgb(const char* path, const unsigned char* rgb, int width, int
     mmc_err_text(err, errsz, "png: %s: no image data (width and height must be positive)", path);
     return -1;
   }
-  /* util/mmc_fs.h: written to PATH.tmp and renamed, so a reader (ffmpeg, a
+  /* util/mmc_fs.h: written to DIR/.NAME.incomplete-PID and renamed, so a reader (ffmpeg, a
    * viewer) never sees half a frame and a failure leaves no temporary. */
   char ferr[1200];
   mmc_fs_file a;
@@ -84,7 +84,12 @@ int mmc_png_write_rgb(const char* path, const unsigned char* rgb, int width, int
   png_err_ctx ctx = {{0}};
   if (png_write_stream(fp, rgb, width, height, rows_bottom_up, &ctx) != 0) {
     mmc_fs_abort(&a);
-    mmc_err_text(err, errsz, "png: writing %s failed: %s", path, ctx.msg);
+    if (a.err) { /* the system's reason (disk full), not libpng's "Write Error" */
+      mmc_fs_write_error(&a, ferr, sizeof ferr);
+      mmc_err_text(err, errsz, "png: %s", ferr);
+    } else {
+      mmc_err_text(err, errsz, "png: writing %s failed: %s", path, ctx.msg);
+    }
     return -1;
   }
   if (mmc_fs_commit(&a, ferr, sizeof ferr) != 0) {

@@ -1,7 +1,7 @@
 /* mmc_png: RGB8 images to and from PNG files (libpng), and a blankness measure.
  *
- * Writing goes to a temporary file beside `path` (path + ".tmp.XXXXXX"), which is
- * renamed onto `path` only once complete, so a reader never sees half a PNG.
+ * Writing goes to a temporary file beside `path` (util/mmc_fs.h: DIR/.NAME.incomplete-PID), which
+ * is renamed onto `path` only once complete, so a reader never sees half a PNG.
  * Every error message names the path and, for system errors, errno's text. */
 #ifndef MMC_PNG_H
 #define MMC_PNG_H

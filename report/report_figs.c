@@ -245,8 +245,9 @@ const report_fig* report_figs(int* count) {
 }
 
 int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, mmc_err* e) {
-  char path[4200], err[2400];
-  snprintf(path, sizeof path, "%s/gp/%s.gp", dir, f->id);
+  char path[MMC_FS_PATH_MAX], err[2400];
+  if (mmc_fs_path(path, sizeof path, "%s/gp/%s.gp", dir, f->id) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "report folder '%.64s...': path too long", dir);
   mmc_fs_file a; /* whole or not at all: a half-written script is never run by a later redraw */
   FILE* o = mmc_fs_open(&a, path, err, sizeof err);
   if (!o) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
@@ -264,26 +265,55 @@ int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p,
   return 0;
 }
 
-static int redirect(const char* path, int fd, int flags) {
-  int t = open(path, flags, 0644);
-  if (t < 0) return -1;
-  if (dup2(t, fd) < 0) return -1;
-  close(t);
+/* A child's stdout or stderr: /dev/null as it is, a file through its temporary (util/mmc_fs.h:
+ * created exclusively, never through a link planted at its name), renamed into place when the child
+ * has ended.  0, or -1 with e. */
+static int out_open(mmc_fs_file* a, const char* path, mmc_err* e) {
+  memset(a, 0, sizeof *a);
+  char err[1200];
+  if (!path || !strcmp(path, "/dev/null")) return 0;
+  if (mmc_fs_open_fd(a, path, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   return 0;
+}
+
+/* In the child: fd onto a's temporary (a NULL or not open: path as it is, /dev/null). */
+static int redirect(const mmc_fs_file* a, const char* path, int fd) {
+  int t = a && a->is_open ? a->fd : open(path, fd == 0 ? O_RDONLY : O_WRONLY);
+  if (t < 0 || dup2(t, fd) < 0) return -1;
+  return 0;
+}
+
+/* Both outputs committed (or removed: abort).  0, or -1 with e. */
+static int out_close(mmc_fs_file* o, mmc_fs_file* r, int abort, mmc_err* e) {
+  char err[1200];
+  int rc = 0;
+  for (mmc_fs_file* a = o; a; a = a == o ? r : NULL) {
+    if (!a->is_open) continue;
+    if (abort) mmc_fs_abort(a);
+    else if (mmc_fs_commit(a, err, sizeof err) != 0 && rc == 0) rc = mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  }
+  return rc;
 }
 
 int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path, mmc_err* e) {
   fflush(stdout);
   fflush(stderr);
+  mmc_fs_file fo, fe;
+  memset(&fe, 0, sizeof fe);
+  if (out_open(&fo, stdout_path, e) != 0 || out_open(&fe, stderr_path, e) != 0) {
+    out_close(&fo, &fe, 1, NULL);
+    return -1;
+  }
   pid_t pid = fork();
   if (pid < 0) {
+    out_close(&fo, &fe, 1, NULL);
     return mmc_err_set(e, MMC_ERR_TOOL, "cannot start '%s': fork: %s", argv[0], strerror(errno));
   }
   if (pid == 0) {
-    /* the output paths are relative to the caller's directory: open them before chdir */
-    if (redirect("/dev/null", 0, O_RDONLY) != 0) _exit(127);
-    if (stdout_path && redirect(stdout_path, 1, O_WRONLY | O_CREAT | O_TRUNC) != 0) _exit(127);
-    if (stderr_path && redirect(stderr_path, 2, O_WRONLY | O_CREAT | O_TRUNC) != 0) _exit(127);
+    /* the output paths are relative to the caller's directory: opened before chdir */
+    if (redirect(NULL, "/dev/null", 0) != 0) _exit(127);
+    if (stdout_path && redirect(&fo, stdout_path, 1) != 0) _exit(127);
+    if (stderr_path && redirect(&fe, stderr_path, 2) != 0) _exit(127);
     if (cwd && chdir(cwd) != 0) _exit(127);
     execvp(argv[0], argv);
     _exit(127);
@@ -291,9 +321,11 @@ int report_exec(char* const argv[], const char* cwd, const char* stdout_path, co
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
+      out_close(&fo, &fe, 1, NULL);
       return mmc_err_set(e, MMC_ERR_TOOL, "waiting for '%s': %s", argv[0], strerror(errno));
     }
   }
+  if (out_close(&fo, &fe, 0, e) != 0) return -1;
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return mmc_err_set(e, MMC_ERR_TOOL, "'%s' was killed by signal %d", argv[0],
                      WIFSIGNALED(status) ? WTERMSIG(status) : 0);

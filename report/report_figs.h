@@ -38,7 +38,9 @@ int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p,
 /* Run argv[0] (searched on PATH unless it contains '/') with argv, in
  * directory cwd (NULL: unchanged), stdout to stdout_path (NULL: inherited),
  * stderr to stderr_path (NULL: inherited), stdin from /dev/null.  The two
- * paths are relative to the caller's directory, not to cwd.
+ * paths are relative to the caller's directory, not to cwd; each is written through its temporary
+ * (util/mmc_fs.h: never through a link planted at its name) and renamed into place when the child
+ * has ended.
  * Returns the exit status (0..255), 127 if it could not be started, -1 and e
  * (MMC_ERR_TOOL; e may be NULL) when it could not be forked or waited for, or was killed by a signal. */
 int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path, mmc_err* e);

@@ -25,8 +25,9 @@ int sim_frames_init(sim_frames* f, const sim_frames_cfg* cfg, mmc_err* e) {
   /* mmc_frames_init checks fps and creates the directory */
   if (mmc_frames_init(&f->fc, cfg->dir, cfg->fps_hz, 0.0, err, sizeof err) != 0) /* the option's value */
     return mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
-  char path[4200];
-  snprintf(path, sizeof path, "%s/frames.csv", cfg->dir);
+  char path[MMC_FS_PATH_MAX];
+  if (mmc_fs_path(path, sizeof path, "%s/frames.csv", cfg->dir) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "frames: output directory '%.64s...': path too long", cfg->dir);
   if (!mmc_fs_open(&f->index, path, err, sizeof err)) return mmc_err_set(e, MMC_ERR_IO, "frames: %s", err);
   fprintf(f->index.f, "file,t_s,camera\n");
   return 0;
@@ -45,7 +46,7 @@ static int frames_after_kinematics(void* ctx, const sim* s, double t_s, mmc_err*
       return mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
     mmc_render_set_overlay(f->r, f->cfg.overlay);
   }
-  char path[4200];
+  char path[MMC_FS_PATH_MAX];
   if (mmc_frames_due(&f->fc, s->d->time) && mmc_frames_path(&f->fc, path, sizeof path) != 0)
     return mmc_err_set(e, MMC_ERR_INPUT, "frames: path too long in '%s'", f->cfg.dir);
   int rc = mmc_frames_step(&f->fc, f->r, s->m, s->d, f->cfg.camera, err, sizeof err);

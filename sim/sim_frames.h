@@ -43,7 +43,7 @@ typedef struct sim_frames {
   sim_frames_cfg cfg;
   mmc_renderer* r;    /* created at the first tick */
   mmc_frame_clock fc; /* schedule and file numbering */
-  mmc_fs_file index;  /* DIR/frames.csv, written as DIR/frames.csv.tmp until sim_frames_finish */
+  mmc_fs_file index;  /* DIR/frames.csv, written as DIR/.frames.csv.incomplete-PID until sim_frames_finish */
   long n_frames;      /* frames written */
 } sim_frames;
 

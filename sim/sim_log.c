@@ -122,19 +122,22 @@ int sim_log_write_row(FILE* f, const sim_log_row* row) {
 
 int sim_log_open(sim_log* log, const char* dir, char* err, size_t errsz) {
   memset(log, 0, sizeof *log);
+  char final_path[sizeof log->file.path];
+  if (mmc_fs_path(final_path, sizeof final_path, "%s/log.csv", dir) != 0) {
+    snprintf(err, errsz, "cannot write the log in '%.64s...': path too long (at most %d bytes)", dir,
+             MMC_FS_PATH_MAX - 1);
+    return -1;
+  }
   if (mmc_fs_mkdir_p(dir) != 0) {
     snprintf(err, errsz, "cannot create the output directory '%s': %s", dir, strerror(errno));
     return -1;
   }
-  char final_path[sizeof log->file.path], tmp_path[sizeof log->file.tmp];
-  snprintf(tmp_path, sizeof tmp_path, "%s/.log.csv.tmp", dir);
-  snprintf(final_path, sizeof final_path, "%s/log.csv", dir);
-  FILE* f = mmc_fs_open_tmp(&log->file, final_path, tmp_path, err, errsz);
+  FILE* f = mmc_fs_open(&log->file, final_path, err, errsz);
   if (!f) return -1;
   setvbuf(f, log->buf, _IOFBF, sizeof log->buf);
   if (sim_log_write_header(f) < 0) {
-    snprintf(err, errsz, "cannot write '%s': %s", log->file.tmp, strerror(errno));
     mmc_fs_abort(&log->file);
+    sim_log_error(log, err, errsz);
     return -1;
   }
   return 0;
@@ -153,11 +156,16 @@ int sim_log_close(sim_log* log, const char* status, char* err, size_t errsz) {
     return -1;
   }
   if (fprintf(log->file.f, "# status: %s\n", status) < 0) {
-    snprintf(err, errsz, "error writing '%s': %s", log->file.tmp, strerror(errno));
     mmc_fs_abort(&log->file);
+    sim_log_error(log, err, errsz);
     return -1;
   }
   return mmc_fs_commit(&log->file, err, errsz); /* flush, close, rename; the temporary removed on failure */
 }
 
 void sim_log_abort(sim_log* log) { mmc_fs_abort(&log->file); }
+
+const char* sim_log_error(const sim_log* log, char* buf, size_t n) {
+  mmc_fs_write_error(&log->file, buf, n);
+  return buf;
+}

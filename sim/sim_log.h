@@ -2,9 +2,11 @@
  *
  * One list (SIM_LOG_FIELDS) generates the row struct, the CSV header, the row
  * writer and the column help text, so they cannot drift.  The log is written to
- * DIR/.log.csv.tmp and renamed to DIR/log.csv when closed; the last line is a
- * comment "# status: ok" or "# status: diverged ..." (an early stop keeps every
- * row written so far).
+ * DIR/.log.csv.incomplete-PID (util/mmc_fs.h: created exclusively, never through a link) and
+ * renamed to DIR/log.csv when closed; the last line is a comment "# status: ok" or
+ * "# status: diverged ..." or "# status: interrupted by SIG... at t = T s" (an early stop keeps
+ * every row written so far).  A row that cannot be written (disk full) ends the run: the log is
+ * removed and sim_log_error says why, which file, and how many bytes had been written.
  *
  * X(name, unit, meaning).  Angles in degrees for reading; the simulation's own
  * state is in radians.  Masses: x1, y2, x3, y4 are the slide displacements of
@@ -91,7 +93,7 @@ int sim_log_format_g9(char* buf, double v);
 
 /* The log file: opened in dir as a temporary, renamed into place on close. */
 typedef struct sim_log {
-  mmc_fs_file file; /* file.f open on file.tmp = DIR/.log.csv.tmp, renamed to file.path = DIR/log.csv */
+  mmc_fs_file file; /* file.f open on file.tmp = DIR/.log.csv.incomplete-PID, renamed to file.path = DIR/log.csv */
   long rows;        /* rows written */
   char buf[1 << 16];     /* stdio buffer, so writing a row never allocates */
 } sim_log;
@@ -105,5 +107,9 @@ int sim_log_close(sim_log* log, const char* status, char* err, size_t errsz);
 
 /* Close and remove the temporary without renaming it into place (a run that failed: no log is left). */
 void sim_log_abort(sim_log* log);
+
+/* Why a row could not be written (after sim_log_append failed; also after sim_log_abort): "error
+ * writing 'DIR/log.csv': REASON (after N bytes; ...)".  Returns buf. */
+const char* sim_log_error(const sim_log* log, char* buf, size_t n);
 
 #endif

@@ -186,9 +186,10 @@ static int merge_check(merge_set* m, const sweep_spec* sw, mmc_err* e) {
 static int merge_write(merge_set* m, const sweep_spec* sw, int n_files, const char* out_dir, FILE* out, mmc_err* e) {
   if (mmc_fs_mkdir_p(out_dir) != 0)
     return mmc_err_set(e, MMC_ERR_IO, "cannot create the output directory '%s': %s", out_dir, strerror(errno));
-  char csv[SIM_PATH_MAX + 64], sjson[SIM_PATH_MAX + 64], err[1200];
-  snprintf(csv, sizeof csv, "%s/cases.csv", out_dir);
-  snprintf(sjson, sizeof sjson, "%s/summary.json", out_dir);
+  char csv[MMC_FS_PATH_MAX], sjson[MMC_FS_PATH_MAX], err[1200];
+  if (mmc_fs_path(csv, sizeof csv, "%s/cases.csv", out_dir) != 0 ||
+      mmc_fs_path(sjson, sizeof sjson, "%s/summary.json", out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
   mmc_fs_file csv_file; /* through a temporary: whole or absent */
   FILE* f = mmc_fs_open(&csv_file, csv, err, sizeof err);
   if (!f) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
@@ -197,7 +198,8 @@ static int merge_write(merge_set* m, const sweep_spec* sw, int n_files, const ch
     if (fprintf(f, "%s\n", m->rows[k].line) < 0) io = -1;
   if (io) {
     mmc_fs_abort(&csv_file);
-    return mmc_err_set(e, MMC_ERR_IO, "cannot write '%s'", csv);
+    mmc_fs_write_error(&csv_file, err, sizeof err); /* the reason (disk full) and the bytes written */
+    return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   }
   if (mmc_fs_commit(&csv_file, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   int nm = m->n_cols - m->st_col - 2;

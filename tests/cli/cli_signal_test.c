@@ -23,12 +23,12 @@ static void one(const char* exe, int sig, const char* name) {
   char scen[512], out[700], tmp[800], logp[800], jsonp[800];
   snprintf(scen, sizeof scen, "%s/tests/data/long_hover.yaml", MMC_SOURCE_DIR);
   snprintf(out, sizeof out, "%s/%s", g_dir, name);
-  snprintf(tmp, sizeof tmp, "%s/.log.csv.tmp", out);
   snprintf(logp, sizeof logp, "%s/log.csv", out);
   snprintf(jsonp, sizeof jsonp, "%s/summary.json", out);
   char* args[] = {(char*)exe, "run", scen, "--out", out, NULL};
   pid_t pid = test_cli_spawn(args, NULL);
   CHECK(pid > 0);
+  snprintf(tmp, sizeof tmp, "%s/.log.csv.incomplete-%ld", out, (long)pid); /* util/mmc_fs.h */
   /* wait until the loop is writing (the temporary log exists), then a little more */
   int waited = 0;
   while (access(tmp, F_OK) != 0 && waited < 20000) {

@@ -15,6 +15,7 @@
  *  - a strip of rendered flight frames, the parameter table, the versions and
  *    the command are on the page.
  * usage: run_report_test MMCSIM */
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -224,8 +225,11 @@ int main(int argc, char** argv) {
     char* csv = test_slurp(p);
     CHECK(csv != NULL && strncmp(csv, ident[i][1], strlen(ident[i][1])) == 0);
     free(csv);
-    snprintf(p, sizeof p, "%s/data/%s/fit.csv.tmp", out, ident[i][0]);
-    CHECK(access(p, F_OK) != 0);
+    snprintf(p, sizeof p, "%s/data/%s", out, ident[i][0]); /* no temporary left (util/mmc_fs.h's names) */
+    DIR* d = opendir(p);
+    CHECK(d != NULL);
+    for (struct dirent* de; d && (de = readdir(d));) CHECK(strstr(de->d_name, ".incomplete-") == NULL);
+    if (d) closedir(d);
   }
   printf("figures shown %d of %d, images on the page %d\n", shown, nf, imgs);
 

@@ -1,6 +1,6 @@
 /* Interrupting a sweep: SIGINT and SIGTERM during `mmcsim sweep` stop the
  * workers taking cases; the rows of the finished cases are kept, in case order,
- * whole; cases.csv is committed (no cases.csv.tmp left) with a last line
+ * whole; cases.csv is committed (no .cases.csv.incomplete-PID left) with a last line
  * "# status: interrupted by SIG... at case K (N of M rows)", K the first case
  * without a row; summary.json counts the N rows and says the same; the exit
  * code is 128 + the signal.  A merge of the interrupted CSV names the first
@@ -29,12 +29,12 @@ static void one(const char* exe, int sig, const char* name) {
   char sweep[512], out[700], tmp[800], csv[800], jsonp[800];
   snprintf(sweep, sizeof sweep, "%s/tests/data/signal_sweep.yaml", MMC_SOURCE_DIR);
   snprintf(out, sizeof out, "%s/%s", g_dir, name);
-  snprintf(tmp, sizeof tmp, "%s/cases.csv.tmp", out);
   snprintf(csv, sizeof csv, "%s/cases.csv", out);
   snprintf(jsonp, sizeof jsonp, "%s/summary.json", out);
   char* args[] = {(char*)exe, "sweep", sweep, "--jobs", "2", "--no-progress", "--out", out, NULL};
   pid_t pid = test_cli_spawn(args, "/dev/null");
   CHECK(pid > 0);
+  snprintf(tmp, sizeof tmp, "%s/.cases.csv.incomplete-%ld", out, (long)pid); /* util/mmc_fs.h */
   /* wait until the temporary CSV holds the header and two rows (rows are
    * flushed as cases finish; a case is ~65 ms of loop here, the whole sweep
    * ~2.5 s; 60 s allows for a sanitizer build), then stop it */

@@ -2,8 +2,9 @@
  *   - mmc_fs_write_file replaces an existing file with the new content, leaves no
  *     temporary, and on a path it cannot write fails with a message naming it
  *     and leaves the old file untouched;
- *   - mmc_fs_open/commit: nothing at PATH until commit; abort leaves neither
- *     PATH nor the temporary; mmc_fs_open_tmp uses the temporary it is given;
+ *   - mmc_fs_open/commit: nothing at PATH until commit, the temporary is
+ *     DIR/.NAME.incomplete-PID (-2 when that name is taken: a link planted there
+ *     is neither followed nor replaced); abort leaves neither PATH nor the temporary;
  *   - mmc_fs_mkdir_p: parents created, an existing directory accepted, a path
  *     through or onto a regular file refused with ENOTDIR;
  *   - mmc_fs_first_missing / mmc_fs_remove_tree: the top of what creating a
@@ -34,7 +35,7 @@ int main(void) {
   if (!mkdtemp(g_dir)) return 2;
   char p[600], tmp[700], buf[256], err[1024];
   snprintf(p, sizeof p, "%s/summary.json", g_dir);
-  snprintf(tmp, sizeof tmp, "%s.tmp", p);
+  snprintf(tmp, sizeof tmp, "%s/.summary.json.incomplete-%ld", g_dir, (long)getpid());
 
   CHECK(mmc_fs_write_file(p, "{\"a\": 1}\n", 9, err, sizeof err) == 0);
   CHECK(read_all(p, buf, sizeof buf) == 9 && !strcmp(buf, "{\"a\": 1}\n"));
@@ -52,7 +53,7 @@ int main(void) {
   /* piece by piece: invisible until commit */
   char q[600], qtmp[700];
   snprintf(q, sizeof q, "%s/cases.csv", g_dir);
-  snprintf(qtmp, sizeof qtmp, "%s.tmp", q);
+  snprintf(qtmp, sizeof qtmp, "%s/.cases.csv.incomplete-%ld", g_dir, (long)getpid());
   mmc_fs_file a;
   FILE* f = mmc_fs_open(&a, q, err, sizeof err);
   CHECK(f != NULL);
@@ -68,7 +69,7 @@ int main(void) {
   }
   char r[600], rtmp[700];
   snprintf(r, sizeof r, "%s/aborted.csv", g_dir);
-  snprintf(rtmp, sizeof rtmp, "%s.tmp", r);
+  snprintf(rtmp, sizeof rtmp, "%s/.aborted.csv.incomplete-%ld", g_dir, (long)getpid());
   f = mmc_fs_open(&a, r, err, sizeof err);
   CHECK(f != NULL);
   if (f) {
@@ -97,18 +98,28 @@ int main(void) {
   CHECK(access(top, F_OK) != 0);
   CHECK(access(p, F_OK) == 0 && access(q, F_OK) == 0); /* siblings untouched */
 
-  /* a temporary named by the caller (the log's hidden DIR/.log.csv.tmp) */
-  char h[600], htmp[700];
+  /* a link planted at the temporary's name (to a file elsewhere) is not followed: the next name is
+   * taken, the file elsewhere keeps its bytes, the link stays a link */
+  char h[600], htmp[700], htmp2[720], victim[700];
   snprintf(h, sizeof h, "%s/log.csv", g_dir);
-  snprintf(htmp, sizeof htmp, "%s/.log.csv.tmp", g_dir);
-  f = mmc_fs_open_tmp(&a, h, htmp, err, sizeof err);
-  CHECK(f != NULL);
+  snprintf(htmp, sizeof htmp, "%s/.log.csv.incomplete-%ld", g_dir, (long)getpid());
+  snprintf(htmp2, sizeof htmp2, "%s-2", htmp);
+  snprintf(victim, sizeof victim, "%s/victim", g_dir);
+  CHECK(mmc_fs_write_file(victim, "keep", 4, err, sizeof err) == 0);
+  CHECK(symlink(victim, htmp) == 0);
+  f = mmc_fs_open(&a, h, err, sizeof err);
+  CHECK(f != NULL && !strcmp(a.tmp, htmp2));
   if (f) {
     fprintf(f, "t_s\n");
-    CHECK(access(htmp, F_OK) == 0 && access(h, F_OK) != 0);
+    CHECK(access(htmp2, F_OK) == 0 && access(h, F_OK) != 0);
     CHECK(mmc_fs_commit(&a, err, sizeof err) == 0);
-    CHECK(access(htmp, F_OK) != 0 && read_all(h, buf, sizeof buf) == 4);
+    CHECK(access(htmp2, F_OK) != 0 && read_all(h, buf, sizeof buf) == 4);
   }
+  CHECK(read_all(victim, buf, sizeof buf) == 4 && !strcmp(buf, "keep"));
+  struct stat lst;
+  CHECK(lstat(htmp, &lst) == 0 && S_ISLNK(lst.st_mode));
+  unlink(htmp);
+  unlink(victim);
   CHECK(mmc_fs_commit(&a, err, sizeof err) == -1 && strstr(err, "not open") != NULL); /* twice: refused */
   /* a failed open leaves a struct that abort accepts */
   CHECK(mmc_fs_open(&a, bad, err, sizeof err) == NULL && strstr(err, "Not a directory") != NULL);
