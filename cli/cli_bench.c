@@ -1,5 +1,5 @@
 /* mmcsim bench [SCENARIO.yaml] [--repeat N] [--json] [--sweep SWEEP.yaml] [--jobs N] [--no-sweep]
- *              [--no-commands]
+ *              [--no-commands] [--memory]
  *
  * Steps per second of the full pipeline (plugin callbacks, controllers every T_s,
  * logging to a CSV file) against bare mj_step of the same edited model with no
@@ -17,7 +17,8 @@
  * per-case overhead of a sweep (model copy + edit + attach, the reset, and the
  * metrics and row text, against the case's own simulation loop), and the wall
  * time of `mmcsim analyze` and `mmcsim report --quick` run as child processes of
- * this executable. */
+ * this executable.  --memory: the peak resident memory of the scenario flown for 100 s and for
+ * 1e4 s (child processes, log to a file), which must not grow with the run's length. */
 #define _XOPEN_SOURCE 700 /* nftw */
 #define _DEFAULT_SOURCE   /* MAP_ANONYMOUS */
 #include <cjson/cJSON.h>
@@ -44,7 +45,7 @@
 static void usage(FILE* f) {
   fprintf(f,
           "usage: mmcsim bench [SCENARIO.yaml] [--repeat N] [--json] [--sweep SWEEP.yaml] [--jobs N]\n"
-          "                    [--no-sweep] [--no-commands]\n"
+          "                    [--no-sweep] [--no-commands] [--memory]\n"
           "\n"
           "Measures, in one process, the speed of the full pipeline (plugin, controllers every T_s,\n"
           "CSV logging) on SCENARIO (default scenarios/flight_steps.yaml) against bare mj_step of\n"
@@ -59,7 +60,9 @@ static void usage(FILE* f) {
           "against --jobs 1, best of min(N, 3) each: throughput ratio (target >= 1.8 on 2 cores) and\n"
           "the per-case overhead, model copy + edit + attach + reset + metrics against the case's simulation\n"
           "(target < 5 %%); and the wall time of 'mmcsim analyze' and 'mmcsim report --quick' as child\n"
-          "processes.  --no-sweep, --no-commands skip those parts.\n");
+          "processes.  --no-sweep, --no-commands skip those parts.  --memory: the peak resident memory\n"
+          "(RSS) of SCENARIO flown for 100 s and for 1e4 s, each a child process logging to a file (about\n"
+          "80 s more; target: the long run within 1.5x of the short one).\n");
 }
 
 /* Bare mj_step on the pipeline's own states.  A child process (forked
@@ -310,7 +313,7 @@ static int bare_run(const sim_scenario* sc, double tilt_deg, long* steps, double
 typedef struct bench_args {
   const char* path;       /* the scenario (flown as the pipeline, and the bare runs' model) */
   const char* sweep_path; /* NULL: the default sweep */
-  int repeat, json, do_sweep, do_cmds;
+  int repeat, json, do_sweep, do_cmds, do_memory;
   long jobs;              /* the sweep's jobs N */
 } bench_args;
 
@@ -350,6 +353,8 @@ static int bench_parse(int argc, char** argv, bench_args* a, int* code) {
       a->do_sweep = 0;
     } else if (!strcmp(argv[i], "--no-commands")) {
       a->do_cmds = 0;
+    } else if (!strcmp(argv[i], "--memory")) {
+      a->do_memory = 1;
     } else if (!strcmp(argv[i], "--sweep") && i + 1 < argc) {
       a->sweep_path = argv[++i];
     } else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
@@ -383,6 +388,8 @@ typedef struct bench_result {
   int sweep_repeat;        /* best of this many sweeps each */
   sweep_bench sb;          /* the sweep (zero when --no-sweep) */
   double analyze_s, report_s; /* wall of the commands (NAN: not run) */
+  long rss_kb[2];          /* --memory: peak RSS of the 100 s and the 1e4 s run, kB (-1: failed) */
+  double rss_wall_s[2];
   int analyze_rc, report_rc;  /* their exit codes (-1: not run, or did not exit) */
   char loadavg[64];        /* /proc/loadavg at the end ("" if unreadable) */
 } bench_result;
@@ -441,6 +448,36 @@ static int measure_sweep(const bench_args* a, bench_result* r, char* err, size_t
   r->sb.path = a->sweep_path ? a->sweep_path : default_file("scenarios/sweep_bench.yaml", def_sweep, sizeof def_sweep);
   r->sb.jobs = (int)a->jobs;
   return bench_sweep(&r->sb, r->sweep_repeat, err, errsz);
+}
+
+/* Peak RSS (kB, from wait4) of a child process flying sc for duration_s with its log streamed into
+ * a temporary directory; -1 if it failed or diverged. */
+static long child_peak_rss_kb(const sim_scenario* sc, double duration_s, double* wall_s) {
+  fflush(NULL);
+  double t0 = mmc_now_s();
+  pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    static sim_scenario c;
+    static sim_summary sum;
+    c = *sc;
+    c.duration_s = duration_s;
+    char dir[] = "/tmp/mmcsim_bench_memXXXXXX";
+    mmc_err e;
+    int rc = mkdtemp(dir) ? exp_fly(&c, NULL, 0, dir, &sum, &e) : -1;
+    remove_log_dir(dir);
+    _exit(rc == 0 && !sum.diverged ? 0 : 1);
+  }
+  int status = 0;
+  struct rusage ru;
+  if (wait4(pid, &status, 0, &ru) != pid) return -1;
+  *wall_s = mmc_now_s() - t0;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? ru.ru_maxrss : -1; /* Linux: kB */
+}
+
+static void measure_memory(const sim_scenario* sc, bench_result* r) {
+  static const double k_dur_s[2] = {100.0, 1.0e4};
+  for (int i = 0; i < 2; i++) r->rss_kb[i] = child_peak_rss_kb(sc, k_dur_s[i], &r->rss_wall_s[i]);
 }
 
 /* The commands end to end, as child processes of this executable. */
@@ -550,6 +587,14 @@ static void print_json(const bench_args* a, const sim_scenario* sc, const bench_
   cJSON_AddStringToObject(o, "loadavg", r->loadavg);
   if (a->do_sweep) json_sweep(o, r, q);
   if (a->do_cmds) json_commands(o, r);
+  if (a->do_memory) {
+    cJSON* m = cJSON_AddObjectToObject(o, "memory");
+    cJSON_AddNumberToObject(m, "peak_rss_100s_kb", (double)r->rss_kb[0]);
+    cJSON_AddNumberToObject(m, "peak_rss_1e4s_kb", (double)r->rss_kb[1]);
+    cJSON_AddNumberToObject(m, "ratio", r->rss_kb[0] > 0 && r->rss_kb[1] > 0 ? (double)r->rss_kb[1] / r->rss_kb[0] : NAN);
+    cJSON_AddNumberToObject(m, "wall_100s_s", r->rss_wall_s[0]);
+    cJSON_AddNumberToObject(m, "wall_1e4s_s", r->rss_wall_s[1]);
+  }
   char* s = cJSON_Print(o);
   if (s) printf("%s\n", s);
   free(s);
@@ -616,6 +661,15 @@ static void print_table(const bench_args* a, const sim_scenario* sc, const bench
   table_pipeline(tf, a, sc, r, q);
   if (a->do_sweep) table_sweep(tf, r, q);
   if (a->do_cmds) table_commands(tf, r);
+  if (a->do_memory) {
+    fprintf(tf, "memory (child processes, log streamed to a file):\n");
+    if (r->rss_kb[0] > 0 && r->rss_kb[1] > 0)
+      fprintf(tf, "  peak RSS: 100 s flown %ld kB (%.1f s wall), 1e4 s flown %ld kB (%.1f s wall): ratio %.3f "
+                  "(target <= 1.5)\n",
+              r->rss_kb[0], r->rss_wall_s[0], r->rss_kb[1], r->rss_wall_s[1], (double)r->rss_kb[1] / r->rss_kb[0]);
+    else
+      fprintf(tf, "  failed: a run did not complete (%ld, %ld kB)\n", r->rss_kb[0], r->rss_kb[1]);
+  }
 }
 
 /* The kinds that fly the scenario's schedule (exp_flight.h), the only ones the bench can time. */
@@ -661,6 +715,7 @@ int cli_cmd_bench(int argc, char** argv) {
     return CLI_EXIT_FAIL;
   }
   if (a.do_cmds) measure_commands(&r);
+  if (a.do_memory) measure_memory(&sc, &r);
   read_loadavg(r.loadavg, sizeof r.loadavg);
   bench_rates q = bench_rates_of(&sc, &r);
   if (a.json) print_json(&a, &sc, &r, &q);

@@ -71,40 +71,19 @@ static void flight_free(void* result) {
 
 /* ---- the sweep's verdicts ---- */
 
-static double row_axis(const sim_log_row* r, int axis) {
-  switch (axis) {
-    case SIM_AXIS_ROLL: return r->roll_deg;
-    case SIM_AXIS_PITCH: return r->pitch_deg;
-    case SIM_AXIS_YAW: return r->yaw_deg;
-    default: return r->pos_z_m;
-  }
-}
-
-/* response.*: the stability verdict of the last reference step (exp_flight.h). */
-static void add_response(cJSON* doc, const sim_summary* sum, const sim_result* res) {
+/* response.*: the stability verdict of the last reference step (exp_flight.h), from its window's
+ * err_mid / err_late (sim_metrics.h); a limit cycle between the rails is not stable either. */
+static void add_response(cJSON* doc, const sim_summary* sum) {
   cJSON* o = cJSON_AddObjectToObject(doc, "response");
   if (!o) return;
   double mid = NAN, late = NAN, ratio = NAN;
-  int stable = !sum->diverged;
+  int stable = !sum->diverged && !sum->hold.limit_cycle;
   if (sum->n_steps > 0) {
     const sim_step_metrics* st = &sum->steps[sum->n_steps - 1];
-    double t0 = st->t_step_s, t1 = st->t_end_s, W = t1 - t0;
     double a = fabs(st->ref_to - st->ref_from);
-    mid = late = 0.0;
-    int n_mid = 0, n_late = 0;
-    for (size_t i = 0; i < res->n_rows; i++) {
-      double t = res->rows[i].t_s;
-      if (t < t0 + 0.5 * W || t > t1) continue;
-      double e = fabs(row_axis(&res->rows[i], st->axis) - st->ref_to);
-      if (t < t0 + 0.75 * W) {
-        if (e > mid) mid = e;
-        n_mid++;
-      } else {
-        if (e > late) late = e;
-        n_late++;
-      }
-    }
-    if (n_mid && n_late) {
+    mid = st->err_mid;
+    late = st->err_late;
+    if (st->n_mid && st->n_late) {
       ratio = mid > 0 ? late / mid : (late > 0 ? INFINITY : 0.0);
       stable = stable && (ratio < 0.95 || late < 1e-3 * a);
     } else {
@@ -116,6 +95,7 @@ static void add_response(cJSON* doc, const sim_summary* sum, const sim_result* r
   cJSON_AddItemToObject(o, "err_mid", mmc_json_num(mid));
   cJSON_AddItemToObject(o, "err_late", mmc_json_num(late));
   cJSON_AddItemToObject(o, "decay_ratio", mmc_json_num(ratio));
+  cJSON_AddBoolToObject(o, "limit_cycle", sum->hold.limit_cycle);
   cJSON_AddBoolToObject(o, "stable", stable);
 }
 
@@ -146,7 +126,7 @@ static cJSON* flight_sweep_doc(const void* result, int with_analysis) {
   cJSON* doc = sim_summary_json(&r->sum);
   if (!doc) return NULL;
   cJSON_DeleteItemFromObjectCaseSensitive(doc, "performance"); /* wall times: not reproducible */
-  add_response(doc, &r->sum, &r->res);
+  add_response(doc, &r->sum);
   if (with_analysis)
     add_analysis(doc, &r->sum.params, r->sum.n_steps > 0 ? r->sum.steps[r->sum.n_steps - 1].axis : SIM_AXIS_PITCH);
   return doc;

@@ -15,9 +15,11 @@
  *   response.*  of the last reference step (the stability verdict): err_mid, err_late = peak |y - ref|
  *               of the stepped axis in the third and fourth quarter of its window; decay_ratio =
  *               err_late / err_mid; stable = not diverged and (decay_ratio < 0.95 or err_late <
- *               1e-3 |step|).  A stable loop's error envelope shrinks from one quarter to the next; a
- *               loop beyond its critical gain grows until the masses saturate and then holds a limit
- *               cycle (ratio ~1), so the 5 % margin separates the two.
+ *               1e-3 |step|) and no limit cycle (hold.limit_cycle: a mass swinging stop to stop 4 or
+ *               more times in the run's last quarter, also given as limit_cycle).  A stable loop's
+ *               error envelope shrinks from one quarter to the next; a loop beyond its critical gain
+ *               grows until the masses saturate and then holds a limit cycle (ratio ~1), so the 5 %
+ *               margin separates the two, and the rail swings say it outright.
  *   analysis.*  the linear prediction for the same parameters (only when a metric asks for it):
  *               kp_out_crit = critical Kp_out of the exact sampled cascade
  *               (ana_cascade_exact_critical_gain) at the case's Kp_in, its spectral_radius at
@@ -30,7 +32,7 @@
 
 typedef struct exp_flight_result {
   sim_summary sum;     /* the run's summary */
-  sim_result res;      /* its rows (owned) */
+  sim_result res;      /* its result: status, counts, metrics (no rows: the log streams to its file) */
   int compared;        /* gimbal_steps: 1 when the run with the integrator the other way was flown */
   sim_summary* other;  /* that run's summary (owned) */
   char note[1100];     /* why the comparison is missing, "" otherwise */

@@ -489,6 +489,11 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
   size_t cap = (size_t)r->n_ticks + 1;
   if (keep_rows && !(r->res.rows = calloc(cap, sizeof *r->res.rows)))
     return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for %zu log rows", cap);
+  /* a step per (schedule entry, axis whose reference changes): at most SIM_AXIS_COUNT an entry */
+  int max_steps = SIM_AXIS_COUNT * s->sc->n_schedule;
+  if (!(r->res.steps = calloc((size_t)max_steps + 1, sizeof *r->res.steps)))
+    return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for %d step metrics", max_steps);
+  sim_metrics_begin(&r->metrics, s->sc, s->p.dl, r->res.steps, max_steps);
   if (out_dir) { /* heap: it holds its 64 kB stdio buffer */
     char lerr[1024];
     r->log = malloc(sizeof *r->log);
@@ -551,10 +556,9 @@ int sim_tick(sim* s, mmc_err* e) {
   sim_result* res = &r->res;
   sim_log_row* row = res->rows ? &res->rows[res->n_rows] : &r->last;
   fill_row(row, t, &st, ref, &out);
-  if (res->rows) {
-    res->n_rows++;
-    r->last = *row;
-  }
+  if (res->rows) r->last = *row;
+  res->n_rows++;
+  sim_metrics_add(&r->metrics, row);
   if (r->log && sim_log_append(r->log, row) != 0) r->io_error = 1;
   res->t_end_s = t;
   r->k = k + 1;
@@ -619,6 +623,7 @@ int sim_end(sim* s, int aborted, sim_result* out, mmc_err* e) {
     sim_result_free(&r->res);
     return rc;
   }
+  r->res.n_steps = sim_metrics_end(&r->metrics, &r->res.hold);
   *out = r->res;
   memset(&r->res, 0, sizeof r->res);
   return 0;
@@ -640,7 +645,7 @@ static int run(sim* s, const char* out_dir, int keep_rows, long n_ticks, sim_res
   return sim_end(s, 0, r, e);
 }
 
-int sim_run(sim* s, const char* out_dir, sim_result* r, mmc_err* e) { return run(s, out_dir, 1, 0, r, e); }
+int sim_run(sim* s, const char* out_dir, sim_result* r, mmc_err* e) { return run(s, out_dir, 0, 0, r, e); }
 
 int sim_run_for(sim* s, long n_ticks, int keep_rows, sim_result* r, mmc_err* e) {
   return run(s, NULL, keep_rows, n_ticks, r, e);
@@ -648,8 +653,11 @@ int sim_run_for(sim* s, long n_ticks, int keep_rows, sim_result* r, mmc_err* e) 
 
 void sim_result_free(sim_result* r) {
   free(r->rows);
+  free(r->steps);
   r->rows = NULL;
   r->n_rows = 0;
+  r->steps = NULL;
+  r->n_steps = 0;
 }
 
 

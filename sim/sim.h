@@ -20,7 +20,7 @@
  *      -> before_control hooks (sensors first, then in order of registration)
  *   3. the control law's step, the commands written to d->ctrl (mmc_command_write)
  *      -> after_control hooks
- *   4. the log row (sim_log.h); the checks: NaN/Inf in qpos, qvel or act, a MuJoCo warning,
+ *   4. the log row (sim_log.h) and the online metrics (sim_metrics.h); the checks: NaN/Inf in qpos, qvel or act, a MuJoCo warning,
  *      touching the ground faster than SIM_TOUCHDOWN_MAX_M_S (crashed, free flight), a mass more
  *      than SIM_RAIL_OVERTRAVEL_M through its stop, |roll| or |pitch| > 80 deg, a body rate > 1000
  *      deg/s (diverged), a stop request (a termination signal: sim_stop.h); either ends the run at
@@ -61,6 +61,7 @@
 #include "mmc_params.h"
 #include "mmc_plugin.h"
 #include "sim_log.h"
+#include "sim_metrics.h"
 #include "sim_scenario.h"
 #include "sim_sensors.h"
 #include "sim_setup.h"
@@ -113,7 +114,10 @@ typedef struct sim_result {
   char status[320];          /* "ok", "diverged at t = ... s: ..." or "interrupted by SIG... at t = ... s" */
   double t_end_s;            /* last logged time */
   sim_log_row* rows;         /* one per tick (t = 0 included), owned; NULL when not kept */
-  size_t n_rows;
+  size_t n_rows;             /* ticks logged (kept or not) */
+  sim_step_metrics* steps;   /* the step metrics, computed tick by tick (sim_metrics.h), owned */
+  int n_steps;
+  sim_hold_metrics hold;     /* the whole-run hold metrics, rail swings, limit cycle */
   long physics_steps;        /* mj_step equivalents done */
   double wall_s;             /* wall-clock time of the loop */
 } sim_result;
@@ -149,6 +153,7 @@ typedef struct sim {
     double ref_hold[SIM_AXIS_COUNT]; /* references set with sim_set_ref */
     unsigned ref_hold_mask;          /* 1 << axis: set, the schedule no longer moves it */
     double t0_wall_s;
+    sim_metrics_acc metrics; /* the step and hold metrics, row by row: no rows need be kept */
     sim_result res;
   } run;
 } sim;
@@ -200,10 +205,13 @@ const sim_log_row* sim_last_row(const sim* s);
  * owned by r).  After a failed tick (aborted = 1) the log is removed.  MMC_ERR_IO. */
 int sim_end(sim* s, int aborted, sim_result* r, mmc_err* e);
 
-/* sim_begin, every tick, sim_end: fly the scenario.  Returns 0 when the run completed, diverged or
- * was stopped (see r->end), -1 with e on an I/O, allocation or hook failure. */
+/* sim_begin, every tick, sim_end: fly the scenario (no rows kept: the log streams to its file, the
+ * metrics are computed tick by tick, so memory does not grow with the run's length).  Returns 0 when
+ * the run completed, diverged or was stopped (see r->end), -1 with e on an I/O, allocation or hook
+ * failure. */
 int sim_run(sim* s, const char* out_dir, sim_result* r, mmc_err* e);
-/* The same for n_ticks ticks (an experiment's own length), no log, rows kept when keep_rows. */
+/* The same for n_ticks ticks (<= 0: the scenario's duration), no log, rows kept when keep_rows (a
+ * test's, or an experiment's that needs every row). */
 int sim_run_for(sim* s, long n_ticks, int keep_rows, sim_result* r, mmc_err* e);
 void sim_result_free(sim_result* r);
 

@@ -1,6 +1,7 @@
 #include "sim_metrics.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static double at(const double* base, size_t stride, size_t i) {
@@ -9,70 +10,86 @@ static double at(const double* base, size_t stride, size_t i) {
   return v;
 }
 
-/* First time s reaches level (s increasing through it), interpolated; NaN if never. */
-static double first_crossing(const double* t, size_t ts, const double* y, size_t ys, size_t n, double y0, double A,
-                             double level) {
-  double sp = (at(y, ys, 0) - y0) / A;
-  if (sp >= level) return 0.0;
-  for (size_t i = 1; i < n; i++) {
-    double s = (at(y, ys, i) - y0) / A;
-    if (s >= level) {
-      double ta = at(t, ts, i - 1), tb = at(t, ts, i);
-      return (ta + (level - sp) / (s - sp) * (tb - ta)) - at(t, ts, 0);
-    }
-    sp = s;
+void sim_step_acc_begin(sim_step_acc* a, double target) {
+  memset(a, 0, sizeof *a);
+  a->target = target;
+  a->t10 = a->t90 = NAN;
+  a->smax = -INFINITY;
+  a->smin = INFINITY;
+}
+
+/* The first time s reaches level (s increasing through it), interpolated between the samples. */
+static void crossing(const sim_step_acc* a, double t, double s, double level, double* t_cross) {
+  if (!isnan(*t_cross) || !(s >= level)) return;
+  if (a->n == 0) {
+    *t_cross = 0.0;
+    return;
   }
-  return NAN;
+  *t_cross = (a->t_prev + (level - a->s_prev) / (s - a->s_prev) * (t - a->t_prev)) - a->t0;
+}
+
+void sim_step_acc_add(sim_step_acc* a, double t, double y) {
+  if (a->n == 0) {
+    a->t0 = t;
+    a->y0 = y;
+    a->A = a->target - y;
+    a->band = 0.02 * fabs(a->A);
+    a->t_smax = t; /* the first sample, unless a later one is higher */
+  }
+  double s = (y - a->y0) / a->A; /* A == 0: NaN, and sim_step_acc_end refuses */
+  crossing(a, t, s, 0.1, &a->t10);
+  crossing(a, t, s, 0.9, &a->t90);
+  if (s > a->smax) {
+    a->smax = s;
+    a->t_smax = t;
+  }
+  if (s < a->smin) a->smin = s;
+  double err = fabs(y - a->target);
+  if (err > a->band) { /* settling: the last sample outside the band, then the one after it */
+    a->outside = 1;
+    a->after = 0;
+    a->ta = t;
+    a->ea = err;
+  } else if (a->outside && !a->after) {
+    a->after = 1;
+    a->tb = t;
+    a->eb = err;
+  }
+  a->t_prev = t;
+  a->s_prev = s;
+  a->y_last = y;
+  a->n++;
+}
+
+int sim_step_acc_end(const sim_step_acc* a, sim_step_response* out) {
+  if (a->n < 2 || a->A == 0.0) return -1;
+  memset(out, 0, sizeof *out);
+  out->amplitude = a->A;
+  out->t10_s = a->t10;
+  out->t90_s = a->t90;
+  out->rise_time_s = out->t90_s - out->t10_s; /* NaN propagates */
+  out->overshoot_pct = a->smax > 1.0 ? (a->smax - 1.0) * 100.0 : 0.0;
+  out->peak_time_s = a->t_smax - a->t0;
+  out->undershoot = a->smin < 0.0 ? -a->smin * fabs(a->A) : 0.0;
+  out->undershoot_pct = a->smin < 0.0 ? -a->smin * 100.0 : 0.0;
+  if (!a->outside) {
+    out->settling_time_s = 0.0;
+  } else if (!a->after) {
+    out->settling_time_s = NAN; /* still outside at the end */
+  } else {
+    double f = a->ea > a->eb ? (a->ea - a->band) / (a->ea - a->eb) : 1.0;
+    out->settling_time_s = a->ta + f * (a->tb - a->ta) - a->t0;
+  }
+  out->ss_error = a->target - a->y_last;
+  return 0;
 }
 
 int sim_step_response_compute(const double* t, size_t ts, const double* y, size_t ys, size_t n, double target,
                               sim_step_response* out) {
-  if (n < 2) return -1;
-  double t0 = at(t, ts, 0), y0 = at(y, ys, 0);
-  double A = target - y0;
-  if (A == 0.0) return -1;
-  memset(out, 0, sizeof *out);
-  out->amplitude = A;
-  out->t10_s = first_crossing(t, ts, y, ys, n, y0, A, 0.1);
-  out->t90_s = first_crossing(t, ts, y, ys, n, y0, A, 0.9);
-  out->rise_time_s = out->t90_s - out->t10_s; /* NaN propagates */
-
-  double smax = -INFINITY, smin = INFINITY;
-  size_t imax = 0;
-  for (size_t i = 0; i < n; i++) {
-    double s = (at(y, ys, i) - y0) / A;
-    if (s > smax) {
-      smax = s;
-      imax = i;
-    }
-    if (s < smin) smin = s;
-  }
-  out->overshoot_pct = smax > 1.0 ? (smax - 1.0) * 100.0 : 0.0;
-  out->peak_time_s = at(t, ts, imax) - t0;
-  out->undershoot = smin < 0.0 ? -smin * fabs(A) : 0.0;
-  out->undershoot_pct = smin < 0.0 ? -smin * 100.0 : 0.0;
-
-  /* settling: the last sample outside the band, then the crossing into it */
-  double band = 0.02 * fabs(A);
-  size_t last_out = n; /* none */
-  for (size_t i = n; i-- > 0;) {
-    if (fabs(at(y, ys, i) - target) > band) {
-      last_out = i;
-      break;
-    }
-  }
-  if (last_out == n)
-    out->settling_time_s = 0.0;
-  else if (last_out == n - 1)
-    out->settling_time_s = NAN;
-  else {
-    double ea = fabs(at(y, ys, last_out) - target), eb = fabs(at(y, ys, last_out + 1) - target);
-    double ta = at(t, ts, last_out), tb = at(t, ts, last_out + 1);
-    double f = ea > eb ? (ea - band) / (ea - eb) : 1.0;
-    out->settling_time_s = ta + f * (tb - ta) - t0;
-  }
-  out->ss_error = target - at(y, ys, n - 1);
-  return 0;
+  sim_step_acc a;
+  sim_step_acc_begin(&a, target);
+  for (size_t i = 0; i < n; i++) sim_step_acc_add(&a, at(t, ts, i), at(y, ys, i));
+  return sim_step_acc_end(&a, out);
 }
 
 const char* sim_axis_name(int axis) {
@@ -92,85 +109,183 @@ static double field(const sim_log_row* r, size_t off) {
   return v;
 }
 
+/* ---- the run, row by row ---- */
+
+void sim_metrics_begin(sim_metrics_acc* a, const sim_scenario* sc, double dl_m, sim_step_metrics* out, int max) {
+  memset(a, 0, sizeof *a);
+  a->sc = sc;
+  a->dl_m = dl_m;
+  a->out = out;
+  a->max = max;
+  a->entry = -1;
+  a->prev_ref[0] = sc->init_euler_deg[0];
+  a->prev_ref[1] = sc->init_euler_deg[1];
+  a->prev_ref[2] = sc->init_euler_deg[2];
+  a->prev_ref[3] = sc->init_height_m;
+}
+
+/* Open entry e's window: a step (out[]) for every axis whose reference changes there. */
+static void window_open(sim_metrics_acc* a, int e) {
+  const sim_scenario* sc = a->sc;
+  const sim_ref_point* pt = &sc->schedule[e];
+  double t_end = e + 1 < sc->n_schedule ? sc->schedule[e + 1].t_s : sc->duration_s;
+  a->entry = e;
+  a->t_step_s = pt->t_s;
+  /* window rows: t in [t_step, t_end), the last one to the end of the run inclusive (tick times carry
+   * rounding, hence 1e-9) */
+  a->t_last_s = e + 1 < sc->n_schedule ? t_end - 1e-9 : t_end + 1e-9;
+  a->n_open = 0;
+  int stepping[SIM_AXIS_COUNT];
+  for (int ax = 0; ax < SIM_AXIS_COUNT; ax++) stepping[ax] = pt->ref[ax] != a->prev_ref[ax];
+  for (int ax = 0; ax < SIM_AXIS_COUNT && a->count < a->max; ax++) {
+    if (!stepping[ax]) continue;
+    sim_step_metrics* m = &a->out[a->count];
+    memset(m, 0, sizeof *m);
+    m->axis = ax;
+    m->entry = e;
+    m->t_step_s = pt->t_s;
+    m->t_end_s = t_end;
+    m->ref_from = a->prev_ref[ax];
+    m->ref_to = pt->ref[ax];
+    /* the attitude axis held meanwhile (roll <-> pitch); none if both step */
+    m->cross_axis = -1;
+    if (ax == SIM_AXIS_ROLL && !stepping[SIM_AXIS_PITCH]) m->cross_axis = SIM_AXIS_PITCH;
+    if (ax == SIM_AXIS_PITCH && !stepping[SIM_AXIS_ROLL]) m->cross_axis = SIM_AXIS_ROLL;
+    m->cross_dev_deg = m->cross_axis >= 0 ? 0.0 : NAN;
+    m->mass_stop_t_s = NAN;
+    sim_step_acc_begin(&a->resp[a->n_open], pt->ref[ax]);
+    a->open_idx[a->n_open++] = a->count++;
+  }
+  for (int ax = 0; ax < SIM_AXIS_COUNT; ax++) a->prev_ref[ax] = pt->ref[ax];
+}
+
+static void window_close(sim_metrics_acc* a) {
+  for (int k = 0; k < a->n_open; k++) {
+    sim_step_metrics* m = &a->out[a->open_idx[k]];
+    if (sim_step_acc_end(&a->resp[k], &m->resp) != 0) m->resp.rise_time_s = m->resp.settling_time_s = NAN;
+  }
+  a->n_open = 0;
+}
+
+/* A row of the open window. */
+static void window_add(sim_metrics_acc* a, const sim_log_row* r) {
+  double mp[4] = {r->mass1_m, r->mass2_m, r->mass3_m, r->mass4_m};
+  double dz = fabs(r->pos_z_m - r->height_ref_m);
+  for (int k = 0; k < a->n_open; k++) {
+    sim_step_metrics* m = &a->out[a->open_idx[k]];
+    sim_step_acc_add(&a->resp[k], r->t_s, field(r, k_val_off[m->axis]));
+    if (m->cross_axis >= 0) {
+      double d = fabs(field(r, k_val_off[m->cross_axis]) - field(r, k_ref_off[m->cross_axis]));
+      if (d > m->cross_dev_deg) m->cross_dev_deg = d;
+    }
+    if (dz > m->altitude_dev_m) m->altitude_dev_m = dz;
+    for (int j = 0; j < 4; j++) {
+      if (!m->mass_at_stop && fabs(mp[j]) >= a->dl_m - SIM_STOP_MARGIN_M) {
+        m->mass_at_stop = 1;
+        m->mass_stop_t_s = r->t_s;
+      }
+    }
+  }
+}
+
+static int in_window(const sim_metrics_acc* a, double t) { return t >= a->t_step_s - 1e-9 && t <= a->t_last_s; }
+
+/* err_mid / err_late of the steps whose windows' second half this row may be in. */
+static void decay_add(sim_metrics_acc* a, const sim_log_row* r) {
+  double t = r->t_s;
+  while (a->live < a->count && t > a->out[a->live].t_end_s) a->live++;
+  for (int k = a->live; k < a->count; k++) {
+    sim_step_metrics* m = &a->out[k];
+    double t0 = m->t_step_s, t1 = m->t_end_s, W = t1 - t0;
+    if (t < t0 + 0.5 * W || t > t1) continue;
+    double e = fabs(field(r, k_val_off[m->axis]) - m->ref_to);
+    if (t < t0 + 0.75 * W) {
+      if (e > m->err_mid) m->err_mid = e;
+      m->n_mid++;
+    } else {
+      if (e > m->err_late) m->err_late = e;
+      m->n_late++;
+    }
+  }
+}
+
+static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
+  sim_hold_metrics* h = &a->hold;
+  if (a->n_rows == 0) {
+    a->x0_m = r->pos_x_m;
+    a->y0_m = r->pos_y_m;
+    a->t_first_s = r->t_s;
+  }
+  a->t_last_row_s = r->t_s;
+  double d;
+  if ((d = fabs(r->pos_z_m - r->height_ref_m)) > h->altitude_dev_m) h->altitude_dev_m = d;
+  if ((d = fabs(r->roll_deg - r->roll_ref_deg)) > h->roll_dev_deg) h->roll_dev_deg = d;
+  if ((d = fabs(r->pitch_deg - r->pitch_ref_deg)) > h->pitch_dev_deg) h->pitch_dev_deg = d;
+  double dy = fmod(r->yaw_deg - r->yaw_ref_deg + 540.0, 360.0) - 180.0; /* wrap to [-180, 180) */
+  if ((d = fabs(dy)) > h->yaw_dev_deg) h->yaw_dev_deg = d;
+  if ((d = hypot(r->pos_x_m - a->x0_m, r->pos_y_m - a->y0_m)) > h->horiz_drift_m) h->horiz_drift_m = d;
+  double mp[4] = {r->mass1_m, r->mass2_m, r->mass3_m, r->mass4_m};
+  for (int k = 0; k < 4; k++) {
+    if ((d = fabs(mp[k])) > h->mass_max_m) h->mass_max_m = d;
+    int side = fabs(mp[k]) >= a->dl_m - SIM_STOP_MARGIN_M ? (mp[k] > 0.0 ? 1 : -1) : 0;
+    if (side == 0) continue;
+    if (a->side[k] != 0 && side != a->side[k]) a->swing_t_s[k][a->n_swings[k]++ % SIM_SWING_RING] = r->t_s;
+    a->side[k] = side;
+  }
+}
+
+void sim_metrics_add(sim_metrics_acc* a, const sim_log_row* r) {
+  const sim_scenario* sc = a->sc;
+  double t = r->t_s;
+  if (a->entry >= 0 && in_window(a, t)) window_add(a, r);
+  while (a->entry + 1 < sc->n_schedule && t >= sc->schedule[a->entry + 1].t_s - 1e-9) {
+    window_close(a);
+    window_open(a, a->entry + 1);
+    if (in_window(a, t)) window_add(a, r);
+  }
+  decay_add(a, r);
+  hold_add(a, r);
+  a->n_rows++;
+}
+
+int sim_metrics_end(sim_metrics_acc* a, sim_hold_metrics* hold) {
+  window_close(a);
+  while (a->entry + 1 < a->sc->n_schedule) { /* entries no row reached (a run that stopped early) */
+    window_open(a, a->entry + 1);
+    window_close(a);
+  }
+  /* rail swings in the last quarter of the logged time */
+  double t_q = a->t_first_s + 0.75 * (a->t_last_row_s - a->t_first_s);
+  a->hold.rail_swings = 0;
+  for (int k = 0; k < 4; k++) {
+    long n = a->n_swings[k] < SIM_SWING_RING ? a->n_swings[k] : SIM_SWING_RING, late = 0;
+    for (long i = 0; i < n; i++)
+      if (a->swing_t_s[k][i] >= t_q) late++;
+    if (late > a->hold.rail_swings) a->hold.rail_swings = (int)late;
+  }
+  a->hold.limit_cycle = a->hold.rail_swings >= SIM_LIMIT_CYCLE_SWINGS;
+  if (hold) *hold = a->hold;
+  return a->count;
+}
+
 int sim_metrics_steps(const sim_scenario* sc, const sim_log_row* rows, size_t n, double dl_m,
                       sim_step_metrics* out, int max) {
-  int count = 0;
-  double prev[SIM_AXIS_COUNT] = {sc->init_euler_deg[0], sc->init_euler_deg[1], sc->init_euler_deg[2],
-                                 sc->init_height_m};
-  for (int e = 0; e < sc->n_schedule; e++) {
-    const sim_ref_point* pt = &sc->schedule[e];
-    double t_end = e + 1 < sc->n_schedule ? sc->schedule[e + 1].t_s : sc->duration_s;
-    /* window rows: t in [t_step, t_end), the last one to the end of the run
-     * inclusive (tick times carry rounding, hence 1e-9) */
-    double t_last = e + 1 < sc->n_schedule ? t_end - 1e-9 : t_end + 1e-9;
-    size_t i0 = 0;
-    while (i0 < n && rows[i0].t_s < pt->t_s - 1e-9) i0++;
-    size_t i1 = i0;
-    while (i1 < n && rows[i1].t_s <= t_last) i1++;
-    int stepping[SIM_AXIS_COUNT] = {0};
-    for (int a = 0; a < SIM_AXIS_COUNT; a++) stepping[a] = pt->ref[a] != prev[a];
-    for (int a = 0; a < SIM_AXIS_COUNT && count < max; a++) {
-      if (!stepping[a]) continue;
-      sim_step_metrics* m = &out[count];
-      memset(m, 0, sizeof *m);
-      m->axis = a;
-      m->entry = e;
-      m->t_step_s = pt->t_s;
-      m->t_end_s = t_end;
-      m->ref_from = prev[a];
-      m->ref_to = pt->ref[a];
-      if (i1 - i0 < 2 ||
-          sim_step_response_compute(&rows[i0].t_s, sizeof(sim_log_row),
-                                    (const double*)(const void*)((const char*)&rows[i0] + k_val_off[a]),
-                                    sizeof(sim_log_row), i1 - i0, pt->ref[a], &m->resp) != 0) {
-        m->resp.rise_time_s = m->resp.settling_time_s = NAN;
-      }
-      /* the attitude axis held meanwhile (roll <-> pitch); none if both step */
-      m->cross_axis = -1;
-      m->cross_dev_deg = NAN;
-      if (a == SIM_AXIS_ROLL && !stepping[SIM_AXIS_PITCH]) m->cross_axis = SIM_AXIS_PITCH;
-      if (a == SIM_AXIS_PITCH && !stepping[SIM_AXIS_ROLL]) m->cross_axis = SIM_AXIS_ROLL;
-      m->mass_stop_t_s = NAN;
-      double cross = 0.0, alt = 0.0;
-      for (size_t i = i0; i < i1; i++) {
-        if (m->cross_axis >= 0) {
-          double d = fabs(field(&rows[i], k_val_off[m->cross_axis]) - field(&rows[i], k_ref_off[m->cross_axis]));
-          if (d > cross) cross = d;
-        }
-        double dz = fabs(rows[i].pos_z_m - rows[i].height_ref_m);
-        if (dz > alt) alt = dz;
-        double mp[4] = {rows[i].mass1_m, rows[i].mass2_m, rows[i].mass3_m, rows[i].mass4_m};
-        for (int k = 0; k < 4; k++) {
-          if (!m->mass_at_stop && fabs(mp[k]) >= dl_m - SIM_STOP_MARGIN_M) {
-            m->mass_at_stop = 1;
-            m->mass_stop_t_s = rows[i].t_s;
-          }
-        }
-      }
-      if (m->cross_axis >= 0) m->cross_dev_deg = cross;
-      m->altitude_dev_m = alt;
-      count++;
-    }
-    for (int a = 0; a < SIM_AXIS_COUNT; a++) prev[a] = pt->ref[a];
-  }
+  sim_metrics_acc* a = malloc(sizeof *a);
+  if (!a) return 0;
+  sim_metrics_begin(a, sc, dl_m, out, max);
+  for (size_t i = 0; i < n; i++) sim_metrics_add(a, &rows[i]);
+  int count = sim_metrics_end(a, NULL);
+  free(a);
   return count;
 }
 
-void sim_metrics_hold(const sim_log_row* rows, size_t n, sim_hold_metrics* out) {
+void sim_metrics_hold(const sim_log_row* rows, size_t n, double dl_m, sim_hold_metrics* out) {
+  static const sim_scenario k_none; /* no schedule: the hold metrics only */
+  sim_metrics_acc* a = malloc(sizeof *a);
   memset(out, 0, sizeof *out);
-  if (n == 0) return;
-  double x0 = rows[0].pos_x_m, y0 = rows[0].pos_y_m;
-  for (size_t i = 0; i < n; i++) {
-    const sim_log_row* r = &rows[i];
-    double d;
-    if ((d = fabs(r->pos_z_m - r->height_ref_m)) > out->altitude_dev_m) out->altitude_dev_m = d;
-    if ((d = fabs(r->roll_deg - r->roll_ref_deg)) > out->roll_dev_deg) out->roll_dev_deg = d;
-    if ((d = fabs(r->pitch_deg - r->pitch_ref_deg)) > out->pitch_dev_deg) out->pitch_dev_deg = d;
-    double dy = fmod(r->yaw_deg - r->yaw_ref_deg + 540.0, 360.0) - 180.0; /* wrap to [-180, 180) */
-    if ((d = fabs(dy)) > out->yaw_dev_deg) out->yaw_dev_deg = d;
-    if ((d = hypot(r->pos_x_m - x0, r->pos_y_m - y0)) > out->horiz_drift_m) out->horiz_drift_m = d;
-    double mp[4] = {r->mass1_m, r->mass2_m, r->mass3_m, r->mass4_m};
-    for (int k = 0; k < 4; k++)
-      if ((d = fabs(mp[k])) > out->mass_max_m) out->mass_max_m = d;
-  }
+  if (!a) return;
+  sim_metrics_begin(a, &k_none, dl_m, NULL, 0);
+  for (size_t i = 0; i < n; i++) sim_metrics_add(a, &rows[i]);
+  sim_metrics_end(a, out);
+  free(a);
 }

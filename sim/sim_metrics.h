@@ -1,4 +1,5 @@
-/* run_metrics: step-response metrics of a logged run, per reference step.
+/* sim_metrics: step-response metrics of a logged run, per reference step, computed online (row by
+ * row, fixed memory) or from kept rows (the same code).
  *
  * Definitions (y sampled at times t, a step at t0 from the measured value
  * y0 = y(t0) to the target r, amplitude A = r - y0, s = (y - y0) / A):
@@ -52,6 +53,11 @@ typedef struct sim_step_metrics {
   double altitude_dev_m;    /* peak |height - height ref| in the window */
   int mass_at_stop;         /* 1 if any mass came within 1 mm of +-dl */
   double mass_stop_t_s;     /* first time it did (absolute), NaN if never */
+  /* the decay test of the sweep's response.stable: peak |y - r| over the rows with t in the window's
+   * third quarter [t0 + W/2, t0 + 3W/4) and in its last [t0 + 3W/4, t_end] (W = t_end - t0), and how
+   * many rows each had */
+  double err_mid, err_late;
+  long n_mid, n_late;
 } sim_step_metrics;
 
 /* Whole-run hold metrics (for hover): peak deviations from the references. */
@@ -62,19 +68,79 @@ typedef struct sim_hold_metrics {
   double yaw_dev_deg;
   double horiz_drift_m;     /* peak horizontal distance from the start */
   double mass_max_m;        /* peak |mass displacement| */
+  /* a bounded limit cycle: the largest number, over the four masses, of swings from one end stop to
+   * the other (each within SIM_STOP_MARGIN_M of it) in the last quarter of the run's logged time;
+   * limit_cycle when it reaches SIM_LIMIT_CYCLE_SWINGS (two periods of chatter between the rails) */
+  int rail_swings;
+  int limit_cycle;
 } sim_hold_metrics;
+
+/* Swings stop to stop in the last quarter of a run that make it a limit cycle: two full periods. */
+#define SIM_LIMIT_CYCLE_SWINGS 4
 
 /* A mass "at its stop": within this of +-dl (MuJoCo's joint limit is soft, the
  * servo may settle a fraction of a mm short; a commanded but unsaturated mass
  * stays centimetres away). */
 #define SIM_STOP_MARGIN_M 1e-3
 
-/* One sim_step_metrics per (schedule entry, axis whose reference changes).
- * Returns the count (at most max). */
+/* One sim_step_metrics per (schedule entry, axis whose reference changes), from a run's rows.
+ * Returns the count (at most max).  The same as the online sim_metrics_acc below, fed every row. */
 int sim_metrics_steps(const sim_scenario* sc, const sim_log_row* rows, size_t n, double dl_m,
                       sim_step_metrics* out, int max);
 
-void sim_metrics_hold(const sim_log_row* rows, size_t n, sim_hold_metrics* out);
+/* The whole-run hold metrics of a run's rows (rail swings and limit cycle with the dl given). */
+void sim_metrics_hold(const sim_log_row* rows, size_t n, double dl_m, sim_hold_metrics* out);
+
+/* ---- online: the same metrics a row at a time, so a run of any length needs fixed memory ---- */
+
+/* One step response being measured, sample by sample (the definitions above). */
+typedef struct sim_step_acc {
+  double target;
+  size_t n;                /* samples so far */
+  double t0, y0, A, band;  /* from the first sample */
+  double t_prev, s_prev;   /* the previous sample, for the interpolated crossings */
+  double t10, t90;         /* crossing times after t0 (NaN until reached) */
+  double smax, t_smax, smin;
+  int outside;             /* a sample outside the 2 % band has been seen */
+  int after;               /* tb, eb hold the sample after the last one outside */
+  double ta, ea, tb, eb;   /* the last sample outside the band, and the one after it */
+  double y_last;
+} sim_step_acc;
+
+void sim_step_acc_begin(sim_step_acc* a, double target);
+void sim_step_acc_add(sim_step_acc* a, double t, double y);
+/* 0 and out filled, or -1 (fewer than 2 samples, or no step: A == 0) with out untouched. */
+int sim_step_acc_end(const sim_step_acc* a, sim_step_response* out);
+
+enum { SIM_SWING_RING = 64 };
+
+/* The metrics of a run fed row by row: the schedule's step windows (at most SIM_AXIS_COUNT open at
+ * a time), the hold metrics, the rail swings (the last SIM_SWING_RING swing times of each mass). */
+typedef struct sim_metrics_acc {
+  const sim_scenario* sc;
+  double dl_m;
+  sim_step_metrics* out; /* the caller's, max entries */
+  int max, count;
+  int entry;             /* the schedule entry whose window is open, -1 before the first */
+  double prev_ref[SIM_AXIS_COUNT];
+  double t_step_s, t_last_s; /* the open window: rows with t_step - 1e-9 <= t <= t_last */
+  int n_open;
+  int open_idx[SIM_AXIS_COUNT]; /* out[] of the open window's steps */
+  sim_step_acc resp[SIM_AXIS_COUNT];
+  int live;              /* out[live..count) may still take rows for err_mid / err_late */
+  size_t n_rows;
+  double x0_m, y0_m, t_first_s, t_last_row_s;
+  sim_hold_metrics hold;
+  int side[4];           /* the stop each mass was last at: -1, +1, 0 none yet */
+  long n_swings[4];
+  double swing_t_s[4][SIM_SWING_RING];
+} sim_metrics_acc;
+
+void sim_metrics_begin(sim_metrics_acc* a, const sim_scenario* sc, double dl_m, sim_step_metrics* out, int max);
+void sim_metrics_add(sim_metrics_acc* a, const sim_log_row* r);
+/* Close the run: the steps' count (out[0..count), every entry's window, those no row reached too)
+ * and the hold metrics. */
+int sim_metrics_end(sim_metrics_acc* a, sim_hold_metrics* hold);
 
 const char* sim_axis_name(int axis);
 

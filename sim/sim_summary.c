@@ -45,6 +45,11 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
           "largest mass displacement %.4f m (stop at %g m)\n",
           s->hold.altitude_dev_m, s->hold.roll_dev_deg, s->hold.pitch_dev_deg, s->hold.yaw_dev_deg,
           s->hold.horiz_drift_m, s->hold.mass_max_m, s->params.dl);
+  if (s->hold.limit_cycle)
+    fprintf(f,
+            "limit cycle: a mass swung from one end stop to the other %d times in the last quarter of the run "
+            "(bounded chatter between the rails, not a settled response)\n",
+            s->hold.rail_swings);
   fprintf(f, "columns: rise 10-90 %%, overshoot %% of the step, settling 2 %%, ss_err = ref - final, wrongway = "
              "largest excursion opposite to the step (unit of the axis) and %% of the step, cross_dev = peak "
              "|angle - ref| of the held axis (deg), alt_dev = peak |height - ref| (m), stop = time a mass reached "
@@ -115,6 +120,8 @@ cJSON* sim_summary_json(const sim_summary* s) {
     mmc_json_add(h, "yaw_dev_deg", s->hold.yaw_dev_deg);
     mmc_json_add(h, "horiz_drift_m", s->hold.horiz_drift_m);
     mmc_json_add(h, "mass_max_m", s->hold.mass_max_m);
+    cJSON_AddNumberToObject(h, "rail_swings", s->hold.rail_swings);
+    cJSON_AddBoolToObject(h, "limit_cycle", s->hold.limit_cycle);
   }
   cJSON* perf = cJSON_AddObjectToObject(o, "performance");
   if (perf) {
@@ -137,6 +144,7 @@ void sim_summary_from_result(sim_summary* sum, const sim_scenario* sc, const mmc
   sum->wall_s = res->wall_s;
   sum->physics_steps = res->physics_steps;
   if (out_dir) snprintf(sum->log_path, sizeof sum->log_path, "%s/log.csv", out_dir);
-  sim_metrics_hold(res->rows, res->n_rows, &sum->hold);
-  sum->n_steps = sim_metrics_steps(sc, res->rows, res->n_rows, p->dl, sum->steps, SIM_STEPS_MAX);
+  sum->hold = res->hold;
+  sum->n_steps = res->n_steps < SIM_STEPS_MAX ? res->n_steps : SIM_STEPS_MAX;
+  if (sum->n_steps > 0) memcpy(sum->steps, res->steps, sizeof sum->steps[0] * (size_t)sum->n_steps);
 }

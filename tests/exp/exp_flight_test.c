@@ -184,7 +184,53 @@ static void test_set_inertia(void) {
   test_ctx_close(&t);
 }
 
+/* A bounded limit cycle is no stable result.  scenarios/sweep_base_pitch_small.yaml (a 0.5 deg pitch
+ * step, 20 s) at Kp_in 1.2, Kp_out 9: the exact sampled cascade is unstable there (its critical Kp_out
+ * at Kp_in 1.2 is below 9: analysis.stable false, checked here), the oscillation grows until the
+ * masses hit their stops and then chatters between them, bounded: the summary flags it and the
+ * sweep's response.stable is false.  At the paper's gains (0.7, 1.4) no mass reaches a stop. */
+static void test_limit_cycle(void) {
+  if (test_source_scenario("scenarios/sweep_base_pitch_small.yaml", &sc)) {
+    CHECK(0);
+    return;
+  }
+  static exp_flight_result r;
+  const exp_kind* k = exp_kind_find("flight");
+  const char* sets[2][2] = {{"Kp_in=1.2", "Kp_out=9"}, {"Kp_in=0.7", "Kp_out=1.4"}};
+  for (int i = 0; i < 2; i++) {
+    test_ctx t;
+    memset(&r, 0, sizeof r);
+    int rc = test_ctx_open(&t, &sc, sets[i], 2, NULL);
+    if (rc == 0) rc = k->run(&t.c, &r, &t.e);
+    CHECK(rc == 0);
+    if (rc) {
+      fprintf(stderr, "%s\n", t.e.msg);
+      test_ctx_close(&t);
+      continue;
+    }
+    cJSON* doc = k->sweep_doc(&r, 1);
+    const cJSON* resp = cJSON_GetObjectItemCaseSensitive(doc, "response");
+    const cJSON* ana = cJSON_GetObjectItemCaseSensitive(doc, "analysis");
+    int lc = cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(resp, "limit_cycle"));
+    int stable = cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(resp, "stable"));
+    int lin_stable = cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(ana, "stable"));
+    printf("Kp_in %s Kp_out %s: rail swings %d in the last quarter, limit cycle %d, stable %d (linear %d), %s\n",
+           sets[i][0] + 6, sets[i][1] + 7, r.sum.hold.rail_swings, lc, stable, lin_stable, r.sum.status);
+    CHECK(!r.sum.diverged);
+    if (i == 0) {
+      CHECK(!lin_stable);
+      CHECK(r.sum.hold.limit_cycle && lc && r.sum.hold.rail_swings >= SIM_LIMIT_CYCLE_SWINGS && !stable);
+    } else {
+      CHECK(lin_stable && !lc && r.sum.hold.rail_swings == 0 && stable);
+    }
+    cJSON_Delete(doc);
+    k->free(&r);
+    test_ctx_close(&t);
+  }
+}
+
 int main(void) {
+  test_limit_cycle();
   test_set_inertia();
   test_hover();
   test_flight_steps();

@@ -140,7 +140,7 @@ int main(void) {
       continue;
     }
     sim_result res;
-    rc = sim_run(&sim, NULL, &res, &err);
+    rc = sim_run_for(&sim, 0, 1, &res, &err); /* rows kept */
     CHECK(rc == 0);
     if (rc) {
       sim_close(&sim);

@@ -155,7 +155,7 @@ int main(void) {
   CHECK(open_rc == 0);
   if (open_rc == 0) {
     sim_result res;
-    int run_rc = sim_run(&sim, NULL, &res, &err);
+    int run_rc = sim_run_for(&sim, 0, 1, &res, &err); /* rows kept */
     CHECK(run_rc == 0);
     if (run_rc == 0) {
       x09 = res.rows[90].mass1_m;

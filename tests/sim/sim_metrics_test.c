@@ -154,10 +154,42 @@ static void test_log_steps(void) {
   CHECK_NEAR(m[1].cross_dev_deg, 5.0 * exp(-3.0 / tau), 1e-6);
   CHECK(m[1].mass_at_stop == 0 && isnan(m[1].mass_stop_t_s));
 
+  /* the decay test's errors of the roll step (window [1, 4) s, W = 3 s): |y - 5| = 5 e^{-(t - 1)/tau},
+   * largest at the first row of each quarter: t = 2.5 s (third quarter, 75 rows of 10 ms) and 3.25 s
+   * (the last, through t = 4 s inclusive: 76 rows); to the sampling, the quarters' starts fall on
+   * rows exactly or the next (e^{-Ts/tau} = 3.3 % smaller), hence 4 % and one row */
+  CHECK_REL(m[0].err_mid, 5.0 * exp(-1.5 / tau), 0.04);
+  CHECK_REL(m[0].err_late, 5.0 * exp(-2.25 / tau), 0.04);
+  CHECK(labs(m[0].n_mid - 75) <= 1 && labs(m[0].n_late - 76) <= 1);
+
   sim_hold_metrics h;
-  sim_metrics_hold(rows, NR, &h);
+  sim_metrics_hold(rows, NR, dl, &h);
   CHECK_NEAR(h.altitude_dev_m, 0.02, 1e-9);
   CHECK_NEAR(h.mass_max_m, dl, 0);
+  CHECK(h.rail_swings == 0 && !h.limit_cycle); /* mass 2 at one stop only */
+
+  /* the online accumulator fed row by row gives what the rows' functions give, bit for bit */
+  static sim_metrics_acc acc;
+  sim_step_metrics m2[8];
+  sim_hold_metrics h2;
+  sim_metrics_begin(&acc, &sc, dl, m2, 8);
+  for (int i = 0; i < NR; i++) sim_metrics_add(&acc, &rows[i]);
+  CHECK(sim_metrics_end(&acc, &h2) == 2);
+  CHECK(memcmp(m, m2, 2 * sizeof m[0]) == 0 && memcmp(&h, &h2, sizeof h) == 0);
+
+  /* a limit cycle: mass 1 at +dl and -dl in turn, 0.2 s at each, over the whole 7 s: the last quarter
+   * (5.25 to 7 s) holds 1.75 s / 0.2 s = 8.75 swings: 8 or 9 */
+  for (int i = 0; i < NR; i++) rows[i].mass1_m = ((int)floor(rows[i].t_s / 0.2) % 2 ? -1.0 : 1.0) * dl;
+  sim_metrics_hold(rows, NR, dl, &h);
+  CHECK(h.rail_swings >= 8 && h.rail_swings <= 9 && h.limit_cycle);
+  /* one swing (a big step saturating the mass once each way) is not a limit cycle */
+  for (int i = 0; i < NR; i++) rows[i].mass1_m = rows[i].t_s < 6.0 ? dl : -dl;
+  sim_metrics_hold(rows, NR, dl, &h);
+  CHECK(h.rail_swings == 1 && !h.limit_cycle);
+  /* a mass 2 mm short of its stops is at neither (SIM_STOP_MARGIN_M = 1 mm) */
+  for (int i = 0; i < NR; i++) rows[i].mass1_m = ((int)floor(rows[i].t_s / 0.2) % 2 ? -1.0 : 1.0) * (dl - 2e-3);
+  sim_metrics_hold(rows, NR, dl, &h);
+  CHECK(h.rail_swings == 0 && !h.limit_cycle);
 }
 
 int main(void) {

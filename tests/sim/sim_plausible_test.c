@@ -205,7 +205,7 @@ static void ground(void) {
   sim s;
   test_ctx t;
   CHECK(test_sim_open(&s, &land, NULL, 0, &t) == 0);
-  CHECK(sim_run(&s, NULL, &res, &err) == 0 && !res.diverged);
+  CHECK(sim_run_for(&s, 0, 1, &res, &err) == 0 && !res.diverged); /* rows kept */
   if (res.diverged) fprintf(stderr, "landing: %s\n", res.status);
   CHECK(res.n_rows > 0 && fabs(res.rows[res.n_rows - 1].pos_z_m - STAND_M) < 0.005); /* the contact's depth */
   sim_result_free(&res);
