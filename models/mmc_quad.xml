@@ -17,7 +17,7 @@
     <numeric name="x_b" data="0"/>
     <numeric name="y_b" data="0"/>
     <numeric name="z_b" data="0"/>
-    <!-- gimbal testbed only (issue 5): no gimbal joints here, rotors produce their thrust -->
+    <!-- gimbal testbed only: no gimbal joints here, rotors produce their thrust -->
     <numeric name="gimbal_damping" data="0"/>
     <numeric name="gimbal_friction" data="0"/>
     <numeric name="thrust_scale" data="1"/>
@@ -41,7 +41,7 @@
     <light name="sun" directional="true" pos="0 0 20" dir="-0.3 -0.2 -1" diffuse="0.8 0.8 0.8"
            specular="0.2 0.2 0.2" castshadow="true"/>
     <!-- 2 km of ground (2 m squares): an uncontrolled horizontal drift of a few hundred metres in a long
-         step sequence stays above the grid in the frames (issue 6) -->
+         step sequence stays above the grid in the frames -->
     <geom name="ground" type="plane" size="1000 1000 0.1" material="ground" contype="1" conaffinity="1"/>
     <camera name="overview" pos="-6 -6 5" xyaxes="0.7071 -0.7071 0 0.4 0.4 0.825"/>
     <body name="vehicle" pos="0 0 2">

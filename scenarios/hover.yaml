@@ -1,4 +1,4 @@
-# 60 s hover at 5 m: altitude and attitude must hold (issue 2: drift < 1 cm, < 0.1 deg).
+# 60 s hover at 5 m: altitude and attitude must hold (drift < 1 cm, < 0.1 deg).
 kind: flight
 model: ../models/mmc_quad.xml
 duration_s: 60

@@ -1,4 +1,4 @@
-# The simulated critical outer gain (kind critical_gain: fixed-gain runs bisected to 1 %, issue 4)
+# The simulated critical outer gain (kind critical_gain: fixed-gain runs bisected to 1 %)
 # over the mass-plane height z_m, against the exact sampled cascade's for the same parameters
 # (analysis), and the MuJoCo linearisation's.  Each case is a whole bisection (~8 runs of 30 s).
 #   mmcsim sweep scenarios/sweep_critical_gain_zm.yaml --jobs 2

@@ -1,4 +1,4 @@
-# Payload study (issue 8): rise time and overshoot of a 10 deg pitch step with the paper's fixed gains
+# Payload study: rise time and overshoot of a 10 deg pitch step with the paper's fixed gains
 # (Kp_in 0.7, Kp_out 1.4) over the mass-plane height z_m in [-0.2, 0.2] m and the pitch inertia
 # I_yy in [4, 9] kg m^2 (a payload raises or lowers the masses relative to the CoG and adds inertia).
 #   mmcsim sweep scenarios/sweep_payload_grid.yaml --jobs 2

@@ -1,4 +1,4 @@
-# Monte Carlo robustness of the paper's fixed gains to an unknown payload (issue 8): z_m uniform on
+# Monte Carlo robustness of the paper's fixed gains to an unknown payload: z_m uniform on
 # [-0.15, 0.15] m, I_yy normal (6.5, 0.8) kg m^2, 64 draws, seed 2017; the same seed gives the same
 # rows in the same order whatever --jobs or --shard.
 #   mmcsim sweep scenarios/sweep_payload_mc.yaml --jobs 2

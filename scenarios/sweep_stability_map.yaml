@@ -1,4 +1,4 @@
-# Stability map of the MMC attitude cascade over (Kp_in, Kp_out) at z_m = 0.05 (issue 8), simulated
+# Stability map of the MMC attitude cascade over (Kp_in, Kp_out) at z_m = 0.05, simulated
 # (response.stable: the error of a small pitch step decays) against the analytical boundary for the
 # same parameters (analysis.*: the exact sampled cascade, critical Kp_out at each Kp_in; 8.72 at the
 # paper's Kp_in = 0.7, MODEL.md A10 quotes 8.2 from the root locus of (61) and ~7.5 from a ramp).

@@ -1,4 +1,4 @@
-# Test fixture (issue 7, determinism and threads): 6 s, a roll and a pitch step, both axes and the
+# Test fixture (determinism and threads): 6 s, a roll and a pitch step, both axes and the
 # masses move; seeded sensor noise, so that the seed matters (determinism_seed8.yaml: the same but the seed).
 name: determinism_seed8
 kind: flight

@@ -1,4 +1,4 @@
-# tests/exp/exp_gimbal_freq_test.c: issue 4's frequency_response kind on the testbed (pitch), the
+# tests/exp/exp_gimbal_freq_test.c: the frequency_response kind on the testbed (pitch), the
 # same excitation as scenarios/crossover_mmc.yaml; the test runs it on models/mmc_quad.xml too.
 kind: frequency_response
 model: ../../models/mmc_gimbal.xml

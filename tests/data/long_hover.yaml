@@ -1,4 +1,4 @@
-# Test fixture (issue 7, interruption): a long hover (about 3 s of wall time), stopped by a signal early.
+# Test fixture (interruption): a long hover (about 3 s of wall time), stopped by a signal early.
 name: long_hover
 kind: flight
 model: ../../models/mmc_quad.xml

@@ -1,4 +1,4 @@
-# Test fixture (issue 7, threads): 4 s on the gimbal testbed with seeded sensor noise, a roll step.
+# Test fixture (threads): 4 s on the gimbal testbed with seeded sensor noise, a roll step.
 name: threads_gimbal
 kind: gimbal_steps
 model: ../../models/mmc_gimbal.xml

@@ -1,4 +1,4 @@
-# scripts/valgrind.sh (issue 7): two short cases in two threads
+# scripts/valgrind.sh: two short cases in two threads
 name: valgrind_sweep
 base: valgrind_sweep_base.yaml
 vary:

@@ -1,4 +1,4 @@
-/* Issue 4, experiment 1: the crossover measured on the nonlinear simulation
+/* Experiment 1: the crossover measured on the nonlinear simulation
  * (scenarios/crossover_mmc.yaml, crossover_rotor.yaml) against the continuous
  * analytical crossover of the same loop (analysis/, same parameters), at the
  * nominal parameters and two others (z_m = -0.1: minimum-phase zeros; I_yy = 4:

@@ -1,4 +1,4 @@
-/* Issue 4, experiment 2: the critical outer gain on the nonlinear simulation
+/* Experiment 2: the critical outer gain on the nonlinear simulation
  * (scenarios/critical_gain.yaml, gain_ramp.yaml) against the exact sampled-data
  * value of the analysis (ana_cascade_exact_critical_gain of (38), the value
  * `mmcsim analyze` prints as outer_critical_gain_exact), same parameters. */

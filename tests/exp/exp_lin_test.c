@@ -1,4 +1,4 @@
-/* Issue 4, experiment 4: the MuJoCo model linearised about hover
+/* Experiment 4: the MuJoCo model linearised about hover
  * (mjd_transitionFD), reduced to the pitch channel mass input -> body rate,
  * against (38) and against physics derived here.  Kind `linearize` through the
  * scenario loader, at Table 1 and at z_m = -0.1, I_yy = 4. */

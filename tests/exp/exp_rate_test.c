@@ -1,4 +1,4 @@
-/* Issue 4, experiment 3: rate-loop steps with P gain 1.5 over z_m (Fig. 13,
+/* Experiment 3: rate-loop steps with P gain 1.5 over z_m (Fig. 13,
  * scenarios/rate_steps_zm.yaml), simulated against the discrete step response
  * of the ZOH of (38) and of the MuJoCo linearisation, same parameters. */
 #include <math.h>

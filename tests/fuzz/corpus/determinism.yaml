@@ -1,4 +1,4 @@
-# Test fixture (issue 7, determinism and threads): 6 s, a roll and a pitch step, both axes and the
+# Test fixture (determinism and threads): 6 s, a roll and a pitch step, both axes and the
 # masses move; seed fixed.
 name: determinism
 kind: flight

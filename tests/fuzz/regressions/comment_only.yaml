@@ -1,2 +1,2 @@
-# found by hand before the fuzzer ran (issue 7): an empty document loaded as NULL and the loader
+# found by hand before the fuzzer ran: an empty document loaded as NULL and the loader
 # dereferenced it (segfault).  A comment-only file is the same empty document.
