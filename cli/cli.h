@@ -3,9 +3,19 @@
  * Each subcommand returns the process exit code.  Exit codes come from the kind of error alone
  * (util/mmc_err.h), never from a message's words:
  *   0    ok
- *   1    a run-time failure: diverged, I/O, out of memory, a tool, an internal error
- *   2    bad input or usage: scenario, sweep or model file, parameter, option
- *   128 + signal  stopped by SIGINT (130) / SIGTERM (143); the log is kept
+ *   1    a run-time failure: diverged, I/O (disk full: the message names the file, the reason and
+ *        the bytes written; nothing partial is left), out of memory, a tool, an internal error, and
+ *        an output directory in use by another mmcsim process (its lock, util/mmc_outdir.h: the
+ *        message names that process and its command; run it again when that one has ended)
+ *   2    bad input or usage: scenario, sweep or model file, parameter, option, an output path too
+ *        long (refused before anything is created)
+ *   128 + signal  stopped by a termination signal (sim/sim_stop.h: SIGINT 130, SIGTERM 143, SIGHUP
+ *        129, SIGQUIT 131, SIGPIPE 141, SIGXCPU 152, ...); the log is kept whole, summary.json says
+ *        which signal and when ("stopped"), however many signals arrive
+ *
+ * Outputs: every command that writes into a directory claims it first (mmc_outdir_claim: one
+ * process at a time) and releases it at its end (cli_outputs_end), which removes what the previous
+ * command wrote there and this one did not (the manifest; README "Outputs").
  */
 #ifndef CLI_H
 #define CLI_H
@@ -13,6 +23,15 @@
 #include "mmc_err.h"
 
 enum { CLI_EXIT_OK = 0, CLI_EXIT_FAIL = 1, CLI_EXIT_USAGE = 2 };
+
+/* The command line as a lock file and a page show it: "mmcsim CMD ARGS...", an argument quoted
+ * unless plain (argv[0] is the subcommand's name). */
+void cli_command_line(char* buf, size_t n, int argc, char** argv);
+
+/* The end of a command's outputs: every claimed directory released; ok (every output written,
+ * whatever the run's result): the previous command's files not written again are removed.
+ * Returns rc, the exit code. */
+int cli_outputs_end(int rc, int ok);
 
 /* The exit code of an error kind (signal: the signal of MMC_ERR_INTERRUPTED). */
 int cli_exit_code(mmc_status code, int signal);

@@ -2,16 +2,20 @@
  * parameter set of a model, as a paper-vs-ours table, JSON, or plot data. */
 #include <cjson/cJSON.h>
 #include <complex.h>
+#include <errno.h>
 #include <math.h>
 #include <mujoco/mujoco.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "ana_report.h"
 #include "ana_vehicle.h"
+#include "mmc_fs.h"
+#include "mmc_outdir.h"
 #include "mmc_paper.h"
 #include "mmc_params.h"
 #include "cli.h"
@@ -513,6 +517,27 @@ static int analyze_parse(int argc, char** argv, analyze_args* a, int* code) {
   return 1;
 }
 
+/* --plot-data DIR: not too long, created, claimed (one process at a time; the previous command's
+ * files there that this one does not write again removed), written.  The exit code. */
+static int plot_data(const ana_results* r, const char* dir, int argc, char** argv) {
+  char err[4096], cmd[2048];
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (mmc_fs_dir_fits(dir, 0, "--plot-data", err, sizeof err) != 0) {
+    fprintf(stderr, "mmcsim analyze: %s\n", err);
+    return CLI_EXIT_USAGE;
+  }
+  if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+    fprintf(stderr, "mmcsim analyze: --plot-data: cannot create directory %s: %s\n", dir, strerror(errno));
+    return CLI_EXIT_FAIL;
+  }
+  cli_command_line(cmd, sizeof cmd, argc, argv);
+  if (mmc_outdir_claim(dir, NULL, cmd, &e) != 0) return cli_outputs_end(cli_fail("analyze", &e), 0);
+  int rc = ana_plot_data_write(r, dir, err, sizeof err);
+  if (rc) fprintf(stderr, "mmcsim analyze: %s\n", err);
+  return cli_outputs_end(rc ? CLI_EXIT_FAIL : CLI_EXIT_OK, rc == 0);
+}
+
 int cli_cmd_analyze(int argc, char** argv) {
   analyze_args a;
   int code;
@@ -535,10 +560,7 @@ int cli_cmd_analyze(int argc, char** argv) {
     fprintf(stderr, "mmcsim analyze: %s\n", err);
     return CLI_EXIT_FAIL;
   }
-  if (a.plot_dir && ana_plot_data_write(&r, a.plot_dir, err, sizeof err)) {
-    fprintf(stderr, "mmcsim analyze: %s\n", err);
-    return CLI_EXIT_FAIL;
-  }
+  if (a.plot_dir && (code = plot_data(&r, a.plot_dir, argc, argv)) != CLI_EXIT_OK) return code;
   if (a.json) {
     cJSON* o = build_json(&r);
     char* s = cJSON_Print(o);

@@ -31,18 +31,12 @@ static void usage(FILE* f) {
           "  -h, --help       this text\n"
           "\n"
           "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox, installed by scripts/deps.sh).\n"
-          "exit codes: 0 ok, 1 an experiment or figure failed (the page still lists what worked), 2 usage.\n",
+          "DIR belongs to one report at a time (DIR/.mmcsim.lock); what the previous report wrote there\n"
+          "and this one does not is removed (DIR/.mmcsim.manifest), its data before any figure is drawn.\n"
+          "exit codes: 0 ok, 1 an experiment or figure failed (the page still lists what worked) or DIR\n"
+          "is in use by another process, 2 usage (a DIR path too long, a link where a folder of the report\n"
+          "goes).\n",
           REPORT_QUICK_FPS, REPORT_QUICK_SIZE, MMC_SOURCE_DIR);
-}
-
-/* The command line as the page shows it: "mmcsim report" and the arguments, quoted unless plain. */
-static void join_command(char* buf, size_t n, int argc, char** argv) {
-  size_t used = (size_t)snprintf(buf, n, "mmcsim report");
-  for (int i = 1; i < argc && used < n; i++) {
-    int plain = strspn(argv[i], "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=,:") ==
-                strlen(argv[i]);
-    used += (size_t)snprintf(buf + used, n - used, plain ? " %s" : " '%s'", argv[i]);
-  }
 }
 
 /* The options into o; -1 (exit code in *rc: ok for --help, usage) when the command is done. */
@@ -86,13 +80,13 @@ int cli_cmd_report(int argc, char** argv) {
   self[sn] = '\0';
   o.self = self;
   char cmdline[2048];
-  join_command(cmdline, sizeof cmdline, argc, argv);
+  cli_command_line(cmdline, sizeof cmdline, argc, argv);
   o.command = cmdline;
   report_outcome out;
   mmc_err e;
   mmc_err_clear(&e);
-  if (report_make(&o, &out, &e) != 0) return cli_fail("report", &e);
+  if (report_make(&o, &out, &e) != 0) return cli_outputs_end(cli_fail("report", &e), 0);
   printf("%s: %d figures drawn, %d not yet available, %d frames in the strips%s\n", out.index, out.figs_drawn,
          out.figs_not_available, out.frames, out.failures ? " (with failures, see above)" : "");
-  return out.failures ? CLI_EXIT_FAIL : CLI_EXIT_OK;
+  return cli_outputs_end(out.failures ? CLI_EXIT_FAIL : CLI_EXIT_OK, 1); /* the page is written */
 }

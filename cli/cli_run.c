@@ -10,6 +10,8 @@
 #include "cli.h"
 #include "exp.h"
 #include "mmc_fs.h"
+#include "mmc_json.h"
+#include "mmc_outdir.h"
 #include "mmc_parse.h"
 #include "sim_frames.h"
 #include "sim_log.h"
@@ -71,14 +73,22 @@ static void usage(FILE* f) {
           "  in the axis' unit and %% of the step), peak cross-axis deviation (the other attitude\n"
           "  axis), peak altitude deviation, and whether a mass reached its stop (within 1 mm of dl).\n"
           "  A run stops early (exit code 1) on NaN/Inf in the state, a MuJoCo warning,\n"
-          "  |roll|, |pitch| > %g deg or a body rate beyond %g deg/s, and on SIGINT / SIGTERM\n"
-          "  at the next tick (exit code 128 + signal: 130, 143); either way the log keeps every\n"
-          "  row to there, is renamed into place, and its last line says why and when.  A run\n"
-          "  that fails on bad input leaves no output behind.\n"
+          "  |roll|, |pitch| > %g deg or a body rate beyond %g deg/s, and on a termination signal\n"
+          "  (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXCPU, SIGALRM, SIGUSR1/2; sent once or\n"
+          "  many times) at the next tick (exit code 128 + signal: 130, 143, ...); either way the log\n"
+          "  keeps every row to there, is renamed into place, and its last line says why and when;\n"
+          "  summary.json has \"stopped\": {signal, t_s}.  A run that fails on bad input leaves no\n"
+          "  output behind.  Files are written through DIR/.NAME.incomplete-PID and renamed: a run\n"
+          "  killed outright (SIGKILL) leaves the previous files or such a temporary.\n"
           "\n"
-          "exit codes: 0 ok, 1 diverged or I/O failure, 2 bad scenario or options,\n"
-          "  130 / 143 interrupted by SIGINT / SIGTERM.\n",
-          SIM_DIVERGE_ANGLE_DEG, SIM_DIVERGE_RATE_DEG_S);
+          "outputs: DIR (and the --frames DIR) belong to one process at a time (DIR/.mmcsim.lock):\n"
+          "  a second run into it is refused, naming the first.  A run removes what the previous\n"
+          "  run into DIR wrote and it did not (DIR/.mmcsim.manifest lists it): no stale frames or\n"
+          "  CSVs.  An output directory longer than %d bytes is refused (exit 2).\n"
+          "\n"
+          "exit codes: 0 ok, 1 diverged, I/O failure (disk full: the file and the reason) or DIR\n"
+          "  in use, 2 bad scenario or options, 128 + signal stopped by a signal.\n",
+          SIM_DIVERGE_ANGLE_DEG, SIM_DIVERGE_RATE_DEG_S, MMC_FS_DIR_MAX - 1);
 }
 
 /* What argv says. */
@@ -180,8 +190,11 @@ static int frames_options(const run_args* a, sim_frames_cfg* fcfg) {
 static int write_json(cJSON* o, const char* out_dir, int json, mmc_err* e) {
   char* text = o ? cJSON_Print(o) : NULL;
   if (!text) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the JSON summary");
-  char path[SIM_PATH_MAX + 16], err[1200];
-  snprintf(path, sizeof path, "%s/summary.json", out_dir);
+  char path[MMC_FS_PATH_MAX], err[1200];
+  if (mmc_fs_path(path, sizeof path, "%s/summary.json", out_dir) != 0) {
+    free(text);
+    return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
+  }
   size_t tl = strlen(text);
   text[tl] = '\n'; /* cJSON's text has no final newline; its buffer ends in the NUL replaced here */
   int rc = mmc_fs_write_file(path, text, tl + 1, err, sizeof err);
@@ -196,12 +209,33 @@ typedef struct created {
   char out[SIM_PATH_MAX], frames[SIM_PATH_MAX];
 } created;
 
-static int fail_run(const mmc_err* e, const created* c) {
-  if (e->code == MMC_ERR_INPUT) { /* bad input (model, parameter, camera, ...): leave nothing behind */
+/* A failed run: what it created removed when it wrote nothing that counts (bad input:
+ * nothing_kept), its claims released. */
+static int fail_run(const mmc_err* e, const created* c, int nothing_kept) {
+  if (nothing_kept) { /* bad input (model, parameter, camera, ...): leave nothing behind */
     if (c->frames[0]) mmc_fs_remove_tree(c->frames);
     if (c->out[0]) mmc_fs_remove_tree(c->out);
   }
-  return cli_fail("run", e);
+  return cli_outputs_end(cli_fail("run", e), 0);
+}
+
+/* The output paths checked (none too long), the directories created and claimed (util/mmc_outdir.h)
+ * before any work.  0, or -1 with e. */
+static int prepare_outputs(const run_args* a, const char* out_dir, created* cr, const char* cmdline, mmc_err* e) {
+  char err[600];
+  if (mmc_fs_dir_fits(out_dir, 0, "--out", err, sizeof err) != 0 ||
+      (a->frames_dir && mmc_fs_dir_fits(a->frames_dir, 0, "--frames", err, sizeof err) != 0) ||
+      (a->video && mmc_fs_dir_fits(a->video, 0, "--video", err, sizeof err) != 0))
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
+  mmc_fs_first_missing(out_dir, cr->out, sizeof cr->out);
+  mmc_fs_first_missing(a->frames_dir, cr->frames, sizeof cr->frames);
+  if (mmc_fs_mkdir_p(out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "cannot create the output directory '%s': %s", out_dir, strerror(errno));
+  if (mmc_outdir_claim(out_dir, NULL, cmdline, e) != 0) return -1;
+  if (!a->frames_dir) return 0;
+  if (mmc_fs_mkdir_p(a->frames_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "frames: cannot create directory %s: %s", a->frames_dir, strerror(errno));
+  return mmc_outdir_claim(a->frames_dir, NULL, cmdline, e);
 }
 
 /* The kind on the loaded model, with frames when asked for.  The result, or NULL with e. */
@@ -237,7 +271,45 @@ static void* run_kind(const exp_kind* kind, const sim_scenario* sc, const sim_ov
   return res;
 }
 
+/* "stopped" in the summary: the signal, the time the log ends at, whether the run was complete
+ * (the signal came after the simulation's end, while the outputs were written). */
+static void add_stopped(cJSON* o, int sig, int run_complete) {
+  cJSON* s = cJSON_AddObjectToObject(o, "stopped");
+  if (!s) return;
+  cJSON_AddStringToObject(s, "signal", sim_signal_name(sig));
+  cJSON_AddNumberToObject(s, "signal_number", sig);
+  const cJSON* t = cJSON_GetObjectItemCaseSensitive(o, "t_end_s");
+  mmc_json_add(s, "t_s", cJSON_IsNumber(t) ? t->valuedouble : NAN);
+  cJSON_AddBoolToObject(s, "run_complete", run_complete);
+  cJSON_AddNumberToObject(s, "exit_code", sim_signal_exit_code(sig));
+}
+
+/* The table, the kind's CSV, summary.json; the claims released; the exit code.  A stop signal
+ * received by the time the summary is made decides the exit code (128 + signal) and is in it. */
+static int finish_run(const exp_kind* kind, void* res, const char* out_dir, int json, mmc_err* e) {
+  kind->print(json ? stderr : stdout, res);
+  int rc = kind->write ? kind->write(res, out_dir, e) : 0;
+  int sig = 0;
+  const char* status = NULL;
+  mmc_status end = kind->ended ? kind->ended(res, &sig, &status) : MMC_OK;
+  cJSON* o = rc == 0 ? kind->json(res) : NULL;
+  int stop = end == MMC_ERR_INTERRUPTED ? sig : sim_stop_requested();
+  if (o && stop) add_stopped(o, stop, end != MMC_ERR_INTERRUPTED);
+  if (rc == 0) rc = write_json(o, out_dir, json, e);
+  cJSON_Delete(o);
+  if (rc == 0 && end == MMC_ERR_INTERRUPTED)
+    fprintf(stderr, "mmcsim run: %s; the log keeps every tick up to there\n", status);
+  else if (rc == 0 && end != MMC_OK)
+    fprintf(stderr, "mmcsim run: %s\n", status);
+  if (rc == 0 && stop && end != MMC_ERR_INTERRUPTED)
+    fprintf(stderr, "mmcsim run: %s after the simulation's end: its outputs are complete\n", sim_signal_name(stop));
+  exp_result_free(kind, res);
+  if (rc != 0) return cli_outputs_end(cli_fail("run", e), 0);
+  return cli_outputs_end(stop ? sim_signal_exit_code(stop) : cli_exit_code(end, sig), 1);
+}
+
 int cli_cmd_run(int argc, char** argv) {
+  sim_stop_on_signals(); /* first: a signal from here on is a stop request, never a half-written file */
   run_args a;
   int ex = parse_args(argc, argv, &a);
   if (ex != 0) return ex;
@@ -261,30 +333,14 @@ int cli_cmd_run(int argc, char** argv) {
     out_dir = def_out;
   }
   const exp_kind* kind = exp_kind_of(&sc);
+  if (!kind->ended) sim_stop_default(); /* a kind that cannot stop early ends at once on a signal */
+  char cmdline[2048];
+  cli_command_line(cmdline, sizeof cmdline, argc, argv);
   created cr;
-  mmc_fs_first_missing(out_dir, cr.out, sizeof cr.out);
-  mmc_fs_first_missing(a.frames_dir, cr.frames, sizeof cr.frames);
-  if (mmc_fs_mkdir_p(out_dir) != 0) {
-    mmc_err_set(&e, MMC_ERR_INPUT, "cannot create the output directory '%s': %s", out_dir, strerror(errno));
-    return fail_run(&e, &cr);
-  }
-  if (kind->ended) sim_stop_on_signals(); /* SIGINT / SIGTERM: stop at the next tick, keep the log */
+  memset(&cr, 0, sizeof cr);
+  /* a directory in use (MMC_ERR_IO) is another process's: nothing is removed then */
+  if (prepare_outputs(&a, out_dir, &cr, cmdline, &e) != 0) return fail_run(&e, &cr, e.code == MMC_ERR_INPUT);
   void* res = run_kind(kind, &sc, &ov, out_dir, &a, &fcfg, &e);
-  if (!res) return fail_run(&e, &cr);
-  FILE* table = a.json ? stderr : stdout;
-  kind->print(table, res);
-  int rc = kind->write ? kind->write(res, out_dir, &e) : 0;
-  cJSON* o = rc == 0 ? kind->json(res) : NULL;
-  if (rc == 0) rc = write_json(o, out_dir, a.json, &e);
-  cJSON_Delete(o);
-  int sig = 0;
-  const char* status = NULL;
-  mmc_status end = kind->ended ? kind->ended(res, &sig, &status) : MMC_OK;
-  if (rc == 0 && end == MMC_ERR_INTERRUPTED)
-    fprintf(stderr, "mmcsim run: %s; the log keeps every tick up to there\n", status);
-  else if (rc == 0 && end != MMC_OK)
-    fprintf(stderr, "mmcsim run: %s\n", status);
-  exp_result_free(kind, res);
-  if (rc != 0) return cli_fail("run", &e);
-  return cli_exit_code(end, sig);
+  if (!res) return fail_run(&e, &cr, e.code == MMC_ERR_INPUT);
+  return finish_run(kind, res, out_dir, a.json, &e);
 }

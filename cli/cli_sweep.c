@@ -1,13 +1,21 @@
 /* mmcsim sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--quiet]
  * mmcsim sweep --merge [SWEEP.yaml] [--out DIR] SHARD.csv... */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
+#include "mmc_fs.h"
+#include "mmc_outdir.h"
 #include "sim_stop.h"
 #include "sweep.h"
+
+/* A sweep is large from this many cases (of its shard) on: it says so before it starts (at 200x
+ * real time a flight case of a few seconds is ~20 ms of a thread: 1000 of them are tens of seconds
+ * of several threads, worth knowing before waiting). */
+enum { k_large_cases = 1000 };
 
 static void usage(FILE* f) {
   fprintf(f,
@@ -23,7 +31,8 @@ static void usage(FILE* f) {
           "the sweep goes on.\n"
           "\n"
           "options:\n"
-          "  --jobs N      threads (default: the number of online CPUs)\n"
+          "  --jobs N      threads (default, and at most: the number of online CPUs; more would\n"
+          "                only cost memory and time)\n"
           "  --shard I/N   run only cases I, I+N, I+2N, ... (0 <= I < N), into\n"
           "                DIR/cases.shard-I-of-N.csv: spread one sweep over machines (a Slurm\n"
           "                array: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT), then --merge\n"
@@ -31,8 +40,8 @@ static void usage(FILE* f) {
           "  --merge       join shard CSVs into DIR/cases.csv in case order; with SWEEP.yaml, also\n"
           "                check that every case is there once and count its comparisons\n"
           "  --quiet       no summary on stdout\n"
-          "  --no-progress no progress bar (cases done, rate, time left; drawn only when stderr\n"
-          "                is a terminal)\n"
+          "  --no-progress no progress on stderr (cases done, rate, time left: a bar on a\n"
+          "                terminal, else a line every %g s once the sweep has run that long)\n"
           "\n"
           "sweep file (YAML):\n"
           "  name: stability_map              optional; default: the file name\n"
@@ -50,7 +59,9 @@ static void usage(FILE* f) {
           "    - {column: over, path: steps.axis=pitch.overshoot_pct}\n"
           "    - {path: response.stable}\n"
           "  compare: [{a: stable, b: lin_stable}]       optional: agreement of boolean columns\n"
-          "\n"
+          "\n",
+          SWEEP_PROGRESS_LINE_S);
+  fprintf(f,
           "the case document: of an experiment kind, its 'mmcsim run --json' (e.g. critical_gain,\n"
           "crossover_rad_s, analytical_critical_gain); of kind flight, the case's 'mmcsim run --json'\n"
           "(status, diverged, params.NAME, steps[i].rise_time_s / overshoot_pct / settling_time_s /\n"
@@ -61,10 +72,20 @@ static void usage(FILE* f) {
           "  analysis.kp_out_crit, spectral_radius, stable     the exact sampled cascade (linear,\n"
           "      same parameters, the stepped axis' inertia)\n"
           "\n"
-          "exit codes: 0 the sweep ran (whatever its cases did), 1 I/O failure, 2 bad sweep file,\n"
-          "options or shard files (--merge: a case missing or twice, other columns), 128 + N stopped by signal N (SIGINT 130, SIGTERM 143): no case is started after\n"
-          "it, a case running then is dropped, the finished rows are kept in DIR/cases.csv with a\n"
-          "last line '# status: interrupted by SIG... at case K (N of M rows)'.\n");
+          "outputs: DIR belongs to one sweep at a time (DIR/.mmcsim.lock; a shard's own:\n"
+          "  DIR/.mmcsim-shard-I-of-N.lock): a second one is refused, naming the first; what the\n"
+          "  previous command wrote into DIR and this one does not is removed at its end\n"
+          "  (DIR/.mmcsim.manifest); files are written through DIR/.NAME.incomplete-PID and\n"
+          "  renamed.  A sweep of %d cases or more says so before it starts.\n"
+          "\n"
+          "exit codes: 0 the sweep ran (whatever its cases did), 1 I/O failure (disk full: the\n"
+          "file, the reason; no partial cases.csv) or DIR in use, 2 bad sweep file, options, shard\n"
+          "files (--merge: a case missing or twice, other columns) or an output path too long,\n"
+          "128 + N stopped by signal N (SIGINT 130, SIGTERM 143, SIGHUP 129, ...; once or many\n"
+          "times): no case is started after it, a case running then is dropped, the finished rows\n"
+          "are kept in DIR/cases.csv with a last line '# status: interrupted by SIG... at case K\n"
+          "(N of M rows)', summary.json says the same (interrupted, signal, stop_case).\n",
+          k_large_cases);
 }
 
 static int parse_int(const char* s, long lo, long hi, long* out) {
@@ -80,110 +101,158 @@ static int has_suffix(const char* s, const char* suf) {
   return n >= k && !strcmp(s + n - k, suf);
 }
 
-int cli_cmd_sweep(int argc, char** argv) {
-  const char* path = NULL;
-  const char* out_dir = NULL;
-  long jobs = sysconf(_SC_NPROCESSORS_ONLN);
-  if (jobs < 1) jobs = 1;
-  long shard_i = 0, shard_n = 1;
-  int merge = 0, quiet = 0, no_progress = 0;
-  const char** files = calloc((size_t)argc + 1, sizeof *files);
-  int n_files = 0;
-  if (!files) return CLI_EXIT_FAIL;
-  int rc = CLI_EXIT_USAGE;
-  for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-      usage(stdout);
-      free(files);
-      return CLI_EXIT_OK;
-    } else if (!strcmp(a, "--merge")) {
-      merge = 1;
-    } else if (!strcmp(a, "--quiet")) {
-      quiet = 1;
-    } else if (!strcmp(a, "--no-progress")) {
-      no_progress = 1;
-    } else if (!strcmp(a, "--jobs") || !strcmp(a, "--shard") || !strcmp(a, "--out")) {
-      if (i + 1 >= argc) {
-        fprintf(stderr, "mmcsim sweep: %s needs a value (see mmcsim sweep --help)\n", a);
-        goto out;
-      }
-      const char* v = argv[++i];
-      if (!strcmp(a, "--out")) {
-        out_dir = v;
-      } else if (!strcmp(a, "--jobs")) {
-        if (parse_int(v, 1, 1024, &jobs) != 0) {
-          fprintf(stderr, "mmcsim sweep: --jobs expects 1..1024, got '%s'\n", v);
-          goto out;
-        }
-      } else {
-        char buf[64];
-        snprintf(buf, sizeof buf, "%s", v);
-        char* slash = strchr(buf, '/');
-        if (slash) *slash = '\0';
-        if (!slash || parse_int(buf, 0, 1000000, &shard_i) != 0 || parse_int(slash + 1, 1, 1000000, &shard_n) != 0 ||
-            shard_i >= shard_n) {
-          fprintf(stderr, "mmcsim sweep: --shard expects I/N with 0 <= I < N, got '%s'\n", v);
-          goto out;
-        }
-      }
-    } else if (a[0] == '-' && a[1] != '\0') {
-      fprintf(stderr, "mmcsim sweep: unknown option '%s' (see mmcsim sweep --help)\n", a);
-      goto out;
-    } else if (!path && (has_suffix(a, ".yaml") || has_suffix(a, ".yml"))) {
-      path = a;
-    } else if (merge) {
-      files[n_files++] = a;
-    } else {
-      fprintf(stderr, "mmcsim sweep: unexpected argument '%s' (one SWEEP.yaml; CSV files only with --merge)\n", a);
-      goto out;
+/* What argv says. */
+typedef struct sweep_args {
+  const char* path;
+  const char* out_dir;
+  long jobs, shard_i, shard_n;
+  int merge, quiet, no_progress;
+  const char** files;
+  int n_files;
+} sweep_args;
+
+/* --jobs and --shard's value into a.  0, or -1 after a message. */
+static int parse_value(sweep_args* a, const char* opt, const char* v) {
+  if (!strcmp(opt, "--out")) {
+    a->out_dir = v;
+  } else if (!strcmp(opt, "--jobs")) {
+    if (parse_int(v, 1, 1024, &a->jobs) != 0) {
+      fprintf(stderr, "mmcsim sweep: --jobs expects 1..1024, got '%s'\n", v);
+      return -1;
+    }
+  } else {
+    char buf[64];
+    snprintf(buf, sizeof buf, "%s", v);
+    char* slash = strchr(buf, '/');
+    if (slash) *slash = '\0';
+    if (!slash || parse_int(buf, 0, 1000000, &a->shard_i) != 0 || parse_int(slash + 1, 1, 1000000, &a->shard_n) != 0 ||
+        a->shard_i >= a->shard_n) {
+      fprintf(stderr, "mmcsim sweep: --shard expects I/N with 0 <= I < N, got '%s'\n", v);
+      return -1;
     }
   }
-  if (!merge && !path) {
+  return 0;
+}
+
+/* 0 to go on; else the exit code (after a message, or --help). */
+static int parse_args(int argc, char** argv, sweep_args* a) {
+  for (int i = 1; i < argc; i++) {
+    const char* x = argv[i];
+    if (!strcmp(x, "-h") || !strcmp(x, "--help")) {
+      usage(stdout);
+      return -1;
+    } else if (!strcmp(x, "--merge")) {
+      a->merge = 1;
+    } else if (!strcmp(x, "--quiet")) {
+      a->quiet = 1;
+    } else if (!strcmp(x, "--no-progress")) {
+      a->no_progress = 1;
+    } else if (!strcmp(x, "--jobs") || !strcmp(x, "--shard") || !strcmp(x, "--out")) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, "mmcsim sweep: %s needs a value (see mmcsim sweep --help)\n", x);
+        return CLI_EXIT_USAGE;
+      }
+      if (parse_value(a, x, argv[++i]) != 0) return CLI_EXIT_USAGE;
+    } else if (x[0] == '-' && x[1] != '\0') {
+      fprintf(stderr, "mmcsim sweep: unknown option '%s' (see mmcsim sweep --help)\n", x);
+      return CLI_EXIT_USAGE;
+    } else if (!a->path && (has_suffix(x, ".yaml") || has_suffix(x, ".yml"))) {
+      a->path = x;
+    } else if (a->merge) {
+      a->files[a->n_files++] = x;
+    } else {
+      fprintf(stderr, "mmcsim sweep: unexpected argument '%s' (one SWEEP.yaml; CSV files only with --merge)\n", x);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (!a->merge && !a->path) {
     fprintf(stderr, "mmcsim sweep: no sweep file given\n\n");
     usage(stderr);
-    goto out;
+    return CLI_EXIT_USAGE;
   }
-  if (merge && (n_files == 0 || (!path && !out_dir))) {
+  if (a->merge && (a->n_files == 0 || (!a->path && !a->out_dir))) {
     fprintf(stderr, "mmcsim sweep: --merge needs shard CSV files and --out DIR (or the SWEEP.yaml)\n");
-    goto out;
+    return CLI_EXIT_USAGE;
+  }
+  return 0;
+}
+
+/* The output directory: not too long, created, claimed (its shard's tag).  0, or -1 with e. */
+static int claim_out(const sweep_args* a, const char* cmdline, mmc_err* e) {
+  char err[600], tag[64] = "";
+  if (mmc_fs_dir_fits(a->out_dir, 0, "--out", err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
+  if (mmc_fs_mkdir_p(a->out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_IO, "cannot create the output directory '%s': %s", a->out_dir, strerror(errno));
+  if (!a->merge && a->shard_n > 1) snprintf(tag, sizeof tag, "shard-%ld-of-%ld", a->shard_i, a->shard_n);
+  return mmc_outdir_claim(a->out_dir, tag, cmdline, e);
+}
+
+/* The sweep's cases in threads; the exit code. */
+static int run_sweep(const sweep_args* a, const sweep_spec* sw, mmc_err* e) {
+  long jobs = a->jobs, cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  if (cpus >= 1 && jobs > cpus) { /* more threads than cores: only memory and time (one mjData each) */
+    fprintf(stderr, "mmcsim sweep: --jobs %ld is more than the %ld online CPUs: running %ld threads\n", jobs, cpus,
+            cpus);
+    jobs = cpus;
+  }
+  sweep_opts o = {.jobs = (int)jobs,
+                  .shard_i = (int)a->shard_i,
+                  .shard_n = (int)a->shard_n,
+                  .out_dir = a->out_dir,
+                  .progress = a->no_progress ? NULL : stderr,
+                  .out = a->quiet ? NULL : stdout};
+  sweep_stats st;
+  if (!a->quiet)
+    printf("sweep %s: %ld cases%s, base %s, %ld jobs\n", sw->name, sw->n_cases,
+           a->shard_n > 1 ? " (this shard: every N-th)" : "", sw->base.path, jobs);
+  long n_local = sw->n_cases > a->shard_i ? (sw->n_cases - a->shard_i + a->shard_n - 1) / a->shard_n : 0;
+  if (n_local >= k_large_cases)
+    fprintf(stderr, "mmcsim sweep: %ld cases to run in %ld threads%s\n", n_local, jobs,
+            a->no_progress ? "" : "; progress below");
+  fflush(stdout);
+  int rc = sweep_execute(sw, &o, &st, e) == 0 ? CLI_EXIT_OK : cli_fail("sweep", e);
+  if (rc == CLI_EXIT_OK && st.stop_signal) {
+    fprintf(stderr, "mmcsim sweep: interrupted by %s at case %ld: %ld of the shard's rows in %s\n",
+            sim_signal_name(st.stop_signal), st.stop_case, st.n_written, st.csv_path);
+    rc = sim_signal_exit_code(st.stop_signal);
+  }
+  return cli_outputs_end(rc, rc == CLI_EXIT_OK || rc > 128); /* rows kept: its files are whole */
+}
+
+int cli_cmd_sweep(int argc, char** argv) {
+  sim_stop_on_signals(); /* first: a signal takes no more cases and keeps the finished rows */
+  sweep_args a = {.jobs = sysconf(_SC_NPROCESSORS_ONLN), .shard_n = 1};
+  if (a.jobs < 1) a.jobs = 1;
+  a.files = calloc((size_t)argc + 1, sizeof *a.files);
+  if (!a.files) return CLI_EXIT_FAIL;
+  int rc = parse_args(argc, argv, &a);
+  if (rc != 0) {
+    free(a.files);
+    return rc < 0 ? CLI_EXIT_OK : rc;
   }
   static sweep_spec sw; /* large (the base scenario); one per process */
   mmc_err e;
-  if (path && sweep_load(path, &sw, &e) != 0) {
-    rc = cli_fail("sweep", &e);
-    goto out;
+  mmc_err_clear(&e);
+  if (a.path && sweep_load(a.path, &sw, &e) != 0) {
+    free(a.files);
+    return cli_fail("sweep", &e);
   }
-  char def_out[SIM_NAME_MAX + 8];
-  if (!out_dir) {
+  char def_out[SIM_NAME_MAX + 8], cmdline[2048];
+  if (!a.out_dir) {
     snprintf(def_out, sizeof def_out, "out/%s", sw.name);
-    out_dir = def_out;
+    a.out_dir = def_out;
   }
-  if (merge) {
-    rc = sweep_merge(path ? &sw : NULL, files, n_files, out_dir, quiet ? NULL : stdout, &e) == 0
-             ? CLI_EXIT_OK
-             : cli_fail("sweep --merge", &e);
+  cli_command_line(cmdline, sizeof cmdline, argc, argv);
+  if (claim_out(&a, cmdline, &e) != 0) {
+    rc = cli_outputs_end(cli_fail(a.merge ? "sweep --merge" : "sweep", &e), 0);
+  } else if (a.merge) {
+    rc = sweep_merge(a.path ? &sw : NULL, a.files, a.n_files, a.out_dir, a.quiet ? NULL : stdout, &e) == 0
+             ? cli_outputs_end(CLI_EXIT_OK, 1)
+             : cli_outputs_end(cli_fail("sweep --merge", &e), 0);
   } else {
-    sweep_opts o = {.jobs = (int)jobs,
-                        .shard_i = (int)shard_i,
-                        .shard_n = (int)shard_n,
-                        .out_dir = out_dir,
-                        .progress = !no_progress && isatty(STDERR_FILENO) ? stderr : NULL,
-                        .out = quiet ? NULL : stdout};
-    sweep_stats st;
-    if (!quiet)
-      printf("sweep %s: %ld cases%s, base %s, %ld jobs\n", sw.name, sw.n_cases,
-             shard_n > 1 ? " (this shard: every N-th)" : "", sw.base.path, jobs);
-    sim_stop_on_signals(); /* SIGINT / SIGTERM: take no more cases, keep the finished rows */
-    rc = sweep_execute(&sw, &o, &st, &e) == 0 ? CLI_EXIT_OK : cli_fail("sweep", &e);
-    if (rc == CLI_EXIT_OK && st.stop_signal) {
-      fprintf(stderr, "mmcsim sweep: interrupted by %s at case %ld: %ld of the shard's rows in %s\n",
-              sim_signal_name(st.stop_signal), st.stop_case, st.n_written, st.csv_path);
-      rc = sim_signal_exit_code(st.stop_signal);
-    }
+    rc = run_sweep(&a, &sw, &e);
   }
-  if (path) sweep_free(&sw);
-out:
-  free(files);
+  if (a.path) sweep_free(&sw);
+  free(a.files);
   return rc;
 }

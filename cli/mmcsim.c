@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "mmc_outdir.h"
 #include "mmc_params.h"
 #include "cli.h"
 #include "sim_stop.h"
@@ -14,6 +15,21 @@ int cli_exit_code(mmc_status code, int signal) {
     case MMC_ERR_INTERRUPTED: return sim_signal_exit_code(signal);
     default: return CLI_EXIT_FAIL;
   }
+}
+
+void cli_command_line(char* buf, size_t n, int argc, char** argv) {
+  if (!n) return;
+  size_t used = (size_t)snprintf(buf, n, "mmcsim");
+  for (int i = 0; i < argc && used < n; i++) {
+    int plain = argv[i][0] && strspn(argv[i], "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=,:") ==
+                                  strlen(argv[i]);
+    used += (size_t)snprintf(buf + used, n - used, plain ? " %s" : " '%s'", argv[i]);
+  }
+}
+
+int cli_outputs_end(int rc, int ok) {
+  mmc_outdir_release_all(ok);
+  return rc;
 }
 
 int cli_fail(const char* cmd, const mmc_err* e) {

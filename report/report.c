@@ -8,10 +8,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include "exp.h"
 #include "mmc_fs.h"
+#include "mmc_outdir.h"
 #include "mmc_params.h"
 #include "report_figs.h"
 #include "report_html.h"
@@ -38,6 +40,7 @@ typedef struct report_state {
   const char* skipped[k_runs_max]; /* the runs left out by --quick */
   int n_skipped;
   char gp_version[128];
+  char too_long[96]; /* the start of a path that did not fit ("": none) */
 } report_state;
 
 /* snprintf for paths and messages: truncation is acceptable here (a clipped
@@ -49,6 +52,21 @@ static void spf(char* buf, size_t n, const char* fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(buf, n, fmt, ap);
   va_end(ap);
+}
+
+/* A path: into buf when it fits in n and in MMC_FS_PATH_MAX (0), else -1, and the report fails with
+ * "path too long" (report_make; check_opts refuses such a folder before anything is created, so this
+ * is the guard behind it). */
+static int pth(report_state* st, char* buf, size_t n, const char* fmt, ...) __attribute__((format(printf, 4, 5)));
+static int pth(report_state* st, char* buf, size_t n, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int k = vsnprintf(buf, n, fmt, ap);
+  va_end(ap);
+  if (k >= 0 && (size_t)k < n && k < MMC_FS_PATH_MAX) return 0;
+  if (!st->too_long[0]) snprintf(st->too_long, sizeof st->too_long, "%.64s", buf);
+  buf[0] = '\0';
+  return -1;
 }
 
 /* One progress line, "mmcsim report: ...", to o->progress (if any). */
@@ -72,11 +90,11 @@ static cJSON* read_json(const char* path) {
 }
 
 /* Up to k_strip_frames frames of DIR/frames.csv (header, then "file,t_s" lines), evenly spaced in index. */
-static void load_strip(report_strip* sp, const char* frames_dir) {
+static void load_strip(report_state* st, report_strip* sp, const char* frames_dir) {
   char path[PATH_MAX + 32], line[256], name[32];
   double t;
-  spf(path, sizeof path, "%s/frames.csv", frames_dir);
   sp->n = 0;
+  if (pth(st, path, sizeof path, "%s/frames.csv", frames_dir) != 0) return;
   FILE* f = fopen(path, "r");
   if (!f) return;
   int n = 0;
@@ -124,15 +142,21 @@ static int child(const report_state* st, char* const* args, const char* out_path
 /* The report folder and its data, data/analyze, fig, gp and frames folders. */
 static int make_dirs(report_state* st, mmc_err* e) {
   const char* out = st->o->out_dir;
-  spf(st->p_data, sizeof st->p_data, "%s/data", out);
-  spf(st->p_an, sizeof st->p_an, "%s/data/analyze", out);
-  spf(st->p_fig, sizeof st->p_fig, "%s/fig", out);
-  spf(st->p_gp, sizeof st->p_gp, "%s/gp", out);
-  spf(st->p_fr, sizeof st->p_fr, "%s/frames", out);
+  if (pth(st, st->p_data, sizeof st->p_data, "%s/data", out) |
+      pth(st, st->p_an, sizeof st->p_an, "%s/data/analyze", out) | pth(st, st->p_fig, sizeof st->p_fig, "%s/fig", out) |
+      pth(st, st->p_gp, sizeof st->p_gp, "%s/gp", out) | pth(st, st->p_fr, sizeof st->p_fr, "%s/frames", out))
+    return mmc_err_set(e, MMC_ERR_INPUT, "report folder '%s...': path too long", st->too_long);
   const char* dirs[] = {out, st->p_data, st->p_an, st->p_fig, st->p_gp, st->p_fr};
-  for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++)
+  for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++) {
     if (mmc_fs_mkdir_p(dirs[i]) != 0) /* the folder --out names cannot be used: a bad option */
       return mmc_err_set(e, MMC_ERR_INPUT, "cannot create '%s': %s", dirs[i], strerror(errno));
+    if (i > 0 && !mmc_fs_is_real_dir(dirs[i])) /* a link there would send the report's files elsewhere */
+      return mmc_err_set(e, MMC_ERR_INPUT,
+                         "'%s' is a symbolic link: the report writes only into real folders below its --out "
+                         "(remove the link or choose another folder)",
+                         dirs[i]);
+  }
+  mmc_outdir_record_dir(st->p_an); /* analyze --plot-data's own folder (its files: its manifest) */
   return 0;
 }
 
@@ -152,9 +176,10 @@ static void doc_begin(report_state* st) {
 /* 1. the linear analysis: its table, JSON and plot data; the parameters from its JSON. */
 static void step_analyze(report_state* st) {
   char an_json[PATH_MAX + 32], an_log[PATH_MAX + 32];
-  spf(st->an_txt, sizeof st->an_txt, "%s/analyze.txt", st->p_data);
-  spf(an_json, sizeof an_json, "%s/analyze.json", st->p_data);
-  spf(an_log, sizeof an_log, "%s/analyze.stderr.txt", st->p_data);
+  if (pth(st, st->an_txt, sizeof st->an_txt, "%s/analyze.txt", st->p_data) |
+      pth(st, an_json, sizeof an_json, "%s/analyze.json", st->p_data) |
+      pth(st, an_log, sizeof an_log, "%s/analyze.stderr.txt", st->p_data))
+    return;
   say(st, "analyze ...");
   char* a1[] = {"analyze", "--plot-data", st->p_an, NULL};
   char* a2[] = {"analyze", "--json", NULL};
@@ -178,13 +203,30 @@ typedef struct run_paths {
       video[PATH_MAX + 64];
 } run_paths;
 
-static void run_paths_of(const report_state* st, const exp_report_run* x, run_paths* p) {
-  spf(p->scen, sizeof p->scen, "%s/%s.yaml", st->o->scenarios_dir, x->scenario);
-  spf(p->out, sizeof p->out, "%s/%s", st->p_data, x->scenario);
-  spf(p->json, sizeof p->json, "%s/%s.json", st->p_data, x->scenario);
-  spf(p->log, sizeof p->log, "%s/%s.stderr.txt", st->p_data, x->scenario);
-  spf(p->frames, sizeof p->frames, "%s/%s", st->p_fr, x->scenario);
-  spf(p->video, sizeof p->video, "%s/%s.mp4", st->o->out_dir, x->scenario);
+static int run_paths_of(report_state* st, const exp_report_run* x, run_paths* p) {
+  return pth(st, p->scen, sizeof p->scen, "%s/%s.yaml", st->o->scenarios_dir, x->scenario) |
+         pth(st, p->out, sizeof p->out, "%s/%s", st->p_data, x->scenario) |
+         pth(st, p->json, sizeof p->json, "%s/%s.json", st->p_data, x->scenario) |
+         pth(st, p->log, sizeof p->log, "%s/%s.stderr.txt", st->p_data, x->scenario) |
+         pth(st, p->frames, sizeof p->frames, "%s/%s", st->p_fr, x->scenario) |
+         pth(st, p->video, sizeof p->video, "%s/%s.mp4", st->o->out_dir, x->scenario);
+}
+
+/* A run's own folders below the report's must be real folders, not links (what a child writes into
+ * them would land elsewhere); they are recorded as the report's (util/mmc_outdir.h).  0, or -1 said. */
+static int run_dirs_ok(report_state* st, const exp_report_run* x, const run_paths* p) {
+  const char* dirs[] = {p->out, x->camera ? p->frames : NULL};
+  for (int i = 0; i < 2; i++) {
+    if (!dirs[i]) continue;
+    struct stat lst;
+    if (lstat(dirs[i], &lst) == 0 && !S_ISDIR(lst.st_mode)) {
+      say(st, "%s: %s is not a folder (a link is never followed): left out", x->scenario, dirs[i]);
+      st->out->failures++;
+      return -1;
+    }
+    mmc_outdir_record_dir(dirs[i]);
+  }
+  return 0;
 }
 
 /* `mmcsim run SCENARIO --out DIR --json`, with frames (and, in full, a video) when x has a camera. */
@@ -232,7 +274,7 @@ static void run_result(report_state* st, const exp_report_run* x, const run_path
 static void run_one(report_state* st, const exp_report_run* x, int slot) {
   report_doc* d = &st->doc;
   run_paths p;
-  run_paths_of(st, x, &p);
+  if (run_paths_of(st, x, &p) != 0) return;
   report_strip* strip = NULL;
   if (x->camera && d->n_strips < REPORT_STRIPS_MAX) {
     strip = &d->strips[d->n_strips++];
@@ -250,6 +292,7 @@ static void run_one(report_state* st, const exp_report_run* x, int slot) {
     say(st, "%s: not run with --quick", x->scenario);
     return;
   }
+  if (run_dirs_ok(st, x, &p) != 0) return;
   char* args[20];
   run_args(st, x, &p, args);
   say(st, "run %s%s ...", p.scen, x->camera ? " with frames" : "");
@@ -261,10 +304,13 @@ static void run_one(report_state* st, const exp_report_run* x, int slot) {
   }
   run_result(st, x, &p, slot);
   if (!strip) return;
-  load_strip(strip, p.frames);
+  load_strip(st, strip, p.frames);
   if (strip->n == 0)
     spf(strip->missing, sizeof strip->missing, "the run wrote no frames (see data/%s.stderr.txt)", x->scenario);
-  if (!st->o->quick && mmc_fs_exists(p.video)) spf(strip->video_rel, sizeof strip->video_rel, "%s.mp4", x->scenario);
+  if (!st->o->quick && mmc_fs_exists(p.video)) {
+    spf(strip->video_rel, sizeof strip->video_rel, "%s.mp4", x->scenario);
+    mmc_outdir_record(p.video); /* written by the child, into this folder */
+  }
 }
 
 /* 2. the experiments on the simulation: the kinds' report runs (exp/exp_kinds.c), in the table's order. */
@@ -278,9 +324,9 @@ static void step_experiments(report_state* st) {
 /* `gnuplot --version` into data/gnuplot_version.txt and the document. */
 static void gnuplot_version(report_state* st) {
   char vpath[PATH_MAX + 32];
-  spf(vpath, sizeof vpath, "%s/gnuplot_version.txt", st->p_data);
   char* va[] = {"gnuplot", "--version", NULL};
-  if (report_exec(va, NULL, vpath, "/dev/null", NULL) == 0) {
+  if (pth(st, vpath, sizeof vpath, "%s/gnuplot_version.txt", st->p_data) == 0 &&
+      report_exec(va, NULL, vpath, "/dev/null", NULL) == 0) {
     FILE* vf = fopen(vpath, "r");
     if (vf && fgets(st->gp_version, sizeof st->gp_version, vf)) st->gp_version[strcspn(st->gp_version, "\n")] = '\0';
     if (vf) fclose(vf);
@@ -313,10 +359,10 @@ static void fig_draw(report_state* st, report_item* it) {
     return;
   }
   char gp[PATH_MAX], gplog[PATH_MAX + 64], png[PATH_MAX + 64];
-  spf(gp, sizeof gp, "gp/%s.gp", fig->id);
-  spf(gplog, sizeof gplog, "%s/gp/%s.log", out, fig->id);
-  spf(png, sizeof png, "%s/fig/%s.png", out, fig->id);
-  remove(png);
+  spf(gp, sizeof gp, "gp/%s.gp", fig->id); /* relative to the report folder */
+  if (pth(st, gplog, sizeof gplog, "%s/gp/%s.log", out, fig->id) | pth(st, png, sizeof png, "%s/fig/%s.png", out, fig->id))
+    return;
+  remove(png); /* gnuplot writes it anew (a link there removed, not followed) */
   char* ga[] = {"gnuplot", gp, NULL};
   int rc = report_exec(ga, out, NULL, gplog, &e);
   double var = 0;
@@ -327,6 +373,7 @@ static void fig_draw(report_state* st, report_item* it) {
   } else if (!report_png_ok(png, FIG_MIN_VARIANCE, &var)) {
     spf(it->note, sizeof it->note, "fig/%s.png missing or blank (luminance variance %.1f)", fig->id, var);
   } else {
+    mmc_outdir_record(png); /* gnuplot's file, the report's */
     it->status = REPORT_FIG_DRAWN;
     st->out->figs_drawn++;
     return;
@@ -351,8 +398,8 @@ static void step_figures(report_state* st) {
     report_item* it = &d->figs[d->n_figs++];
     it->fig = &figs[i];
     char data[PATH_MAX + 64];
-    spf(data, sizeof data, "%s/%s", st->o->out_dir, figs[i].data);
-    if (!figs[i].script || !mmc_fs_exists(data)) {
+    if (pth(st, data, sizeof data, "%s/%s", st->o->out_dir, figs[i].data) != 0 || !figs[i].script ||
+        !mmc_fs_exists(data)) {
       fig_no_data(st, it);
       continue;
     }
@@ -365,14 +412,31 @@ static void step_figures(report_state* st) {
 
 /* 4. the page, and the frames its strips show. */
 static int step_page(report_state* st, mmc_err* e) {
-  spf(st->out->index, sizeof st->out->index, "%s/index.html", st->o->out_dir);
+  if (st->too_long[0]) return mmc_err_set(e, MMC_ERR_INPUT, "report folder: path too long ('%s...')", st->too_long);
+  if (pth(st, st->out->index, sizeof st->out->index, "%s/index.html", st->o->out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "report folder '%s...': path too long", st->too_long);
   if (report_html_write(st->out->index, &st->doc, e) != 0) return -1;
   for (int s = 0; s < st->doc.n_strips; s++) st->out->frames += st->doc.strips[s].n;
   return 0;
 }
 
+/* What the report adds below its folder before a file's name: "frames/<the longest report
+ * scenario>/" (data/<name>/ is shorter). */
+static size_t sub_reserve(void) {
+  size_t n = strlen("data/analyze/");
+  for (int i = 0; i < exp_kind_count(); i++)
+    for (int j = 0; j < EXP_REPORT_RUNS_MAX && exp_kind_at(i)->report[j].scenario; j++) {
+      size_t k = strlen("frames/") + strlen(exp_kind_at(i)->report[j].scenario) + 1;
+      if (k > n) n = k;
+    }
+  return n;
+}
+
 static int check_opts(const report_opts* o, mmc_err* e) {
+  char err[600];
   if (!o->out_dir || !o->out_dir[0]) return mmc_err_set(e, MMC_ERR_INPUT, "no output folder given");
+  if (mmc_fs_dir_fits(o->out_dir, sub_reserve(), "--out", err, sizeof err) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
   if (!o->scenarios_dir || !o->scenarios_dir[0]) return mmc_err_set(e, MMC_ERR_INPUT, "no scenarios folder given");
   if (!o->self || !o->self[0]) return mmc_err_set(e, MMC_ERR_INPUT, "no mmcsim executable given to run the experiments");
   return 0;
@@ -387,11 +451,18 @@ int report_make(const report_opts* o, report_outcome* out, mmc_err* e) {
   st->out = out;
   st->fps = o->quick ? REPORT_QUICK_FPS : REPORT_FULL_FPS;
   st->size = o->quick ? REPORT_QUICK_SIZE : REPORT_FULL_SIZE;
-  int rc = make_dirs(st, e);
+  int rc = mmc_fs_mkdir_p(o->out_dir) != 0 /* the folder --out names cannot be used: a bad option */
+               ? mmc_err_set(e, MMC_ERR_INPUT, "cannot create '%s': %s", o->out_dir, strerror(errno))
+               : 0;
+  /* one report at a time in a folder; the caller releases it (mmc_outdir_release_all) */
+  if (rc == 0) rc = mmc_outdir_claim(o->out_dir, NULL, o->command, e);
+  if (rc == 0) rc = make_dirs(st, e);
   if (rc == 0) {
     doc_begin(st);
     step_analyze(st);
     step_experiments(st);
+    mmc_outdir_prune(o->out_dir, "data/"); /* a previous report's data that this one did not make: */
+    mmc_outdir_prune(o->out_dir, "frames/"); /* no figure or strip is drawn from it */
     step_figures(st);
     rc = step_page(st, e);
   }

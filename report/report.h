@@ -7,6 +7,12 @@
  * report_figs with gnuplot (pngcairo) into OUT/fig (their scripts in OUT/gp) and writes
  * OUT/index.html (report_html.h).
  *
+ * The folder is claimed for this process first (util/mmc_outdir.h: a second report into it is
+ * refused, MMC_ERR_IO, naming the first; the caller releases it with mmc_outdir_release_all, which
+ * removes what the previous report wrote and this one did not); the previous report's data that
+ * this one did not make are removed before the figures are drawn, so none is drawn from stale data.
+ * Its folders below OUT must be real folders (a symbolic link there is refused).
+ *
  * A failed experiment, a missing gnuplot or a figure that could not be drawn does not stop the
  * report: the page lists what worked and the outcome counts the failures.  report_make returns -1
  * only when no page could be written: a bad option (MMC_ERR_INPUT: an empty folder or executable,

@@ -116,11 +116,15 @@ void sweep_free(sweep_spec* sw);
 /* The varied parameters' values of case idx (0 <= idx < n_cases), vals[n_vary]. */
 void sweep_case_values(const sweep_spec* sw, long idx, double* vals);
 
+/* Seconds between two progress lines when o->progress is not a terminal (then the first line comes
+ * after that long too: a short sweep prints none). */
+#define SWEEP_PROGRESS_LINE_S 5.0
+
 typedef struct sweep_opts {
   int jobs;            /* threads (>= 1) */
   int shard_i, shard_n; /* run the cases idx with idx % shard_n == shard_i (0 <= i < n) */
   const char* out_dir; /* created if missing */
-  FILE* progress;      /* NULL, or where a progress bar is drawn (a terminal) */
+  FILE* progress;      /* NULL, or where progress goes: a bar on a terminal, else lines */
   FILE* out;           /* NULL, or where the summary is printed */
 } sweep_opts;
 

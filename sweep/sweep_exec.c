@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "mmc_fs.h"
 #include "mmc_time.h"
@@ -24,6 +25,7 @@ typedef struct sweep_shared {
   long next;              /* next local index to take (under lock) */
   long n_done;
   int n_running;          /* workers not yet returned (under lock) */
+  int halt;               /* the CSV cannot be written: take no more cases (under lock) */
   pthread_mutex_t lock;
   pthread_cond_t cond;
 } sweep_shared;
@@ -40,7 +42,7 @@ static void* worker_main(void* varg) {
   sweep_shared* sh = a->sh;
   for (;;) {
     pthread_mutex_lock(&sh->lock);
-    long k = sh->next < sh->n_local && !sim_stop_requested() ? sh->next++ : -1; /* stop: take no more */
+    long k = sh->next < sh->n_local && !sim_stop_requested() && !sh->halt ? sh->next++ : -1; /* stop: no more */
     pthread_mutex_unlock(&sh->lock);
     if (k < 0) break;
     case_result r;
@@ -82,7 +84,35 @@ static void worker_free(sweep_worker* w) {
   w->m = NULL;
 }
 
-static void progress(FILE* f, long done, long n, double elapsed_s) {
+/* ------------------------------------------------------------ the run */
+
+/* One execution: the shard's rows, the threads, the file being written. */
+typedef struct sweep_run {
+  const sweep_spec* sw;
+  const sweep_opts* o;
+  sweep_stats* st;
+  sim_model model;        /* loaded once; every case copies it into its worker's model */
+  sweep_shared sh;
+  int jobs, started;
+  worker_arg* args;
+  pthread_t* th;
+  char csv[MMC_FS_PATH_MAX], sjson[MMC_FS_PATH_MAX];
+  mmc_fs_file csv_file;   /* cases*.csv through a temporary: whole or absent */
+  FILE* f;
+  long written, n_written;
+  int io_err;
+  double t0_s, last_line_s; /* the start; the last progress line (not a terminal) */
+} sweep_run;
+
+/* On a terminal, a bar redrawn in place; elsewhere a line per SWEEP_PROGRESS_LINE_S (often enough
+ * to see a sweep move, rare enough for the log of a long one; final: one more at the end, when lines
+ * were printed). */
+static void progress(sweep_run* R, long done, int final) {
+  FILE* f = R->o->progress;
+  long n = R->sh.n_local;
+  double elapsed_s = mmc_now_s() - R->t0_s;
+  int tty = isatty(fileno(f));
+  if (!tty && (final ? R->last_line_s == 0.0 : elapsed_s - R->last_line_s < SWEEP_PROGRESS_LINE_S)) return;
   const int width = 30;
   int fill = n > 0 ? (int)((double)width * (double)done / (double)n) : width;
   char bar[64];
@@ -99,28 +129,15 @@ static void progress(FILE* f, long done, long n, double elapsed_s) {
     snprintf(eta, sizeof eta, "%.0f min", left / 60);
   else
     snprintf(eta, sizeof eta, "%.0f s", left);
-  fprintf(f, "\r[%s] %ld/%ld cases  %.2f cases/s  %s left   ", bar, done, n, rate, eta);
+  if (tty) {
+    fprintf(f, "\r[%s] %ld/%ld cases  %.2f cases/s  %s left   %s", bar, done, n, rate, eta, final ? "\n" : "");
+  } else {
+    fprintf(f, "mmcsim sweep: %ld/%ld cases (%.0f %%) in %.0f s, %.2f cases/s, %s left\n", done, n,
+            n > 0 ? 100.0 * (double)done / (double)n : 100.0, elapsed_s, rate, eta);
+    R->last_line_s = elapsed_s;
+  }
   fflush(f);
 }
-
-/* ------------------------------------------------------------ the run */
-
-/* One execution: the shard's rows, the threads, the file being written. */
-typedef struct sweep_run {
-  const sweep_spec* sw;
-  const sweep_opts* o;
-  sweep_stats* st;
-  sim_model model;        /* loaded once; every case copies it into its worker's model */
-  sweep_shared sh;
-  int jobs, started;
-  worker_arg* args;
-  pthread_t* th;
-  char csv[SIM_PATH_MAX + 64], sjson[SIM_PATH_MAX + 64];
-  mmc_fs_file csv_file;   /* cases*.csv through a temporary: whole or absent */
-  FILE* f;
-  long written, n_written;
-  int io_err;
-} sweep_run;
 
 /* Paths, the model, the workers, the CSV's header.  0, or -1 with e. */
 static int run_prepare(sweep_run* R, mmc_err* e) {
@@ -130,15 +147,15 @@ static int run_prepare(sweep_run* R, mmc_err* e) {
     return mmc_err_set(e, MMC_ERR_INPUT, "bad shard %d/%d or jobs %d", o->shard_i, o->shard_n, o->jobs);
   if (mmc_fs_mkdir_p(o->out_dir) != 0)
     return mmc_err_set(e, MMC_ERR_IO, "cannot create the output directory '%s': %s", o->out_dir, strerror(errno));
-  const char* tag = o->shard_n > 1 ? ".shard-" : "";
-  if (o->shard_n > 1) {
-    snprintf(R->csv, sizeof R->csv, "%s/cases%s%d-of-%d.csv", o->out_dir, tag, o->shard_i, o->shard_n);
-    snprintf(R->sjson, sizeof R->sjson, "%s/summary%s%d-of-%d.json", o->out_dir, tag, o->shard_i, o->shard_n);
-  } else {
-    snprintf(R->csv, sizeof R->csv, "%s/cases.csv", o->out_dir);
-    snprintf(R->sjson, sizeof R->sjson, "%s/summary.json", o->out_dir);
-  }
-  snprintf(R->st->csv_path, sizeof R->st->csv_path, "%s", R->csv);
+  int bad;
+  if (o->shard_n > 1)
+    bad = mmc_fs_path(R->csv, sizeof R->csv, "%s/cases.shard-%d-of-%d.csv", o->out_dir, o->shard_i, o->shard_n) |
+          mmc_fs_path(R->sjson, sizeof R->sjson, "%s/summary.shard-%d-of-%d.json", o->out_dir, o->shard_i, o->shard_n);
+  else
+    bad = mmc_fs_path(R->csv, sizeof R->csv, "%s/cases.csv", o->out_dir) |
+          mmc_fs_path(R->sjson, sizeof R->sjson, "%s/summary.json", o->out_dir);
+  if (bad || mmc_fs_path(R->st->csv_path, sizeof R->st->csv_path, "%s", R->csv) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", o->out_dir);
   if (sim_model_load(&R->model, sw->base.model_path, sw->base.path, e) != 0) return -1;
   sweep_shared* sh = &R->sh;
   sh->sw = sw;
@@ -193,10 +210,10 @@ static void write_row(sweep_run* R, long k) {
 
 /* Wait until row `written` is done (or the workers stopped on a stop request), drawing the bar.
  * Returns 1 when stopped.  Called with the lock held. */
-static int wait_row(sweep_run* R, double t0, double* last_bar) {
+static int wait_row(sweep_run* R, double* last_bar) {
   sweep_shared* sh = &R->sh;
   while (!sh->res[R->written].done) {
-    if (sh->n_running == 0 && sim_stop_requested()) return 1;
+    if (sh->n_running == 0 && (sim_stop_requested() || sh->halt)) return 1;
     struct timespec ts;
     clock_gettime(CLOCK_REALTIME, &ts);
     ts.tv_nsec += 200000000L;
@@ -208,7 +225,7 @@ static int wait_row(sweep_run* R, double t0, double* last_bar) {
     if (R->o->progress && mmc_now_s() - *last_bar > 0.2) {
       long d = sh->n_done;
       pthread_mutex_unlock(&sh->lock);
-      progress(R->o->progress, d, sh->n_local, mmc_now_s() - t0);
+      progress(R, d, 0);
       *last_bar = mmc_now_s();
       pthread_mutex_lock(&sh->lock);
     }
@@ -221,25 +238,33 @@ static int wait_row(sweep_run* R, double t0, double* last_bar) {
  * the stop) and the status line. */
 static void run_collect(sweep_run* R) {
   sweep_shared* sh = &R->sh;
-  double t0 = mmc_now_s(), last_bar = -1.0;
+  double last_bar = -1.0;
+  R->t0_s = mmc_now_s();
   int stopped = 0;
-  while (R->written < sh->n_local && R->started > 0 && !stopped) {
+  while (R->written < sh->n_local && R->started > 0 && !stopped && !R->io_err) {
     pthread_mutex_lock(&sh->lock);
-    stopped = wait_row(R, t0, &last_bar);
+    stopped = wait_row(R, &last_bar);
     long upto = R->written;
     while (upto < sh->n_local && sh->res[upto].done) upto++;
     long d = sh->n_done;
     pthread_mutex_unlock(&sh->lock);
     for (; R->written < upto; R->written++) write_row(R, R->written);
-    fflush(R->f); /* rows reach the temporary as cases finish (one write per batch: what a watcher sees) */
+    /* rows reach the temporary as cases finish (one write per batch: what a watcher sees); a write
+     * that fails (disk full) ends the sweep: no more cases are taken */
+    if (fflush(R->f) != 0 || ferror(R->f) || R->csv_file.err) {
+      R->io_err = 1;
+      pthread_mutex_lock(&sh->lock);
+      sh->halt = 1;
+      pthread_mutex_unlock(&sh->lock);
+    }
     if (R->o->progress) {
-      progress(R->o->progress, d, sh->n_local, mmc_now_s() - t0);
+      progress(R, d, 0);
       last_bar = mmc_now_s();
     }
   }
   for (int j = 0; j < R->started; j++) pthread_join(R->th[j], NULL);
-  R->st->wall_s = mmc_now_s() - t0;
-  if (R->o->progress) fprintf(R->o->progress, "\n");
+  R->st->wall_s = mmc_now_s() - R->t0_s;
+  if (R->o->progress) progress(R, sh->n_done, 1);
   pthread_mutex_destroy(&sh->lock);
   pthread_cond_destroy(&sh->cond);
 }
@@ -254,6 +279,13 @@ static void interrupted_why(const sweep_run* R, char* buf, size_t n) {
 static int run_finish_rows(sweep_run* R, mmc_err* e) {
   sweep_shared* sh = &R->sh;
   sweep_stats* st = R->st;
+  char err[1200];
+  if (R->io_err) {
+    R->f = NULL;
+    mmc_fs_abort(&R->csv_file);
+    mmc_fs_write_error(&R->csv_file, err, sizeof err);
+    return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  }
   if (R->written < sh->n_local && sim_stop_requested()) {
     st->stop_signal = sim_stop_requested();
     st->stop_case = R->o->shard_i + R->written * (long)R->o->shard_n;
@@ -267,11 +299,6 @@ static int run_finish_rows(sweep_run* R, mmc_err* e) {
   }
   st->n_written = R->n_written;
   R->f = NULL;
-  char err[1200];
-  if (R->io_err) {
-    mmc_fs_abort(&R->csv_file);
-    return mmc_err_set(e, MMC_ERR_IO, "cannot write '%s'", R->csv);
-  }
   if (mmc_fs_commit(&R->csv_file, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   return 0;
 }
@@ -317,6 +344,8 @@ static int run_summary(sweep_run* R, mmc_err* e) {
       char why[160];
       interrupted_why(R, why, sizeof why);
       cJSON_AddStringToObject(js, "interrupted", why);
+      cJSON_AddStringToObject(js, "signal", sim_signal_name(st->stop_signal));
+      cJSON_AddNumberToObject(js, "stop_case", (double)st->stop_case);
       if (R->o->out) fprintf(R->o->out, "  %s\n", why);
     }
   }
