@@ -33,6 +33,19 @@ void cli_command_line(char* buf, size_t n, int argc, char** argv);
  * Returns rc, the exit code. */
 int cli_outputs_end(int rc, int ok);
 
+/* Progress of a long simulation on stderr (cli_progress.c): an after_control hook that prints
+ * nothing for the first seconds of wall time, then on a terminal a bar redrawn in place (from 1 s,
+ * every 0.25 s), elsewhere a line every CLI_PROGRESS_LINE_S (from then on).  It only reads. */
+#define CLI_PROGRESS_LINE_S 5.0
+typedef struct cli_progress {
+  const char* cmd; /* "run" */
+  int tty;
+  double t0_s, last_s;
+  int drawn;       /* a bar is on the terminal's line */
+} cli_progress;
+struct sim_hooks;
+void cli_progress_hooks(cli_progress* p, const char* cmd, struct sim_hooks* h);
+
 /* The exit code of an error kind (signal: the signal of MMC_ERR_INTERRUPTED). */
 int cli_exit_code(mmc_status code, int signal);
 /* Print "mmcsim CMD: MESSAGE" on stderr and return the exit code of e. */

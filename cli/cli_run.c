@@ -84,11 +84,12 @@ static void usage(FILE* f) {
           "outputs: DIR (and the --frames DIR) belong to one process at a time (DIR/.mmcsim.lock):\n"
           "  a second run into it is refused, naming the first.  A run removes what the previous\n"
           "  run into DIR wrote and it did not (DIR/.mmcsim.manifest lists it): no stale frames or\n"
-          "  CSVs.  An output directory longer than %d bytes is refused (exit 2).\n"
+          "  CSVs.  An output directory longer than %d bytes is refused (exit 2).  A run that takes\n"
+          "  more than %g s shows its progress on stderr (a bar on a terminal).\n"
           "\n"
           "exit codes: 0 ok, 1 diverged, I/O failure (disk full: the file and the reason) or DIR\n"
           "  in use, 2 bad scenario or options, 128 + signal stopped by a signal.\n",
-          SIM_DIVERGE_ANGLE_DEG, SIM_DIVERGE_RATE_DEG_S, MMC_FS_DIR_MAX - 1);
+          SIM_DIVERGE_ANGLE_DEG, SIM_DIVERGE_RATE_DEG_S, MMC_FS_DIR_MAX - 1, CLI_PROGRESS_LINE_S);
 }
 
 /* What argv says. */
@@ -238,13 +239,15 @@ static int prepare_outputs(const run_args* a, const char* out_dir, created* cr, 
   return mmc_outdir_claim(a->frames_dir, NULL, cmdline, e);
 }
 
-/* The kind on the loaded model, with frames when asked for.  The result, or NULL with e. */
+/* The kind on the loaded model, with frames when asked for, and its progress when long.  The result,
+ * or NULL with e. */
 static void* run_kind(const exp_kind* kind, const sim_scenario* sc, const sim_overrides* ov, const char* out_dir,
                       const run_args* a, const sim_frames_cfg* fcfg, mmc_err* e) {
   static sim_frames frames;
+  static cli_progress prog;
   sim_model mdl;
   if (sim_model_load(&mdl, sc->model_path, sc->path, e) != 0) return NULL;
-  sim_hooks hooks[1];
+  sim_hooks hooks[2];
   int n_hooks = 0;
   if (a->frames_dir) {
     if (sim_frames_init(&frames, fcfg, e) != 0) {
@@ -254,6 +257,7 @@ static void* run_kind(const exp_kind* kind, const sim_scenario* sc, const sim_ov
     }
     hooks[n_hooks++] = sim_frames_hooks(&frames);
   }
+  cli_progress_hooks(&prog, "run", &hooks[n_hooks++]);
   exp_ctx c = {.sc = sc, .model = &mdl, .ov = ov, .out_dir = out_dir, .hooks = hooks, .n_hooks = n_hooks};
   void* res = exp_result_run(kind, &c, e);
   if (res && a->frames_dir) {
