@@ -50,3 +50,4 @@ endforeach()
 add_subdirectory(layers)     # the layers of docs/ARCHITECTURE.md, checked
 add_subdirectory(bad_inputs) # the bad-input corpus
 add_subdirectory(fuzz)       # the scenario loader's fuzz target, replayed over its corpus
+add_subdirectory(reliability) # faults: concurrent writers, signals, a full disk, planted links, long paths
