@@ -142,6 +142,13 @@ static inline int rel_count_names(const char* dir, const char* what) {
   return n;
 }
 
+/* 1 when DIR/NAME exists (whatever it is, a link included). */
+static inline int rel_has(const char* dir, const char* name) {
+  char p[1200];
+  snprintf(p, sizeof p, "%s/%s", dir, name);
+  return access(p, F_OK) == 0;
+}
+
 /* A log read whole: 1 when it ends in a newline, its first line is the header (t_s first), every
  * other line but the last is a complete row (REL_LOG_COMMAS commas, no '#'), and the last is
  * "# status: ...", copied into status; *rows gets the rows, *t_last the time of the last. */

@@ -34,12 +34,6 @@ static int faulty(const char* name, char** args, const char* match, const char* 
   return rc;
 }
 
-static int exists_in(const char* dir, const char* name) {
-  char p[1200];
-  snprintf(p, sizeof p, "%s/%s", dir, name);
-  return access(p, F_OK) == 0;
-}
-
 static void run_cases(void) {
   char scen[600], out[900], *err;
   snprintf(scen, sizeof scen, "%s/tests/data/short_step.yaml", MMC_SOURCE_DIR);
@@ -47,7 +41,7 @@ static void run_cases(void) {
   char* a1[] = {"run", scen, "--out", "@OUT@", NULL};
   CHECK(faulty("log", a1, ".log.csv", "100000", NULL, out, sizeof out, &err) == 1);
   CHECK(strstr(err, "log.csv") && strstr(err, "No space left on device") && strstr(err, "after 100000 bytes"));
-  CHECK(!exists_in(out, "log.csv") && !exists_in(out, "summary.json"));
+  CHECK(!rel_has(out, "log.csv") && !rel_has(out, "summary.json"));
   free(err);
   /* summary.json: 100 bytes of its ~2 kB; the log before it is whole */
   char* a2[] = {"run", scen, "--out", "@OUT@", NULL};
@@ -58,13 +52,13 @@ static void run_cases(void) {
   double t;
   snprintf(log, sizeof log, "%s/log.csv", out);
   CHECK(rel_log_whole(log, status, sizeof status, &rows, &t) && !strcmp(status, "ok"));
-  CHECK(!exists_in(out, "summary.json"));
+  CHECK(!rel_has(out, "summary.json"));
   free(err);
   /* summary.json's rename (a full directory) */
   char* a3[] = {"run", scen, "--out", "@OUT@", NULL};
   CHECK(faulty("rename", a3, NULL, NULL, "summary.json", out, sizeof out, &err) == 1);
   CHECK(strstr(err, "cannot rename") && strstr(err, "summary.json") && strstr(err, "No space left on device"));
-  CHECK(!exists_in(out, "summary.json"));
+  CHECK(!rel_has(out, "summary.json"));
   free(err);
   /* a frame (frame 3 of 2 fps, at t = 1.5 s): the frames before it whole, the run failed, no log */
   char fr[1000];
@@ -72,8 +66,8 @@ static void run_cases(void) {
   char* a4[] = {"run", scen, "--out", "@OUT@", "--frames", fr, "--fps", "2", "--size", "32x32", NULL};
   CHECK(faulty("frames_run", a4, "frame_00003", "0", NULL, out, sizeof out, &err) == 1);
   CHECK(strstr(err, "frame_00003.png") && strstr(err, "No space left on device"));
-  CHECK(exists_in(fr, "frame_00002.png") && !exists_in(fr, "frame_00003.png") && !exists_in(fr, "frames.csv"));
-  CHECK(rel_count_names(fr, ".incomplete-") == 0 && !exists_in(out, "log.csv"));
+  CHECK(rel_has(fr, "frame_00002.png") && !rel_has(fr, "frame_00003.png") && !rel_has(fr, "frames.csv"));
+  CHECK(rel_count_names(fr, ".incomplete-") == 0 && !rel_has(out, "log.csv"));
   free(err);
 }
 
@@ -90,13 +84,13 @@ static void sweep_cases(void) {
   char* a1[] = {"sweep", sweep, "--jobs", "2", "--no-progress", "--quiet", "--out", "@OUT@", NULL};
   CHECK(faulty("sweep_csv", a1, ".cases.csv", "100", NULL, out, sizeof out, &err) == 1);
   CHECK(strstr(err, "cases.csv") && strstr(err, "No space left on device") && strstr(err, "after 100 bytes"));
-  CHECK(!exists_in(out, "cases.csv") && !exists_in(out, "summary.json"));
+  CHECK(!rel_has(out, "cases.csv") && !rel_has(out, "summary.json"));
   free(err);
   /* its summary.json */
   char* a2[] = {"sweep", sweep, "--jobs", "2", "--no-progress", "--quiet", "--out", "@OUT@", NULL};
   CHECK(faulty("sweep_json", a2, ".summary.json", "10", NULL, out, sizeof out, &err) == 1);
   CHECK(strstr(err, "summary.json") && strstr(err, "No space left on device"));
-  CHECK(exists_in(out, "cases.csv") && !exists_in(out, "summary.json"));
+  CHECK(rel_has(out, "cases.csv") && !rel_has(out, "summary.json"));
   free(err);
 }
 

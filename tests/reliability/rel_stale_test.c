@@ -23,12 +23,6 @@ static int run(char** args) {
   return rc;
 }
 
-static int has(const char* dir, const char* name) {
-  char p[1200];
-  snprintf(p, sizeof p, "%s/%s", dir, name);
-  return access(p, F_OK) == 0;
-}
-
 static void frames(void) {
   char out[900], fr[1000];
   snprintf(out, sizeof out, "%s/frames_out", g_dir);
@@ -42,8 +36,8 @@ static void frames(void) {
   rel_write(notes, "mine\n");
   char* a2[] = {"run", g_scen, "--out", out, "--frames", fr, "--fps", "1", "--size", "32x32", NULL};
   CHECK(run(a2) == 0);
-  CHECK(rel_count_names(fr, "frame_") == 6 && has(fr, "frame_00005.png") && !has(fr, "frame_00006.png"));
-  CHECK(has(fr, "frames.csv") && has(fr, "notes.txt"));
+  CHECK(rel_count_names(fr, "frame_") == 6 && rel_has(fr, "frame_00005.png") && !rel_has(fr, "frame_00006.png"));
+  CHECK(rel_has(fr, "frames.csv") && rel_has(fr, "notes.txt"));
 }
 
 static void kinds(void) {
@@ -54,7 +48,7 @@ static void kinds(void) {
   CHECK(rel_count_names(out, "frame_") == 6); /* t = 0..5 s at 1 fps, in --out itself */
   char* a2[] = {"run", g_scen, "--out", out, NULL};
   CHECK(run(a2) == 0);
-  CHECK(rel_count_names(out, "frame_") == 0 && !has(out, "frames.csv") && has(out, "log.csv"));
+  CHECK(rel_count_names(out, "frame_") == 0 && !rel_has(out, "frames.csv") && rel_has(out, "log.csv"));
   /* a sweep into it, then a run: the sweep's CSV goes, the run's files come */
   snprintf(sweep, sizeof sweep, "%s/sweep.yaml", g_dir);
   snprintf(text, sizeof text,
@@ -64,7 +58,7 @@ static void kinds(void) {
   rel_write(sweep, text);
   char* a3[] = {"sweep", sweep, "--out", out, "--quiet", "--no-progress", NULL};
   CHECK(run(a3) == 0);
-  CHECK(has(out, "cases.csv") && !has(out, "log.csv"));
+  CHECK(rel_has(out, "cases.csv") && !rel_has(out, "log.csv"));
   /* a failure after the claim (an unknown camera, seen at the first frame): nothing removed */
   snprintf(log, sizeof log, "%s/cases.csv", out);
   snprintf(sum, sizeof sum, "%s/summary.json", out);
@@ -75,7 +69,7 @@ static void kinds(void) {
   CHECK(c0 && c1 && !strcmp(c0, c1) && s0 && s1 && !strcmp(s0, s1));
   free(c0), free(c1), free(s0), free(s1);
   CHECK(run(a2) == 0); /* the next success: the sweep's files, the rest */
-  CHECK(!has(out, "cases.csv") && has(out, "log.csv") && has(out, "summary.json"));
+  CHECK(!rel_has(out, "cases.csv") && rel_has(out, "log.csv") && rel_has(out, "summary.json"));
 }
 
 /* A report that ran flight_steps (a 5 s copy), then one without it: its data and frames go. */
@@ -95,16 +89,16 @@ static void report(void) {
   int rc1 = run(a1);
   CHECK(rc1 == 0 || rc1 == 1); /* 1: figures whose experiments are not there (a report's own verdict) */
   snprintf(p, sizeof p, "%s/data", out);
-  CHECK(has(p, "flight_steps") && has(p, "flight_steps.json"));
+  CHECK(rel_has(p, "flight_steps") && rel_has(p, "flight_steps.json"));
   snprintf(p, sizeof p, "%s/frames", out);
-  CHECK(has(p, "flight_steps"));
+  CHECK(rel_has(p, "flight_steps"));
   char* a2[] = {"report", "--quick", "--out", out, "--scenarios", sc2, NULL};
   int rc2 = run(a2);
   CHECK(rc2 == 0 || rc2 == 1);
   snprintf(p, sizeof p, "%s/data", out);
-  CHECK(!has(p, "flight_steps") && !has(p, "flight_steps.json") && has(p, "analyze.json"));
+  CHECK(!rel_has(p, "flight_steps") && !rel_has(p, "flight_steps.json") && rel_has(p, "analyze.json"));
   snprintf(p, sizeof p, "%s/frames", out);
-  CHECK(!has(p, "flight_steps"));
+  CHECK(!rel_has(p, "flight_steps"));
   snprintf(p, sizeof p, "%s/index.html", out);
   char* html = test_slurp(p);
   CHECK(html && !strstr(html, "frames/flight_steps/frame_")); /* no strip from the old frames */
