@@ -60,7 +60,8 @@ static void usage(FILE* f) {
     if (b && b->help && first) fputs(b->help, f);
   }
   fprintf(f, "%s", sim_sensors_block.help);
-  fprintf(f, "\nlog columns (one row per controller tick; last line '# status: ok' or the divergence):\n");
+  fprintf(f, "\nlog columns (plain CSV: the header, then one row of numbers per controller tick; how the run\n"
+          "ended is in summary.json and the exit code):\n");
   for (int i = 0; i < sim_log_column_count(); i++) {
     const sim_log_column* c = &sim_log_columns()[i];
     fprintf(f, "  %-18s %-6s %s\n", c->name, c->unit, c->desc);
@@ -76,8 +77,8 @@ static void usage(FILE* f) {
           "  |roll|, |pitch| > %g deg or a body rate beyond %g deg/s, and on a termination signal\n"
           "  (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXCPU, SIGALRM, SIGUSR1/2; sent once or\n"
           "  many times) at the next tick (exit code 128 + signal: 130, 143, ...); either way the log\n"
-          "  keeps every row to there, is renamed into place, and its last line says why and when;\n"
-          "  summary.json has \"stopped\": {signal, t_s}.  A run that fails on bad input leaves no\n"
+          "  keeps every row to there and is renamed into place; summary.json says why and when\n"
+          "  (\"status\", \"t_end_s\"; a signal: \"stopped\": {signal, t_s}).  A run that fails on bad input leaves no\n"
           "  output behind.  Files are written through DIR/.NAME.incomplete-PID and renamed: a run\n"
           "  killed outright (SIGKILL) leaves the previous files or such a temporary.\n"
           "\n"

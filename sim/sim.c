@@ -611,7 +611,7 @@ int sim_end(sim* s, int aborted, sim_result* out, mmc_err* e) {
       sim_log_abort(r->log);
       mmc_err_set(e, MMC_ERR_IO, "%s", sim_log_error(r->log, lerr, sizeof lerr)); /* the reason, the bytes */
       rc = -1;
-    } else if (sim_log_close(r->log, r->res.status, lerr, sizeof lerr) != 0) {
+    } else if (sim_log_close(r->log, lerr, sizeof lerr) != 0) {
       mmc_err_set(e, MMC_ERR_IO, "%s", lerr);
       rc = -1;
     }

@@ -201,7 +201,7 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
 int sim_tick(sim* s, mmc_err* e);
 /* The row of the last tick (the log's columns). */
 const sim_log_row* sim_last_row(const sim* s);
-/* End the run: the log closed with its status line and renamed into place; r gets the result (rows
+/* End the run: the log closed and renamed into place; r gets the result (rows
  * owned by r).  After a failed tick (aborted = 1) the log is removed.  MMC_ERR_IO. */
 int sim_end(sim* s, int aborted, sim_result* r, mmc_err* e);
 

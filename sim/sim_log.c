@@ -150,14 +150,9 @@ int sim_log_append(sim_log* log, const sim_log_row* row) {
   return 0;
 }
 
-int sim_log_close(sim_log* log, const char* status, char* err, size_t errsz) {
+int sim_log_close(sim_log* log, char* err, size_t errsz) {
   if (!log->file.f) {
     snprintf(err, errsz, "log not open");
-    return -1;
-  }
-  if (fprintf(log->file.f, "# status: %s\n", status) < 0) {
-    mmc_fs_abort(&log->file);
-    sim_log_error(log, err, errsz);
     return -1;
   }
   return mmc_fs_commit(&log->file, err, errsz); /* flush, close, rename; the temporary removed on failure */

@@ -3,10 +3,13 @@
  * One list (SIM_LOG_FIELDS) generates the row struct, the CSV header, the row
  * writer and the column help text, so they cannot drift.  The log is written to
  * DIR/.log.csv.incomplete-PID (util/mmc_fs.h: created exclusively, never through a link) and
- * renamed to DIR/log.csv when closed; the last line is a comment "# status: ok" or
- * "# status: diverged ..." or "# status: interrupted by SIG... at t = T s" (an early stop keeps
- * every row written so far).  A row that cannot be written (disk full) ends the run: the log is
- * removed and sim_log_error says why, which file, and how many bytes had been written.
+ * renamed to DIR/log.csv when closed.  The file is plain CSV: one header line, then one line of
+ * numbers per tick, nothing else (no comment lines: pandas.read_csv, numpy.loadtxt(skiprows=1) and
+ * gnuplot read it as it is).  How and when a run ended (ok, diverged, crashed, interrupted by a
+ * signal) is in summary.json ("status", "t_end_s", "stopped") and the exit code, not in the log; an
+ * early stop keeps every row written so far.  A row that cannot be written (disk full) ends the
+ * run: the log is removed and sim_log_error says why, which file, and how many bytes had been
+ * written.
  *
  * X(name, unit, meaning).  Angles in degrees for reading; the simulation's own
  * state is in radians.  Masses: x1, y2, x3, y4 are the slide displacements of
@@ -102,8 +105,8 @@ typedef struct sim_log {
  * temporary file and write the header.  Returns 0 or -1 with err. */
 int sim_log_open(sim_log* log, const char* dir, char* err, size_t errsz);
 int sim_log_append(sim_log* log, const sim_log_row* row);
-/* Write "# status: STATUS" and rename into place.  Returns 0 or -1 with err. */
-int sim_log_close(sim_log* log, const char* status, char* err, size_t errsz);
+/* Flush, close and rename into place.  Returns 0 or -1 with err. */
+int sim_log_close(sim_log* log, char* err, size_t errsz);
 
 /* Close and remove the temporary without renaming it into place (a run that failed: no log is left). */
 void sim_log_abort(sim_log* log);

@@ -89,12 +89,14 @@ static void test_json(void) {
       char line[8192], last[8192] = "";
       long rows = -1; /* header */
       while (fgets(line, sizeof line, f)) {
-        if (line[0] != '#') rows++;
+        CHECK(line[0] != '#'); /* plain CSV: no comment or status line */
+        rows++;
         snprintf(last, sizeof last, "%s", line);
       }
       fclose(f);
       CHECK(rows == 501); /* 5 s at T_s = 0.01: ticks 0..500 */
-      CHECK(!strcmp(last, "# status: ok\n"));
+      CHECK_NEAR(atof(last), 5.0, 1e-9); /* the last line is the last tick's row */
+      CHECK(!strcmp(cJSON_GetObjectItemCaseSensitive(o, "status")->valuestring, "ok"));
     }
   }
   cJSON_Delete(o);
@@ -110,18 +112,23 @@ static void test_divergence(void) {
   FILE* f = fopen(logp, "r");
   CHECK(f != NULL);
   if (f) {
-    char line[8192], last[8192] = "", prev[8192] = "";
+    char line[8192], last[8192] = "";
     long rows = -1;
     while (fgets(line, sizeof line, f)) {
-      if (line[0] != '#') rows++;
-      snprintf(prev, sizeof prev, "%s", last);
+      CHECK(line[0] != '#'); /* plain CSV: the status is in summary.json */
+      rows++;
       snprintf(last, sizeof last, "%s", line);
     }
     fclose(f);
-    CHECK(strncmp(last, "# status: diverged at t = ", 26) == 0);
+    char jsonp[600];
+    snprintf(jsonp, sizeof jsonp, "%s/div/summary.json", g_dir);
+    cJSON* js = test_json_load(jsonp);
+    const cJSON* st = js ? cJSON_GetObjectItemCaseSensitive(js, "status") : NULL;
+    CHECK(cJSON_IsString(st) && strncmp(st->valuestring, "diverged at t = ", 16) == 0);
+    cJSON_Delete(js);
     CHECK(rows > 100 && rows < 3001); /* stopped early: fewer than the 30 s of ticks */
     double roll = 0.0;
-    sscanf(strchr(prev, ',') + 1, "%lf", &roll); /* the last row shows the offending roll */
+    sscanf(strchr(last, ',') + 1, "%lf", &roll); /* the last row shows the offending roll */
     CHECK(fabs(roll) > 80.0);
   }
 }

@@ -1,7 +1,7 @@
 /* Interruption: SIGINT and SIGTERM stop `mmcsim run` at the next
  * controller tick; the log is flushed and renamed into place with every row up
- * to that tick and a final line "# status: interrupted by SIG... at t = T s";
- * the JSON summary is complete and says the same; the exit code is 128 + the
+ * to that tick (plain CSV: rows only, no status line); the JSON summary is complete and says
+ * "interrupted by SIG... at t = T s" with the time of the log's last row; the exit code is 128 + the
  * signal (the shell's convention); no temporary file is left.
  * argv[1]: the mmcsim executable. */
 #include <cjson/cJSON.h>
@@ -44,33 +44,29 @@ static void one(const char* exe, int sig, const char* name) {
   CHECK(log != NULL);
   size_t n = log ? strlen(log) : 0;
   CHECK(n > 0 && log[n - 1] == '\n');
+  double t_row = -1.0;
   if (n > 0) {
-    /* last line: the status; the line before: the last row, at the time it names */
+    /* the last line is the last row (no status line: that is the summary's) */
     log[n - 1] = '\0';
     char* last = strrchr(log, '\n');
-    CHECK(last != NULL);
-    if (last) {
-      *last = '\0';
-      char* status = last + 1;
-      char want[64];
-      snprintf(want, sizeof want, "# status: interrupted by %s at t = ", name);
-      CHECK(strncmp(status, want, strlen(want)) == 0);
-      double t_stop = atof(status + strlen(want));
-      char* row = strrchr(log, '\n');
-      double t_row = row ? atof(row + 1) : -1.0;
-      CHECK(t_stop > 0.0 && t_stop < 600.0); /* stopped early, after it started */
-      CHECK_NEAR(t_row, t_stop, 0.0005);     /* status printed with %.3f: half its last digit */
-      long rows = -1;                        /* header */
-      for (char* p = log; p; p = strchr(p, '\n') ? strchr(p, '\n') + 1 : NULL) rows++;
-      /* one row per tick T_s = 0.01 s from t = 0: none lost before the stop */
-      CHECK(rows == lround(t_row / 0.01) + 1);
-    }
+    CHECK(last != NULL && last[1] != '#');
+    t_row = last ? atof(last + 1) : -1.0;
+    CHECK(t_row > 0.0 && t_row < 600.0); /* stopped early, after it started */
+    long rows = 0;                         /* lines after the header */
+    for (char* p = strchr(log, '\n'); p; p = strchr(p + 1, '\n')) rows++;
+    /* one row per tick T_s = 0.01 s from t = 0: none lost before the stop */
+    CHECK(rows == lround(t_row / 0.01) + 1);
   }
   free(log);
   cJSON* o = test_json_load(jsonp);
   CHECK(o != NULL);
   const cJSON* s = cJSON_GetObjectItemCaseSensitive(o, "status");
   CHECK(cJSON_IsString(s) && strstr(s->valuestring, "interrupted by") && strstr(s->valuestring, name));
+  char want[64];
+  snprintf(want, sizeof want, "interrupted by %s at t = ", name);
+  const char* at = cJSON_IsString(s) ? strstr(s->valuestring, want) : NULL;
+  CHECK(at != NULL);
+  if (at) CHECK_NEAR(atof(at + strlen(want)), t_row, 0.0005); /* status printed with %.3f: half its last digit */
   cJSON_Delete(o);
 }
 

@@ -42,7 +42,7 @@ static void same_as_run(const char* exe) {
   long rows = 0, same = 0;
   int st = 0;
   char row[4096];
-  while (line && *line && *line != '#') {
+  while (line && *line) { /* plain CSV: rows to the end */
     char* eol = strchr(line, '\n');
     *eol = '\0';
     lib_row(s, row, sizeof row);
@@ -50,7 +50,7 @@ static void same_as_run(const char* exe) {
     if (strcmp(row, line) && rows - same < 3) fprintf(stderr, "t %ld: lib %s\n        run %s\n", rows, row, line);
     rows++;
     line = eol + 1;
-    if (*line && *line != '#') st = mmcsim_step(s, 1);
+    if (*line) st = mmcsim_step(s, 1);
   }
   CHECK(rows == 6801);   /* duration 68 s / T_s 0.01 s + the row at t = 0 */
   CHECK(same == rows);   /* every row: the same code path, so the same digits */

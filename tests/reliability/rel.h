@@ -18,9 +18,6 @@
 #include "test_cli.h"
 #include "test_util.h"
 
-/* The log's columns (sim/sim_log.h: SIM_LOG_FIELDS has 37 entries): a complete row has 36 commas. */
-#define REL_LOG_COMMAS 36
-
 /* Start exe with args (NULL-terminated, args[0] the subcommand), env "NAME=VALUE" entries added
  * (NULL-terminated, may be NULL), stdout to /dev/null, stderr to err_path.  Its pid. */
 static inline pid_t rel_spawn(const char* exe, char* const* args, char* const* env, const char* err_path) {
@@ -149,35 +146,43 @@ static inline int rel_has(const char* dir, const char* name) {
   return access(p, F_OK) == 0;
 }
 
-/* A log read whole: 1 when it ends in a newline, its first line is the header (t_s first), every
- * other line but the last is a complete row (REL_LOG_COMMAS commas, no '#'), and the last is
- * "# status: ...", copied into status; *rows gets the rows, *t_last the time of the last. */
-static inline int rel_log_whole(const char* path, char* status, size_t n, long* rows, double* t_last) {
+/* A log read whole: 1 when it ends in a newline, its first line is the header (t_s first) and every
+ * other line is a complete row: as many commas as the header, digits only (no '#' line: the log is
+ * plain CSV, how a run ended is in summary.json).  *rows gets the rows, *t_last the time of the last. */
+static inline int rel_log_whole(const char* path, long* rows, double* t_last) {
   size_t len = 0;
   char* s = test_slurp_len(path, &len);
   int ok = s && len > 0 && s[len - 1] == '\n' && !strncmp(s, "t_s,", 4) && memchr(s, '\0', len) == NULL;
   *rows = 0;
   *t_last = -1.0;
-  status[0] = '\0';
+  int header_commas = 0;
+  for (const char* c = s; ok && *c != '\n'; c++) header_commas += *c == ',';
   char* line = ok ? strchr(s, '\n') + 1 : NULL;
   while (ok && line && *line) {
     char* end = strchr(line, '\n');
     *end = '\0';
-    if (line[0] == '#') {
-      ok = end[1] == '\0' && !strncmp(line, "# status: ", 10); /* the last line, and only it */
-      snprintf(status, n, "%s", line + 10);
-    } else {
-      int commas = 0;
-      for (const char* c = line; *c; c++) commas += *c == ',';
-      ok = commas == REL_LOG_COMMAS;
-      *t_last = atof(line);
-      (*rows)++;
+    int commas = 0;
+    for (const char* c = line; *c; c++) {
+      commas += *c == ',';
+      ok = ok && strchr("0123456789+-.eE,", *c) != NULL; /* numbers only */
     }
+    ok = ok && commas == header_commas;
+    *t_last = atof(line);
+    (*rows)++;
     line = end + 1;
   }
-  ok = ok && status[0];
   free(s);
   return ok;
+}
+
+/* The "status" of DIR/summary.json into status ("" when there is none). */
+static inline void rel_summary_status(const char* dir, char* status, size_t n) {
+  char p[1200];
+  snprintf(p, sizeof p, "%s/summary.json", dir);
+  cJSON* o = test_json_load(p);
+  const cJSON* st = o ? cJSON_GetObjectItemCaseSensitive(o, "status") : NULL;
+  snprintf(status, n, "%s", cJSON_IsString(st) ? st->valuestring : "");
+  cJSON_Delete(o);
 }
 
 /* A fresh directory from the template (mkdtemp), or exit 2. */

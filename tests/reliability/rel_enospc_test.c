@@ -47,11 +47,12 @@ static void run_cases(void) {
   char* a2[] = {"run", scen, "--out", "@OUT@", NULL};
   CHECK(faulty("summary", a2, ".summary.json", "100", NULL, out, sizeof out, &err) == 1);
   CHECK(strstr(err, "summary.json") && strstr(err, "No space left on device") && strstr(err, "after 100 bytes"));
-  char log[1000], status[400];
+  char log[1000];
   long rows;
   double t;
   snprintf(log, sizeof log, "%s/log.csv", out);
-  CHECK(rel_log_whole(log, status, sizeof status, &rows, &t) && !strcmp(status, "ok"));
+  CHECK(rel_log_whole(log, &rows, &t));
+  CHECK(rows == 501 && t == 5.0); /* complete: 5 s of T_s = 0.01 s ticks from t = 0 (printed with 9 digits: "5") */
   CHECK(!rel_has(out, "summary.json"));
   free(err);
   /* summary.json's rename (a full directory) */

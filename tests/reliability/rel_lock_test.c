@@ -29,13 +29,15 @@ static int holds_lock(const char* dir, pid_t pid) {
   return 0;
 }
 
-/* The log of a run stopped by SIGINT: whole, its status says so, summary.json too. */
+/* The log of a run stopped by SIGINT: whole; summary.json says so. */
 static void check_stopped_run(const char* dir) {
   char p[900], status[400];
   long rows;
   double t;
   snprintf(p, sizeof p, "%s/log.csv", dir);
-  CHECK(rel_log_whole(p, status, sizeof status, &rows, &t) && !strncmp(status, "interrupted by SIGINT", 21));
+  CHECK(rel_log_whole(p, &rows, &t));
+  rel_summary_status(dir, status, sizeof status);
+  CHECK(!strncmp(status, "interrupted by SIGINT", 21));
   snprintf(p, sizeof p, "%s/summary.json", dir);
   cJSON* o = test_json_load(p);
   const cJSON* st = cJSON_GetObjectItemCaseSensitive(o, "stopped");

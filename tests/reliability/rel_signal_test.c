@@ -1,9 +1,9 @@
 /* Signals at random points of a run and of a sweep (sim/sim_stop.h), every catchable termination
  * signal, each sent again one to three times at random during the shutdown:
  *   - a run signalled once its log is being written: exit 128 + signal; log.csv whole (the header,
- *     complete rows, one per tick, none lost, its last line "# status: interrupted by SIG... at
- *     t = T s" and the last row at T); summary.json's "stopped" names the signal and T; no temporary
- *     nor lock left;
+ *     complete rows of numbers only, one per tick, none lost, the last row at T); summary.json's
+ *     "status" says "interrupted by SIG... at t = T s" and its "stopped" names the signal and T; no
+ *     temporary nor lock left;
  *   - a run signalled at a random instant from its start: the same, or (before the handlers exist,
  *     in the first milliseconds) killed by the signal with no log and no summary at all;
  *   - a sweep: exit 128 + signal with cases.csv whole (rows in case order, each complete, the status
@@ -44,7 +44,8 @@ static void check_run_outputs(const char* out, const char* name) {
   long rows;
   double t_row;
   snprintf(p, sizeof p, "%s/log.csv", out);
-  CHECK(rel_log_whole(p, status, sizeof status, &rows, &t_row));
+  CHECK(rel_log_whole(p, &rows, &t_row));
+  rel_summary_status(out, status, sizeof status);
   snprintf(want, sizeof want, "interrupted by %s at t = ", name);
   CHECK(!strncmp(status, want, strlen(want)));
   double t_stop = atof(status + strlen(want));

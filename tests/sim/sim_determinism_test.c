@@ -39,7 +39,7 @@ static long count_rows(const char* path) {
   if (!t) return -1;
   long rows = -1; /* the header */
   for (char* p = t; *p; p = strchr(p, '\n') ? strchr(p, '\n') + 1 : p + strlen(p))
-    if (*p != '#') rows++;
+    rows++;
   free(t);
   return rows;
 }

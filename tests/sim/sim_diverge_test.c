@@ -78,26 +78,24 @@ static double row_column(const char* row, const char* name, const char* path) {
   return p ? atof(p) : NAN;
 }
 
-static void last_two_lines(const char* path, char* status, size_t n1, double* t_last_row) {
+/* The log's last line (a row of numbers: the log has no status line) and its time. */
+static void last_line(const char* path, char* last, size_t n1, double* t_last_row) {
   FILE* f = fopen(path, "r");
-  status[0] = '\0';
+  last[0] = '\0';
   *t_last_row = -1.0;
   if (!f) return;
-  char line[8192], prev[8192] = "", cur[8192] = "";
-  while (fgets(line, sizeof line, f)) {
-    snprintf(prev, sizeof prev, "%s", cur);
-    snprintf(cur, sizeof cur, "%s", line);
-  }
+  char line[8192], cur[8192] = "";
+  while (fgets(line, sizeof line, f)) snprintf(cur, sizeof cur, "%s", line);
   fclose(f);
-  snprintf(status, n1, "%s", cur);
-  *t_last_row = atof(prev);
-  g_last_z_m = row_column(prev, "pos_z_m", path);
+  snprintf(last, n1, "%s", cur);
+  *t_last_row = atof(cur);
+  g_last_z_m = row_column(cur, "pos_z_m", path);
 }
 
 /* t_stop: the time in the status; t_row: the log's last row (the tick before the stop when the
  * physics found the fault). */
 static void one(fault kind, const char* name, const char* what, double t_stop, double t_row_expect) {
-  char out[700], logp[800], status[512];
+  char out[700], logp[800], last[8192];
   mmc_err err;
   snprintf(out, sizeof out, "%s/%s", g_dir, name);
   snprintf(logp, sizeof logp, "%s/log.csv", out);
@@ -115,8 +113,8 @@ static void one(fault kind, const char* name, const char* what, double t_stop, d
   /* t_end is the last logged tick: the injection tick */
   CHECK_NEAR(g_sum.t_end_s, t_row_expect, 1e-9); /* tick times are k * T_s, exact to rounding */
   double t_row;
-  last_two_lines(logp, status, sizeof status, &t_row);
-  CHECK(strncmp(status, "# status: diverged at t = ", 26) == 0);
+  last_line(logp, last, sizeof last, &t_row);
+  CHECK(last[0] != '#' && strchr(last, ',') != NULL); /* the last line is a row: the status is the summary's */
   CHECK_NEAR(t_row, t_row_expect, 1e-9); /* the log's last row is the tick that stopped the run */
 }
 

@@ -1,5 +1,5 @@
 /* Tests of runner/sim_log: header and row come from one list and agree; rows
- * round-trip; the file appears only when closed, with its status line. */
+ * round-trip; the file appears only when closed, plain CSV: the header, then rows, nothing else. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,7 +45,7 @@ int main(void) {
   char final_path[512];
   snprintf(final_path, sizeof final_path, "%s/log.csv", sub);
   CHECK(access(final_path, F_OK) != 0); /* not there until complete */
-  CHECK(sim_log_close(&log, "ok", err, sizeof err) == 0);
+  CHECK(sim_log_close(&log, err, sizeof err) == 0);
   CHECK(access(log.file.tmp, F_OK) != 0);
 
   FILE* f = fopen(final_path, "r");
@@ -71,9 +71,7 @@ int main(void) {
         p = end + 1;
       }
     }
-    CHECK(fgets(line, sizeof line, f) != NULL);
-    CHECK(strcmp(line, "# status: ok\n") == 0);
-    CHECK(fgets(line, sizeof line, f) == NULL);
+    CHECK(fgets(line, sizeof line, f) == NULL); /* no status or comment line after the rows */
     fclose(f);
   }
   /* an unwritable directory is reported with its name */
