@@ -1,4 +1,4 @@
-/* mmcsim sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--quiet]
+/* mmcsim sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--resume] [--quiet]
  * mmcsim sweep --merge [SWEEP.yaml] [--out DIR] SHARD.csv... */
 #include <errno.h>
 #include <stdio.h>
@@ -19,7 +19,7 @@ enum { k_large_cases = 1000 };
 
 static void usage(FILE* f) {
   fprintf(f,
-          "usage: mmcsim sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--quiet]\n"
+          "usage: mmcsim sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--resume] [--quiet]\n"
           "       mmcsim sweep --merge [SWEEP.yaml] [--out DIR] SHARD.csv...\n"
           "\n"
           "Runs every case of a parameter sweep or Monte Carlo study over a base scenario (kind\n"
@@ -37,6 +37,13 @@ static void usage(FILE* f) {
           "                DIR/cases.shard-I-of-N.csv: spread one sweep over machines (a Slurm\n"
           "                array: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT), then --merge\n"
           "  --out DIR     output directory (default out/<sweep name>)\n"
+          "  --resume      keep the rows an earlier run of the same sweep (and shard) left in DIR\n"
+          "                (interrupted, killed, or whole) and run only the other cases: cases.csv\n"
+          "                is then byte for byte that of an uninterrupted run.  The rows come from\n"
+          "                DIR/.cases.journal (every finished row, as it finishes; removed once\n"
+          "                cases.csv is whole) or a whole cases.csv; refused (exit 2) when the\n"
+          "                sweep file, its base scenario or its model changed since (their hash\n"
+          "                is in the journal and summary.json: inputs_hash)\n"
           "  --merge       join shard CSVs into DIR/cases.csv in case order; with SWEEP.yaml, also\n"
           "                check that every case is there once and count its comparisons\n"
           "  --quiet       no summary on stdout\n"
@@ -106,7 +113,7 @@ typedef struct sweep_args {
   const char* path;
   const char* out_dir;
   long jobs, shard_i, shard_n;
-  int merge, quiet, no_progress;
+  int merge, quiet, no_progress, resume;
   const char** files;
   int n_files;
 } sweep_args;
@@ -147,6 +154,8 @@ static int parse_args(int argc, char** argv, sweep_args* a) {
       a->quiet = 1;
     } else if (!strcmp(x, "--no-progress")) {
       a->no_progress = 1;
+    } else if (!strcmp(x, "--resume")) {
+      a->resume = 1;
     } else if (!strcmp(x, "--jobs") || !strcmp(x, "--shard") || !strcmp(x, "--out")) {
       if (i + 1 >= argc) {
         fprintf(stderr, "mmcsim sweep: %s needs a value (see mmcsim sweep --help)\n", x);
@@ -168,6 +177,10 @@ static int parse_args(int argc, char** argv, sweep_args* a) {
   if (!a->merge && !a->path) {
     fprintf(stderr, "mmcsim sweep: no sweep file given\n\n");
     usage(stderr);
+    return CLI_EXIT_USAGE;
+  }
+  if (a->merge && a->resume) {
+    fprintf(stderr, "mmcsim sweep: --resume is for running a sweep, not --merge (a merge reads what is there)\n");
     return CLI_EXIT_USAGE;
   }
   if (a->merge && (a->n_files == 0 || (!a->path && !a->out_dir))) {
@@ -199,6 +212,7 @@ static int run_sweep(const sweep_args* a, const sweep_spec* sw, mmc_err* e) {
                   .shard_i = (int)a->shard_i,
                   .shard_n = (int)a->shard_n,
                   .out_dir = a->out_dir,
+                  .resume = a->resume,
                   .progress = a->no_progress ? NULL : stderr,
                   .out = a->quiet ? NULL : stdout};
   sweep_stats st;

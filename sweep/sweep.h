@@ -52,6 +52,15 @@
  * message (the divergence or failure text).  Written to a temp file and renamed.
  * summary.json and the printed summary: counts, per-metric n/min/mean/max over the
  * rows with a number, the comparisons, wall time and per-case cost.
+ *
+ * The journal, DIR/.cases.journal (.cases.shard-I-of-N.journal): every finished row as it
+ * finishes, in completion order, one write(2) per row, after a first line
+ * "# mmcsim sweep journal: inputs HASH" (sweep_spec.inputs_hash) and the CSV header.  It outlives a
+ * SIGKILL (a row cut short by it is its unfinished last line, ignored) and is removed once the whole
+ * cases.csv is committed.  A resume (sweep_opts.resume) keeps the journal's rows, or those of a
+ * whole cases.csv whose summary.json has the same inputs_hash, and runs only the other cases: its
+ * cases.csv is byte for byte the one of an uninterrupted run.  Other inputs (the sweep file, the
+ * base scenario or its model changed): refused (MMC_ERR_INPUT), nothing touched.
  */
 #ifndef SWEEP_H
 #define SWEEP_H
@@ -106,6 +115,9 @@ typedef struct sweep_spec {
   long n_cases;              /* grid product times samples */
   int needs_analysis;        /* a metric path starts with "analysis." */
   const struct exp_kind* kind; /* the base scenario's kind (exp/exp.h) */
+  /* FNV-1a 64 of the bytes of the sweep file, its base scenario and the base's model file: what a
+   * resume checks (the rows kept were computed from these inputs). */
+  unsigned long long inputs_hash;
 } sweep_spec;
 
 /* Load and validate a sweep file and its base scenario.  Returns 0, or -1 with e (MMC_ERR_INPUT: a
@@ -124,6 +136,7 @@ typedef struct sweep_opts {
   int jobs;            /* threads (>= 1) */
   int shard_i, shard_n; /* run the cases idx with idx % shard_n == shard_i (0 <= i < n) */
   const char* out_dir; /* created if missing */
+  int resume;          /* keep the rows of an earlier run of the same sweep into out_dir; run the rest */
   FILE* progress;      /* NULL, or where progress goes: a bar on a terminal, else lines */
   FILE* out;           /* NULL, or where the summary is printed */
 } sweep_opts;
@@ -142,6 +155,9 @@ typedef struct sweep_stats {
   int stop_signal;
   long stop_case;
   long n_written;
+  /* Resume: the rows taken from the earlier run (not simulated now), and from where. */
+  long n_resumed;
+  char resumed_from[SIM_PATH_MAX + 64]; /* "" when nothing was resumed */
 } sweep_stats;
 
 /* Run the (shard's) cases in o->jobs threads, write the CSV and summary.json,

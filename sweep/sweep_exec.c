@@ -1,6 +1,7 @@
 /* Running a sweep: the shard's cases in threads, rows in case order, stop requests (sweep.h). */
 #include <cjson/cJSON.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
@@ -26,6 +27,8 @@ typedef struct sweep_shared {
   long n_done;
   int n_running;          /* workers not yet returned (under lock) */
   int halt;               /* the CSV cannot be written: take no more cases (under lock) */
+  int jfd;                /* the journal, open for appending (-1: none) */
+  int jerr;               /* errno of its first failed write (under lock) */
   pthread_mutex_t lock;
   pthread_cond_t cond;
 } sweep_shared;
@@ -37,11 +40,41 @@ typedef struct worker_arg {
   char err[512];
 } worker_arg;
 
+/* All n bytes of s to fd (a write cut short by a signal goes on).  0, or -1 with errno. */
+static int write_all(int fd, const char* s, size_t n) {
+  while (n > 0) {
+    ssize_t w = write(fd, s, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      if (w == 0) errno = EIO;
+      return -1;
+    }
+    s += w;
+    n -= (size_t)w;
+  }
+  return 0;
+}
+
+/* One finished row and its newline into the journal, in one write(2): a process killed meanwhile
+ * leaves at most an unfinished last line, which a resume ignores. */
+static int journal_row(int fd, const char* row) {
+  size_t n = row ? strlen(row) : 0;
+  char small[1024];
+  char* buf = n + 1 <= sizeof small ? small : malloc(n + 1);
+  if (!buf) return -1;
+  if (n) memcpy(buf, row, n);
+  buf[n] = '\n';
+  int rc = write_all(fd, buf, n + 1);
+  if (buf != small) free(buf);
+  return rc;
+}
+
 static void* worker_main(void* varg) {
   worker_arg* a = varg;
   sweep_shared* sh = a->sh;
   for (;;) {
     pthread_mutex_lock(&sh->lock);
+    while (sh->next < sh->n_local && sh->res[sh->next].done) sh->next++; /* rows kept by a resume */
     long k = sh->next < sh->n_local && !sim_stop_requested() && !sh->halt ? sh->next++ : -1; /* stop: no more */
     pthread_mutex_unlock(&sh->lock);
     if (k < 0) break;
@@ -54,6 +87,10 @@ static void* worker_main(void* varg) {
       break;
     }
     pthread_mutex_lock(&sh->lock);
+    if (sh->jfd >= 0 && !sh->jerr && journal_row(sh->jfd, r.row) != 0) {
+      sh->jerr = errno ? errno : EIO; /* no row is lost that was written, but none is kept now: stop */
+      sh->halt = 1;
+    }
     sh->res[k] = r;
     sh->res[k].done = 1;
     sh->n_done++;
@@ -97,6 +134,8 @@ typedef struct sweep_run {
   worker_arg* args;
   pthread_t* th;
   char csv[MMC_FS_PATH_MAX], sjson[MMC_FS_PATH_MAX];
+  char journal[MMC_FS_PATH_MAX], journal_tmp[MMC_FS_PATH_MAX]; /* sweep.h: the rows as they finish */
+  char* header;           /* the CSV header line, without its newline */
   mmc_fs_file csv_file;   /* cases*.csv through a temporary: whole or absent */
   FILE* f;
   long written, n_written;
@@ -118,7 +157,8 @@ static void progress(sweep_run* R, long done, int final) {
   char bar[64];
   for (int i = 0; i < width; i++) bar[i] = i < fill ? '#' : '.';
   bar[width] = '\0';
-  double rate = elapsed_s > 0 ? (double)done / elapsed_s : 0.0;
+  long resumed = R->st->n_resumed; /* kept from an earlier run: not part of this run's rate */
+  double rate = elapsed_s > 0 ? (double)(done - resumed) / elapsed_s : 0.0;
   double left = rate > 0 ? (double)(n - done) / rate : NAN;
   char eta[32];
   if (isnan(left))
@@ -132,11 +172,147 @@ static void progress(sweep_run* R, long done, int final) {
   if (tty) {
     fprintf(f, "\r[%s] %ld/%ld cases  %.2f cases/s  %s left   %s", bar, done, n, rate, eta, final ? "\n" : "");
   } else {
-    fprintf(f, "mmcsim sweep: %ld/%ld cases (%.0f %%) in %.0f s, %.2f cases/s, %s left\n", done, n,
-            n > 0 ? 100.0 * (double)done / (double)n : 100.0, elapsed_s, rate, eta);
+    char kept[48] = "";
+    if (resumed) snprintf(kept, sizeof kept, " (%ld resumed)", resumed);
+    fprintf(f, "mmcsim sweep: %ld/%ld cases (%.0f %%) in %.0f s, %.2f cases/s, %s left%s\n", done, n,
+            n > 0 ? 100.0 * (double)done / (double)n : 100.0, elapsed_s, rate, eta, kept);
     R->last_line_s = elapsed_s;
   }
   fflush(f);
+}
+
+/* ------------------------------------------------------------ resume and journal */
+
+/* The first line of a journal (sweep.h). */
+#define JOURNAL_MAGIC "# mmcsim sweep journal: inputs "
+
+/* The next line of *p (NUL-terminated in place) or NULL at the end; *whole: it ended in a newline
+ * (a line without one is what a killed writer left unfinished). */
+static char* next_line(char** p, int* whole) {
+  char* s = *p;
+  if (!*s) return NULL;
+  char* nl = strchr(s, '\n');
+  *whole = nl != NULL;
+  if (nl) {
+    *nl = '\0';
+    *p = nl + 1;
+  } else {
+    *p = s + strlen(s);
+  }
+  return s;
+}
+
+/* The inputs hash an earlier whole run recorded in summary.json ("inputs_hash"), into hash (17
+ * bytes); -1 when there is none. */
+static int summary_hash(const char* path, char* hash) {
+  char* text = mmc_fs_read_text(path, NULL);
+  cJSON* o = text ? cJSON_Parse(text) : NULL;
+  const cJSON* h = o ? cJSON_GetObjectItemCaseSensitive(o, "inputs_hash") : NULL;
+  int rc = cJSON_IsString(h) && strlen(h->valuestring) == 16 ? 0 : -1;
+  if (rc == 0) memcpy(hash, h->valuestring, 17);
+  cJSON_Delete(o);
+  free(text);
+  return rc;
+}
+
+/* The rows of text (a journal or an earlier cases.csv, from) into the shard's results, each case
+ * once; its unfinished last line and '#' lines skipped.  0, or -1 with e. */
+static int resume_rows(sweep_run* R, char* text, const char* from, mmc_err* e) {
+  const sweep_spec* sw = R->sw;
+  sweep_shared* sh = &R->sh;
+  int whole = 0, n_cols = sw->n_vary + sw->n_metrics + 3, st_col = sw->n_vary + 1;
+  char* p = text;
+  char* line = next_line(&p, &whole);
+  if (line && line[0] == '#') line = next_line(&p, &whole); /* the journal's first line, checked */
+  if (!line || !whole || strcmp(line, R->header) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "%s: its columns are not those of %s (rerun without --resume to start again)",
+                       from, sw->path);
+  for (long no = 3; (line = next_line(&p, &whole)) != NULL; no++) {
+    if (!whole) break; /* cut short by a kill: that case runs again */
+    if (line[0] == '#' || line[0] == '\0') continue;
+    long idx;
+    case_status status;
+    double* metric = malloc(sizeof(double) * (size_t)(sw->n_metrics ? sw->n_metrics : 1));
+    if (!metric) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+    if (sweep_row_parse(line, n_cols, st_col, &idx, &status, metric) != 0 || idx >= sw->n_cases ||
+        idx % R->o->shard_n != R->o->shard_i) {
+      free(metric);
+      return mmc_err_set(e, MMC_ERR_INPUT, "%s: line %ld is not a row of this sweep%s ('%.80s'): rerun without --resume",
+                         from, no, R->o->shard_n > 1 ? "'s shard" : "", line);
+    }
+    case_result* c = &sh->res[(idx - R->o->shard_i) / R->o->shard_n];
+    if (c->done) { /* a case twice (rerun after a kill that left its row): the first one */
+      free(metric);
+      continue;
+    }
+    c->row = strdup(line);
+    c->metric = metric;
+    c->status = status;
+    c->done = 1;
+    if (!c->row) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+    R->st->n_resumed++;
+  }
+  return 0;
+}
+
+/* --resume: the rows of the earlier run into out_dir, from its journal (an interrupted or killed
+ * run) or its whole cases.csv, when they came from the same inputs.  Nothing there: nothing kept.
+ * 0, or -1 with e. */
+static int resume_load(sweep_run* R, mmc_err* e) {
+  const sweep_spec* sw = R->sw;
+  char want[17], have[17] = "";
+  snprintf(want, sizeof want, "%016llx", sw->inputs_hash);
+  const char* from = R->journal;
+  char* text = mmc_fs_read_text(from, NULL);
+  if (!text && errno == ENOENT) {
+    from = R->csv;
+    text = mmc_fs_read_text(from, NULL);
+    if (!text && errno == ENOENT) return 0; /* no earlier run: every case */
+    if (text && summary_hash(R->sjson, have) != 0) {
+      free(text);
+      return mmc_err_set(e, MMC_ERR_INPUT,
+                         "%s: no inputs hash in %s to check it against %s: rerun without --resume to start again",
+                         from, R->sjson, sw->path);
+    }
+  } else if (text) {
+    if (strncmp(text, JOURNAL_MAGIC, strlen(JOURNAL_MAGIC)) == 0) snprintf(have, sizeof have, "%.16s", text + strlen(JOURNAL_MAGIC));
+  }
+  if (!text) return mmc_err_set(e, MMC_ERR_IO, "cannot read '%s': %s", from, mmc_err_reason(errno));
+  int rc = 0;
+  if (strcmp(have, want) != 0)
+    rc = mmc_err_set(e, MMC_ERR_INPUT,
+                     "%s: written from other inputs (%s: inputs %s there, %s now: the sweep file, its base "
+                     "scenario %s or its model changed): rerun without --resume to start again",
+                     from, sw->path, have[0] ? have : "unknown", want, sw->base.path);
+  else
+    rc = resume_rows(R, text, from, e);
+  free(text);
+  if (rc == 0 && R->st->n_resumed > 0) snprintf(R->st->resumed_from, sizeof R->st->resumed_from, "%s", from);
+  return rc;
+}
+
+/* The journal, new: its first line, the header and the rows kept, written to a temporary and
+ * renamed over the earlier one (a kill meanwhile leaves that one whole); then open for appending.
+ * 0, or -1 with e. */
+static int journal_open(sweep_run* R, mmc_err* e) {
+  sweep_shared* sh = &R->sh;
+  sh->jfd = -1;
+  unlink(R->journal_tmp); /* ours (our pid): an earlier process of the same pid was killed */
+  int fd = open(R->journal_tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) return mmc_err_set(e, MMC_ERR_IO, "cannot create '%s': %s", R->journal_tmp, mmc_err_reason(errno));
+  char head[64];
+  snprintf(head, sizeof head, JOURNAL_MAGIC "%016llx\n", R->sw->inputs_hash);
+  int bad = write_all(fd, head, strlen(head)) || journal_row(fd, R->header);
+  for (long k = 0; !bad && k < sh->n_local; k++)
+    if (sh->res[k].done) bad = journal_row(fd, sh->res[k].row);
+  if (bad || rename(R->journal_tmp, R->journal) != 0) {
+    int why = errno;
+    close(fd);
+    unlink(R->journal_tmp);
+    return mmc_err_set(e, MMC_ERR_IO, "error writing '%s': %s", R->journal, mmc_err_reason(why));
+  }
+  sh->jfd = fd;
+  return 0;
 }
 
 /* Paths, the model, the workers, the CSV's header.  0, or -1 with e. */
@@ -154,6 +330,12 @@ static int run_prepare(sweep_run* R, mmc_err* e) {
   else
     bad = mmc_fs_path(R->csv, sizeof R->csv, "%s/cases.csv", o->out_dir) |
           mmc_fs_path(R->sjson, sizeof R->sjson, "%s/summary.json", o->out_dir);
+  if (o->shard_n > 1)
+    bad |= mmc_fs_path(R->journal, sizeof R->journal, "%s/.cases.shard-%d-of-%d.journal", o->out_dir, o->shard_i,
+                       o->shard_n);
+  else
+    bad |= mmc_fs_path(R->journal, sizeof R->journal, "%s/.cases.journal", o->out_dir);
+  bad |= mmc_fs_path(R->journal_tmp, sizeof R->journal_tmp, "%s.incomplete-%ld", R->journal, (long)getpid());
   if (bad || mmc_fs_path(R->st->csv_path, sizeof R->st->csv_path, "%s", R->csv) != 0)
     return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", o->out_dir);
   if (sim_model_load(&R->model, sw->base.model_path, sw->base.path, e) != 0) return -1;
@@ -163,8 +345,13 @@ static int run_prepare(sweep_run* R, mmc_err* e) {
   sh->shard_n = o->shard_n;
   sh->n_local = sw->n_cases > o->shard_i ? (sw->n_cases - o->shard_i + o->shard_n - 1) / o->shard_n : 0;
   sh->res = calloc((size_t)(sh->n_local ? sh->n_local : 1), sizeof *sh->res);
+  R->header = sweep_header_text(sw);
+  if (!sh->res || !R->header) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for %ld cases", sh->n_local);
+  if (o->resume && resume_load(R, e) != 0) return -1;
+  sh->n_done = R->st->n_resumed;
+  long todo = sh->n_local - R->st->n_resumed;
   R->jobs = o->jobs;
-  if (R->jobs > sh->n_local && sh->n_local > 0) R->jobs = (int)sh->n_local;
+  if (R->jobs > todo && todo > 0) R->jobs = (int)todo;
   R->args = calloc((size_t)R->jobs, sizeof *R->args);
   R->th = calloc((size_t)R->jobs, sizeof *R->th);
   if (!sh->res || !R->args || !R->th) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for %ld cases", sh->n_local);
@@ -173,9 +360,10 @@ static int run_prepare(sweep_run* R, mmc_err* e) {
     if (worker_init(&R->args[j].w, sw, &R->model, e) != 0) return -1;
   }
   char err[1200];
+  if (journal_open(R, e) != 0) return -1;
   R->f = mmc_fs_open(&R->csv_file, R->csv, err, sizeof err);
   if (!R->f) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
-  sweep_header_line(sw, R->f);
+  fprintf(R->f, "%s\n", R->header);
   return 0;
 }
 
@@ -280,6 +468,12 @@ static int run_finish_rows(sweep_run* R, mmc_err* e) {
   sweep_shared* sh = &R->sh;
   sweep_stats* st = R->st;
   char err[1200];
+  if (sh->jerr && !R->io_err) {
+    R->f = NULL;
+    mmc_fs_abort(&R->csv_file);
+    return mmc_err_set(e, MMC_ERR_IO, "error writing '%s': %s (the rows it holds are kept for --resume)",
+                       R->journal, mmc_err_reason(sh->jerr));
+  }
   if (R->io_err) {
     R->f = NULL;
     mmc_fs_abort(&R->csv_file);
@@ -300,6 +494,11 @@ static int run_finish_rows(sweep_run* R, mmc_err* e) {
   st->n_written = R->n_written;
   R->f = NULL;
   if (mmc_fs_commit(&R->csv_file, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  if (R->n_written == sh->n_local) { /* whole: its rows are in cases.csv, a resume reads them there */
+    close(sh->jfd);
+    sh->jfd = -1;
+    unlink(R->journal);
+  }
   return 0;
 }
 
@@ -358,6 +557,8 @@ done:
 
 static void run_free(sweep_run* R) {
   if (R->f) mmc_fs_abort(&R->csv_file);
+  if (R->sh.jfd >= 0) close(R->sh.jfd);
+  free(R->header);
   for (int j = 0; R->args && j < R->jobs; j++) worker_free(&R->args[j].w);
   for (long k = 0; R->sh.res && k < R->sh.n_local; k++) {
     free(R->sh.res[k].row);
@@ -375,6 +576,7 @@ int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, mm
   sweep_run* R = malloc(sizeof *R);
   if (!R) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
   *R = k_zero;
+  R->sh.jfd = -1;
   R->sw = sw;
   R->o = o;
   R->st = st;

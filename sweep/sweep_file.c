@@ -380,6 +380,19 @@ static int load_compare(const char* path, const ysw_top* y, sweep_spec* sw, char
   return 0;
 }
 
+/* FNV-1a 64 of the bytes of a file, continued from h (a file that cannot be read: its name's bytes
+ * and a marker, so that a missing file differs from an empty one). */
+static uint64_t hash_file(uint64_t h, const char* path) {
+  size_t n = 0;
+  char* text = mmc_fs_read_text(path, &n);
+  const unsigned char* p = (const unsigned char*)(text ? text : path);
+  if (!text) n = strlen(path);
+  for (size_t i = 0; i < n; i++) h = (h ^ p[i]) * 0x100000001b3ull;
+  h = (h ^ (text ? 0x1fu : 0x2fu)) * 0x100000001b3ull; /* end of one file */
+  free(text);
+  return h;
+}
+
 int sweep_load(const char* path, sweep_spec* sw, mmc_err* e) {
   memset(sw, 0, sizeof *sw);
   snprintf(sw->path, sizeof sw->path, "%s", path);
@@ -402,6 +415,8 @@ int sweep_load(const char* path, sweep_spec* sw, mmc_err* e) {
                ? -1
                : 0;
   cyaml_free(&cfg, &k_top_value, y, 0);
+  if (rc == 0)
+    sw->inputs_hash = hash_file(hash_file(hash_file(0xcbf29ce484222325ull, path), sw->base.path), sw->base.model_path);
   if (rc != 0) {
     sweep_free(sw);
     mmc_err_set(e, MMC_ERR_INPUT, "%s", err);

@@ -30,8 +30,15 @@ typedef struct sweep_worker {
 /* Run case idx into r (row text, metrics, status): sweep_case.c. */
 void sweep_run_case(sweep_worker* w, long idx, case_result* r);
 
-/* The CSV header line of sw's rows (sweep_summary.c). */
+/* The CSV header line of sw's rows (sweep_summary.c); the same as a string without the newline
+ * (malloc'd; NULL: out of memory). */
 void sweep_header_line(const sweep_spec* sw, FILE* f);
+char* sweep_header_text(const sweep_spec* sw);
+
+/* One data row of a sweep CSV whose header has n_cols cells, "status" the st_col-th (sweep_merge.c):
+ * its case, status and the n_cols - st_col - 2 metrics after the status (NaN: no number).  0, or -1
+ * when it is not such a row. */
+int sweep_row_parse(const char* line, int n_cols, int st_col, long* idx, case_status* status, double* metric);
 
 /* The summary over rows: counts, per-metric statistics, comparisons (sweep_summary.c). */
 typedef struct sweep_table {

@@ -92,6 +92,27 @@ static int merge_header(merge_set* m, const char* file, const char* first_file, 
   return 0;
 }
 
+int sweep_row_parse(const char* line, int n_cols, int st_col, long* idx, case_status* status, double* metric) {
+  char* work = strdup(line);
+  char* cells[k_cells_max];
+  int nc = work ? csv_split(work, cells, k_cells_max) : -1;
+  char* end = NULL;
+  *idx = nc > 0 && cells[0][0] ? strtol(cells[0], &end, 10) : -1;
+  if (nc != n_cols || !end || *end || *idx < 0) {
+    free(work);
+    return -1;
+  }
+  *status = CASE_FAILED;
+  for (int k = 0; k < 3; k++)
+    if (!strcmp(cells[st_col], sweep_status_name[k])) *status = (case_status)k;
+  for (int k = 0; k < n_cols - st_col - 2; k++) {
+    double v;
+    metric[k] = mmc_parse_double(cells[st_col + 1 + k], &v) == MMC_PARSE_OK ? v : NAN;
+  }
+  free(work);
+  return 0;
+}
+
 /* One data row of a file. */
 static int merge_line(merge_set* m, const char* file, const char* line, mmc_err* e) {
   if (m->n_rows == m->cap) {
@@ -101,28 +122,15 @@ static int merge_line(merge_set* m, const char* file, const char* line, mmc_err*
     m->rows = t;
   }
   merge_row* r = &m->rows[m->n_rows];
-  r->line = strdup(line);
-  char* work = strdup(line);
-  char* cells[k_cells_max];
-  int nc = work ? csv_split(work, cells, k_cells_max) : -1;
-  char* end = NULL;
-  r->idx = nc > 0 ? strtol(cells[0], &end, 10) : -1;
-  if (nc != m->n_cols || !end || *end || r->idx < 0 || !r->line) {
-    mmc_err_set(e, MMC_ERR_INPUT, "%s: malformed row %ld ('%.120s')", file, m->n_rows + 1, line);
-    free(work);
-    free(r->line);
-    return -1;
-  }
-  r->status = CASE_FAILED;
-  for (int k = 0; k < 3; k++)
-    if (!strcmp(cells[m->st_col], sweep_status_name[k])) r->status = (case_status)k;
   int nm = m->n_cols - m->st_col - 2;
+  r->line = strdup(line);
   r->metric = malloc(sizeof(double) * (size_t)(nm > 0 ? nm : 1));
-  for (int k = 0; r->metric && k < nm; k++) {
-    double v;
-    r->metric[k] = mmc_parse_double(cells[m->st_col + 1 + k], &v) == MMC_PARSE_OK ? v : NAN;
+  if (!r->line || !r->metric || sweep_row_parse(line, m->n_cols, m->st_col, &r->idx, &r->status, r->metric) != 0) {
+    free(r->line);
+    free(r->metric);
+    return mmc_err_set(e, r->line && r->metric ? MMC_ERR_INPUT : MMC_ERR_NOMEM, "%s: malformed row %ld ('%.120s')",
+                       file, m->n_rows + 1, line);
   }
-  free(work);
   m->n_rows++;
   return 0;
 }
@@ -170,16 +178,10 @@ static int merge_check(merge_set* m, const sweep_spec* sw, mmc_err* e) {
     return mmc_err_set(e, MMC_ERR_INPUT, "%ld of %ld cases present (first missing: case %ld); give every shard",
                        m->n_rows, sw->n_cases, miss);
   }
-  char expect[4096];
-  FILE* mf = fmemopen(expect, sizeof expect, "w");
-  if (mf) {
-    sweep_header_line(sw, mf);
-    fclose(mf);
-    expect[strcspn(expect, "\n")] = '\0';
-    if (strcmp(expect, m->header))
-      return mmc_err_set(e, MMC_ERR_INPUT, "the shards' columns are not those of %s", sw->path);
-  }
-  return 0;
+  char* expect = sweep_header_text(sw);
+  int same = expect && !strcmp(expect, m->header);
+  free(expect);
+  return same ? 0 : mmc_err_set(e, MMC_ERR_INPUT, "the shards' columns are not those of %s", sw->path);
 }
 
 /* DIR/cases.csv and DIR/summary.json. */

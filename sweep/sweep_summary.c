@@ -21,6 +21,20 @@ void sweep_header_line(const sweep_spec* sw, FILE* f) {
   fprintf(f, ",message\n");
 }
 
+char* sweep_header_text(const sweep_spec* sw) {
+  char* text = NULL;
+  size_t n = 0;
+  FILE* f = open_memstream(&text, &n);
+  if (!f) return NULL;
+  sweep_header_line(sw, f);
+  if (fclose(f) != 0 || !text) {
+    free(text);
+    return NULL;
+  }
+  text[strcspn(text, "\n")] = '\0';
+  return text;
+}
+
 cJSON* sweep_summary_build(const sweep_spec* sw, const sweep_table* t, const sweep_stats* st, int jobs,
                             const char* csv, FILE* out) {
   cJSON* o = cJSON_CreateObject();
@@ -31,6 +45,9 @@ cJSON* sweep_summary_build(const sweep_spec* sw, const sweep_table* t, const swe
     cJSON_AddStringToObject(o, "base", sw->base.path);
     cJSON_AddNumberToObject(o, "n_cases", (double)sw->n_cases);
     cJSON_AddNumberToObject(o, "seed", (double)sw->seed);
+    char hash[17];
+    snprintf(hash, sizeof hash, "%016llx", sw->inputs_hash);
+    cJSON_AddStringToObject(o, "inputs_hash", hash); /* what a resume checks (sweep.h) */
   }
   cJSON_AddNumberToObject(o, "rows", (double)t->n_rows);
   cJSON_AddNumberToObject(o, "ok", (double)t->n_status[CASE_OK]);
@@ -40,9 +57,16 @@ cJSON* sweep_summary_build(const sweep_spec* sw, const sweep_table* t, const swe
   if (out)
     fprintf(out, "sweep %s: %ld rows: %ld ok, %ld diverged, %ld failed\n", sw ? sw->name : "(merged)", t->n_rows,
             t->n_status[CASE_OK], t->n_status[CASE_DIVERGED], t->n_status[CASE_FAILED]);
-  if (st && st->n_run > 0) {
+  if (st && st->n_resumed > 0) {
+    cJSON_AddNumberToObject(o, "resumed", (double)st->n_resumed);
+    cJSON_AddStringToObject(o, "resumed_from", st->resumed_from);
+    if (out)
+      fprintf(out, "  resumed: %ld rows kept from %s, %ld cases simulated now\n", st->n_resumed, st->resumed_from,
+              st->n_run - st->n_resumed);
+  }
+  if (st && st->n_run - st->n_resumed > 0) { /* the cases simulated by this run */
     cJSON* perf = cJSON_AddObjectToObject(o, "performance");
-    double n = (double)st->n_run;
+    double n = (double)(st->n_run - st->n_resumed);
     cJSON_AddNumberToObject(perf, "jobs", jobs);
     cJSON_AddNumberToObject(perf, "wall_s", st->wall_s);
     cJSON_AddNumberToObject(perf, "cases_per_s", n / st->wall_s);

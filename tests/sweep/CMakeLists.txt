@@ -1,4 +1,5 @@
-# Tests of sweep/ (loading and case values; running: threads, shards, merge; signals).
+# Tests of sweep/ (loading and case values; running: threads, shards, merge; signals; resume).
 mmc_test(sweep_cases LIBS mmc_sweep)
 mmc_test(sweep_run LIBS mmc_sweep MMCSIM)
 mmc_test(sweep_signal LIBS PkgConfig::CJSON MMCSIM)
+mmc_test(sweep_resume LIBS PkgConfig::CJSON MMCSIM TIMEOUT 300)
