@@ -165,8 +165,65 @@ static int merge_read(merge_set* m, const char* const* files, int n_files, mmc_e
   return rc;
 }
 
+/* The shard a file's name says it is (cases.shard-I-of-N.csv): 0 with *i, *n, else -1. */
+static int shard_of_name(const char* file, long* i, long* n) {
+  const char* b = strrchr(file, '/');
+  b = b ? b + 1 : file;
+  int used = 0;
+  if (sscanf(b, "cases.shard-%ld-of-%ld.csv%n", i, n, &used) != 2 || b[used] != '\0' || *n < 1 || *i < 0 || *i >= *n)
+    return -1;
+  return 0;
+}
+
+/* Up to k_list_max of the cases idx = i (mod step) missing among the sorted rows, as "a, b, c, ..."
+ * appended to buf; their count. */
+enum { k_list_max = 12 };
+static long missing_list(const merge_set* m, long n_cases, long i, long step, char* buf, size_t n) {
+  long count = 0, r = 0;
+  for (long idx = i; idx < n_cases; idx += step) {
+    while (r < m->n_rows && m->rows[r].idx < idx) r++;
+    if (r < m->n_rows && m->rows[r].idx == idx) continue;
+    size_t len = strlen(buf);
+    if (count < k_list_max) snprintf(buf + len, n - len, "%s%ld", count ? ", " : "", idx);
+    else if (count == k_list_max) snprintf(buf + len, n - len, ", ...");
+    count++;
+  }
+  return count;
+}
+
+/* Which cases are missing, into buf: by shard when every file is a shard of the same N (the
+ * command that reruns a shard alone), else the cases themselves. */
+static void missing_text(const merge_set* m, const sweep_spec* sw, const char* const* files, int n_files, char* buf,
+                         size_t n) {
+  long si, sn = 0, n_shards = -1;
+  for (int f = 0; f < n_files; f++) {
+    if (shard_of_name(files[f], &si, &sn) != 0 || (n_shards >= 0 && sn != n_shards)) {
+      n_shards = 0;
+      break;
+    }
+    n_shards = sn;
+  }
+  buf[0] = '\0';
+  if (n_shards <= 0) {
+    snprintf(buf, n, "; missing: cases ");
+    missing_list(m, sw->n_cases, 0, 1, buf, n);
+    return;
+  }
+  for (long i = 0; i < n_shards; i++) {
+    char list[256] = "";
+    long k = missing_list(m, sw->n_cases, i, n_shards, list, sizeof list);
+    if (!k) continue;
+    int given = 0;
+    for (int f = 0; f < n_files; f++) given |= shard_of_name(files[f], &si, &sn) == 0 && si == i;
+    size_t len = strlen(buf);
+    snprintf(buf + len, n - len, "; shard %ld of %ld (%s): %ld case%s missing (%s): rerun it alone with --shard %ld/%ld "
+             "--resume",
+             i, n_shards, given ? "incomplete" : "not given", k, k == 1 ? "" : "s", list, i, n_shards);
+  }
+}
+
 /* In case order, each case once, and (given the sweep) every case and its columns. */
-static int merge_check(merge_set* m, const sweep_spec* sw, mmc_err* e) {
+static int merge_check(merge_set* m, const sweep_spec* sw, const char* const* files, int n_files, mmc_err* e) {
   qsort(m->rows, (size_t)m->n_rows, sizeof *m->rows, cmp_row);
   for (long k = 1; k < m->n_rows; k++)
     if (m->rows[k].idx == m->rows[k - 1].idx)
@@ -175,8 +232,10 @@ static int merge_check(merge_set* m, const sweep_spec* sw, mmc_err* e) {
   if (m->n_rows != sw->n_cases || (m->n_rows && m->rows[m->n_rows - 1].idx != sw->n_cases - 1)) {
     long miss = 0;
     for (long k = 0; k < m->n_rows && m->rows[k].idx == miss; k++) miss++;
-    return mmc_err_set(e, MMC_ERR_INPUT, "%ld of %ld cases present (first missing: case %ld); give every shard",
-                       m->n_rows, sw->n_cases, miss);
+    char which[MMC_ERR_MSG_MAX];
+    missing_text(m, sw, files, n_files, which, sizeof which);
+    return mmc_err_set(e, MMC_ERR_INPUT, "%ld of %ld cases present (first missing: case %ld)%s", m->n_rows,
+                       sw->n_cases, miss, which);
   }
   char* expect = sweep_header_text(sw);
   int same = expect && !strcmp(expect, m->header);
@@ -233,7 +292,7 @@ int sweep_merge(const sweep_spec* sw, const char* const* files, int n_files, con
   merge_set m;
   memset(&m, 0, sizeof m);
   int rc = merge_read(&m, files, n_files, e);
-  if (rc == 0) rc = merge_check(&m, sw, e);
+  if (rc == 0) rc = merge_check(&m, sw, files, n_files, e);
   if (rc == 0) rc = merge_write(&m, sw, n_files, out_dir, out, e);
   for (long k = 0; k < m.n_rows; k++) {
     free(m.rows[k].line);

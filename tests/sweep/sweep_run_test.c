@@ -119,11 +119,14 @@ int main(int argc, char** argv) {
   snprintf(f2, sizeof f2, "%s/cases.shard-2-of-3.csv", outs);
   const char* files[3] = {f2, f0, f1}; /* any order */
   CHECK(sweep_merge(&sw, files, 3, outs, NULL, &err) == 0);
-  /* a missing shard (1 of 3: cases 1, 4, 7) is an error naming the first missing case */
+  /* a missing shard (1 of 3: cases 1, 4, 7) is an error naming the first missing case, the shard,
+   * its cases and how to rerun it alone */
   mmc_err e2;
   mmc_err_clear(&e2);
   CHECK(sweep_merge(&sw, files, 2, outs, NULL, &e2) == -1);
   CHECK(strstr(e2.msg, "first missing: case 1") != NULL);
+  CHECK(strstr(e2.msg, "shard 1 of 3 (not given): 3 cases missing (1, 4, 7): rerun it alone with --shard 1/3") != NULL);
+  CHECK(strstr(e2.msg, "shard 0 of 3") == NULL && strstr(e2.msg, "shard 2 of 3") == NULL); /* those are whole */
   const char* dup[2] = {f0, f0};
   mmc_err_clear(&e2);
   CHECK(sweep_merge(NULL, dup, 2, outs, NULL, &e2) == -1);

@@ -118,8 +118,9 @@ static void one(const char* exe, int sig, const char* name) {
   char* margs[] = {(char*)exe, "sweep", "--merge", sweep, "--out", mout, csv, NULL};
   CHECK(test_cli_wait(test_cli_spawn(margs, merr), 0) == 2); /* incomplete shard files: bad input */
   char* et = test_slurp(merr);
-  char miss[96];
-  snprintf(miss, sizeof miss, "%ld of %d cases present (first missing: case %ld)", n_rows, N_CASES, first_missing);
+  char miss[160];
+  snprintf(miss, sizeof miss, "%ld of %d cases present (first missing: case %ld); missing: cases %ld", n_rows,
+           N_CASES, first_missing, first_missing); /* not a shard's file: the cases themselves */
   CHECK(et && strstr(et, miss));
   if (et && !strstr(et, miss)) fprintf(stderr, "merge said: %s", et);
   free(et);
