@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs mmcsim's build and run dependencies from Debian's packages (needs root
-# or sudo). Does nothing when they are already there.
+# or sudo), and slurm-wlm and munge for the test that runs scripts/slurm/ on a one-node Slurm cluster
+# (tests/slurm). Does nothing when they are already there.
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config libmujoco-dev libqhull-dev libosmesa6-dev libccd-dev
-      libgsl-dev libcyaml-dev libcjson-dev libpng-dev gnuplot-nox python3)
+      libgsl-dev libcyaml-dev libcjson-dev libpng-dev gnuplot-nox python3
+      slurm-wlm munge)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -51,3 +51,4 @@ add_subdirectory(layers)     # the layers of docs/ARCHITECTURE.md, checked
 add_subdirectory(bad_inputs) # the bad-input corpus
 add_subdirectory(fuzz)       # the scenario loader's fuzz target, replayed over its corpus
 add_subdirectory(reliability) # faults: concurrent writers, signals, a full disk, planted links, long paths
+add_subdirectory(slurm)       # scripts/slurm/ on a one-node Slurm cluster (label slurm)
