@@ -1,12 +1,15 @@
-/* The library API (mmcsim.h) over the simulation core: exp_scenario_load, sim_setup, sim_tick. */
-#include "mmcsim.h"
+/* The library API (include/mmcsim/mmcsim.h) over the simulation core: exp_scenario_load, sim_setup,
+ * sim_tick. */
+#include "mmcsim/mmcsim.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "exp.h"
 #include "sim.h"
+#include "sim_summary.h"
 
 struct mmcsim_sim {
   sim_scenario sc;
@@ -15,13 +18,51 @@ struct mmcsim_sim {
   int open;      /* s is open */
   int ended;     /* the run has ended (status set) */
   char status[MMC_ERR_MSG_MAX];
+  double force_w_n[3], torque_w_n_m[3]; /* mmcsim_set_force's, on body v.body */
+  char* summary;                        /* the summary JSON of the ended run, or NULL */
 };
+
+/* The force of mmcsim_set_force, written before every physics step (the hook table's substep). */
+static int force_substep(void* ctx, sim* s, double t_s, mmc_err* e) {
+  (void)t_s, (void)e;
+  const mmcsim_sim* x = ctx;
+  double* f = s->d->xfrc_applied + 6 * s->v.body;
+  for (int i = 0; i < 3; i++) {
+    f[i] = x->force_w_n[i];
+    f[3 + i] = x->torque_w_n_m[i];
+  }
+  return 0;
+}
+
+static void force_reset(void* ctx, sim* s) {
+  (void)s;
+  mmcsim_sim* x = ctx;
+  memset(x->force_w_n, 0, sizeof x->force_w_n);
+  memset(x->torque_w_n_m, 0, sizeof x->torque_w_n_m);
+}
+
+/* The run has ended with r: its status, its summary as JSON. */
+static void ended(mmcsim_sim* x, const sim_result* r) {
+  snprintf(x->status, sizeof x->status, "%s", r->status);
+  x->ended = 1;
+  sim_summary* sum = calloc(1, sizeof *sum);
+  if (!sum) return;
+  sim_summary_from_result(sum, &x->sc, &x->s.p, r, NULL);
+  cJSON* o = sim_summary_json(sum);
+  free(sum);
+  if (!o) return;
+  cJSON_DeleteItemFromObjectCaseSensitive(o, "performance"); /* wall times: not reproducible */
+  x->summary = cJSON_PrintUnformatted(o);
+  cJSON_Delete(o);
+}
 
 static const char* const k_ref_keys[SIM_AXIS_COUNT] = {"roll_deg", "pitch_deg", "yaw_deg", "height_m"};
 
 /* Start the run and fly its first tick (t = 0). */
 static int begin(mmcsim_sim* x, mmc_err* e) {
   x->ended = 0;
+  free(x->summary);
+  x->summary = NULL;
   snprintf(x->status, sizeof x->status, "running");
   if (sim_begin(&x->s, NULL, 0, 0, e) != 0) return -1;
   int t = sim_tick(&x->s, e);
@@ -29,9 +70,8 @@ static int begin(mmcsim_sim* x, mmc_err* e) {
   if (t == 0) { /* a run of one tick */
     sim_result r;
     if (sim_end(&x->s, 0, &r, e) != 0) return -1;
-    snprintf(x->status, sizeof x->status, "%s", r.status);
+    ended(x, &r);
     sim_result_free(&r);
-    x->ended = 1;
   }
   return 0;
 }
@@ -59,6 +99,8 @@ mmcsim_sim* mmcsim_open(const char* scenario_path, const char* const* sets, int 
   ok = ok && sim_params_resolve(&x->model.params, &x->sc, &ov, &p, &e) == 0 &&
        sim_open(&x->s, &x->sc, &x->model, &p, NULL, NULL, &e) == 0;
   x->open = ok;
+  sim_hooks force = {.name = "mmcsim_set_force", .ctx = x, .substep = force_substep, .reset = force_reset};
+  ok = ok && sim_hook_add(&x->s, &force, &e) == 0;
   if (ok && begin(x, &e) == 0) return x;
   snprintf(err, errsz, "%s", e.msg);
   mmcsim_close(x);
@@ -78,9 +120,8 @@ int mmcsim_step(mmcsim_sim* x, int n_ticks) {
       x->ended = 1;
       return -1;
     }
-    snprintf(x->status, sizeof x->status, "%s", r.status);
+    ended(x, &r);
     sim_result_free(&r);
-    x->ended = 1;
     return 1;
   }
   return 0;
@@ -120,11 +161,64 @@ int mmcsim_set_ref(mmcsim_sim* x, const char* key, double value) {
   return -1;
 }
 
+int mmcsim_column_count(const mmcsim_sim* x) {
+  (void)x;
+  return sim_log_column_count();
+}
+
+const char* mmcsim_column_name(const mmcsim_sim* x, int i) {
+  return i >= 0 && i < mmcsim_column_count(x) ? sim_log_columns()[i].name : NULL;
+}
+
+const char* mmcsim_column_unit(const mmcsim_sim* x, int i) {
+  return i >= 0 && i < mmcsim_column_count(x) ? sim_log_columns()[i].unit : NULL;
+}
+
+int mmcsim_get_row(const mmcsim_sim* x, double* values, int n) {
+  int nc = sim_log_column_count();
+  if (n < nc) return -1;
+  const sim_log_row* r = sim_last_row(&x->s);
+  for (int c = 0; c < nc; c++) values[c] = sim_log_get(r, c);
+  return 0;
+}
+
+int mmcsim_step_rows(mmcsim_sim* x, int n_ticks, double* rows, int row_len, int* n_rows) {
+  *n_rows = 0;
+  if (row_len < sim_log_column_count()) {
+    snprintf(x->status, sizeof x->status, "mmcsim_step_rows: row_len %d is below the %d columns", row_len,
+             sim_log_column_count());
+    return -1;
+  }
+  for (int i = 0; i < n_ticks; i++) {
+    int rc = mmcsim_step(x, 1);
+    if (rc != 0) return rc;
+    mmcsim_get_row(x, rows + (size_t)i * (size_t)row_len, row_len);
+    (*n_rows)++;
+  }
+  return 0;
+}
+
+int mmcsim_set_force(mmcsim_sim* x, const double force_w_n[3], const double torque_w_n_m[3]) {
+  for (int i = 0; i < 3; i++)
+    if ((force_w_n && !isfinite(force_w_n[i])) || (torque_w_n_m && !isfinite(torque_w_n_m[i]))) {
+      snprintf(x->status, sizeof x->status, "mmcsim_set_force: a component is not a finite number");
+      return -1;
+    }
+  for (int i = 0; i < 3; i++) {
+    x->force_w_n[i] = force_w_n ? force_w_n[i] : 0.0;
+    x->torque_w_n_m[i] = torque_w_n_m ? torque_w_n_m[i] : 0.0;
+  }
+  return 0;
+}
+
+const char* mmcsim_summary_json(mmcsim_sim* x) { return x->ended ? x->summary : NULL; }
+
 const char* mmcsim_status(const mmcsim_sim* x) { return x->status; }
 
 void mmcsim_close(mmcsim_sim* x) {
   if (!x) return;
   if (x->open) sim_close(&x->s);
   sim_model_free(&x->model);
+  free(x->summary);
   free(x);
 }

@@ -1,7 +1,6 @@
 # mmc_sim: the simulation core. A scenario file, one setup path (model numerics ->
 # params: -> overrides), the tick loop with its hook table, sensors, the log, the
 # stop request, metrics, the summary, frames, and the model checks of check-model.
-pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 add_library(mmc_sim STATIC
   sim_scenario.c
   sim_setup.c

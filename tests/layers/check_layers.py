@@ -28,6 +28,8 @@ for d in ALLOWED:
             if f in owner:
                 print(f'{d}/{f}: a header of the same name is in {owner[f]}/ too')
             owner[f] = d
+for f in os.listdir(os.path.join(root, 'include', 'mmcsim')):  # the public headers are lib/'s
+    owner[f] = 'lib'
 bad = []
 checked = 0
 for d, ok in ALLOWED.items():

@@ -1,12 +1,14 @@
-/* lib/mmcsim.h: a simulation stepped through the library is `mmcsim run`'s, to the last printed
+/* include/mmcsim/mmcsim.h: a simulation stepped through the library is `mmcsim run`'s, to the last printed
  * digit; references, reset, errors. */
+#include <cjson/cJSON.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "mmcsim.h"
+#include "mmcsim/mmcsim.h"
 #include "sim_log.h"
 #include "test_cli.h"
 #include "test_util.h"
@@ -111,6 +113,116 @@ static void errors(void) {
   CHECK(strstr(err, "kind frequency_response cannot be stepped") != NULL);
 }
 
+/* The bulk calls: a row is every column mmcsim_get gives; step_rows is step + get_row per tick; the
+ * summary of the ended run is summary.json's object. */
+static void bulk_and_summary(void) {
+  char err[512];
+  mmcsim_sim* s = mmcsim_open(k_scen, NULL, 0, err, sizeof err);
+  CHECK(s != NULL);
+  if (!s) return;
+  int nc = mmcsim_column_count(s);
+  CHECK(nc == sim_log_column_count());
+  CHECK(!strcmp(mmcsim_column_name(s, 0), "t_s") && !strcmp(mmcsim_column_unit(s, 0), "s"));
+  CHECK(mmcsim_column_name(s, nc) == NULL && mmcsim_column_name(s, -1) == NULL);
+  double row[256], v;
+  CHECK(mmcsim_get_row(s, row, nc - 1) == -1);
+  CHECK(mmcsim_summary_json(s) == NULL); /* not before the end */
+  double* rows = malloc(sizeof(double) * 7000 * (size_t)nc);
+  int n = 0;
+  CHECK(mmcsim_step_rows(s, 500, rows, nc, &n) == 0 && n == 500);
+  CHECK(mmcsim_get_row(s, row, nc) == 0);
+  int same = 1;
+  for (int c = 0; c < nc; c++) {
+    CHECK(mmcsim_get(s, mmcsim_column_name(s, c), &v) == 0);
+    same &= memcmp(&v, &row[c], sizeof v) == 0 && memcmp(&v, &rows[499 * nc + c], sizeof v) == 0;
+  }
+  CHECK(same);
+  CHECK_NEAR(rows[0], 0.01, 1e-12); /* the first row is the tick after t = 0 */
+  CHECK(mmcsim_step_rows(s, 7000, rows, nc, &n) == 1 && n == 6300 - 1); /* ends at 68 s: tick 6800 */
+  const char* js = mmcsim_summary_json(s);
+  CHECK(js != NULL);
+  cJSON* o = js ? cJSON_Parse(js) : NULL;
+  CHECK(o != NULL);
+  cJSON* st = cJSON_GetObjectItemCaseSensitive(o, "status");
+  CHECK(cJSON_IsString(st) && !strcmp(st->valuestring, "ok"));
+  cJSON* steps = cJSON_GetObjectItemCaseSensitive(o, "steps");
+  CHECK(cJSON_IsArray(steps) && cJSON_GetArraySize(steps) > 0);
+  cJSON_Delete(o);
+  free(rows);
+  mmcsim_close(s);
+}
+
+/* A force on the vehicle: 50 N along world y from hover, before the schedule's first step at 2 s,
+ * moves it by (F / M) t^2 / 2 more than the same run without it (set after the tick at t = 0, it
+ * acts from the physics steps after t = 0.01 s on: t = 0.99 s at the tick of t = 1 s). */
+static void force(void) {
+  const char* sets[] = {"M=34"};
+  char err[512];
+  mmcsim_sim* a = mmcsim_open(k_scen, sets, 1, err, sizeof err);
+  mmcsim_sim* b = mmcsim_open(k_scen, sets, 1, err, sizeof err);
+  CHECK(a && b);
+  if (!a || !b) return;
+  double bad[3] = {0, NAN, 0}, f[3] = {0, 50, 0};
+  CHECK(mmcsim_set_force(b, bad, NULL) == -1 && strstr(mmcsim_status(b), "finite"));
+  CHECK(mmcsim_set_force(b, f, NULL) == 0);
+  CHECK(mmcsim_step(a, 100) == 0 && mmcsim_step(b, 100) == 0);
+  double ya, yb;
+  mmcsim_get(a, "pos_y_m", &ya);
+  mmcsim_get(b, "pos_y_m", &yb);
+  /* 0.5 (50 / 34) 0.99^2 = 0.7207 m; the force acts at the rigid body's centre of mass, not at the
+   * vehicle's CoG: its moment rolls the vehicle (0.85 deg at 1 s, the P-P cascade keeps an error
+   * against a constant moment), and the tilted thrust takes g sin(phi), up to 10 % of F / M at the
+   * end, about 2 % of the displacement: 3 % */
+  CHECK_REL(yb - ya, 0.5 * 50.0 / 34.0 * 0.99 * 0.99, 0.03);
+  /* reset clears the force: the same run as the one without it */
+  CHECK(mmcsim_reset(b) == 0 && mmcsim_reset(a) == 0);
+  CHECK(mmcsim_step(a, 100) == 0 && mmcsim_step(b, 100) == 0);
+  mmcsim_get(a, "pos_y_m", &ya);
+  mmcsim_get(b, "pos_y_m", &yb);
+  CHECK(ya == yb);
+  mmcsim_close(a);
+  mmcsim_close(b);
+}
+
+/* Distinct sims in distinct threads: each gives the rows it gives alone. */
+typedef struct thread_run {
+  const char* set;
+  double* rows;
+  int n;
+} thread_run;
+
+static void* fly_rows(void* arg) {
+  thread_run* t = arg;
+  char err[512];
+  const char* sets[] = {t->set};
+  mmcsim_sim* s = mmcsim_open(k_scen, sets, 1, err, sizeof err);
+  if (!s) return NULL;
+  mmcsim_step_rows(s, 2000, t->rows, sim_log_column_count(), &t->n);
+  mmcsim_close(s);
+  return NULL;
+}
+
+static void threads(void) {
+  int nc = sim_log_column_count();
+  thread_run alone[2], par[2];
+  const char* set[2] = {"Kp_out=1.4", "Kp_out=1.0"};
+  for (int i = 0; i < 2; i++) {
+    alone[i] = (thread_run){set[i], calloc((size_t)2000 * nc, sizeof(double)), 0};
+    par[i] = (thread_run){set[i], calloc((size_t)2000 * nc, sizeof(double)), 0};
+    fly_rows(&alone[i]);
+  }
+  pthread_t th[2];
+  for (int i = 0; i < 2; i++) CHECK(pthread_create(&th[i], NULL, fly_rows, &par[i]) == 0);
+  for (int i = 0; i < 2; i++) pthread_join(th[i], NULL);
+  for (int i = 0; i < 2; i++) {
+    CHECK(alone[i].n == 2000 && par[i].n == 2000);
+    CHECK(memcmp(alone[i].rows, par[i].rows, sizeof(double) * 2000 * (size_t)nc) == 0);
+    free(alone[i].rows);
+    free(par[i].rows);
+  }
+  CHECK(memcmp(alone[0].rows, alone[1].rows, sizeof(double) * 2000 * (size_t)nc) != 0); /* the gains differ */
+}
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: lib_api_test MMCSIM\n");
@@ -119,5 +231,8 @@ int main(int argc, char** argv) {
   same_as_run(argv[1]);
   refs_and_reset();
   errors();
+  bulk_and_summary();
+  force();
+  threads();
   return TEST_SUMMARY();
 }
