@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "ana_vehicle.h"
+#include "mmc_paper.h"
 
 double ana_rigid_inertia_yy(const mmc_params* p) { return p->nu * p->I_yy; }
 
@@ -11,24 +12,36 @@ double ana_rigid_inertia_yy_points(const mmc_params* p) {
   return p->I_yy - 2.0 * p->m * 0.25 * p->L * p->L - 4.0 * p->m * p->z_m * p->z_m;
 }
 
-double ana_max_ang_acc(const mmc_params* p, double m_kg, double L_m) {
-  double kappa = p->dl / p->L;
-  double dl = kappa * L_m;
-  double I_kgm2 = ana_rigid_inertia_yy(p) + m_kg * (pow(0.5 * L_m + dl, 2) + pow(0.5 * L_m - dl, 2)) +
-             4.0 * m_kg * p->z_m * p->z_m;
-  return 2.0 * m_kg * p->g * dl / I_kgm2;
+double ana_a3_inertia_yy(const mmc_params* p, double I_b_yy, double m_kg, double L_m, double x_m) {
+  double mu = m_kg / p->M, xc = (1.0 - 2.0 * mu) * x_m;
+  double arm13 = mmc_paper(MMC_PAPER_LAMBDA_3) * L_m * L_m * L_m + mmc_paper(MMC_PAPER_LAMBDA_1) * L_m; /* (54) */
+  double arm24 = mmc_paper(MMC_PAPER_KAPPA_1) * L_m;                                                     /* (53) */
+  double masses = m_kg * (pow(0.5 * L_m + xc, 2) + pow(-0.5 * L_m + xc, 2));                            /* (55) */
+  return I_b_yy + 2.0 * arm13 + 2.0 * arm24 + masses;                                                  /* (52) */
 }
 
-int ana_optimal_arm_length(const mmc_params* p, double m_kg, double* L_m) {
-  double kappa = p->dl / p->L;
-  double I0 = ana_rigid_inertia_yy(p) + 4.0 * m_kg * p->z_m * p->z_m;
-  double x0, x1;
-  int n = gsl_poly_solve_quadratic(-2.0 * m_kg * (0.25 + kappa * kappa), 0.0, I0, &x0, &x1);
+double ana_a3_ang_acc(const mmc_params* p, double I_b_yy, double m_kg, double L_m, double x_m) {
+  return 2.0 * m_kg * p->g * x_m / ana_a3_inertia_yy(p, I_b_yy, m_kg, L_m, x_m);
+}
+
+double ana_a3_max_ang_acc(const mmc_params* p, double I_b_yy, double m_kg, double L_m) {
+  return ana_a3_ang_acc(p, I_b_yy, m_kg, L_m, 0.5 * L_m);
+}
+
+double ana_a3_body_inertia_yy(const mmc_params* p) {
+  double m = mmc_paper(MMC_PAPER_A3_M_KG), L = mmc_paper(MMC_PAPER_A3_L_M);
+  /* (56) = m g L / (I_b + rest) = a  ->  I_b = m g L / a - rest */
+  return m * p->g * L / mmc_paper(MMC_PAPER_MAX_ANG_ACC_RAD_S2) - ana_a3_inertia_yy(p, 0.0, m, L, 0.5 * L);
+}
+
+int ana_a3_optimal_arm_length(const mmc_params* p, double I_b_yy, double m_kg, double* L_m) {
+  double mu = m_kg / p->M, c3 = 4.0 * mmc_paper(MMC_PAPER_LAMBDA_3);
+  double c2 = m_kg * ((1.0 - mu) * (1.0 - mu) + mu * mu);
+  double r[3];
+  int n = gsl_poly_solve_cubic(c2 / c3, 0.0, -I_b_yy / c3, &r[0], &r[1], &r[2]); /* monic */
   *L_m = NAN;
-  for (int i = 0; i < n; i++) {
-    double x = i == 0 ? x0 : x1;
-    if (x > 0) *L_m = x;
-  }
+  for (int i = 0; i < n; i++)
+    if (r[i] > 0) *L_m = r[i];
   return isnan(*L_m) ? -1 : 0;
 }
 

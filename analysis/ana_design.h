@@ -6,24 +6,29 @@
 #include "ana_tf.h"
 #include "mmc_params.h"
 
-/* ---- A3: maximum angular acceleration over (m, L) ----
- * The paper's equations (50)-(56) are not in our spec, so this is our own
- * metric, stated in full (see analysis/README.md):
- *   rigid-body inertia     I_b,yy = nu I_yy  (nu: "ratio of the MoI without masses to the
- *                          MoI with masses", so the rigid body alone is nu I_yy)
- *   travel                 dl(L) = kappa L, kappa = dl / L of the parameter set (the rail is
- *                          a fixed fraction of the arm)
- *   torque, masses at +dl  2 m g dl(L)   (CoG shift 2 m dl / M times the weight M g)
- *   inertia, masses at +dl I(m, L) = I_b,yy + m ((L/2 + dl)^2 + (L/2 - dl)^2) + 4 m z_m^2
- *   metric                 a_max(m, L) = 2 m g dl(L) / I(m, L)
- * da/dL = 0 gives (I_b,yy + 4 m z_m^2) - 2 m (1/4 + kappa^2) L^2 = 0. */
+/* ---- A3: the paper's arm-length design, (50)-(57) (docs/MODEL.md section 6.1) ----
+ * Pitch inertia (52) = I_b,yy + 2 I_ma1 + 2 I_ma2 + I_m1 + I_m3 with the arms (53)-(54)
+ *   I_ma2 = I_ma4 = kappa_1 L,  I_ma1 = I_ma3 = lambda_3 L^3 + lambda_1 L
+ * and the pitch masses as points at x from mid-arm (55), mu = m / M (M held at its parameter value)
+ *   I_m1 + I_m3 = m (L/2 + (1 - 2 mu) x)^2 + m (-L/2 + (1 - 2 mu) x)^2.
+ * Steady angular acceleration of (38) for both masses at x (50)-(51): 2 m g x / I_yy(m, L, x);
+ * (56) is it at x = L/2, the largest displacement when the masses rest at mid-arm. */
+double ana_a3_inertia_yy(const mmc_params* p, double I_b_yy, double m_kg, double L_m, double x_m);
+double ana_a3_ang_acc(const mmc_params* p, double I_b_yy, double m_kg, double L_m, double x_m);
+/* (56): ana_a3_ang_acc at x = L/2. */
+double ana_a3_max_ang_acc(const mmc_params* p, double I_b_yy, double m_kg, double L_m);
+/* I_b,yy, which the paper does not print, solved from (57): the value that makes (56) equal the
+ * printed 0.93 rad/s^2 at the paper's design point (1 kg, 0.84 m). */
+double ana_a3_body_inertia_yy(const mmc_params* p);
+/* The arm length maximising (56) for mass m: d/dL (L / I) = 0 is the cubic
+ *   4 lambda_3 L^3 + m ((1 - mu)^2 + mu^2) L^2 - I_b,yy = 0,
+ * whose one positive root (GSL gsl_poly_solve_cubic) is L_e.  0, or -1 when none. */
+int ana_a3_optimal_arm_length(const mmc_params* p, double I_b_yy, double m_kg, double* L_m);
+
+/* The rigid body's inertia by the parameter nu (nu I_yy), and by subtracting the four point masses at
+ * mid-arm from I_yy (2 m (L/2)^2 + 4 m z_m^2): two other readings of I_b,yy, printed beside (57)'s. */
 double ana_rigid_inertia_yy(const mmc_params* p);
-/* I_b,yy implied instead by subtracting point masses at mid-arm from I_yy
- * (2 m (L/2)^2 + 4 m z_m^2): a consistency check of the paper's nu. */
 double ana_rigid_inertia_yy_points(const mmc_params* p);
-double ana_max_ang_acc(const mmc_params* p, double m_kg, double L_m);
-/* Arm length maximising ana_max_ang_acc for mass m (GSL polynomial solver). */
-int ana_optimal_arm_length(const mmc_params* p, double m_kg, double* L_m);
 
 /* ---- A4: margins of the continuous G_mm (38) against omega_mm ---- */
 typedef struct ana_sweep_point {

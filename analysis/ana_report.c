@@ -89,10 +89,13 @@ static int compute_loops(const mmc_params* p, int gimbal, ana_results* r, char* 
 
 /* A3, A4, A5: the arm-length metric, the minimum omega_mm, the servo demand. */
 static int compute_design(const mmc_params* p, ana_results* r, char* err, size_t errsz) {
-  r->I_b_yy = ana_rigid_inertia_yy(p);
+  r->I_b_yy = ana_a3_body_inertia_yy(p);
+  r->I_b_yy_nu = ana_rigid_inertia_yy(p);
   r->I_b_yy_points = ana_rigid_inertia_yy_points(p);
-  r->max_ang_acc_rad_s2 = ana_max_ang_acc(p, p->m, p->L);
-  if (ana_optimal_arm_length(p, p->m, &r->optimal_arm_length_m)) r->optimal_arm_length_m = NAN;
+  r->max_ang_acc_rad_s2 = ana_a3_max_ang_acc(p, r->I_b_yy, p->m, p->L);
+  if (ana_a3_optimal_arm_length(p, r->I_b_yy, p->m, &r->optimal_arm_length_m)) r->optimal_arm_length_m = NAN;
+  r->max_ang_acc_opt_rad_s2 = ana_a3_max_ang_acc(p, r->I_b_yy, p->m, r->optimal_arm_length_m);
+  r->ang_acc_rail_rad_s2 = ana_a3_ang_acc(p, r->I_b_yy, p->m, p->L, p->dl);
   mmc_params q = *p;
   q.z_m = 0.0;
   if (ana_omega_mm_min(p, ANA_A4_I_YY, ANA_A4_ZETA, ANA_A4_GM_MIN, ANA_A4_PM_MIN_DEG, ANA_A4_W_LO,
@@ -236,7 +239,7 @@ static int write_surface(const ana_results* r, const char* dir, char* err, size_
   for (int i = 0; i <= 30; i++)
     for (int j = 0; j <= 40; j++) {
       double m = 0.1 + i * 0.1, L = 0.2 + j * 0.05;
-      fprintf(f, "%.4g,%.4g,%.6g\n", m, L, ana_max_ang_acc(&r->p, m, L));
+      fprintf(f, "%.4g,%.4g,%.6g\n", m, L, ana_a3_max_ang_acc(&r->p, r->I_b_yy, m, L));
     }
   return close_csv(&a, err, errsz);
 }

@@ -41,8 +41,11 @@ typedef struct ana_results {
   double outer_critical_gain_exact;         /* exact sampled-data cascade */
   ana_step_info cascade_step;               /* theta step, (61) closed with Kp_out */
   ana_step_info cascade_step_exact;         /* the exact cascade */
-  double I_b_yy, I_b_yy_points;             /* A3: rigid-body inertia (nu I_yy; point-mass check) */
-  double max_ang_acc_rad_s2, optimal_arm_length_m;
+  /* A3, the paper's (50)-(57) for the configured m and L: I_b,yy solved from (57); (56) at (m, L);
+   * the optimal arm L_e for m and (56) there; (50) with the masses at the configured travel dl
+   * instead of L/2 (what this rail gives); I_b,yy by nu and by point masses, for comparison */
+  double I_b_yy, max_ang_acc_rad_s2, optimal_arm_length_m, max_ang_acc_opt_rad_s2, ang_acc_rail_rad_s2;
+  double I_b_yy_nu, I_b_yy_points;
   double omega_mm_min_rad_s;                /* A4 with the parameter set's z_m (NAN: never met) */
   double omega_mm_min_zm0_rad_s;            /* A4 with z_m = 0 */
   ana_servo_demand servo;                   /* A5, step of dl */

@@ -214,8 +214,12 @@ static cJSON* build_json(const ana_results* r) {
   cJSON_AddItemToObject(o, "cascade_step", jstep(&r->cascade_step));
   cJSON_AddItemToObject(o, "cascade_step_exact", jstep(&r->cascade_step_exact));
   jnum(o, "I_b_yy_kgm2", r->I_b_yy);
+  jnum(o, "I_b_yy_nu_kgm2", r->I_b_yy_nu);
+  jnum(o, "I_b_yy_points_kgm2", r->I_b_yy_points);
   jnum(o, "max_ang_acc_rad_s2", r->max_ang_acc_rad_s2);
   jnum(o, "optimal_arm_length_m", r->optimal_arm_length_m);
+  jnum(o, "max_ang_acc_opt_rad_s2", r->max_ang_acc_opt_rad_s2);
+  jnum(o, "ang_acc_rail_rad_s2", r->ang_acc_rail_rad_s2);
   jnum(o, "omega_mm_min_rad_s", r->omega_mm_min_rad_s);
   jnum(o, "omega_mm_min_zm0_rad_s", r->omega_mm_min_zm0_rad_s);
   jnum(o, "servo_peak_torque_nm", r->servo.peak_torque_nm);
@@ -339,15 +343,19 @@ static void table_a2(const ana_results* r) {
 static void table_a3_a4(const ana_results* r) {
   const mmc_params* p = &r->p;
   char buf[160], note[160];
-  printf("A3  maximum angular acceleration (our stated metric, analysis/README.md)\n");
-  row("I_b,yy = nu I_yy [kg m^2]", NAN, r->I_b_yy, NULL);
-  snprintf(buf, sizeof buf, "check: I_yy minus point masses at mid-arm gives %.4g (nu = %.4g)", r->I_b_yy_points,
-           r->I_b_yy_points / p->I_yy);
-  row("I_b,yy from point masses [kg m^2]", NAN, r->I_b_yy_points, buf);
-  row("max angular acceleration at (m, L) [rad/s^2]", paper(MMC_PAPER_MAX_ANG_ACC_RAD_S2), r->max_ang_acc_rad_s2,
-      "the paper's (50)-(56) are not in our spec: our own metric, not the paper's");
-  row("optimal arm length for m [m]", paper(MMC_PAPER_OPTIMAL_ARM_LENGTH_M), r->optimal_arm_length_m,
-      "ours holds the rigid body's inertia fixed in L; the paper's model evidently does not");
+  printf("A3  maximum angular acceleration (56), the paper's arm-length design (50)-(57), m = %g kg, L = %g m\n",
+         p->m, p->L);
+  row("I_b,yy from (57) [kg m^2]", NAN, r->I_b_yy, "(56) = 0.93 rad/s^2 at (1 kg, 0.84 m); not printed");
+  snprintf(buf, sizeof buf, "a third reading: I_yy minus the point masses at mid-arm = %.4g (nu = %.4g)",
+           r->I_b_yy_points, r->I_b_yy_points / p->I_yy);
+  row("I_b,yy = nu I_yy (Table 1) [kg m^2]", NAN, r->I_b_yy_nu, buf);
+  row("(56) at (m, L) [rad/s^2]", paper(MMC_PAPER_MAX_ANG_ACC_RAD_S2),
+      r->max_ang_acc_rad_s2, "equal by construction at Table 1: I_b,yy is solved from it");
+  row("optimal arm L_e for m, root of the cubic [m]", paper(MMC_PAPER_OPTIMAL_ARM_LENGTH_M),
+      r->optimal_arm_length_m, "the check of (50)-(57): the paper reads 0.84 off Fig. 5");
+  row("(56) at (m, L_e) [rad/s^2]", NAN, r->max_ang_acc_opt_rad_s2, NULL);
+  row("(50), masses at +dl of this rail [rad/s^2]", NAN, r->ang_acc_rail_rad_s2,
+      "(50) at x = dl instead of L/2: what the configured travel gives");
   printf("A4  minimum omega_mm (I = %g, zeta = %g, GM >= %g, PM >= %g deg, continuous (38))\n", ANA_A4_I_YY,
          ANA_A4_ZETA, ANA_A4_GM_MIN, ANA_A4_PM_MIN_DEG);
   snprintf(buf, sizeof buf, "omega_mm_min at z_m = %g [rad/s]", p->z_m);

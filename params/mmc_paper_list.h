@@ -37,6 +37,10 @@ MMC_PAPER_ROW(LAMBDA_3, lambda_3, 2.0159, "kg/m", "(54)",
               "constant: longitudinal arms 1, 3, I_ma1 = I_ma3 = lambda_3 L^3 + lambda_1 L")
 MMC_PAPER_ROW(LAMBDA_1, lambda_1, 0.0702, "kg m", "(54)",
               "constant: longitudinal arms 1, 3, I_ma1 = I_ma3 = lambda_3 L^3 + lambda_1 L")
+MMC_PAPER_ROW(A3_M_KG, a3_m_kg, 1.0, "kg", "(57)",
+              "condition: moving mass of the paper's design point, (m, L) = (1 kg, 0.84 m)")
+MMC_PAPER_ROW(A3_L_M, a3_L_m, 0.84, "m", "(57)",
+              "condition: arm length of the paper's design point, (m, L) = (1 kg, 0.84 m)")
 MMC_PAPER_ROW(MAX_ANG_ACC_RAD_S2, max_ang_acc_rad_s2, 0.93, "rad/s^2", "(57)",
               "result: maximum angular acceleration (56) at (m, L) = (1 kg, 0.84 m)")
 MMC_PAPER_ROW(OPTIMAL_ARM_LENGTH_M, optimal_arm_length_m, 0.84, "m", "Fig. 5, (56)",

@@ -41,7 +41,7 @@ static const report_fig k_figs[] = {
      "-180 w l lc rgb 'black' dt 3 notitle\n"
      "unset multiplot\n"},
     {"fig5", "Fig. 5",
-     "Maximum angular acceleration over moving mass m and arm length L (our metric, analysis/README.md), "
+     "Maximum angular acceleration (56) over moving mass m and arm length L, I_b,yy solved from (57), "
      "with the chosen point (m, L) of the parameter set",
      "mmcsim analyze --plot-data (A3)", AN "fig5_surface.csv", 800, 600,
      "set title 'Fig. 5: maximum angular acceleration [rad/s^2]'\n"

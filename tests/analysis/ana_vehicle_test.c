@@ -178,16 +178,28 @@ static void test_design(const mmc_params* p) {
   double wd = p->omega_mm * sqrt(1 - p->zeta_mm * p->zeta_mm), tp = acos(p->zeta_mm) / wd;
   double vp = p->dl * p->omega_mm * exp(-p->zeta_mm * p->omega_mm * tp);
   CHECK_REL(sd.peak_speed_rad_s, vp / p->r, 1e-6); /* sampled 1e-5 s apart: error ~(dt w)^2 */
-  /* A3: the optimum of our stated metric is where da/dL = 0 */
+  /* A3, the paper's (50)-(57): I_b,yy solved from (57) makes (56) = 0.93 rad/s^2 at (1 kg, 0.84 m)
+   * (to rounding); the cubic's root for m = 1 must then come out at the paper's L_e = 0.84 m, which it
+   * reads off Fig. 5 to two decimals (+-0.005): the check that (50)-(57) are coded as printed. */
+  double Ib = ana_a3_body_inertia_yy(p);
+  CHECK_REL(ana_a3_max_ang_acc(p, Ib, 1.0, 0.84), 0.93, 1e-12);
   double L;
-  CHECK(ana_optimal_arm_length(p, p->m, &L) == 0);
+  CHECK(ana_a3_optimal_arm_length(p, Ib, 1.0, &L) == 0);
+  CHECK_NEAR(L, 0.84, 0.005);
+  /* for any m, L_e is where (56) peaks (the cubic is the numerator of its derivative) */
   double h = 1e-4;
-  CHECK(ana_max_ang_acc(p, p->m, L) > ana_max_ang_acc(p, p->m, L - h));
-  CHECK(ana_max_ang_acc(p, p->m, L) > ana_max_ang_acc(p, p->m, L + h));
-  /* at the parameter set's own arm, the torque is 2 m g dl */
-  double Ib = p->nu * p->I_yy;
-  double I_full = Ib + p->m * (pow(p->L / 2 + p->dl, 2) + pow(p->L / 2 - p->dl, 2)) + 4 * p->m * p->z_m * p->z_m;
-  CHECK_REL(ana_max_ang_acc(p, p->m, p->L), 2 * p->m * p->g * p->dl / I_full, 1e-14);
+  for (double m = 0.5; m <= 3.01; m += 0.5) {
+    CHECK(ana_a3_optimal_arm_length(p, Ib, m, &L) == 0);
+    CHECK(ana_a3_max_ang_acc(p, Ib, m, L) > ana_a3_max_ang_acc(p, Ib, m, L - h));
+    CHECK(ana_a3_max_ang_acc(p, Ib, m, L) > ana_a3_max_ang_acc(p, Ib, m, L + h));
+  }
+  /* (55): the two pitch masses as points about the CoG, which their own displacement x moves by
+   * 2 m x / M; the arms' and the body's terms do not depend on x */
+  double m = 1.5, La = 0.9, x = 0.3, cog = 2 * m * x / p->M;
+  double pts = m * (pow(La / 2 + x - cog, 2) + pow(-La / 2 + x - cog, 2));
+  CHECK_REL(ana_a3_inertia_yy(p, Ib, m, La, x) - ana_a3_inertia_yy(p, Ib, m, La, 0), pts - m * La * La / 2, 1e-12);
+  /* (50): the torque of both masses at x is 2 m g x */
+  CHECK_REL(ana_a3_ang_acc(p, Ib, m, La, x) * ana_a3_inertia_yy(p, Ib, m, La, x), 2 * m * p->g * x, 1e-14);
 }
 
 /* The testbed plant G_tb with its gravity stiffness, against (47) and against physics. */
