@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "mmc_fs.h"
@@ -197,8 +198,15 @@ static void manifest_write(const outdir* o, const entry_list* l) {
 /* pid and command of the lock's holder, as its file says, into buf. */
 static void lock_holder(int fd, char* buf, size_t n) {
   char text[1024];
-  ssize_t k = pread(fd, text, sizeof text - 1, 0);
-  text[k > 0 ? k : 0] = '\0';
+  /* the holder writes its name just after taking the lock: give it up to 200 ms (a loaded machine) */
+  for (int tries = 0; tries < 100; tries++) {
+    ssize_t k = pread(fd, text, sizeof text - 1, 0);
+    text[k > 0 ? k : 0] = '\0';
+    const char* c = strstr(text, "\ncommand ");
+    if (!strncmp(text, "pid ", 4) && c && strchr(c + 9, '\n')) break; /* whole */
+    struct timespec ts = {0, 2000000};
+    nanosleep(&ts, NULL);
+  }
   long pid = 0;
   const char* cmd = strstr(text, "\ncommand ");
   char* end = cmd ? strchr(cmd + 9, '\n') : NULL;

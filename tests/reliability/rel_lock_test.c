@@ -121,7 +121,9 @@ static void races(void) {
     CHECK(first == p1 || first == p2);
     pid_t other = first == p1 ? p2 : p1;
     char* err = test_slurp(first == p1 ? e1 : e2);
-    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 1 && err && strstr(err, "is in use by process"));
+    int refused = WIFEXITED(st) && WEXITSTATUS(st) == 1 && err && strstr(err, "is in use by process");
+    CHECK(refused);
+    if (!refused) fprintf(stderr, "race %d: the first to end (status %#x) said: %s", r, st, err ? err : "(nothing)\n");
     free(err);
     CHECK(holds_lock(out, other));
     kill(other, SIGINT);
