@@ -424,45 +424,13 @@ static int diverged(const sim* s, const mmc_state* st, double t, char* msg, size
   return 0;
 }
 
-static void fill_row(sim_log_row* r, double t, const mmc_state* st, const double ref[SIM_AXIS_COUNT],
+/* The row of a tick: every column's value expression of the table (sim_log.h). */
+static void fill_row(sim_log_row* r, const sim* s, double t, const mmc_state* st, const double ref[SIM_AXIS_COUNT],
                      const ctl_flight_output* out) {
-  r->t_s = t;
-  r->roll_deg = st->euler_rad[0] * MMC_DEG_PER_RAD;
-  r->pitch_deg = st->euler_rad[1] * MMC_DEG_PER_RAD;
-  r->yaw_deg = st->euler_rad[2] * MMC_DEG_PER_RAD;
-  r->p_deg_s = st->rate_b_rad_s[0] * MMC_DEG_PER_RAD;
-  r->q_deg_s = st->rate_b_rad_s[1] * MMC_DEG_PER_RAD;
-  r->r_deg_s = st->rate_b_rad_s[2] * MMC_DEG_PER_RAD;
-  r->roll_ref_deg = ref[SIM_AXIS_ROLL];
-  r->pitch_ref_deg = ref[SIM_AXIS_PITCH];
-  r->yaw_ref_deg = ref[SIM_AXIS_YAW];
-  r->height_ref_m = ref[SIM_AXIS_HEIGHT];
-  r->p_ref_deg_s = out->rate_ref_rad_s[0] * MMC_DEG_PER_RAD;
-  r->q_ref_deg_s = out->rate_ref_rad_s[1] * MMC_DEG_PER_RAD;
-  r->pos_x_m = st->pos_w_m[0];
-  r->pos_y_m = st->pos_w_m[1];
-  r->pos_z_m = st->pos_w_m[2];
-  r->vel_z_m_s = st->vel_w_m_s[2];
-  r->mass1_m = st->mass_pos_m[0];
-  r->mass2_m = st->mass_pos_m[1];
-  r->mass3_m = st->mass_pos_m[2];
-  r->mass4_m = st->mass_pos_m[3];
-  r->mass1_ref_m = out->mass_ref_m[0];
-  r->mass2_ref_m = out->mass_ref_m[1];
-  r->mass3_ref_m = out->mass_ref_m[2];
-  r->mass4_ref_m = out->mass_ref_m[3];
-  r->omega1_rad_s = st->omega_rad_s[0];
-  r->omega2_rad_s = st->omega_rad_s[1];
-  r->omega3_rad_s = st->omega_rad_s[2];
-  r->omega4_rad_s = st->omega_rad_s[3];
-  r->omega1_ref_rad_s = out->omega_ref_rad_s[0];
-  r->omega2_ref_rad_s = out->omega_ref_rad_s[1];
-  r->omega3_ref_rad_s = out->omega_ref_rad_s[2];
-  r->omega4_ref_rad_s = out->omega_ref_rad_s[3];
-  r->thrust1_n = st->thrust_n[0];
-  r->thrust2_n = st->thrust_n[1];
-  r->thrust3_n = st->thrust_n[2];
-  r->thrust4_n = st->thrust_n[3];
+  (void)s;
+#define SIM_LOG_X(name, unit, desc, value) r->name = (value);
+  SIM_LOG_FIELDS(SIM_LOG_X)
+#undef SIM_LOG_X
 }
 
 int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err* e) {
@@ -555,7 +523,7 @@ int sim_tick(sim* s, mmc_err* e) {
 
   sim_result* res = &r->res;
   sim_log_row* row = res->rows ? &res->rows[res->n_rows] : &r->last;
-  fill_row(row, t, &st, ref, &out);
+  fill_row(row, s, t, &st, ref, &out);
   if (res->rows) r->last = *row;
   res->n_rows++;
   sim_metrics_add(&r->metrics, row);

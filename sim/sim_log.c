@@ -6,7 +6,7 @@
 #include <string.h>
 
 static const sim_log_column k_columns[] = {
-#define SIM_LOG_X(name, unit, desc) {#name, unit, desc, offsetof(sim_log_row, name)},
+#define SIM_LOG_X(name, unit, desc, value) {#name, unit, desc, offsetof(sim_log_row, name)},
     SIM_LOG_FIELDS(SIM_LOG_X)
 #undef SIM_LOG_X
 };
@@ -30,7 +30,7 @@ double sim_log_get(const sim_log_row* row, int column) {
 
 int sim_log_write_header(FILE* f) {
   int n = 0;
-#define SIM_LOG_X(name, unit, desc) n += fprintf(f, "%s" #name, n ? "," : "");
+#define SIM_LOG_X(name, unit, desc, value) n += fprintf(f, "%s" #name, n ? "," : "");
   SIM_LOG_FIELDS(SIM_LOG_X)
 #undef SIM_LOG_X
   return n + fprintf(f, "\n");
@@ -111,7 +111,7 @@ int sim_log_format_g9(char* buf, double v) {
 int sim_log_write_row(FILE* f, const sim_log_row* row) {
   char line[32 * (sizeof(sim_log_row) / sizeof(double)) + 2]; /* <= 31 characters a value */
   size_t len = 0;
-#define SIM_LOG_X(name, unit, desc)                          \
+#define SIM_LOG_X(name, unit, desc, value)                          \
   if (len) line[len++] = ',';                                 \
   len += (size_t)sim_log_format_g9(line + len, row->name);
   SIM_LOG_FIELDS(SIM_LOG_X)

@@ -11,10 +11,19 @@
  * run: the log is removed and sim_log_error says why, which file, and how many bytes had been
  * written.
  *
- * X(name, unit, meaning).  Angles in degrees for reading; the simulation's own
- * state is in radians.  Masses: x1, y2, x3, y4 are the slide displacements of
- * masses 1..4 from mid-arm (body frame), rotors 1..4 as in MODEL.md section 1.
- */
+ * THE TABLE OF COLUMNS: SIM_LOG_FIELDS, one line a column, X(name, unit, meaning, value), in the
+ * order of the CSV.  The name carries the unit (SI, or degrees for reading: the simulation's own
+ * state is in radians).  value is the expression that fills the column at each tick, evaluated in
+ * sim.c (fill_row) with, in scope:
+ *   t     the tick's time, s
+ *   st    const mmc_state*: the true state read at the tick (plugin/mmc_plugin.h)
+ *   ref   const double*: the references in force, SIM_AXIS_* (deg, m; sim_scenario.h)
+ *   out   const ctl_flight_output*: what the control law computed (controllers/ctl_flight.h)
+ *   s     const sim*: the simulation (its model m, data d, parameters p)
+ * A new column is one line here (say X(wind_x_m_s, "m/s", "wind, world x", s->m->opt.wind[0])):
+ * the row struct, the header, the writer, the library's getter, --help and the docs' list follow.
+ * Frames (docs/MODEL.md sections 1, 8): world z up; body x along arm 1, y along arm 2, z up; masses x1, y2, x3, y4 are the slide displacements of masses 1..4 from mid-arm (body frame), rotors
+ * 1..4 as in MODEL.md section 1. */
 #ifndef SIM_LOG_H
 #define SIM_LOG_H
 
@@ -23,47 +32,57 @@
 
 #include "mmc_fs.h"
 
-#define SIM_LOG_FIELDS(X)                                                         \
-  X(t_s, "s", "time")                                                             \
-  X(roll_deg, "deg", "roll phi (ZYX Euler)")                                      \
-  X(pitch_deg, "deg", "pitch theta")                                              \
-  X(yaw_deg, "deg", "yaw psi")                                                    \
-  X(p_deg_s, "deg/s", "body roll rate")                                           \
-  X(q_deg_s, "deg/s", "body pitch rate")                                          \
-  X(r_deg_s, "deg/s", "body yaw rate")                                            \
-  X(roll_ref_deg, "deg", "roll reference")                                        \
-  X(pitch_ref_deg, "deg", "pitch reference")                                      \
-  X(yaw_ref_deg, "deg", "yaw reference")                                          \
-  X(height_ref_m, "m", "height reference")                                        \
-  X(p_ref_deg_s, "deg/s", "roll rate reference (angle loop output)")              \
-  X(q_ref_deg_s, "deg/s", "pitch rate reference")                                 \
-  X(pos_x_m, "m", "vehicle origin position, world x")                             \
-  X(pos_y_m, "m", "vehicle origin position, world y")                             \
-  X(pos_z_m, "m", "vehicle origin position, world z (height)")                    \
-  X(vel_z_m_s, "m/s", "climb rate, world z")                                      \
-  X(mass1_m, "m", "mass 1 displacement x1 (arm +x)")                              \
-  X(mass2_m, "m", "mass 2 displacement y2 (arm +y)")                              \
-  X(mass3_m, "m", "mass 3 displacement x3 (arm -x)")                              \
-  X(mass4_m, "m", "mass 4 displacement y4 (arm -y)")                              \
-  X(mass1_ref_m, "m", "mass 1 position reference")                                \
-  X(mass2_ref_m, "m", "mass 2 position reference")                                \
-  X(mass3_ref_m, "m", "mass 3 position reference")                                \
-  X(mass4_ref_m, "m", "mass 4 position reference")                                \
-  X(omega1_rad_s, "rad/s", "rotor 1 speed")                                       \
-  X(omega2_rad_s, "rad/s", "rotor 2 speed")                                       \
-  X(omega3_rad_s, "rad/s", "rotor 3 speed")                                       \
-  X(omega4_rad_s, "rad/s", "rotor 4 speed")                                       \
-  X(omega1_ref_rad_s, "rad/s", "rotor 1 speed reference")                         \
-  X(omega2_ref_rad_s, "rad/s", "rotor 2 speed reference")                         \
-  X(omega3_ref_rad_s, "rad/s", "rotor 3 speed reference")                         \
-  X(omega4_ref_rad_s, "rad/s", "rotor 4 speed reference")                         \
-  X(thrust1_n, "N", "rotor 1 thrust b_f Omega^2")                                 \
-  X(thrust2_n, "N", "rotor 2 thrust")                                             \
-  X(thrust3_n, "N", "rotor 3 thrust")                                             \
-  X(thrust4_n, "N", "rotor 4 thrust")
+#define SIM_LOG_FIELDS(X)                                                                                   \
+  X(t_s, "s", "time", t)                                                                                    \
+  X(roll_deg, "deg", "roll phi (ZYX Euler)", st->euler_rad[0] * MMC_DEG_PER_RAD)                            \
+  X(pitch_deg, "deg", "pitch theta", st->euler_rad[1] * MMC_DEG_PER_RAD)                                    \
+  X(yaw_deg, "deg", "yaw psi", st->euler_rad[2] * MMC_DEG_PER_RAD)                                          \
+  X(quat_w, "1", "attitude quaternion body to world, w", st->quat_w[0])                                     \
+  X(quat_x, "1", "attitude quaternion, x", st->quat_w[1])                                                   \
+  X(quat_y, "1", "attitude quaternion, y", st->quat_w[2])                                                   \
+  X(quat_z, "1", "attitude quaternion, z", st->quat_w[3])                                                   \
+  X(p_deg_s, "deg/s", "body roll rate", st->rate_b_rad_s[0] * MMC_DEG_PER_RAD)                              \
+  X(q_deg_s, "deg/s", "body pitch rate", st->rate_b_rad_s[1] * MMC_DEG_PER_RAD)                             \
+  X(r_deg_s, "deg/s", "body yaw rate", st->rate_b_rad_s[2] * MMC_DEG_PER_RAD)                               \
+  X(roll_ref_deg, "deg", "roll reference", ref[SIM_AXIS_ROLL])                                              \
+  X(pitch_ref_deg, "deg", "pitch reference", ref[SIM_AXIS_PITCH])                                           \
+  X(yaw_ref_deg, "deg", "yaw reference", ref[SIM_AXIS_YAW])                                                 \
+  X(height_ref_m, "m", "height reference", ref[SIM_AXIS_HEIGHT])                                            \
+  X(p_ref_deg_s, "deg/s", "roll rate reference (angle loop output)", out->rate_ref_rad_s[0] * MMC_DEG_PER_RAD) \
+  X(q_ref_deg_s, "deg/s", "pitch rate reference", out->rate_ref_rad_s[1] * MMC_DEG_PER_RAD)                 \
+  X(pos_x_m, "m", "vehicle origin position, world x", st->pos_w_m[0])                                       \
+  X(pos_y_m, "m", "vehicle origin position, world y", st->pos_w_m[1])                                       \
+  X(pos_z_m, "m", "vehicle origin position, world z (height)", st->pos_w_m[2])                              \
+  X(vel_x_m_s, "m/s", "vehicle origin velocity, world x", st->vel_w_m_s[0])                                 \
+  X(vel_y_m_s, "m/s", "vehicle origin velocity, world y", st->vel_w_m_s[1])                                 \
+  X(vel_z_m_s, "m/s", "climb rate, world z", st->vel_w_m_s[2])                                              \
+  X(mass1_m, "m", "mass 1 displacement x1 (arm +x)", st->mass_pos_m[0])                                     \
+  X(mass2_m, "m", "mass 2 displacement y2 (arm +y)", st->mass_pos_m[1])                                     \
+  X(mass3_m, "m", "mass 3 displacement x3 (arm -x)", st->mass_pos_m[2])                                     \
+  X(mass4_m, "m", "mass 4 displacement y4 (arm -y)", st->mass_pos_m[3])                                     \
+  X(mass1_vel_m_s, "m/s", "mass 1 slide velocity", st->mass_vel_m_s[0])                                     \
+  X(mass2_vel_m_s, "m/s", "mass 2 slide velocity", st->mass_vel_m_s[1])                                     \
+  X(mass3_vel_m_s, "m/s", "mass 3 slide velocity", st->mass_vel_m_s[2])                                     \
+  X(mass4_vel_m_s, "m/s", "mass 4 slide velocity", st->mass_vel_m_s[3])                                     \
+  X(mass1_ref_m, "m", "mass 1 position reference", out->mass_ref_m[0])                                      \
+  X(mass2_ref_m, "m", "mass 2 position reference", out->mass_ref_m[1])                                      \
+  X(mass3_ref_m, "m", "mass 3 position reference", out->mass_ref_m[2])                                      \
+  X(mass4_ref_m, "m", "mass 4 position reference", out->mass_ref_m[3])                                      \
+  X(omega1_rad_s, "rad/s", "rotor 1 speed", st->omega_rad_s[0])                                             \
+  X(omega2_rad_s, "rad/s", "rotor 2 speed", st->omega_rad_s[1])                                             \
+  X(omega3_rad_s, "rad/s", "rotor 3 speed", st->omega_rad_s[2])                                             \
+  X(omega4_rad_s, "rad/s", "rotor 4 speed", st->omega_rad_s[3])                                             \
+  X(omega1_ref_rad_s, "rad/s", "rotor 1 speed reference", out->omega_ref_rad_s[0])                          \
+  X(omega2_ref_rad_s, "rad/s", "rotor 2 speed reference", out->omega_ref_rad_s[1])                          \
+  X(omega3_ref_rad_s, "rad/s", "rotor 3 speed reference", out->omega_ref_rad_s[2])                          \
+  X(omega4_ref_rad_s, "rad/s", "rotor 4 speed reference", out->omega_ref_rad_s[3])                          \
+  X(thrust1_n, "N", "rotor 1 thrust b_f Omega^2", st->thrust_n[0])                                          \
+  X(thrust2_n, "N", "rotor 2 thrust", st->thrust_n[1])                                                      \
+  X(thrust3_n, "N", "rotor 3 thrust", st->thrust_n[2])                                                      \
+  X(thrust4_n, "N", "rotor 4 thrust", st->thrust_n[3])
 
 typedef struct sim_log_row {
-#define SIM_LOG_X(name, unit, desc) double name; /* unit, desc */
+#define SIM_LOG_X(name, unit, desc, value) double name; /* unit, desc */
   SIM_LOG_FIELDS(SIM_LOG_X)
 #undef SIM_LOG_X
 } sim_log_row;

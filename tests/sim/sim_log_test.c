@@ -26,6 +26,19 @@ int main(void) {
     CHECK(sim_log_column_find(required[i]) >= 0);
   }
   CHECK(nc * (int)sizeof(double) == (int)sizeof(sim_log_row)); /* one double per column, no padding */
+  /* the new columns researchers plot: world velocity, quaternion, mass velocities */
+  const char* added[] = {"vel_x_m_s", "vel_y_m_s", "quat_w", "quat_z", "mass1_vel_m_s", "mass4_vel_m_s"};
+  for (size_t i = 0; i < sizeof added / sizeof added[0]; i++) CHECK(sim_log_column_find(added[i]) >= 0);
+  /* every column is documented in sim/README.md's table, with its unit */
+  char* readme = test_slurp(MMC_SOURCE_DIR "/sim/README.md");
+  CHECK(readme != NULL);
+  for (int i = 0; readme && i < nc; i++) {
+    char want[128];
+    snprintf(want, sizeof want, "| `%s` | %s |", sim_log_columns()[i].name, sim_log_columns()[i].unit);
+    if (!strstr(readme, want)) fprintf(stderr, "sim/README.md does not list the column: %s\n", want);
+    CHECK(strstr(readme, want) != NULL);
+  }
+  free(readme);
 
   char dir[] = "/tmp/mmc_run_log_testXXXXXX";
   CHECK(mkdtemp(dir) != NULL);
