@@ -53,6 +53,26 @@ static int step_of(const ana_tf* cl, ana_step_info* s) {
   return st ? -1 : 0;
 }
 
+/* (38) with the free-flight servo: its margins and the exact critical gains.  NANs on the gimbal. */
+static int free_flight(const mmc_params* p, int gimbal, ana_results* r) {
+  if (gimbal) {
+    r->ff_omega_mm_rad_s = r->ff_zeta_mm = r->ff_inner_critical_gain = r->ff_outer_critical_gain_exact = NAN;
+    r->m_ff.gc_rad_s = r->mc_ff.gc_rad_s = NAN;
+    return 0;
+  }
+  mmc_params q;
+  ana_free_flight_servo(p, &q);
+  r->ff_omega_mm_rad_s = q.omega_mm;
+  r->ff_zeta_mm = q.zeta_mm;
+  if (ana_g_mm(&q, 0, &r->ff_c) || ana_tf_c2d_zoh(&r->ff_c, p->T_s, &r->ff_d)) return -1;
+  ana_margins_compute(&r->ff_d, &r->m_ff);
+  ana_margins_compute(&r->ff_c, &r->mc_ff);
+  return ana_critical_gain(&r->ff_d, &r->ff_inner_critical_gain) ||
+                 ana_cascade_exact_critical_gain(&r->ff_c, p->T_s, p->Kp_in, &r->ff_outer_critical_gain_exact)
+             ? -1
+             : 0;
+}
+
 /* A1, A2, A9, A10, A11: the plants, their ZOH, the margins, the critical gains, the cascade steps. */
 static int compute_loops(const mmc_params* p, int gimbal, ana_results* r, char* err, size_t errsz) {
   double T = p->T_s;
@@ -72,6 +92,7 @@ static int compute_loops(const mmc_params* p, int gimbal, ana_results* r, char* 
       ana_critical_gain(&r->outer, &r->outer_critical_gain) ||
       ana_cascade_exact_critical_gain(&r->plant_c, T, p->Kp_in, &r->outer_critical_gain_exact))
     return fail(err, errsz, "critical gains");
+  if (free_flight(p, gimbal, r)) return fail(err, errsz, "the free-flight plant");
   ana_tf cl;
   if (close_p(&r->outer, p->Kp_out, &cl) || step_of(&cl, &r->cascade_step))
     return fail(err, errsz, "cascade step (61)");

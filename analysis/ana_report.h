@@ -39,6 +39,12 @@ typedef struct ana_results {
   double inner_critical_gain;               /* discrete rate loop, P on ZOH plant */
   double outer_critical_gain;               /* (61) with its integrator */
   double outer_critical_gain_exact;         /* exact sampled-data cascade */
+  /* (38) with the free-flight servo (ana_free_flight_servo): what the flying vehicle is; NANs on the
+   * gimbal, where (47) already is the plant */
+  double ff_omega_mm_rad_s, ff_zeta_mm;
+  ana_tf ff_c, ff_d;
+  ana_margins m_ff, mc_ff;
+  double ff_inner_critical_gain, ff_outer_critical_gain_exact;
   ana_step_info cascade_step;               /* theta step, (61) closed with Kp_out */
   ana_step_info cascade_step_exact;         /* the exact cascade */
   /* A3, the paper's (50)-(57) for the configured m and L: I_b,yy solved from (57); (56) at (m, L);

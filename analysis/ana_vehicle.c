@@ -29,6 +29,13 @@ int ana_g_mm(const mmc_params* p, int gimbal, ana_tf* g) {
   return ana_tf_normalize(g);
 }
 
+void ana_free_flight_servo(const mmc_params* p, mmc_params* q) {
+  *q = *p;
+  double k = 1.0 / sqrt(1.0 - 2.0 * ana_mu(p, 0));
+  q->omega_mm = p->omega_mm * k;
+  q->zeta_mm = p->zeta_mm * k;
+}
+
 int ana_g_mm_pt1(const mmc_params* p, int gimbal, ana_tf* g) {
   double c[3] = {p->I_yy * p->T_r, p->I_yy, 0.0};
   mm_num(p, gimbal, &g->num);

@@ -12,6 +12,13 @@ double ana_mu(const mmc_params* p, int gimbal);
 /* (38) G_mm(s) = omega_y/u = (2 m g - 2 m (1 - 4 mu) z_m s^2) / (I_yy s (s^2/w^2 + 2 zeta s/w + 1));
  * gimbal != 0 gives (47) (mu = 0). */
 int ana_g_mm(const mmc_params* p, int gimbal, ana_tf* g);
+/* The free-flight servo: the PT2S law of (29) acts on the mass's coordinate relative to the body, and
+ * the body recoils from the force it applies (both pitch masses move together, the rest of the
+ * vehicle, M - 2 m, the other way), so its stiffness and damping act on m (1 - 2 mu):
+ *   omega_mm' = omega_mm / sqrt(1 - 2 mu),  zeta_mm' = zeta_mm / sqrt(1 - 2 mu).
+ * q = p with those two replaced (p itself on the gimbal, mu = 0).  The free-flight plant is then
+ * ana_g_mm(q, 0, g): (38) with the servo the flying vehicle has. */
+void ana_free_flight_servo(const mmc_params* p, mmc_params* q);
 /* The same with a PT1 servo 1/(T_r s + 1) in place of the PT2S. */
 int ana_g_mm_pt1(const mmc_params* p, int gimbal, ana_tf* g);
 /* (48) G_r(s) = 4 b_f omega_0 L / (nu I_yy s (T_r s + 1)), classic rotor-speed control. */

@@ -213,6 +213,18 @@ static cJSON* build_json(const ana_results* r) {
   jnum(o, "outer_critical_gain_exact", r->outer_critical_gain_exact);
   cJSON_AddItemToObject(o, "cascade_step", jstep(&r->cascade_step));
   cJSON_AddItemToObject(o, "cascade_step_exact", jstep(&r->cascade_step_exact));
+  if (!r->gimbal) {
+    cJSON* f = cJSON_AddObjectToObject(o, "free_flight");
+    cJSON_AddStringToObject(f, "model", "(38) with the free-flight servo omega_mm / sqrt(1 - 2 mu), zeta_mm / sqrt(1 - 2 mu)");
+    jnum(f, "omega_mm_rad_s", r->ff_omega_mm_rad_s);
+    jnum(f, "zeta_mm", r->ff_zeta_mm);
+    jnum(f, "crossover_rad_s", r->mc_ff.gc_rad_s);
+    jnum(f, "crossover_zoh_rad_s", r->m_ff.gc_rad_s);
+    jnum(f, "phase_margin_zoh_deg", r->m_ff.pm_deg);
+    jnum(f, "gain_margin_zoh", r->m_ff.gm);
+    jnum(f, "inner_critical_gain", r->ff_inner_critical_gain);
+    jnum(f, "outer_critical_gain_exact", r->ff_outer_critical_gain_exact);
+  }
   jnum(o, "I_b_yy_kgm2", r->I_b_yy);
   jnum(o, "I_b_yy_nu_kgm2", r->I_b_yy_nu);
   jnum(o, "I_b_yy_points_kgm2", r->I_b_yy_points);
@@ -310,6 +322,13 @@ static void table_a2(const ana_results* r) {
   row("crossover MMC (38), continuous [rad/s]", paper(MMC_PAPER_CROSSOVER_MMC_RAD_S), r->mc_mmc.gc_rad_s,
       "reason not found: (38) with Table 1 crosses where |G| = 1 near 2 m g / I_yy = 3.02 rad/s");
   row("crossover MMC, ZOH loop [rad/s]", NAN, r->m_mmc.gc_rad_s, NULL);
+  if (!r->gimbal) {
+    char note[160];
+    snprintf(note, sizeof note, "(38) with the servo as it flies: omega_mm %.4g rad/s, zeta_mm %.4g; %+.2f %% from (38)",
+             r->ff_omega_mm_rad_s, r->ff_zeta_mm, 100.0 * (r->mc_ff.gc_rad_s / r->mc_mmc.gc_rad_s - 1.0));
+    row("crossover MMC free flight, continuous", NAN, r->mc_ff.gc_rad_s, note);
+    row("crossover MMC free flight, ZOH loop", NAN, r->m_ff.gc_rad_s, NULL);
+  }
   row("crossover MMC with PT1 servo, continuous", NAN, r->mc_pt1.gc_rad_s, "paper: similar to PT2S");
   row("crossover MMC with PT1 servo, ZOH loop", NAN, r->m_pt1.gc_rad_s, NULL);
   row("crossover rotor (48), continuous [rad/s]", paper(MMC_PAPER_CROSSOVER_ROTOR_RAD_S), r->mc_rotor.gc_rad_s,
@@ -437,6 +456,12 @@ static void table_a10_a11(const ana_results* r) {
            "paper: ~%g in a nonlinear simulation (gain ramp %+g per %g s, masses saturating): not a linear quantity",
            crit_sim, paper(MMC_PAPER_A10_RAMP_STEP), paper(MMC_PAPER_A10_RAMP_PERIOD_S));
   row("outer critical Kp_out, exact sampled cascade", crit_sim, r->outer_critical_gain_exact, note);
+  if (!r->gimbal) {
+    snprintf(note, sizeof note, "the free-flight servo (A2): %+.2f %% from (38) as printed; the simulation's plant",
+             100.0 * (r->ff_outer_critical_gain_exact / r->outer_critical_gain_exact - 1.0));
+    row("outer critical Kp_out, exact, free flight", NAN, r->ff_outer_critical_gain_exact, note);
+    row("inner critical Kp_in, free flight", NAN, r->ff_inner_critical_gain, NULL);
+  }
   printf("A11 angle step, cascade Kp_out = %g, Kp_in = %g\n", r->p.Kp_out, r->p.Kp_in);
   snprintf(note, sizeof note, "paper: ~%g s read off the nonlinear simulation (Figs. 15, 16)", rise);
   row("rise time 10-90 %, (61) loop [s]", rise, r->cascade_step.rise_s, note);

@@ -66,10 +66,16 @@ static int freq_after(void* vctx, sim* s, const sim_tick_info* tk, const ctl_fli
 
 /* The analytical plant matching the simulated vehicle (see note). */
 static int matching_model(const mmc_params* p, int rotor, int gimbal, ana_tf* g, ana_tf* printed) {
-  if (!rotor) {
-    if (ana_g_mm(p, gimbal, g) != 0) return -1; /* (47) on the gimbal testbed */
-    *printed = *g;
-    return 0;
+  if (!rotor) { /* (47) on the gimbal testbed; in flight (38) with the free-flight servo, which the
+                  * flying vehicle's masses have (analysis/ana_vehicle.h); printed: (38) as printed */
+    if (ana_g_mm(p, gimbal, printed) != 0) return -1;
+    if (gimbal) {
+      *g = *printed;
+      return 0;
+    }
+    mmc_params q;
+    ana_free_flight_servo(p, &q);
+    return ana_g_mm(&q, 0, g);
   }
   /* (48) describes a vehicle of inertia nu I_yy (no moving masses) at the
    * paper's omega_0.  We simulate the whole vehicle (masses held at mid-arm by
@@ -203,7 +209,8 @@ int exp_freq(const exp_ctx* c, exp_freq_result* r, mmc_err* e) {
                          "(mu = 0), which drops the testbed's gravity stiffness: below the crossover the testbed "
                          "reads lower (tests/exp/exp_gimbal_freq_test.c); 'testbed': G_tb with that stiffness "
                          "(analysis/ana_vehicle.h); the linearisation assumes free flight"
-                       : "simulated: free flight, masses by PT2S servos; analytical: (38), mu = m / M");
+                       : "simulated: free flight, masses by PT2S servos; analytical: (38), mu = m / M, with the free-flight "
+                         "servo omega_mm / sqrt(1 - 2 mu), zeta_mm / sqrt(1 - 2 mu); 'as printed': (38) with Table 1's servo");
   double t0 = 0.0;
   int rc = 0;
   for (int i = 0; i < f->n_w && rc == 0; i++) rc = measure(&s, f, f->axis, f->w_rad_s[i], &r->pt[r->n++], &r->max_u, e);

@@ -148,7 +148,8 @@ static int analytical(const mmc_params* p, int axis, exp_gain_result* r, mmc_err
   int rc = ana_results_compute(&q, 0, a, err, sizeof err);
   if (rc != 0) mmc_err_set(e, MMC_ERR_INTERNAL, "analysis: %s", err);
   if (rc == 0) {
-    r->analytical_exact = a->outer_critical_gain_exact;
+    r->analytical_exact = a->ff_outer_critical_gain_exact; /* the plant the vehicle flies: (38), free-flight servo */
+    r->analytical_printed = a->outer_critical_gain_exact;  /* (38) as printed */
     r->analytical_paper_conv = a->outer_critical_gain;
   }
   free(a);
@@ -342,15 +343,18 @@ void exp_gain_print(FILE* f, const exp_gain_result* r) {
             r->onset_gain, rel(r->onset_gain, r->predicted_onset_gain));
     fprintf(f, "  masses at their stops at or after the onset: %s\n", r->onset_mass_at_stop ? "yes" : "no");
   } else {
-    fprintf(f, "  %-34s %10.3g %12.5g %12.5g %+12.3e\n", "critical gain, exact sampled", r->paper_root_locus,
+    fprintf(f, "  %-34s %10.3g %12.5g %12.5g %+12.3e\n", "critical gain, exact, free flight", r->paper_root_locus,
             r->analytical_exact, r->critical_gain, r->rel_diff);
+    fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   ((38) as printed, Table 1's servo)\n",
+            "critical gain, exact, (38) printed", "", r->analytical_printed, r->critical_gain,
+            rel(r->critical_gain, r->analytical_printed));
     fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   (exact cascade on the MuJoCo linearisation)\n",
             "critical gain, linearised", "", r->linearised_exact, r->critical_gain,
             rel(r->critical_gain, r->linearised_exact));
   }
   fprintf(f, "  %-34s %10.3g %12.5g %12s %+12.3e\n", "critical gain, (61) convention", r->paper_root_locus,
-          r->analytical_paper_conv, "", rel(r->analytical_paper_conv, r->analytical_exact));
-  fprintf(f, "  (last column of the (61) row: (61) vs exact.  Paper %g vs our (61) value: %+.2f %%%s)\n",
+          r->analytical_paper_conv, "", rel(r->analytical_paper_conv, r->analytical_printed));
+  fprintf(f, "  (last column of the (61) row: (61) vs the exact cascade on (38) as printed.  Paper %g vs our (61) value: %+.2f %%%s)\n",
           r->paper_root_locus, 100.0 * rel(r->paper_root_locus, r->analytical_paper_conv),
           fabs(rel(r->paper_root_locus, r->analytical_paper_conv)) > 0.01 ? ", DIFFERS: read off a root-locus plot" : "");
   if (r->ramp)
@@ -394,12 +398,13 @@ cJSON* exp_gain_json(const exp_gain_result* r) {
     }
   }
   mmc_json_add(o, "analytical_critical_gain", r->analytical_exact);
+  mmc_json_add(o, "printed_plant_critical_gain", r->analytical_printed);
   mmc_json_add(o, "linearised_critical_gain", r->linearised_exact);
   mmc_json_add(o, "paper_convention_critical_gain", r->analytical_paper_conv);
   mmc_json_add(o, "paper_root_locus_gain", r->paper_root_locus);
   mmc_json_add(o, "paper_simulated_gain", r->paper_sim);
   mmc_json_add(o, "rel_diff", r->rel_diff);
-  mmc_json_add(o, "rel_diff_paper_convention", rel(r->analytical_paper_conv, r->analytical_exact));
+  mmc_json_add(o, "rel_diff_paper_convention", rel(r->analytical_paper_conv, r->analytical_printed));
   return o;
 }
 

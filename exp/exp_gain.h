@@ -55,7 +55,8 @@ typedef struct exp_gain_result {
   double predicted_onset_gain;    /* ramp: the linear prediction of the onset level (see exp_gain.c) */
   double critical_gain;           /* bisection: midpoint of the final bracket (NAN for the ramp) */
   double bracket_lo, bracket_hi;
-  double analytical_exact;        /* outer_critical_gain_exact of analyze, same parameters */
+  double analytical_exact;        /* exact sampled cascade on the free-flight plant (analyze's free_flight) */
+  double analytical_printed;      /* the same on (38) as printed (analyze's outer_critical_gain_exact) */
   double analytical_paper_conv;   /* outer_critical_gain, (61) convention */
   double linearised_exact;        /* exact sampled cascade around the MuJoCo linearisation (A10, 3rd column) */
   double paper_root_locus;        /* the paper's 8.2 (params/mmc_paper.h) */

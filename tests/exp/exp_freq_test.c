@@ -1,16 +1,18 @@
 /* Experiment 1: the crossover measured on the nonlinear simulation
  * (scenarios/crossover_mmc.yaml, crossover_rotor.yaml) against the continuous
- * analytical crossover of the same loop (analysis/, same parameters), at the
+ * analytical crossover of the same loop (analysis/, same parameters, (38) with the free-flight
+ * servo omega_mm / sqrt(1 - 2 mu), zeta_mm / sqrt(1 - 2 mu)), at the
  * nominal parameters and two others (z_m = -0.1: minimum-phase zeros; I_yy = 4:
  * a lighter vehicle, crossover moved up).  The expected values are computed by
  * analysis/ (ana_g_mm (38), ana_g_r (48), ana_margins_compute), not by the code
  * under test.
  *
- * Tolerance 5 % (the issue's): what separates the two is (a) the terms (38)
- * leaves out (reaction of the accelerated masses, mu, CoG motion: the MuJoCo
- * linearisation differs from (38) by 0.2-0.6 % at the crossover), (b) the
- * ZOH's magnitude error O((wT)^2) ~ 1e-4 and its aliases, (c) the secant
- * interpolation (< 1e-3 after two runs near |G| = 1).  Measured: 0.03-0.8 %.
+ * Tolerance 0.3 % for the masses: what separates the two once the free-flight servo is in the model
+ * is (a) the rails' rotation with the body and the masses' CoG motion (the MuJoCo linearisation is
+ * within 0.15 % of the free-flight plant at the crossover), (b) the ZOH's magnitude error
+ * O((wT)^2) ~ 1e-4 and its aliases, (c) the secant interpolation (< 1e-3 after two runs near |G| = 1).
+ * Measured: -0.10 % (Table 1), +0.06 % (z_m = -0.1), -0.23 % (I_yy = 4); against (38) as printed
+ * -0.30, -0.07, -0.76 %.  5 % for the rotors (the terms (48) leaves out; measured < 0.1 %).
  * A sign or factor-2 error anywhere (mixer, u, rate, DFT) breaks 5 % by far. */
 #include <math.h>
 #include <stdio.h>
@@ -35,8 +37,13 @@ static double ana_crossover(const mmc_params* p, int rotor) {
     q.nu = 1.0;                              /* the simulated vehicle: overall inertia I_yy */
     q.omega_0 = sqrt(q.M * q.g / (4.0 * q.b_f)); /* its hover speed */
     ana_g_r(&q, &g);
-  } else {
-    ana_g_mm(p, 0, &g);
+  } else { /* (38) with the servo the flying masses have: the body recoils, so the PT2S's stiffness
+            * and damping act on m (1 - 2 mu) (two pitch masses against M - 2 m) */
+    mmc_params q = *p;
+    double k = 1.0 / sqrt(1.0 - 2.0 * p->m / p->M);
+    q.omega_mm *= k;
+    q.zeta_mm *= k;
+    ana_g_mm(&q, 0, &g);
   }
   ana_margins m;
   ana_margins_compute(&g, &m);
@@ -64,7 +71,9 @@ int main(void) {
       printf("%s %s: simulated %.5g, linearised %.5g, analytical %.5g rad/s (%+.3f %%)\n", rotor ? "rotor" : "mmc",
              k ? sets_list[k][0] : "nominal", r.crossover_rad_s, r.crossover_lin_rad_s, wa,
              100.0 * (r.crossover_rad_s - wa) / wa);
-      CHECK_REL(r.crossover_rad_s, wa, 0.05);     /* the 5 %, see the header */
+      /* 0.3 % for the masses (against the free-flight plant; measured -0.10, +0.06, -0.23 %), 5 % for the
+       * rotors (see the header; measured < 0.1 %) */
+      CHECK_REL(r.crossover_rad_s, wa, rotor ? 0.05 : 0.003);
       CHECK_REL(r.crossover_ana_rad_s, wa, 1e-9); /* the runner used the same model and parameters */
       CHECK_REL(r.crossover_lin_rad_s, wa, 0.05); /* the MuJoCo linearisation, the same reasons */
       /* the measured points follow the model's magnitude within 5 % wherever the

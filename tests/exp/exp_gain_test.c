@@ -1,7 +1,7 @@
 /* Experiment 2: the critical outer gain on the nonlinear simulation
  * (scenarios/critical_gain.yaml, gain_ramp.yaml) against the exact sampled-data
- * value of the analysis (ana_cascade_exact_critical_gain of (38), the value
- * `mmcsim analyze` prints as outer_critical_gain_exact), same parameters. */
+ * value of the analysis (ana_cascade_exact_critical_gain of (38) with the free-flight servo, the
+ * value `mmcsim analyze` prints as free_flight.outer_critical_gain_exact), same parameters. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -21,7 +21,11 @@ TEST_EXP_RUNNER(run_gain, exp_gain, exp_gain_result)
 static double exact_critical(const mmc_params* p) {
   ana_tf g;
   double k = NAN;
-  if (ana_g_mm(p, 0, &g) == 0) ana_cascade_exact_critical_gain(&g, p->T_s, p->Kp_in, &k);
+  mmc_params q = *p; /* (38) with the free-flight servo: stiffness and damping on m (1 - 2 mu) */
+  double c = 1.0 / sqrt(1.0 - 2.0 * p->m / p->M);
+  q.omega_mm *= c;
+  q.zeta_mm *= c;
+  if (ana_g_mm(&q, 0, &g) == 0) ana_cascade_exact_critical_gain(&g, p->T_s, p->Kp_in, &k);
   return k;
 }
 
@@ -45,12 +49,12 @@ int main(void) {
     exp_gain_print(stdout, &r);
     double kx = exact_critical(&r.p);
     CHECK_REL(r.analytical_exact, kx, 1e-9); /* the runner asked the analysis the same question */
-    /* 3 % (the issue's): the bisection stops at a 1 % bracket (midpoint within
-     * 0.5 %), and MuJoCo's servo is not the welded-body PT2S of (38) (the body
-     * recoils: omega, zeta 3 % higher, run_exp_lin_test.c), which moves the
-     * critical gain by ~0.5 % (the exact cascade on the MuJoCo linearisation).
-     * Measured: +1.0 % (Table 1), +0.9 % (z_m = -0.1). */
-    CHECK_REL(r.critical_gain, kx, 0.03);
+    /* 1 %: the bisection stops at a 1 % bracket (midpoint within 0.5 % of the simulation's own
+     * boundary), and what the free-flight plant still leaves out (the servo's first-order
+     * integration error at the 1 ms step, the rotation of the rails) is below 0.5 % (the exact cascade
+     * on the MuJoCo linearisation is 0.06 % from it).  Measured: +0.55 % (Table 1), +0.57 % (z_m = -0.1);
+     * against (38) as printed +1.0 %, +0.9 %. */
+    CHECK_REL(r.critical_gain, kx, 0.01);
     CHECK((r.bracket_hi - r.bracket_lo) / r.bracket_lo < 0.01);
     /* the bracket's ends were classified as such by the simulation */
     int lo_ok = 0, hi_ok = 0;
@@ -65,7 +69,9 @@ int main(void) {
      * what finite windows of 10 s and the step's own transient leave).
      * Measured: 0.49 %, 0.62 %, against 1.0 %, 0.9 % for (38). */
     CHECK_REL(r.critical_gain, r.linearised_exact, 0.01);
-    CHECK(fabs(r.critical_gain - r.linearised_exact) < fabs(r.critical_gain - kx));
+    /* the free-flight servo is what separates (38) as printed from the simulated vehicle: the
+     * linearisation agrees with the free-flight plant far better than with (38) as printed */
+    CHECK(fabs(r.linearised_exact - kx) < 0.25 * fabs(r.linearised_exact - r.analytical_printed));
   }
 
   /* (a) the paper's ramp (Fig. 17, 18), Table 1 */
