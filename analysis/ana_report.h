@@ -3,6 +3,8 @@
 #ifndef ANA_REPORT_H
 #define ANA_REPORT_H
 
+#include <cjson/cJSON.h>
+
 #include "ana_design.h"
 #include "ana_tf.h"
 #include "ana_vehicle.h"
@@ -70,6 +72,21 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
 
 /* The plot data of Figs. 4, 5, 7, 8, 9, 10-12, 13, 14 as CSV files in dir (created
  * if missing).  0, or -1 with a message naming the file. */
+/* The testbed's plant with its gravity stiffness (ana_g_testbed): what (47) drops, for the gimbal's A2t. */
+typedef struct ana_testbed_plant {
+  ana_testbed tb;
+  ana_tf g;              /* G_tb, continuous */
+  double gc_rad_s;       /* its crossover |G_tb| = 1 */
+  double ratio_1_rad_s;  /* |G_tb| / |G_gb (47)| at 1 rad/s */
+} ana_testbed_plant;
+/* 0, or -1 when it cannot be formed. */
+int ana_testbed_plant_compute(const ana_results* r, ana_testbed_plant* t);
+
+/* Every result as one JSON object (params, plant, margins, critical gains, steps, studies, and the
+ * paper's printed values in "paper"): what `mmcsim analyze --json` prints.  Caller frees with
+ * cJSON_Delete; NULL on OOM. */
+cJSON* ana_results_json(const ana_results* r);
+
 int ana_plot_data_write(const ana_results* r, const char* dir, char* err, size_t errsz);
 
 #endif

@@ -72,196 +72,12 @@ static const char* default_model(char* buf, size_t bufsz) {
   return src; /* the error message then names the source-tree path */
 }
 
-/* ---------------- JSON ---------------- */
-
-static void jnum(cJSON* o, const char* k, double v) {
-  if (isfinite(v))
-    cJSON_AddNumberToObject(o, k, v);
-  else
-    cJSON_AddNullToObject(o, k);
-}
-
-static cJSON* jpoly(const ana_poly* p) {
-  cJSON* a = cJSON_CreateArray();
-  for (int i = 0; i < p->n; i++) cJSON_AddItemToArray(a, cJSON_CreateNumber(p->c[i]));
-  return a;
-}
-
-static cJSON* jtf(const ana_tf* g) {
-  cJSON* o = cJSON_CreateObject();
-  cJSON_AddItemToObject(o, "num", jpoly(&g->num));
-  cJSON_AddItemToObject(o, "den", jpoly(&g->den));
-  if (g->T_s > 0) cJSON_AddNumberToObject(o, "T_s", g->T_s);
-  return o;
-}
-
-static cJSON* jtriple(double mmc, double pt1, double rotor) {
-  cJSON* o = cJSON_CreateObject();
-  jnum(o, "mmc", mmc);
-  jnum(o, "mmc_pt1", pt1);
-  jnum(o, "rotor", rotor);
-  return o;
-}
-
-/* The margins of the three loops (MMC, MMC with a PT1 servo, rotor), one object per quantity. */
-static void jmargins(cJSON* o, const ana_margins* mmc, const ana_margins* pt1, const ana_margins* rotor) {
-  cJSON_AddItemToObject(o, "crossover_rad_s", jtriple(mmc->gc_rad_s, pt1->gc_rad_s, rotor->gc_rad_s));
-  cJSON_AddItemToObject(o, "phase_margin_deg", jtriple(mmc->pm_deg, pt1->pm_deg, rotor->pm_deg));
-  cJSON_AddItemToObject(o, "gain_margin", jtriple(mmc->gm, pt1->gm, rotor->gm));
-  cJSON_AddItemToObject(o, "gain_margin_db", jtriple(mmc->gm_db, pt1->gm_db, rotor->gm_db));
-  cJSON_AddItemToObject(o, "phase_crossover_rad_s", jtriple(mmc->pc_rad_s, pt1->pc_rad_s, rotor->pc_rad_s));
-}
-
-static cJSON* jstep(const ana_step_info* s) {
-  cJSON* o = cJSON_CreateObject();
-  jnum(o, "rise_s", s->rise_s);
-  jnum(o, "overshoot_pct", s->overshoot_pct);
-  jnum(o, "settling_s", s->settling_s);
-  jnum(o, "undershoot", s->undershoot);
-  return o;
-}
-
 /* The paper's printed values come from params/mmc_paper.h only; this file copies none of them. */
 static double paper(mmc_paper_id id) { return mmc_paper(id); }
 
 /* The printed polynomial poly ((39) or (61)) into c, highest power first; its length. */
 static int paper_poly(mmc_paper_poly_id poly, double c[MMC_PAPER_POLY_MAX]) {
   return mmc_paper_poly(poly, c, MMC_PAPER_POLY_MAX);
-}
-
-static cJSON* jarr(const double* v, int n) {
-  cJSON* a = cJSON_CreateArray();
-  for (int i = 0; i < n; i++) cJSON_AddItemToArray(a, cJSON_CreateNumber(v[i]));
-  return a;
-}
-
-/* The testbed's plant with its gravity stiffness (ana_g_testbed): what (47) drops, for --gimbal. */
-typedef struct {
-  ana_testbed tb;
-  ana_tf g;              /* G_tb, continuous */
-  double gc_rad_s;       /* its crossover |G_tb| = 1 */
-  double ratio_1_rad_s;  /* |G_tb| / |G_gb (47)| at 1 rad/s */
-} testbed_plant;
-
-static int testbed_compute(const ana_results* r, testbed_plant* t) {
-  ana_margins m;
-  ana_testbed_from_params(&r->p, ANA_GIMBAL_RING_I_KGM2, &t->tb);
-  if (ana_g_testbed(&r->p, &t->tb, &t->g) || ana_margins_compute(&t->g, &m)) return -1;
-  t->gc_rad_s = m.gc_rad_s;
-  t->ratio_1_rad_s = cabs(ana_tf_freq(&t->g, 1.0)) / cabs(ana_tf_freq(&r->plant_c, 1.0));
-  return 0;
-}
-
-/* The "paper" object: the printed values beside which the table puts ours. */
-static void json_paper(cJSON* pp) {
-  double c[MMC_PAPER_POLY_MAX];
-  int n;
-  cJSON* p39 = cJSON_AddObjectToObject(pp, "plant_zoh");
-  n = paper_poly(MMC_PAPER_POLY_EQ39_NUM, c);
-  cJSON_AddItemToObject(p39, "num", jarr(c, n));
-  n = paper_poly(MMC_PAPER_POLY_EQ39_DEN, c);
-  cJSON_AddItemToObject(p39, "den", jarr(c, n));
-  cJSON* p61 = cJSON_AddObjectToObject(pp, "outer_plant");
-  n = paper_poly(MMC_PAPER_POLY_EQ61_NUM, c);
-  cJSON_AddItemToObject(p61, "num", jarr(c, n));
-  n = paper_poly(MMC_PAPER_POLY_EQ61_DEN, c);
-  cJSON_AddItemToObject(p61, "den", jarr(c, n));
-  cJSON* pc = cJSON_AddObjectToObject(pp, "crossover_rad_s");
-  jnum(pc, "mmc", paper(MMC_PAPER_CROSSOVER_MMC_RAD_S));
-  jnum(pc, "rotor", paper(MMC_PAPER_CROSSOVER_ROTOR_RAD_S));
-  jnum(pp, "max_ang_acc_rad_s2", paper(MMC_PAPER_MAX_ANG_ACC_RAD_S2));
-  jnum(pp, "optimal_arm_length_m", paper(MMC_PAPER_OPTIMAL_ARM_LENGTH_M));
-  jnum(pp, "omega_mm_min_rad_s", paper(MMC_PAPER_OMEGA_MM_MIN_RAD_S));
-  jnum(pp, "outer_critical_gain", paper(MMC_PAPER_OUTER_CRITICAL_GAIN));
-  jnum(pp, "outer_critical_gain_simulation", paper(MMC_PAPER_OUTER_CRITICAL_GAIN_SIMULATION));
-  jnum(pp, "cascade_rise_s_simulation", paper(MMC_PAPER_CASCADE_RISE_S_SIMULATION));
-  double gm_pt1 = paper(MMC_PAPER_GAIN_MARGIN_MMC_PT1); /* a claim: infinite */
-  if (isinf(gm_pt1))
-    cJSON_AddStringToObject(pp, "gain_margin_mmc_pt1_continuous", "infinite");
-  else
-    jnum(pp, "gain_margin_mmc_pt1_continuous", gm_pt1);
-}
-
-static cJSON* build_json(const ana_results* r) {
-  cJSON* o = cJSON_CreateObject();
-  cJSON* pj = cJSON_AddObjectToObject(o, "params");
-  for (int i = 0; i < mmc_param_count(); i++) jnum(pj, mmc_param_table()[i].name, mmc_param_get(&r->p, i));
-  cJSON_AddBoolToObject(o, "gimbal", r->gimbal);
-  cJSON* pl = cJSON_AddObjectToObject(o, "plant");
-  cJSON_AddStringToObject(pl, "model", r->gimbal ? "G_gb (47)" : "G_mm (38)");
-  cJSON_AddItemToObject(pl, "continuous", jtf(&r->plant_c));
-  cJSON_AddItemToObject(pl, "zoh", jtf(&r->plant_d));
-  testbed_plant tp;
-  if (r->gimbal && testbed_compute(r, &tp) == 0) {
-    cJSON* pt = cJSON_AddObjectToObject(o, "plant_testbed");
-    cJSON_AddStringToObject(pt, "model", "G_tb: (47) with the testbed's gravity stiffness (analysis/ana_vehicle.h)");
-    cJSON* c = jtf(&tp.g);
-    cJSON_AddItemToObject(pt, "num", cJSON_DetachItemFromObject(c, "num"));
-    cJSON_AddItemToObject(pt, "den", cJSON_DetachItemFromObject(c, "den"));
-    cJSON_Delete(c);
-    jnum(pt, "stiffness_nm_rad", tp.tb.k_nm_rad);
-    jnum(pt, "inertia_kgm2", tp.tb.I_p_kgm2);
-    jnum(pt, "mass_height_m", tp.tb.z_arm_m);
-    jnum(pt, "crossover_rad_s", tp.gc_rad_s);
-    jnum(pt, "mag_ratio_to_47_at_1_rad_s", tp.ratio_1_rad_s);
-  }
-  jmargins(o, &r->m_mmc, &r->m_pt1, &r->m_rotor);
-  jmargins(cJSON_AddObjectToObject(o, "continuous"), &r->mc_mmc, &r->mc_pt1, &r->mc_rotor);
-  jnum(o, "inner_critical_gain", r->inner_critical_gain);
-  cJSON_AddItemToObject(o, "outer_plant", jtf(&r->outer));
-  jnum(o, "outer_critical_gain", r->outer_critical_gain);
-  jnum(o, "outer_critical_gain_exact", r->outer_critical_gain_exact);
-  cJSON_AddItemToObject(o, "cascade_step", jstep(&r->cascade_step));
-  cJSON_AddItemToObject(o, "cascade_step_exact", jstep(&r->cascade_step_exact));
-  if (!r->gimbal) {
-    cJSON* f = cJSON_AddObjectToObject(o, "free_flight");
-    cJSON_AddStringToObject(f, "model", "(38) with the free-flight servo omega_mm / sqrt(1 - 2 mu), zeta_mm / sqrt(1 - 2 mu)");
-    jnum(f, "omega_mm_rad_s", r->ff_omega_mm_rad_s);
-    jnum(f, "zeta_mm", r->ff_zeta_mm);
-    jnum(f, "crossover_rad_s", r->mc_ff.gc_rad_s);
-    jnum(f, "crossover_zoh_rad_s", r->m_ff.gc_rad_s);
-    jnum(f, "phase_margin_zoh_deg", r->m_ff.pm_deg);
-    jnum(f, "gain_margin_zoh", r->m_ff.gm);
-    jnum(f, "inner_critical_gain", r->ff_inner_critical_gain);
-    jnum(f, "outer_critical_gain_exact", r->ff_outer_critical_gain_exact);
-  }
-  jnum(o, "I_b_yy_kgm2", r->I_b_yy);
-  jnum(o, "I_b_yy_nu_kgm2", r->I_b_yy_nu);
-  jnum(o, "I_b_yy_points_kgm2", r->I_b_yy_points);
-  jnum(o, "max_ang_acc_rad_s2", r->max_ang_acc_rad_s2);
-  jnum(o, "optimal_arm_length_m", r->optimal_arm_length_m);
-  jnum(o, "max_ang_acc_opt_rad_s2", r->max_ang_acc_opt_rad_s2);
-  jnum(o, "ang_acc_rail_rad_s2", r->ang_acc_rail_rad_s2);
-  jnum(o, "omega_mm_min_rad_s", r->omega_mm_min_rad_s);
-  jnum(o, "omega_mm_min_zm0_rad_s", r->omega_mm_min_zm0_rad_s);
-  jnum(o, "servo_peak_torque_nm", r->servo.peak_torque_nm);
-  jnum(o, "servo_peak_speed_rad_s", r->servo.peak_speed_rad_s);
-  cJSON_AddBoolToObject(o, "servo_inside_curve", r->servo.inside);
-  cJSON* a7 = cJSON_AddArrayToObject(o, "rate_loop_critical_gain_vs_z_m");
-  for (int i = 0; i < ANA_A7_NZ; i++) {
-    cJSON* e = cJSON_CreateObject();
-    jnum(e, "z_m", r->a7_z_m[i]);
-    jnum(e, "critical_gain", r->a7_critical_gain[i]);
-    jnum(e, "critical_gain_continuous", r->a7_critical_gain_continuous[i]);
-    cJSON_AddItemToArray(a7, e);
-  }
-  cJSON* a6 = cJSON_AddArrayToObject(o, "sensitivity_peak_vs_z_m");
-  for (int i = 0; i < ANA_A6_NZ; i++) {
-    cJSON* e = cJSON_CreateObject();
-    jnum(e, "z_m", r->a6_z_m[i]);
-    jnum(e, "peak_rad_s", r->a6_peak_rad_s[i]);
-    cJSON_AddItemToArray(a6, e);
-  }
-  cJSON* a8 = cJSON_AddArrayToObject(o, "rate_steps");
-  for (int i = 0; i < ANA_A8_NZ; i++) {
-    cJSON* e = jstep(&r->a8_step[i]);
-    jnum(e, "z_m", r->a8_z_m[i]);
-    jnum(e, "Kp", ANA_A8_KP);
-    jnum(e, "critical_gain", r->a8_critical_gain[i]);
-    cJSON_AddItemToArray(a8, e);
-  }
-  json_paper(cJSON_AddObjectToObject(o, "paper"));
-  return o;
 }
 
 /* ---------------- table ---------------- */
@@ -346,8 +162,8 @@ static void table_a2(const ana_results* r) {
   row("gain margin MMC PT1, ZOH [abs]", NAN, r->m_pt1.gm, "finite once sampled: phase -180 at pi/T_s");
   row("gain margin rotor, continuous [abs]", NAN, r->mc_rotor.gm, NULL);
   row("gain margin rotor, ZOH [abs]", NAN, r->m_rotor.gm, NULL);
-  testbed_plant tp;
-  if (r->gimbal && testbed_compute(r, &tp) == 0) {
+  ana_testbed_plant tp;
+  if (r->gimbal && ana_testbed_plant_compute(r, &tp) == 0) {
     printf("A2t the testbed's plant with its gravity stiffness, G_tb = s (2 m g - 2 m (z_m + z_b) s^2) / "
            "((I_p s^2 - k) PT2S)\n");
     row("stiffness k [N m/rad]", NAN, tp.tb.k_nm_rad, "g (4 m z_m + M z_b) + 2 m g^2 / omega_mm^2; (47) has k = 0");
@@ -595,7 +411,7 @@ int cli_cmd_analyze(int argc, char** argv) {
   }
   if (a.plot_dir && (code = plot_data(&r, a.plot_dir, argc, argv)) != CLI_EXIT_OK) return code;
   if (a.json) {
-    cJSON* o = build_json(&r);
+    cJSON* o = ana_results_json(&r);
     char* s = cJSON_Print(o);
     if (!s) {
       cJSON_Delete(o);
