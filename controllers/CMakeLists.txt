@@ -8,6 +8,8 @@ add_library(mmc_controllers STATIC
   ctl_yaw.c
   ctl_mixer.c
   ctl_flight.c
-  ctl_law.c)
+  ctl_law.c
+  ctl_plugin.c)
 target_include_directories(mmc_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mmc_controllers PUBLIC mmc_params ${MATH_LIB})
+target_include_directories(mmc_controllers PUBLIC ${PROJECT_SOURCE_DIR}/include) # mmcsim/controller.h
+target_link_libraries(mmc_controllers PUBLIC mmc_params ${CMAKE_DL_LIBS} ${MATH_LIB})

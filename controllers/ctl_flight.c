@@ -209,6 +209,6 @@ static void law_step(void* state, const ctl_flight_input* in, ctl_flight_output*
 }
 
 const ctl_law ctl_law_mmc = {"mmc", "roll/pitch by moving masses (the paper's cascade, Kp_out, Kp_in)",
-                             CTL_U_MASS_M, sizeof(ctl_flight), 1, law_init_mmc, law_reset, law_step};
+                             CTL_U_MASS_M, sizeof(ctl_flight), 1, law_init_mmc, law_reset, law_step, NULL, NULL, NULL};
 const ctl_law ctl_law_rotor = {"rotor", "roll/pitch by differential rotor speeds (Kp_out_rotor, Kp_in_rotor)",
-                               CTL_U_ROTOR_RAD_S, sizeof(ctl_flight), 1, law_init_rotor, law_reset, law_step};
+                               CTL_U_ROTOR_RAD_S, sizeof(ctl_flight), 1, law_init_rotor, law_reset, law_step, NULL, NULL, NULL};

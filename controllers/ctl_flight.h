@@ -105,6 +105,12 @@ typedef struct ctl_flight_input {
   double ref_height_m;
   double u_att_add[2];     /* added to the roll, pitch commands before saturation
                               (excitation for frequency-response experiments; 0 normally) */
+  /* added, for user controllers (ctl_plugin.h); the built-in laws do not read them */
+  double t_s;              /* time of the tick */
+  double pos_w_m[3];       /* vehicle origin, world (z: the measured height_m) */
+  double vel_w_m_s[3];     /* its velocity (z: the measured vz_m_s) */
+  double mass_pos_m[4];    /* mass displacements x1, y2, x3, y4 */
+  double omega_rad_s[4];   /* rotor speeds */
 } ctl_flight_input;
 
 typedef struct ctl_flight_output {

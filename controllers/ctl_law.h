@@ -39,6 +39,12 @@ typedef struct ctl_law {
   void (*init)(void* state, const mmc_params* p, const ctl_law_env* env); /* reset included */
   void (*reset)(void* state);                                             /* state cleared, gains kept */
   void (*step)(void* state, const ctl_flight_input* in, ctl_flight_output* out);
+  /* A law with a configuration of its own (a user's controller, ctl_plugin.h), NULL for the others:
+   * open (before init) takes cfg, the scenario's, and may fail (0, or -1 with err); close (at the
+   * end) releases what open took; describe names the instance in messages. */
+  int (*open)(void* state, const void* cfg, const mmc_params* p, const ctl_law_env* env, char* err, size_t errsz);
+  void (*close)(void* state);
+  const char* (*describe)(const void* state);
 } ctl_law;
 
 int ctl_law_count(void);

@@ -27,7 +27,7 @@ set_target_properties(libmmcsim PROPERTIES
 target_link_options(libmmcsim PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libmmcsim.map
   -Wl,--no-undefined)
 target_link_libraries(libmmcsim PRIVATE mujoco::mujoco PkgConfig::GSL PkgConfig::CYAML PkgConfig::CJSON
-  PkgConfig::OSMESA PkgConfig::PNG PkgConfig::CCD Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIB})
+  PkgConfig::OSMESA PkgConfig::PNG PkgConfig::CCD PkgConfig::YAML Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIB})
 target_include_directories(libmmcsim
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${incs})

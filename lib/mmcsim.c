@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ctl_plugin.h"
 #include "exp.h"
 #include "sim.h"
 #include "sim_summary.h"
@@ -76,7 +77,8 @@ static int begin(mmcsim_sim* x, mmc_err* e) {
   return 0;
 }
 
-mmcsim_sim* mmcsim_open(const char* scenario_path, const char* const* sets, int n_sets, char* err, size_t errsz) {
+static mmcsim_sim* open_sim(const char* scenario_path, const char* const* sets, int n_sets,
+                            const mmcsim_controller* ctl, void* user, char* err, size_t errsz) {
   mmcsim_sim* x = calloc(1, sizeof *x);
   mmc_err e;
   mmc_err_clear(&e);
@@ -94,6 +96,17 @@ mmcsim_sim* mmcsim_open(const char* scenario_path, const char* const* sets, int 
                 scenario_path, x->sc.kind_name);
     ok = 0;
   }
+  if (ok && ctl) { /* the caller's controller in place of the scenario's */
+    char why[512];
+    if (ctl_plugin_check_api(ctl, why, sizeof why) != 0) {
+      mmc_err_set(&e, MMC_ERR_INPUT, "mmcsim_open_controller: %s", why);
+      ok = 0;
+    }
+    memset(&x->sc.controller_cfg, 0, sizeof x->sc.controller_cfg);
+    x->sc.controller_cfg.api = ctl;
+    x->sc.controller_cfg.user = user;
+    x->sc.controller = &ctl_law_plugin;
+  }
   ok = ok && sim_overrides_parse(&ov, sets, n_sets, &e) == 0 &&
        sim_model_load(&x->model, x->sc.model_path, x->sc.path, &e) == 0;
   ok = ok && sim_params_resolve(&x->model.params, &x->sc, &ov, &p, &e) == 0 &&
@@ -105,6 +118,19 @@ mmcsim_sim* mmcsim_open(const char* scenario_path, const char* const* sets, int 
   snprintf(err, errsz, "%s", e.msg);
   mmcsim_close(x);
   return NULL;
+}
+
+mmcsim_sim* mmcsim_open(const char* scenario_path, const char* const* sets, int n_sets, char* err, size_t errsz) {
+  return open_sim(scenario_path, sets, n_sets, NULL, NULL, err, errsz);
+}
+
+mmcsim_sim* mmcsim_open_controller(const char* scenario_path, const char* const* sets, int n_sets,
+                                   const mmcsim_controller* controller, void* user, char* err, size_t errsz) {
+  if (!controller) {
+    snprintf(err, errsz, "mmcsim_open_controller: no controller given");
+    return NULL;
+  }
+  return open_sim(scenario_path, sets, n_sets, controller, user, err, errsz);
 }
 
 int mmcsim_step(mmcsim_sim* x, int n_ticks) {
@@ -212,6 +238,13 @@ int mmcsim_set_force(mmcsim_sim* x, const double force_w_n[3], const double torq
 }
 
 const char* mmcsim_summary_json(mmcsim_sim* x) { return x->ended ? x->summary : NULL; }
+
+int mmcsim_get_param(const mmcsim_sim* x, const char* name, double* value) {
+  int i = mmc_param_find(name);
+  if (i < 0) return -1;
+  *value = mmc_param_get(&x->s.p, i);
+  return 0;
+}
 
 const char* mmcsim_status(const mmcsim_sim* x) { return x->status; }
 

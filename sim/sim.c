@@ -241,6 +241,14 @@ int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_par
     goto fail;
   }
   ctl_law_env env = {.height_locked = s->gimbal, .yaw_locked = s->gimbal}; /* the testbed locks both */
+  if (s->law->open) { /* a user's controller: its file, its own init */
+    char lerr[MMC_ERR_MSG_MAX];
+    if (s->law->open(s->ctl, &sc->controller_cfg, &s->p, &env, lerr, sizeof lerr) != 0) {
+      mmc_err_set(e, MMC_ERR_INPUT, "%s: %s", sc->path, lerr);
+      goto fail;
+    }
+    s->ctl_open = 1;
+  }
   s->law->init(s->ctl, &s->p, &env);
   for (int i = 0; i < sim_module_count(); i++) { /* what the scenario's blocks add (sensors, ...) */
     const sim_module* mod = sim_module_at(i);
@@ -269,6 +277,8 @@ void sim_close(sim* s) {
   if (s->plugin) mmc_plugin_detach(s->plugin);
   if (s->d && s->own_d) mj_deleteData(s->d);
   if (s->m && s->own_m) mj_deleteModel(s->m);
+  if (s->ctl_open) s->law->close(s->ctl);
+  s->ctl_open = 0;
   free(s->ctl);
   s->run.log = NULL;
   s->plugin = NULL;
@@ -479,6 +489,20 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
 }
 
 /* The run ends at this tick. */
+/* The first non-finite command of out (its log column in name) when the state it came from is
+ * finite: a controller's fault, not the physics'; 0 when there is none. */
+static int bad_command(const ctl_flight_output* out, const mmc_state* st, const char** name, double* value) {
+  static const char* const k_mass[4] = {"mass1_ref_m", "mass2_ref_m", "mass3_ref_m", "mass4_ref_m"};
+  static const char* const k_rotor[4] = {"omega1_ref_rad_s", "omega2_ref_rad_s", "omega3_ref_rad_s", "omega4_ref_rad_s"};
+  for (int a = 0; a < 3; a++)
+    if (!isfinite(st->euler_rad[a]) || !isfinite(st->rate_b_rad_s[a]) || !isfinite(st->pos_w_m[a])) return 0;
+  for (int i = 0; i < 4; i++) {
+    if (!isfinite(out->mass_ref_m[i])) return *name = k_mass[i], *value = out->mass_ref_m[i], 1;
+    if (!isfinite(out->omega_ref_rad_s[i])) return *name = k_rotor[i], *value = out->omega_ref_rad_s[i], 1;
+  }
+  return 0;
+}
+
 static int end_tick(sim* s) {
   s->run.done = 1;
   return 0;
@@ -513,10 +537,25 @@ int sim_tick(sim* s, mmc_err* e) {
   in.height_m = st.pos_w_m[2];
   in.vz_m_s = st.vel_w_m_s[2];
   in.ref_height_m = ref[SIM_AXIS_HEIGHT];
+  in.t_s = t;
+  memcpy(in.pos_w_m, st.pos_w_m, sizeof in.pos_w_m);
+  memcpy(in.vel_w_m_s, st.vel_w_m_s, sizeof in.vel_w_m_s);
+  memcpy(in.mass_pos_m, st.mass_pos_m, sizeof in.mass_pos_m);
+  memcpy(in.omega_rad_s, st.omega_rad_s, sizeof in.omega_rad_s);
   sim_tick_info tk = {.k = k, .t_s = t, .st = &st, .ref = ref};
   for (int i = 0; i < s->n_hooks; i++)
     if (s->hooks[i].before_control && s->hooks[i].before_control(s->hooks[i].ctx, s, &tk, &in, e) != 0) return -1;
   s->law->step(s->ctl, &in, &out);
+  const char* bad_name;
+  double bad_value;
+  if (bad_command(&out, &st, &bad_name, &bad_value)) { /* the log ends with the tick before */
+    sim_result* res = &r->res;
+    snprintf(res->status, sizeof res->status, "stopped at t = %.3f s: controller %.160s gave %s = %g", t,
+             s->law->describe ? s->law->describe(s->ctl) : s->law->name, bad_name, bad_value);
+    res->diverged = 1;
+    res->end = MMC_ERR_DIVERGED;
+    return end_tick(s);
+  }
   mmc_command_write(d, &s->v, out.mass_ref_m, out.omega_ref_rad_s);
   for (int i = 0; i < s->n_hooks; i++)
     if (s->hooks[i].after_control && s->hooks[i].after_control(s->hooks[i].ctx, s, &tk, &out, e) != 0) return -1;

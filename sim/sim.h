@@ -137,6 +137,7 @@ typedef struct sim {
   long n_ticks;              /* controller ticks after t = 0 (duration / T_s) */
   const ctl_law* law;        /* the controller */
   void* ctl;                 /* its state (law->state_size bytes, owned) */
+  int ctl_open;              /* 1: law->open succeeded (law->close at sim_close) */
   int n_hooks;
   sim_hooks hooks[SIM_HOOKS_MAX];
   int own_m, own_d;          /* 1: m / d are freed by sim_close */

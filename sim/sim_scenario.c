@@ -2,7 +2,9 @@
 
 #include <cyaml/cyaml.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
+#include <yaml.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -43,7 +45,6 @@ typedef struct yaml_scenario {
   char* model;
   char* duration_s;
   char* timestep_s;
-  char* controller;
   char* seed;
   yaml_params* params;
   yaml_initial* initial;
@@ -83,7 +84,7 @@ static const cyaml_schema_field_t k_core_fields[] = {
     STR_REQ("model", yaml_scenario, model),
     STR_REQ("duration_s", yaml_scenario, duration_s),
     STR_REQ("timestep_s", yaml_scenario, timestep_s),
-    STR_REQ("controller", yaml_scenario, controller),
+    CYAML_FIELD_IGNORE("controller", CYAML_FLAG_DEFAULT), /* a name or a mapping: read by parse_controller */
     STR_OPT("seed", yaml_scenario, seed),
     CYAML_FIELD_MAPPING_PTR("params", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, params,
                             k_params_fields),
@@ -100,7 +101,9 @@ const char sim_scenario_help[] =
     "  model: ../models/mmc_quad.xml MJCF, relative to the scenario file\n"
     "  duration_s: 40                simulated time, s\n"
     "  timestep_s: 0.001             physics step, s: <= T_s, T_s / timestep_s an integer\n"
-    "  controller: mmc               the control law (below)\n"
+    "  controller: mmc               the control law (below), or a user's controller from a shared\n"
+    "                                object: {plugin: PATH.so, params: {NAME: VALUE, ...}} (PATH\n"
+    "                                relative to the scenario file; mmcsim/controller.h)\n"
     "  seed: 1                       optional, for seeded noise\n"
     "  params: {Kp_in: 0.7}          optional overrides, canonical names ('mmcsim params')\n"
     "  initial: {height_m: 5, roll_deg: 0, pitch_deg: 0, yaw_deg: 0}   optional, default 0\n"
@@ -234,14 +237,136 @@ static int convert_kind(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, c
               y->kind, allowed);
 }
 
-static int convert_controller(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
-  sc->controller = ctl_law_find(y->controller);
-  if (sc->controller) return 0;
-  char allowed[256] = "";
-  for (int i = 0; i < ctl_law_count(); i++)
-    snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", i ? ", " : "", ctl_law_at(i)->name);
-  return fail(c, find_key_line(c->text, "controller", 0, 1), err, errsz,
-              "controller: '%s' is not a known controller (allowed: %s)", y->controller, allowed);
+/* ---- controller: a name, or {plugin: PATH, params: {...}}: libcyaml has no "either", so this one
+ * field is read from the text with libyaml (libcyaml has checked the file's syntax and keys) ---- */
+
+typedef struct yaml_walk {
+  yaml_parser_t p;
+  yaml_event_t ev;
+  int has_ev;
+} yaml_walk;
+
+static int walk_next(yaml_walk* w) {
+  if (w->has_ev) yaml_event_delete(&w->ev);
+  w->has_ev = yaml_parser_parse(&w->p, &w->ev) != 0;
+  return w->has_ev ? 0 : -1;
+}
+
+static int walk_line(const yaml_walk* w) { return (int)w->ev.start_mark.line + 1; }
+
+/* Past the node that starts with the current event. */
+static int walk_skip(yaml_walk* w) {
+  int depth = 0;
+  do {
+    yaml_event_type_t t = w->ev.type;
+    if (t == YAML_MAPPING_START_EVENT || t == YAML_SEQUENCE_START_EVENT) depth++;
+    if (t == YAML_MAPPING_END_EVENT || t == YAML_SEQUENCE_END_EVENT) depth--;
+    if (depth > 0 && walk_next(w) != 0) return -1;
+  } while (depth > 0);
+  return 0;
+}
+
+static int walk_scalar(const yaml_walk* w, const char* text) {
+  return w->ev.type == YAML_SCALAR_EVENT && !strcmp((const char*)w->ev.data.scalar.value, text);
+}
+
+static int controller_params(load_ctx* c, yaml_walk* w, ctl_plugin_cfg* pc, char* err, size_t errsz) {
+  if (w->ev.type != YAML_MAPPING_START_EVENT)
+    return fail(c, walk_line(w), err, errsz, "controller.params: expected a mapping {NAME: VALUE, ...}");
+  static const mmc_num_rule any = {-DBL_MAX, DBL_MAX, 0, 0, ""};
+  while (walk_next(w) == 0 && w->ev.type == YAML_SCALAR_EVENT) {
+    const char* key = (const char*)w->ev.data.scalar.value;
+    int line = walk_line(w);
+    if (!key[0] || strlen(key) >= CTL_PLUGIN_NAME_MAX)
+      return fail(c, line, err, errsz, "controller.params: a name of 1 to %d characters expected", CTL_PLUGIN_NAME_MAX - 1);
+    for (int i = 0; i < pc->n_params; i++)
+      if (!strcmp(pc->param_name[i], key)) return fail(c, line, err, errsz, "controller.params.%s: given twice", key);
+    if (pc->n_params == CTL_PLUGIN_PARAMS_MAX)
+      return fail(c, line, err, errsz, "controller.params: more than %d entries", CTL_PLUGIN_PARAMS_MAX);
+    snprintf(pc->param_name[pc->n_params], CTL_PLUGIN_NAME_MAX, "%s", key);
+    char field[96];
+    snprintf(field, sizeof field, "controller.params.%s", key);
+    if (walk_next(w) != 0) break;
+    if (w->ev.type != YAML_SCALAR_EVENT) return fail(c, walk_line(w), err, errsz, "%s: expected a number", field);
+    if (mmc_yaml_number(&c->doc, walk_line(w), field, (const char*)w->ev.data.scalar.value, &any,
+                        &pc->param_value[pc->n_params], err, errsz) != 0)
+      return -1;
+    pc->n_params++;
+  }
+  return 0;
+}
+
+/* The controller: value at the current event. */
+static int controller_value(load_ctx* c, yaml_walk* w, sim_scenario* sc, char* err, size_t errsz) {
+  int line = walk_line(w);
+  if (w->ev.type == YAML_SCALAR_EVENT) {
+    const char* name = (const char*)w->ev.data.scalar.value;
+    sc->controller = ctl_law_find(name);
+    if (sc->controller) return 0;
+    char allowed[256] = "";
+    for (int i = 0; i < ctl_law_count(); i++)
+      snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", i ? ", " : "", ctl_law_at(i)->name);
+    return fail(c, line, err, errsz,
+                "controller: '%s' is not a known controller (allowed: %s, or {plugin: PATH.so, params: {...}})", name,
+                allowed);
+  }
+  if (w->ev.type != YAML_MAPPING_START_EVENT)
+    return fail(c, line, err, errsz, "controller: expected a name or {plugin: PATH.so, params: {...}}");
+  ctl_plugin_cfg* pc = &sc->controller_cfg;
+  char plugin[SIM_PATH_MAX] = "";
+  while (walk_next(w) == 0 && w->ev.type == YAML_SCALAR_EVENT) {
+    int kline = walk_line(w);
+    if (walk_scalar(w, "plugin")) {
+      if (walk_next(w) != 0) break;
+      if (w->ev.type != YAML_SCALAR_EVENT || !w->ev.data.scalar.length)
+        return fail(c, walk_line(w), err, errsz, "controller.plugin: expected the path of a shared object");
+      snprintf(plugin, sizeof plugin, "%s", (const char*)w->ev.data.scalar.value);
+      line = walk_line(w);
+    } else if (walk_scalar(w, "params")) {
+      if (walk_next(w) != 0 || controller_params(c, w, pc, err, errsz) != 0) return -1;
+    } else {
+      const char* keys[] = {"plugin", "params"};
+      const char* near = mmc_suggest((const char*)w->ev.data.scalar.value, keys, 2, 2, 0);
+      char dym[64] = "";
+      if (near) snprintf(dym, sizeof dym, " (did you mean '%s'?)", near);
+      return fail(c, kline, err, errsz, "controller: unknown key '%s'%s (allowed: plugin params)",
+                  (const char*)w->ev.data.scalar.value, dym);
+    }
+  }
+  if (!plugin[0]) return fail(c, line, err, errsz, "controller: plugin: missing (required: the shared object's path)");
+  /* relative to the scenario file; "./" makes a bare name a file, not one of dlopen's search paths */
+  char path[SIM_PATH_MAX];
+  resolve_model_path(c->doc.path, plugin, path, sizeof path);
+  if (strlen(path) + 2 >= sizeof pc->path) return fail(c, line, err, errsz, "controller.plugin: path too long");
+  snprintf(pc->path, sizeof pc->path, "%s%.*s", strchr(path, '/') ? "" : "./", (int)(sizeof pc->path - 3), path);
+  char why[1024];
+  if (ctl_plugin_check(pc->path, why, sizeof why) != 0)
+    return fail(c, line, err, errsz, "controller.plugin '%s': %s", pc->path, why);
+  sc->controller = &ctl_law_plugin;
+  return 0;
+}
+
+static int parse_controller(load_ctx* c, sim_scenario* sc, char* err, size_t errsz) {
+  memset(&sc->controller_cfg, 0, sizeof sc->controller_cfg);
+  yaml_walk w = {.has_ev = 0};
+  if (!yaml_parser_initialize(&w.p)) return fail(c, 0, err, errsz, "out of memory for the YAML parser");
+  yaml_parser_set_input_string(&w.p, (const unsigned char*)c->text, strlen(c->text));
+  int rc = 1; /* 1: not found yet */
+  while (rc == 1 && walk_next(&w) == 0 && w.ev.type != YAML_MAPPING_START_EVENT && w.ev.type != YAML_STREAM_END_EVENT) {
+  }
+  while (rc == 1 && w.has_ev && w.ev.type != YAML_STREAM_END_EVENT && walk_next(&w) == 0 &&
+         w.ev.type == YAML_SCALAR_EVENT) {
+    int is_ctl = walk_scalar(&w, "controller");
+    if (walk_next(&w) != 0) break;
+    if (is_ctl)
+      rc = controller_value(c, &w, sc, err, errsz);
+    else if (walk_skip(&w) != 0)
+      break;
+  }
+  if (rc == 1) rc = fail(c, 1, err, errsz, "controller: missing (required)");
+  if (w.has_ev) yaml_event_delete(&w.ev);
+  yaml_parser_delete(&w.p);
+  return rc;
 }
 
 /* Every block of the schema: defaults, then the file's values when it has the block. */
@@ -277,7 +402,7 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
 
   if (!y->model[0]) return fail(c, find_key_line(c->text, "model", 0, 1), err, errsz, "model: empty path");
   resolve_model_path(c->doc.path, y->model, sc->model_path, sizeof sc->model_path);
-  if (convert_controller(c, y, sc, err, errsz) != 0) return -1;
+  if (parse_controller(c, sc, err, errsz) != 0) return -1;
 
   if (get_number(c, find_key_line(c->text, "duration_s", 0, 1), "duration_s", y->duration_s, &k_duration,
                  &sc->duration_s, err, errsz))

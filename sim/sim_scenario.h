@@ -8,7 +8,8 @@
  *   model: ../models/mmc_quad.xml # MJCF, relative to the scenario file
  *   duration_s: 40                # simulated time
  *   timestep_s: 0.001             # physics step; > 0, <= T_s, T_s an integer multiple of it
- *   controller: mmc               # a control law of controllers/ctl_law.c: mmc | rotor
+ *   controller: mmc               # a control law of controllers/ctl_law.c: mmc | rotor, or a user's
+ *                                 # {plugin: PATH.so, params: {NAME: VALUE}} (ctl_plugin.h)
  *   seed: 1                       # optional, for seeded noise (default 0)
  *   params:                       # optional overrides of canonical parameters (`mmcsim params`)
  *     Kp_in: 0.7
@@ -42,6 +43,7 @@
 #include <stddef.h>
 
 #include "ctl_law.h"
+#include "ctl_plugin.h"
 #include "mmc_err.h"
 #include "mmc_params.h"
 #include "mmc_yaml.h"
@@ -122,6 +124,7 @@ typedef struct sim_scenario {
   char kind_name[SIM_KIND_NAME_MAX];
   unsigned models;               /* the kind's SIM_MODEL_* */
   const ctl_law* controller;     /* the control law */
+  ctl_plugin_cfg controller_cfg; /* its configuration when it is a user's (ctl_law_plugin) */
   double duration_s;             /* simulated time, s */
   double timestep_s;             /* physics step, s */
   int timestep_line;             /* its line in the file (for later timing errors), 0 if unknown */

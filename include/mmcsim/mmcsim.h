@@ -24,6 +24,8 @@
 
 #include <stddef.h>
 
+#include "mmcsim/controller.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,6 +36,12 @@ typedef struct mmcsim_sim mmcsim_sim;
  * takes them) and fly its first tick (t = 0).  Kinds that fly a schedule (flight, gimbal_steps) can
  * be stepped; other kinds are refused.  NULL with err on failure. */
 mmcsim_sim* mmcsim_open(const char* scenario_path, const char* const* sets, int n_sets, char* err, size_t errsz);
+
+/* The same with the caller's controller (mmcsim/controller.h: a table of init, reset, update, in
+ * this process, e.g. Python's through ctypes) in place of the scenario's controller:; user is
+ * passed to its init.  The table must outlive the sim. */
+mmcsim_sim* mmcsim_open_controller(const char* scenario_path, const char* const* sets, int n_sets,
+                                   const mmcsim_controller* controller, void* user, char* err, size_t errsz);
 
 /* Advance by n_ticks controller ticks (T_s each).  0: the run goes on; 1: it has ended (the
  * scenario's duration reached, or it diverged: see mmcsim_status); -1: it failed (status says why).
@@ -49,6 +57,10 @@ double mmcsim_time(const mmcsim_sim* s);
 /* The value of a log column at the last tick (`mmcsim run --help` lists them: t_s, roll_deg,
  * pitch_deg, q_deg_s, mass1_m, omega1_rad_s, ...).  0, or -1 for an unknown column. */
 int mmcsim_get(const mmcsim_sim* s, const char* column, double* value);
+
+/* A parameter of the run (`mmcsim params` names: the model's, the scenario's params:, the sets).
+ * 0, or -1 for an unknown name. */
+int mmcsim_get_param(const mmcsim_sim* s, const char* name, double* value);
 
 /* Hold a reference from the next tick on, in place of the schedule's: key roll_deg, pitch_deg,
  * yaw_deg or height_m, value in the scenario's range for it.  0, or -1 (unknown key, out of range). */

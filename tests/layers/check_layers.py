@@ -28,8 +28,14 @@ for d in ALLOWED:
             if f in owner:
                 print(f'{d}/{f}: a header of the same name is in {owner[f]}/ too')
             owner[f] = d
-for f in os.listdir(os.path.join(root, 'include', 'mmcsim')):  # the public headers are lib/'s
-    owner[f] = 'lib'
+# the public headers: the API is lib/'s, the controller ABI controllers/' (ctl_plugin.c implements it)
+PUBLIC = {'mmcsim.h': 'lib', 'controller.h': 'controllers'}
+for f in os.listdir(os.path.join(root, 'include', 'mmcsim')):
+    if f not in PUBLIC:
+        bad_public = f'include/mmcsim/{f}: a public header no layer owns (PUBLIC in {sys.argv[0]})'
+        print(bad_public)
+        sys.exit(1)
+    owner[f] = PUBLIC[f]
 bad = []
 checked = 0
 for d, ok in ALLOWED.items():

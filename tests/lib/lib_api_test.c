@@ -223,6 +223,30 @@ static void threads(void) {
   CHECK(memcmp(alone[0].rows, alone[1].rows, sizeof(double) * 2000 * (size_t)nc) != 0); /* the gains differ */
 }
 
+/* mmcsim_open_controller: a table of another ABI version, or none, is refused at open. */
+static void* no_init(const mmcsim_ctl_config* c, void* user, char* err, size_t errsz) {
+  (void)c, (void)user, (void)err, (void)errsz;
+  return NULL;
+}
+static void no_reset(void* s) { (void)s; }
+static void no_update(void* s, const mmcsim_ctl_input* in, mmcsim_ctl_output* out) { (void)s, (void)in, (void)out; }
+
+static void open_controller(void) {
+  char err[512] = "";
+  mmcsim_controller t = {.abi_version = MMCSIM_CONTROLLER_ABI_VERSION + 1, .name = "t", .outputs = MMCSIM_CTL_MASSES,
+                         .init = no_init, .reset = no_reset, .update = no_update};
+  CHECK(mmcsim_open_controller(k_scen, NULL, 0, NULL, NULL, err, sizeof err) == NULL && strstr(err, "no controller"));
+  CHECK(mmcsim_open_controller(k_scen, NULL, 0, &t, NULL, err, sizeof err) == NULL && strstr(err, "ABI version 2"));
+  t.abi_version = MMCSIM_CONTROLLER_ABI_VERSION;
+  CHECK(mmcsim_open_controller(k_scen, NULL, 0, &t, NULL, err, sizeof err) == NULL &&
+        strstr(err, "controller t (in process): init failed"));
+  double v;
+  mmcsim_sim* s = mmcsim_open(k_scen, NULL, 0, err, sizeof err);
+  CHECK(s && mmcsim_get_param(s, "Kp_out", &v) == 0 && v == 1.4); /* flight_steps' params: */
+  CHECK(s && mmcsim_get_param(s, "Kp_outt", &v) == -1);
+  mmcsim_close(s);
+}
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: lib_api_test MMCSIM\n");
@@ -234,5 +258,6 @@ int main(int argc, char** argv) {
   bulk_and_summary();
   force();
   threads();
+  open_controller();
   return TEST_SUMMARY();
 }

@@ -1,0 +1,5 @@
+kind: flight
+model: ../../../models/mmc_quad.xml
+duration_s: 0.5
+timestep_s: 0.001
+controller: {params: {Kp: 1}}

@@ -1,0 +1,7 @@
+kind: flight
+model: ../../../models/mmc_quad.xml
+duration_s: 0.5
+timestep_s: 0.001
+controller:
+  plugin: x.so
+  params: {Kp: 1e999}
