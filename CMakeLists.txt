@@ -43,3 +43,4 @@ foreach(layer ${MMC_LAYERS})
   add_subdirectory(${layer})
 endforeach()
 add_subdirectory(tests)
+add_subdirectory(python)    # the Python package and its pytest tests

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ana_report.h"
 #include "ctl_plugin.h"
 #include "exp.h"
 #include "sim.h"
@@ -216,10 +217,13 @@ int mmcsim_step_rows(mmcsim_sim* x, int n_ticks, double* rows, int row_len, int*
     return -1;
   }
   for (int i = 0; i < n_ticks; i++) {
+    double t0 = mmcsim_time(x);
     int rc = mmcsim_step(x, 1);
+    if (rc >= 0 && mmcsim_time(x) != t0) { /* a new row, the run's last one too */
+      mmcsim_get_row(x, rows + (size_t)*n_rows * (size_t)row_len, row_len);
+      (*n_rows)++;
+    }
     if (rc != 0) return rc;
-    mmcsim_get_row(x, rows + (size_t)i * (size_t)row_len, row_len);
-    (*n_rows)++;
   }
   return 0;
 }
@@ -245,6 +249,31 @@ int mmcsim_get_param(const mmcsim_sim* x, const char* name, double* value) {
   *value = mmc_param_get(&x->s.p, i);
   return 0;
 }
+
+char* mmcsim_analyze_json(const mmcsim_sim* x, const char* const* sets, int n_sets, char* err, size_t errsz) {
+  mmc_err e;
+  mmc_err_clear(&e);
+  sim_overrides ov;
+  sim_overrides_clear(&ov);
+  mmc_params p;
+  if (sim_overrides_parse(&ov, sets, n_sets, &e) != 0 || sim_params_resolve(&x->s.p, NULL, &ov, &p, &e) != 0) {
+    snprintf(err, errsz, "%s", e.msg);
+    return NULL;
+  }
+  ana_results* r = malloc(sizeof *r);
+  if (!r) return snprintf(err, errsz, "out of memory"), NULL;
+  char* text = NULL;
+  if (ana_results_compute(&p, x->s.gimbal, r, err, errsz) == 0) {
+    cJSON* o = ana_results_json(r);
+    text = o ? cJSON_Print(o) : NULL;
+    cJSON_Delete(o);
+    if (!text) snprintf(err, errsz, "out of memory for the analysis JSON");
+  }
+  free(r);
+  return text;
+}
+
+void mmcsim_free(void* p) { free(p); }
 
 const char* mmcsim_status(const mmcsim_sim* x) { return x->status; }
 

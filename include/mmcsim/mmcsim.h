@@ -93,6 +93,14 @@ int mmcsim_set_force(mmcsim_sim* s, const double force_w_n[3], const double torq
  * Owned by the sim, valid until mmcsim_reset or mmcsim_close. */
 const char* mmcsim_summary_json(mmcsim_sim* s);
 
+/* The paper's linear analysis (`mmcsim analyze --json`'s object: margins, critical gains, steps,
+ * the paper's values) of this run's parameters with the sets ("NAME=VALUE") applied on top, on the
+ * run's model (the testbed's plant on a gimbal scenario).  A string the caller frees with
+ * mmcsim_free, or NULL with err. */
+char* mmcsim_analyze_json(const mmcsim_sim* s, const char* const* sets, int n_sets, char* err, size_t errsz);
+/* Frees what the library returned to be freed by the caller. */
+void mmcsim_free(void* p);
+
 /* "running", "ok" (the duration reached), the divergence ("diverged at t = ... s: ..."), or the last
  * error's message. */
 const char* mmcsim_status(const mmcsim_sim* s);

@@ -138,7 +138,8 @@ static void bulk_and_summary(void) {
   }
   CHECK(same);
   CHECK_NEAR(rows[0], 0.01, 1e-12); /* the first row is the tick after t = 0 */
-  CHECK(mmcsim_step_rows(s, 7000, rows, nc, &n) == 1 && n == 6300 - 1); /* ends at 68 s: tick 6800 */
+  CHECK(mmcsim_step_rows(s, 7000, rows, nc, &n) == 1 && n == 6300); /* ends with the row of 68 s: tick 6800 */
+  CHECK_NEAR(rows[(size_t)(n - 1) * (size_t)nc], 68.0, 1e-9);
   const char* js = mmcsim_summary_json(s);
   CHECK(js != NULL);
   cJSON* o = js ? cJSON_Parse(js) : NULL;
