@@ -94,6 +94,7 @@ static void json_paper(cJSON* pp) {
 
 cJSON* ana_results_json(const ana_results* r) {
   cJSON* o = cJSON_CreateObject();
+  mmc_json_stamp(o, "mmcsim.analyze");
   cJSON* pj = cJSON_AddObjectToObject(o, "params");
   for (int i = 0; i < mmc_param_count(); i++) mmc_json_add(pj, mmc_param_table()[i].name, mmc_param_get(&r->p, i));
   cJSON_AddBoolToObject(o, "gimbal", r->gimbal);

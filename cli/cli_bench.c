@@ -35,6 +35,7 @@
 #include <unistd.h>
 
 #include "mmc_time.h"
+#include "mmc_json.h"
 #include "mmc_units.h"
 #include "cli.h"
 #include "exp_flight.h"
@@ -569,6 +570,7 @@ static void json_commands(cJSON* o, const bench_result* r) {
 /* --json: the numbers as one JSON document on stdout. */
 static void print_json(const bench_args* a, const sim_scenario* sc, const bench_result* r, const bench_rates* q) {
   cJSON* o = cJSON_CreateObject();
+  mmc_json_stamp(o, "mmcsim.bench");
   cJSON_AddStringToObject(o, "scenario", sc->path);
   cJSON_AddNumberToObject(o, "physics_steps", (double)r->steps);
   cJSON_AddNumberToObject(o, "timestep_s", sc->timestep_s);

@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "sim_check_model.h"
+#include "mmc_json.h"
 
 /* ---- the command ---- */
 static void usage(FILE* f) {
@@ -134,6 +135,7 @@ int cli_cmd_check_model(int argc, char** argv) {
   if (r.n_problems) fprintf(t, "problems:\n%s", r.problems);
   else fprintf(t, "plugin needs: all present (vehicle, masses 1-4 on slides, rotor sites, 8 actuators, numerics)\n");
   cJSON* o = cJSON_CreateObject();
+  mmc_json_stamp(o, "mmcsim.check-model");
   cJSON_AddStringToObject(o, "model", a.path);
   cJSON_AddBoolToObject(o, "parts_ok", r.parts_ok);
   cJSON_AddStringToObject(o, "problems", r.problems);

@@ -298,6 +298,7 @@ static int finish_run(const exp_kind* kind, void* res, const char* out_dir, int 
   const char* status = NULL;
   mmc_status end = kind->ended ? kind->ended(res, &sig, &status) : MMC_OK;
   cJSON* o = rc == 0 ? kind->json(res) : NULL;
+  mmc_json_stamp(o, "mmcsim.run");
   int stop = end == MMC_ERR_INTERRUPTED ? sig : sim_stop_requested();
   if (o && stop) add_stopped(o, stop, end != MMC_ERR_INTERRUPTED);
   if (rc == 0) rc = write_json(o, out_dir, json, e);

@@ -10,6 +10,7 @@
 #include "ana_report.h"
 #include "ctl_plugin.h"
 #include "exp.h"
+#include "mmc_json.h"
 #include "sim.h"
 #include "sim_summary.h"
 
@@ -54,6 +55,7 @@ static void ended(mmcsim_sim* x, const sim_result* r) {
   free(sum);
   if (!o) return;
   cJSON_DeleteItemFromObjectCaseSensitive(o, "performance"); /* wall times: not reproducible */
+  mmc_json_stamp(o, "mmcsim.run");
   x->summary = cJSON_PrintUnformatted(o);
   cJSON_Delete(o);
 }

@@ -39,6 +39,7 @@ cJSON* sweep_summary_build(const sweep_spec* sw, const sweep_table* t, const swe
                             const char* csv, FILE* out) {
   cJSON* o = cJSON_CreateObject();
   if (!o) return NULL;
+  mmc_json_stamp(o, "mmcsim.sweep");
   if (sw) {
     cJSON_AddStringToObject(o, "sweep", sw->name);
     cJSON_AddStringToObject(o, "file", sw->path);

@@ -48,6 +48,7 @@ foreach(layer ${MMC_LAYERS}) # tests/<folder>/ of each product folder (CMakeList
   add_subdirectory(${layer})
 endforeach()
 add_subdirectory(layers)     # the layers of docs/ARCHITECTURE.md, checked
+add_subdirectory(json)       # the JSON contract: every --json against docs/schema/
 add_subdirectory(bad_inputs) # the bad-input corpus
 add_subdirectory(fuzz)       # the scenario loader's fuzz target, replayed over its corpus
 add_subdirectory(reliability) # faults: concurrent writers, signals, a full disk, planted links, long paths
