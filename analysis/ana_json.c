@@ -111,6 +111,7 @@ cJSON* ana_results_json(const ana_results* r) {
     cJSON_AddItemToObject(pt, "den", cJSON_DetachItemFromObject(c, "den"));
     cJSON_Delete(c);
     mmc_json_add(pt, "stiffness_nm_rad", tp.tb.k_nm_rad);
+    mmc_json_add(pt, "stiffness_printed_44_nm_rad", tp.tb.k_printed_nm_rad);
     mmc_json_add(pt, "inertia_kgm2", tp.tb.I_p_kgm2);
     mmc_json_add(pt, "mass_height_m", tp.tb.z_arm_m);
     mmc_json_add(pt, "crossover_rad_s", tp.gc_rad_s);

@@ -64,6 +64,7 @@ void ana_testbed_from_params(const mmc_params* p, double I_ring_kgm2, ana_testbe
   tb->k_nm_rad = p->g * (4.0 * p->m * p->z_m + p->M * p->z_b) +
                  2.0 * p->m * p->g * p->g / (p->omega_mm * p->omega_mm);
   tb->z_arm_m = p->z_m + p->z_b;
+  tb->k_printed_nm_rad = -p->g * (2.0 * p->m * p->z_m + (p->M - 4.0 * p->m) * p->z_b);
 }
 
 int ana_g_testbed(const mmc_params* p, const ana_testbed* tb, ana_tf* g) {

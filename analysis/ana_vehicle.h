@@ -41,6 +41,11 @@ typedef struct {
   double I_p_kgm2;   /* pitch inertia about the rotation point */
   double k_nm_rad;   /* gravity stiffness (positive: destabilising) */
   double z_arm_m;    /* height of the masses above the rotation point, z_m + z_b */
+  /* the same stiffness from (44) as printed, linearised about level: dM_g,y/dtheta =
+   * -g (2 m z_m + m_b z_b), m_b = M - 4 m the rigid body: two masses, restoring (negative here), the
+   * body's offset with m_b alone and no servo term.  For comparison only; the simulation and G_tb use
+   * k_nm_rad (docs/MODEL.md section 4 derives it) */
+  double k_printed_nm_rad;
 } ana_testbed;
 
 /* Ring inertia about the pitch axis of models/mmc_gimbal.xml's gimbal_ring (kg m^2). */

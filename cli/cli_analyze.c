@@ -167,6 +167,8 @@ static void table_a2(const ana_results* r) {
     printf("A2t the testbed's plant with its gravity stiffness, G_tb = s (2 m g - 2 m (z_m + z_b) s^2) / "
            "((I_p s^2 - k) PT2S)\n");
     row("stiffness k [N m/rad]", NAN, tp.tb.k_nm_rad, "g (4 m z_m + M z_b) + 2 m g^2 / omega_mm^2; (47) has k = 0");
+    row("stiffness of (44) as printed [N m/rad]", NAN, tp.tb.k_printed_nm_rad,
+        "-g (2 m z_m + m_b z_b): two masses, restoring sign, no servo term (docs/MODEL.md section 4)");
     row("inertia about the point I_p [kg m^2]", NAN, tp.tb.I_p_kgm2, NULL);
     row("crossover G_tb, continuous [rad/s]", NAN, tp.gc_rad_s, NULL);
     row("crossover G_gb (47), continuous [rad/s]", NAN, r->mc_mmc.gc_rad_s, NULL);

@@ -216,9 +216,12 @@ static void test_testbed(const mmc_params* p0) {
   double k_weight = p.M * p.g * (4 * p.m * p.z_m / p.M);
   double k_servo = 2 * (p.m * p.g) * (p.g / (p.omega_mm * p.omega_mm));
   CHECK_REL(tb.k_nm_rad, k_weight + k_servo, 1e-12); /* rounding only */
+  /* (44) as printed: two masses' weight at z_m, restoring, no servo term (z_b = 0): minus half the
+   * weight term of the four masses */
+  CHECK_REL(tb.k_printed_nm_rad, -0.5 * k_weight, 1e-12);
   CHECK(tb.I_p_kgm2 > p.I_yy && tb.I_p_kgm2 < 1.001 * p.I_yy); /* parallel axis + ring: 0.05 % with Table 1 */
   /* (47) in the limit k -> 0: with k = 0, I_p = I_yy, z_arm = z_m it IS (47) (rounding only) */
-  ana_testbed t0 = {p.I_yy, 0.0, p.z_m};
+  ana_testbed t0 = {p.I_yy, 0.0, p.z_m, 0.0};
   CHECK(ana_g_testbed(&p, &t0, &g0) == 0);
   for (double w = 0.1; w < 200; w *= 1.7) {
     CHECK_REL(cabs(ana_tf_freq(&g0, w)), cabs(ana_tf_freq(&g47, w)), 1e-12);
