@@ -60,7 +60,6 @@ static void ended(mmcsim_sim* x, const sim_result* r) {
   cJSON_Delete(o);
 }
 
-static const char* const k_ref_keys[SIM_AXIS_COUNT] = {"roll_deg", "pitch_deg", "yaw_deg", "height_m"};
 
 /* Start the run and fly its first tick (t = 0). */
 static int begin(mmcsim_sim* x, mmc_err* e) {
@@ -181,12 +180,15 @@ int mmcsim_get(const mmcsim_sim* x, const char* column, double* value) {
 int mmcsim_set_ref(mmcsim_sim* x, const char* key, double value) {
   mmc_err e;
   for (int a = 0; a < SIM_AXIS_COUNT; a++)
-    if (!strcmp(key, k_ref_keys[a])) {
+    if (sim_axis_key(a) && !strcmp(key, sim_axis_key(a))) {
       if (sim_set_ref(&x->s, a, value, &e) == 0) return 0;
       snprintf(x->status, sizeof x->status, "%.64s: %.900s", key, e.msg);
       return -1;
     }
-  snprintf(x->status, sizeof x->status, "unknown reference '%s' (allowed: roll_deg pitch_deg yaw_deg height_m)", key);
+  char allowed[256] = "";
+  for (int a = 0; a < SIM_AXIS_COUNT; a++)
+    snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", a ? " " : "", sim_axis_key(a));
+  snprintf(x->status, sizeof x->status, "unknown reference '%.64s' (allowed: %s)", key, allowed);
   return -1;
 }
 

@@ -198,6 +198,8 @@ static const num_rule* axis_rule(int axis) {
 
 static const char* const k_axis_key[SIM_AXIS_COUNT] = {"roll_deg", "pitch_deg", "yaw_deg", "height_m"};
 
+const char* sim_axis_key(int axis) { return axis >= 0 && axis < SIM_AXIS_COUNT ? k_axis_key[axis] : NULL; }
+
 static void resolve_model_path(const char* scenario_path, const char* model, char* out, size_t outsz) {
   if (model[0] == '/') {
     snprintf(out, outsz, "%s", model);

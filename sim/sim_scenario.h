@@ -139,6 +139,9 @@ typedef struct sim_scenario {
   sim_block_slot block[SIM_BLOCKS_MAX];
 } sim_scenario;
 
+/* The schedule's key of a reference axis (SIM_AXIS_*: "roll_deg", ..., "height_m"), NULL out of range. */
+const char* sim_axis_key(int axis);
+
 /* Load and validate a scenario file against schema.  0, or -1 with e (MMC_ERR_INPUT, "FILE:LINE:
  * field: problem (allowed ...)"; MMC_ERR_IO when the file cannot be read). */
 int sim_scenario_load(const char* path, const sim_scenario_schema* schema, sim_scenario* sc, mmc_err* e);
