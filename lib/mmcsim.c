@@ -25,14 +25,15 @@ struct mmcsim_sim {
   char* summary;                        /* the summary JSON of the ended run, or NULL */
 };
 
-/* The force of mmcsim_set_force, written before every physics step (the hook table's substep). */
+/* The force of mmcsim_set_force, added before every physics step (the hook table's substep: the
+ * arrays are cleared before the substep hooks, which add, so a scenario's wind or pulses stay). */
 static int force_substep(void* ctx, sim* s, double t_s, mmc_err* e) {
   (void)t_s, (void)e;
   const mmcsim_sim* x = ctx;
   double* f = s->d->xfrc_applied + 6 * s->v.body;
   for (int i = 0; i < 3; i++) {
-    f[i] = x->force_w_n[i];
-    f[3 + i] = x->torque_w_n_m[i];
+    f[i] += x->force_w_n[i];
+    f[3 + i] += x->torque_w_n_m[i];
   }
   return 0;
 }

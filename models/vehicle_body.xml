@@ -58,6 +58,14 @@
   <geom name="disc3" class="mmc_visual" type="cylinder" size="0.40 0.004" pos="-0.84 0 0.15" material="mmc_disc_cw"/>
   <geom name="disc4" class="mmc_visual" type="cylinder" size="0.40 0.004" pos="0 -0.84 0.15" material="mmc_disc_ccw"/>
 
+  <!-- the body's drag in MuJoCo's fluid model (MODEL.md section 2): an ellipsoid of the frame's size,
+       semi-axes 0.45, 0.45, 0.3 m (projected area 0.424 m^2 sideways, 0.636 m^2 from above), blunt drag
+       0.5 (MuJoCo's f = C rho A |v| v: a drag coefficient of 1 in 0.5 rho C_d A v^2), slender 0.25,
+       angular 1.5 (MuJoCo's defaults), no Kutta or Magnus lift (open arms are not a wing).  No mass, no
+       collisions, hidden (group 3); it acts only when a scenario's wind: block gives the air a density. -->
+  <geom name="drag" type="ellipsoid" size="0.45 0.45 0.3" group="3" contype="0" conaffinity="0" density="0"
+        fluidshape="ellipsoid" fluidcoef="0.5 0.25 1.5 0 0" rgba="0.6 0.8 1 0.15"/>
+
   <!-- rotor sites: thrust along site z = body z, applied at (L,0,z_r), (0,L,z_r), (-L,0,z_r), (0,-L,z_r) -->
   <site name="rotor1" pos="0.84 0 0.15" size="0.02" rgba="1 1 1 0.6"/>
   <site name="rotor2" pos="0 0.84 0.15" size="0.02" rgba="1 1 1 0.6"/>

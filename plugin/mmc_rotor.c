@@ -1,5 +1,7 @@
 #include "mmc_rotor.h"
 
+#include <math.h>
+
 void mmc_rotor_cfg_from_params(const mmc_params* p, mmc_rotor_cfg* cfg) {
   cfg->T_r_s = p->T_r;
   cfg->omega_max_rad_s = p->omega_max;
@@ -25,4 +27,10 @@ double mmc_rotor_thrust_n(const mmc_rotor_cfg* cfg, double omega_rad_s) {
 
 double mmc_rotor_drag_moment_nm(const mmc_rotor_cfg* cfg, int j, double omega_rad_s) {
   return mmc_rotor_zeta(j) * cfg->b_m_m * mmc_rotor_thrust_n(cfg, omega_rad_s);
+}
+
+void mmc_rotor_h_force(double k_H, double omega_rad_s, const double v_perp_b_m_s[2], double h_b_n[2]) {
+  double g = -k_H * fabs(omega_rad_s);
+  h_b_n[0] = g * v_perp_b_m_s[0];
+  h_b_n[1] = g * v_perp_b_m_s[1];
 }

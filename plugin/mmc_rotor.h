@@ -6,7 +6,14 @@
  *   M_d = zeta_j b_m b_f Omega^2         drag moment about body +z, zeta = +1 rotors 1, 3; -1 rotors 2, 4
  *
  * In the simulation MuJoCo integrates the speed itself (filter dynamics, act = Omega, tau = T_r); the
- * plugin takes the thrust gain and the drag sign from here, so the law has one home. */
+ * plugin takes the thrust gain and the drag sign from here, so the law has one home.
+ *
+ * Rotor drag in forward flight (MODEL.md section 2; RotorS's motor model, rotor_drag_coefficient):
+ *   H = -k_H |Omega| v_perp               in the rotor plane (body x, y), at the rotor hub
+ * v_perp the hub's velocity relative to the air projected on the rotor plane: an H-force opposing
+ * the in-plane air velocity, proportional to the rotor speed and to that velocity (blade flapping
+ * and profile drag, linear at advance ratios mu = v / (Omega R) << 1).  The simulation applies it
+ * where a `wind:` block asks for it (sim/sim_wind.h). */
 #ifndef MMC_ROTOR_H
 #define MMC_ROTOR_H
 
@@ -35,5 +42,9 @@ double mmc_rotor_thrust_n(const mmc_rotor_cfg* cfg, double omega_rad_s);
 
 /* Drag moment about body z of rotor j (0-based), zeta_j b_m b_f Omega^2, N m. */
 double mmc_rotor_drag_moment_nm(const mmc_rotor_cfg* cfg, int j, double omega_rad_s);
+
+/* The H-force of one rotor, body frame: h_b[0..1] = -k_H |Omega| v_perp_b[0..1] (N); the force along
+ * the rotor axis (thrust) is not this law's.  k_H in N / ((rad/s) (m/s)). */
+void mmc_rotor_h_force(double k_H, double omega_rad_s, const double v_perp_b_m_s[2], double h_b_n[2]);
 
 #endif

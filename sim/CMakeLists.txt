@@ -6,6 +6,8 @@ add_library(mmc_sim STATIC
   sim_setup.c
   sim.c
   sim_sensors.c
+  sim_wind.c
+  sim_forces.c
   sim_modules.c
   sim_log.c
   sim_stop.c
@@ -15,4 +17,4 @@ add_library(mmc_sim STATIC
   sim_check_model.c)
 target_include_directories(mmc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmc_sim PUBLIC mmc_util mmc_params mmc_plugin mmc_controllers mmc_render
-  mujoco::mujoco PkgConfig::CYAML PkgConfig::YAML PkgConfig::CJSON PkgConfig::CCD ${MATH_LIB})
+  mujoco::mujoco PkgConfig::CYAML PkgConfig::YAML PkgConfig::CJSON PkgConfig::CCD PkgConfig::GSL ${MATH_LIB})

@@ -213,6 +213,7 @@ static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const c
 int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double timestep_s, unsigned models,
                   const char* what, mmc_err* e) {
   memset(s, 0, sizeof *s);
+  s->loads = &s->loads_rec;
   s->p = *p;
   double n = p->T_s / timestep_s;
   if (!(timestep_s > 0.0) || timestep_s > p->T_s) {
@@ -229,6 +230,7 @@ int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double time
 int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_params* p, mjModel* m_work,
              mjData* d_work, mmc_err* e) {
   memset(s, 0, sizeof *s);
+  s->loads = &s->loads_rec;
   s->sc = sc;
   s->p = *p;
   if (sim_scenario_check_timing(sc, s->p.T_s, e) != 0) goto fail;
@@ -434,6 +436,27 @@ static int diverged(const sim* s, const mmc_state* st, double t, char* msg, size
   return 0;
 }
 
+void sim_loads_add(sim_loads* l, const double air_w_m_s[3], const double force_w_n[3], const double torque_w_nm[3]) {
+  for (int k = 0; k < 3; k++) {
+    if (air_w_m_s) l->air_w_m_s[k] += air_w_m_s[k];
+    if (force_w_n) l->force_w_n[k] += force_w_n[k];
+    if (torque_w_nm) l->torque_w_nm[k] += torque_w_nm[k];
+  }
+}
+
+void sim_vehicle_rotation(const sim* s, double R[9]) {
+  if (s->free_qpos >= 0)
+    mju_quat2Mat(R, s->d->qpos + s->free_qpos + 3);
+  else
+    memcpy(R, s->d->xmat + 9 * s->v.body, 9 * sizeof *R);
+}
+
+/* MuJoCo's fluid force on the vehicle (the log's aero_f*_n): the free joint's translational passive
+ * force, the drag of every body of the vehicle, world frame; 0 on the testbed. */
+double sim_fluid_force_w(const sim* s, int k) {
+  return s->free_qpos >= 0 ? s->d->qfrc_passive[s->m->jnt_dofadr[s->v.jnt_free] + k] : 0.0;
+}
+
 /* The row of a tick: every column's value expression of the table (sim_log.h). */
 static void fill_row(sim_log_row* r, const sim* s, double t, const mmc_state* st, const double ref[SIM_AXIS_COUNT],
                      const ctl_flight_output* out) {
@@ -517,6 +540,7 @@ int sim_tick(sim* s, mmc_err* e) {
   long k = r->k;
   double t = (double)k * s->p.T_s;
   mj_step1(m, d); /* kinematics of the current state, for the sensors */
+  memset(s->loads, 0, sizeof *s->loads);
   for (int i = 0; i < s->n_hooks; i++)
     if (s->hooks[i].after_kinematics && s->hooks[i].after_kinematics(s->hooks[i].ctx, s, t, e) != 0) return -1;
   mmc_state st;
@@ -586,6 +610,9 @@ int sim_tick(sim* s, mmc_err* e) {
   if (k == r->n_ticks || r->io_error) return end_tick(s);
   for (int j = 0; j < s->steps_per_tick; j++) {
     double tj = t + j * sc->timestep_s;
+    /* the substep hooks add their forces to cleared arrays (nothing else writes them) */
+    memset(d->xfrc_applied, 0, sizeof(mjtNum) * 6 * (size_t)m->nbody);
+    memset(d->qfrc_applied, 0, sizeof(mjtNum) * (size_t)m->nv);
     for (int i = 0; i < s->n_hooks; i++)
       if (s->hooks[i].substep && s->hooks[i].substep(s->hooks[i].ctx, s, tj, e) != 0) return -1;
     if (j == 0)

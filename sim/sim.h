@@ -33,13 +33,16 @@
  *
  * THE HOOK TABLE, and what each point may write (MuJoCo's mjdata.h style):
  *   after_kinematics  reads m and d (positions, velocities, kinematics of time t_s); writes nothing
- *                     of the simulation (frames, viewers, recorders)
+ *                     of the simulation (frames, viewers, recorders); a disturbance adds what its
+ *                     substep hook will apply from t_s on to s->loads (the log's record, cleared
+ *                     before these hooks every tick)
  *   before_control    may write the controller input `in` (measurements: sensors; references,
  *                     u_att_add: excitation) and change the controller through its setters
  *                     (sim_flight(s), ctl_flight.h); must not write m or d
  *   after_control     may read `out` and overwrite d->ctrl (the commands); must not write the
  *                     state (qpos, qvel, act)
- *   substep           may write d->xfrc_applied, d->qfrc_applied (forces, disturbances), d->mocap_*,
+ *   substep           may add to d->xfrc_applied, d->qfrc_applied (forces, disturbances: both are
+ *                     cleared before the substep hooks of every physics step, so they add), d->mocap_*,
  *                     m->opt.wind and m->opt.density (the run's own working model), and the state
  *                     for discrete events (a payload attached or released); runs before the force
  *                     computation of every physics step, t_s that step's time
@@ -95,6 +98,19 @@ typedef struct sim_tick_info {
   const double* ref;     /* the references in force, SIM_AXIS_COUNT (deg, m) */
 } sim_tick_info;
 
+/* What acts on the vehicle besides its rotors' thrust and gravity, for the log (columns wind_*,
+ * ext_*, payload_kg): the modules' after_kinematics hooks fill it every tick with what their substep
+ * hooks apply from that tick's time on (sim_loads_add). */
+typedef struct sim_loads {
+  double air_w_m_s[3];   /* the air's velocity at the vehicle, world */
+  double force_w_n[3];   /* external force at body vehicle's CoG (rotor drag, pulses), world */
+  double torque_w_nm[3]; /* external moment about that CoG, world */
+  double payload_kg;     /* payload carried */
+} sim_loads;
+
+/* Add to the record (any of the vectors may be NULL). */
+void sim_loads_add(sim_loads* l, const double air_w_m_s[3], const double force_w_n[3], const double torque_w_nm[3]);
+
 typedef struct sim_hooks {
   const char* name; /* for messages */
   void* ctx;        /* the hook's own context, passed back to each function */
@@ -141,6 +157,8 @@ typedef struct sim {
   int n_hooks;
   sim_hooks hooks[SIM_HOOKS_MAX];
   int own_m, own_d;          /* 1: m / d are freed by sim_close */
+  sim_loads* loads;          /* &loads_rec: writable through a const sim (after_kinematics hooks) */
+  sim_loads loads_rec;
   /* state of the run in progress (sim_begin .. sim_end) */
   struct sim_run_state {
     long k;                  /* the next tick */
@@ -224,6 +242,14 @@ void sim_result_free(sim_result* r);
  * overtravel past +dl (m) with its speed at the stop (m/s), and the shallowest (NULL: not wanted);
  * NaN for a limit given as direct stiffness and damping (negative solref). */
 double sim_stop_overtravel(const sim* s, double* v_hit_m_s, double* shallowest_m);
+
+/* MuJoCo's fluid force on the vehicle, world component k (the log's aero_f*_n): the free joint's
+ * translational passive force, the drag of every body of the vehicle; 0 on the testbed. */
+double sim_fluid_force_w(const sim* s, int k);
+
+/* Body `vehicle`'s rotation, body to world, row-major: from the free joint's quaternion in qpos (the
+ * state itself, also between physics steps), else from d's kinematics (the testbed). */
+void sim_vehicle_rotation(const sim* s, double R[9]);
 
 /* Overall mass and inertia of the vehicle about its system CoG, from the compiled model and d's
  * current kinematics (parallel-axis sum over body 'vehicle' and its descendants, in the rigid body's

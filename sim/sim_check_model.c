@@ -80,6 +80,11 @@ static void obj_of(const mjModel* m, const mjData* d, int g, cm_obj* o) {
   for (int i = 0; i < 9; i++) o->mat[i] = d->geom_xmat[9 * g + i];
 }
 
+/* A geom that is only the fluid model's shape (fluidshape ellipsoid, no collisions): no obstacle. */
+static int fluid_only(const mjModel* m, int g) {
+  return m->geom_fluid[mjNFLUID * g] > 0.0 && m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0;
+}
+
 /* Does geom a touch geom b (GJK), and how deep (MPR, if depth)? */
 static int touch(const mjModel* m, const mjData* d, int a, int b, double* depth) {
   double dx = d->geom_xpos[3 * a] - d->geom_xpos[3 * b], dy = d->geom_xpos[3 * a + 1] - d->geom_xpos[3 * b + 1],
@@ -208,14 +213,15 @@ int sim_check_model(const char* path, const sim_overrides* ov, sim_check_model_r
   for (int k = 0; k < 3; k++) c[k] = d->subtree_com[3 * v.body + k] - d->xpos[3 * v.body + k];
   for (int k = 0; k < 3; k++) r->cog_b_m[k] = R[k] * c[0] + R[3 + k] * c[1] + R[6 + k] * c[2];
 
-  /* obstacles of each mass: every convex geom except its own and its guides (arm j, rail j) */
+  /* obstacles of each mass: every convex geom except its own and its guides (arm j, rail j), and the
+   * shapes that exist only for MuJoCo's fluid model (fluidshape ellipsoid: the body's drag, MODEL.md) */
   int* obst = malloc(sizeof(int) * (size_t)(m->ngeom > 0 ? m->ngeom : 1));
   if (!obst) {
     mj_deleteData(d);
     mj_deleteModel(m);
     return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
   }
-  for (int g = 0; g < m->ngeom; g++) r->n_convex += convex(m->geom_type[g]);
+  for (int g = 0; g < m->ngeom; g++) r->n_convex += convex(m->geom_type[g]) && !fluid_only(m, g);
   r->dl_m = r->p.dl;
   for (int j = 0; j < 4; j++) {
     char arm[16], rail[16];
@@ -223,7 +229,7 @@ int sim_check_model(const char* path, const sim_overrides* ov, sim_check_model_r
     snprintf(rail, sizeof rail, "rail%d", j + 1);
     int n_obst = 0;
     for (int g = 0; g < m->ngeom; g++) {
-      if (!convex(m->geom_type[g]) || m->geom_bodyid[g] == v.body_mass[j]) continue;
+      if (!convex(m->geom_type[g]) || fluid_only(m, g) || m->geom_bodyid[g] == v.body_mass[j]) continue;
       const char* nm = mj_id2name(m, mjOBJ_GEOM, g);
       if (nm && (!strcmp(nm, arm) || !strcmp(nm, rail))) continue;
       obst[n_obst++] = g;

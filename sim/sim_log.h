@@ -79,7 +79,20 @@
   X(thrust1_n, "N", "rotor 1 thrust b_f Omega^2", st->thrust_n[0])                                          \
   X(thrust2_n, "N", "rotor 2 thrust", st->thrust_n[1])                                                      \
   X(thrust3_n, "N", "rotor 3 thrust", st->thrust_n[2])                                                      \
-  X(thrust4_n, "N", "rotor 4 thrust", st->thrust_n[3])
+  X(thrust4_n, "N", "rotor 4 thrust", st->thrust_n[3]) \
+  X(wind_x_m_s, "m/s", "air velocity at the vehicle, world x (steady, gusts, turbulence)", s->loads->air_w_m_s[0]) \
+  X(wind_y_m_s, "m/s", "air velocity, world y", s->loads->air_w_m_s[1])                                      \
+  X(wind_z_m_s, "m/s", "air velocity, world z", s->loads->air_w_m_s[2])                                      \
+  X(aero_fx_n, "N", "MuJoCo's fluid (drag) force on the vehicle, world x", sim_fluid_force_w(s, 0))          \
+  X(aero_fy_n, "N", "fluid force, world y", sim_fluid_force_w(s, 1))                                         \
+  X(aero_fz_n, "N", "fluid force, world z", sim_fluid_force_w(s, 2))                                         \
+  X(ext_fx_n, "N", "external force at the rigid body's CoG (rotor drag, pulses), world x", s->loads->force_w_n[0]) \
+  X(ext_fy_n, "N", "external force, world y", s->loads->force_w_n[1])                                        \
+  X(ext_fz_n, "N", "external force, world z", s->loads->force_w_n[2])                                        \
+  X(ext_mx_nm, "N m", "external moment about the rigid body's CoG, world x", s->loads->torque_w_nm[0])       \
+  X(ext_my_nm, "N m", "external moment, world y", s->loads->torque_w_nm[1])                                  \
+  X(ext_mz_nm, "N m", "external moment, world z", s->loads->torque_w_nm[2])                                  \
+  X(payload_kg, "kg", "payload carried", s->loads->payload_kg)
 
 typedef struct sim_log_row {
 #define SIM_LOG_X(name, unit, desc, value) double name; /* unit, desc */
