@@ -218,10 +218,12 @@ static void threads(void) {
   for (int i = 0; i < 2; i++) {
     CHECK(alone[i].n == 2000 && par[i].n == 2000);
     CHECK(memcmp(alone[i].rows, par[i].rows, sizeof(double) * 2000 * (size_t)nc) == 0);
+  }
+  CHECK(memcmp(alone[0].rows, alone[1].rows, sizeof(double) * 2000 * (size_t)nc) != 0); /* the gains differ */
+  for (int i = 0; i < 2; i++) {
     free(alone[i].rows);
     free(par[i].rows);
   }
-  CHECK(memcmp(alone[0].rows, alone[1].rows, sizeof(double) * 2000 * (size_t)nc) != 0); /* the gains differ */
 }
 
 /* mmcsim_open_controller: a table of another ABI version, or none, is refused at open. */
