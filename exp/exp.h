@@ -95,6 +95,9 @@ const exp_kind* exp_kind_of(const sim_scenario* sc);
 
 /* Load a scenario file with every kind's name and block. */
 int exp_scenario_load(const char* path, sim_scenario* sc, mmc_err* e);
+/* The same with fields set (sim_scenario_load_set: a sweep's case), and the check of a field's path. */
+int exp_scenario_load_set(const char* path, const sim_field_set* sets, int n_sets, sim_scenario* sc, mmc_err* e);
+int exp_scenario_field_check(const char* path, char* err, size_t errsz);
 
 /* The parameters of one simulation of c: the model's numerics, the scenario's params:, c->ov, then
  * extra (may be NULL: a trial's own, e.g. z_m of a rate step), validated (sim_params_resolve). */

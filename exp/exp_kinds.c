@@ -42,10 +42,21 @@ const exp_kind* exp_kind_find(const char* name) {
 const exp_kind* exp_kind_of(const sim_scenario* sc) { return exp_kind_at(sc->kind); }
 
 int exp_scenario_load(const char* path, sim_scenario* sc, mmc_err* e) {
+  return exp_scenario_load_set(path, NULL, 0, sc, e);
+}
+
+int exp_scenario_load_set(const char* path, const sim_field_set* sets, int n_sets, sim_scenario* sc, mmc_err* e) {
   sim_kind_decl decl[k_n_kinds];
   for (int i = 0; i < k_n_kinds; i++) decl[i] = k_kinds[i]->decl;
   sim_scenario_schema schema = {.kinds = decl, .n_kinds = k_n_kinds, .blocks = NULL, .n_blocks = 0};
-  return sim_scenario_load(path, &schema, sc, e);
+  return sim_scenario_load_set(path, &schema, sets, n_sets, sc, e);
+}
+
+int exp_scenario_field_check(const char* path, char* err, size_t errsz) {
+  sim_kind_decl decl[k_n_kinds];
+  for (int i = 0; i < k_n_kinds; i++) decl[i] = k_kinds[i]->decl;
+  sim_scenario_schema schema = {.kinds = decl, .n_kinds = k_n_kinds, .blocks = NULL, .n_blocks = 0};
+  return sim_scenario_field_check(&schema, path, err, errsz);
 }
 
 int exp_params(const exp_ctx* c, const sim_overrides* extra, mmc_params* p, mmc_err* e) {

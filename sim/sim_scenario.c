@@ -6,6 +6,7 @@
 #include <math.h>
 #include <yaml.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -125,6 +126,7 @@ typedef struct load_ctx {
   int n_blocks;
   cyaml_schema_field_t fields[k_n_core + SIM_BLOCKS_MAX + 1];
   cyaml_schema_value_t top;
+  const char* controller_set; /* controller: set from outside the file (sim_scenario_load_set), or NULL */
 } load_ctx;
 
 #define fail(c, line, err, errsz, ...) mmc_yaml_fail(&(c)->doc, line, err, errsz, __VA_ARGS__)
@@ -246,6 +248,7 @@ typedef struct yaml_walk {
   yaml_parser_t p;
   yaml_event_t ev;
   int has_ev;
+  int no_lines; /* a text that is not the file's (a value set from outside): no line in messages */
 } yaml_walk;
 
 static int walk_next(yaml_walk* w) {
@@ -254,7 +257,7 @@ static int walk_next(yaml_walk* w) {
   return w->has_ev ? 0 : -1;
 }
 
-static int walk_line(const yaml_walk* w) { return (int)w->ev.start_mark.line + 1; }
+static int walk_line(const yaml_walk* w) { return w->no_lines ? 0 : (int)w->ev.start_mark.line + 1; }
 
 /* Past the node that starts with the current event. */
 static int walk_skip(yaml_walk* w) {
@@ -352,8 +355,20 @@ static int parse_controller(load_ctx* c, sim_scenario* sc, char* err, size_t err
   memset(&sc->controller_cfg, 0, sizeof sc->controller_cfg);
   yaml_walk w = {.has_ev = 0};
   if (!yaml_parser_initialize(&w.p)) return fail(c, 0, err, errsz, "out of memory for the YAML parser");
-  yaml_parser_set_input_string(&w.p, (const unsigned char*)c->text, strlen(c->text));
   int rc = 1; /* 1: not found yet */
+  if (c->controller_set) { /* a value set from outside: a name, or the mapping in flow style */
+    yaml_parser_set_input_string(&w.p, (const unsigned char*)c->controller_set, strlen(c->controller_set));
+    w.no_lines = 1;
+    while (walk_next(&w) == 0 && (w.ev.type == YAML_STREAM_START_EVENT || w.ev.type == YAML_DOCUMENT_START_EVENT)) {
+    }
+    rc = w.has_ev ? controller_value(c, &w, sc, err, errsz)
+                  : fail(c, 0, err, errsz, "controller: '%s' is not a name nor {plugin: PATH.so, params: {...}}",
+                         c->controller_set);
+    if (w.has_ev) yaml_event_delete(&w.ev);
+    yaml_parser_delete(&w.p);
+    return rc;
+  }
+  yaml_parser_set_input_string(&w.p, (const unsigned char*)c->text, strlen(c->text));
   while (rc == 1 && walk_next(&w) == 0 && w.ev.type != YAML_MAPPING_START_EVENT && w.ev.type != YAML_STREAM_END_EVENT) {
   }
   while (rc == 1 && w.has_ev && w.ev.type != YAML_STREAM_END_EVENT && walk_next(&w) == 0 &&
@@ -545,7 +560,128 @@ static int load_failed(load_ctx* c, cyaml_err_t ce, char* err, size_t errsz) {
   return fail(c, log_line, err, errsz, "%s", what);
 }
 
+/* ---- fields set from outside the file (sim_scenario_load_set) ---- */
+
+/* The fields allowed at one level, into buf ("a b c"). */
+static void field_keys(const cyaml_schema_field_t* f, char* buf, size_t n) {
+  buf[0] = '\0';
+  for (; f && f->key; f++) snprintf(buf + strlen(buf), n - strlen(buf), "%s%s", buf[0] ? " " : "", f->key);
+}
+
+/* The next segment of *p (up to '.') into seg; 0, or -1 when empty or too long. */
+static int next_seg(const char** p, char* seg, size_t n) {
+  size_t k = strcspn(*p, ".");
+  if (k == 0 || k >= n) return -1;
+  memcpy(seg, *p, k);
+  seg[k] = '\0';
+  *p += k + ((*p)[k] == '.');
+  return 0;
+}
+
+/* The count of a libcyaml sequence (count_size bytes at count_offset). */
+static unsigned long seq_count(const char* base, const cyaml_schema_field_t* f) {
+  const char* c = base + f->count_offset;
+  switch (f->count_size) {
+    case 1: return *(const uint8_t*)c;
+    case 2: return *(const uint16_t*)(const void*)c;
+    case 4: return *(const uint32_t*)(const void*)c;
+    default: return (unsigned long)*(const uint64_t*)(const void*)c;
+  }
+}
+
+/* Walk path through fields (the top level: the raw document at base, which may be NULL for a
+ * check only); at its end, when base is not NULL, put value there (libcyaml's allocator: freed with
+ * the document).  0, or -1 with err. */
+static int walk_field(const cyaml_schema_field_t* fields, char* base, const char* path, const char* value, char* err,
+                      size_t errsz) {
+  const char* p = path;
+  char seg[96], keys[512];
+  for (;;) {
+    if (next_seg(&p, seg, sizeof seg) != 0) {
+      snprintf(err, errsz, "field '%s': an empty or overlong segment", path);
+      return -1;
+    }
+    const cyaml_schema_field_t* f = fields;
+    while (f->key && strcmp(f->key, seg)) f++;
+    if (!f->key) {
+      field_keys(fields, keys, sizeof keys);
+      snprintf(err, errsz, "field '%s': no '%s' there (allowed: %s)", path, seg, keys);
+      return -1;
+    }
+    void** slot = base ? (void**)(void*)(base + f->data_offset) : NULL;
+    if (!*p) { /* the value */
+      if (f->value.type != CYAML_STRING) {
+        snprintf(err, errsz, "field '%s' is a %s, not a value: name a field below it", path,
+                 f->value.type == CYAML_MAPPING ? "mapping" : "list");
+        return -1;
+      }
+      if (!slot) return 0;
+      size_t n = strlen(value) + 1;
+      char* t = cyaml_mem(NULL, NULL, n);
+      if (!t) {
+        snprintf(err, errsz, "out of memory");
+        return -1;
+      }
+      memcpy(t, value, n);
+      cyaml_mem(NULL, *slot, 0);
+      *slot = t;
+      return 0;
+    }
+    if (f->value.type == CYAML_MAPPING && !(f->value.flags & CYAML_FLAG_POINTER)) { /* inline */
+      base = base ? base + f->data_offset : NULL;
+      fields = f->value.mapping.fields;
+    } else if (f->value.type == CYAML_MAPPING) {
+      if (slot && !*slot) { /* absent in the file: added, empty */
+        *slot = cyaml_mem(NULL, NULL, f->value.data_size);
+        if (!*slot) {
+          snprintf(err, errsz, "out of memory");
+          return -1;
+        }
+        memset(*slot, 0, f->value.data_size);
+      }
+      base = slot ? *slot : NULL;
+      fields = f->value.mapping.fields;
+    } else if (f->value.type == CYAML_SEQUENCE && f->value.sequence.entry->type == CYAML_MAPPING) {
+      char* end = NULL;
+      if (next_seg(&p, seg, sizeof seg) != 0 || (strtoul(seg, &end, 10), *end) || !*p) {
+        snprintf(err, errsz, "field '%s': '%s' is a list: name an entry and its field (%s.0.FIELD)", path, f->key,
+                 f->key);
+        return -1;
+      }
+      unsigned long idx = strtoul(seg, NULL, 10);
+      if (base) {
+        unsigned long n = seq_count(base, f);
+        if (idx >= n) {
+          snprintf(err, errsz, "field '%s': the scenario's %s has %lu entries (0..%lu)", path, f->key, n,
+                   n ? n - 1 : 0);
+          return -1;
+        }
+        base = (char*)*slot + idx * f->value.sequence.entry->data_size;
+      }
+      fields = f->value.sequence.entry->mapping.fields;
+    } else {
+      snprintf(err, errsz, "field '%s': '%s' is a value: nothing below it", path, f->key);
+      return -1;
+    }
+  }
+}
+
 int sim_scenario_load(const char* path, const sim_scenario_schema* schema, sim_scenario* sc, mmc_err* e) {
+  return sim_scenario_load_set(path, schema, NULL, 0, sc, e);
+}
+
+int sim_scenario_field_check(const sim_scenario_schema* schema, const char* path, char* err, size_t errsz) {
+  if (!strcmp(path, "controller")) return 0; /* a name or a mapping (parse_controller) */
+  load_ctx* c = calloc(1, sizeof *c);
+  mmc_err e;
+  int rc = !c ? -1 : build_schema(c, schema, &e) != 0 ? -1 : walk_field(c->fields, NULL, path, "", err, errsz);
+  if (!c) snprintf(err, errsz, "out of memory");
+  free(c);
+  return rc;
+}
+
+int sim_scenario_load_set(const char* path, const sim_scenario_schema* schema, const sim_field_set* sets, int n_sets,
+                          sim_scenario* sc, mmc_err* e) {
   _Static_assert(sizeof(((sim_scenario*)0)->param_set) / sizeof(int) >= sizeof(yaml_params) / sizeof(char*),
                  "sim_scenario.param_set too small for the canonical parameter list");
   memset(sc, 0, sizeof *sc);
@@ -582,7 +718,17 @@ int sim_scenario_load(const char* path, const sim_scenario_schema* schema, sim_s
   else if (!y) /* an empty document loads as NULL */
     rc = fail(c, 1, err, sizeof err, "empty scenario (required: kind model duration_s timestep_s controller)");
   else
-    rc = convert(c, y, sc, err, sizeof err);
+    rc = 0;
+  for (int i = 0; rc == 0 && i < n_sets; i++) {
+    char why[700];
+    if (!strcmp(sets[i].path, "controller")) { /* read from the text, not libcyaml's (parse_controller) */
+      c->controller_set = sets[i].value;
+      continue;
+    }
+    if (walk_field(c->fields, (char*)y, sets[i].path, sets[i].value, why, sizeof why) != 0)
+      rc = fail(c, 0, err, sizeof err, "%s", why);
+  }
+  if (rc == 0 && y) rc = convert(c, y, sc, err, sizeof err);
   if (rc != 0) mmc_err_set(e, ce == CYAML_ERR_OOM ? MMC_ERR_NOMEM : MMC_ERR_INPUT, "%s", err);
   if (y) cyaml_free(&cfg, &c->top, y, 0);
 done:

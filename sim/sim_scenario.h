@@ -146,6 +146,26 @@ const char* sim_axis_key(int axis);
  * field: problem (allowed ...)"; MMC_ERR_IO when the file cannot be read). */
 int sim_scenario_load(const char* path, const sim_scenario_schema* schema, sim_scenario* sc, mmc_err* e);
 
+/* A field of a scenario set from outside its file (a sweep's case): a dotted path through the
+ * loader's own schema, the core fields, their mappings and lists and the blocks' fields
+ * (timestep_s, controller, duration_s, initial.height_m, schedule.1.pitch_deg, params.Kp_in,
+ * BLOCK.FIELD), and the text the file would hold there.  The value replaces the file's (a missing
+ * mapping or field is added; a list entry must exist) before the scenario is converted, so it is
+ * checked like the file's own: the error names the field and its allowed range. */
+typedef struct sim_field_set {
+  const char* path;
+  const char* value;
+} sim_field_set;
+
+/* sim_scenario_load with fields set (n_sets of sets; 0: the file as it is).  A path that is not a
+ * field of the schema: MMC_ERR_INPUT naming it and what is allowed at that level. */
+int sim_scenario_load_set(const char* path, const sim_scenario_schema* schema, const sim_field_set* sets, int n_sets,
+                          sim_scenario* sc, mmc_err* e);
+
+/* Check that path names a value field of schema's scenarios (as sim_scenario_load_set would walk it,
+ * list indices unchecked).  0, or -1 with err naming the segment and the fields allowed there. */
+int sim_scenario_field_check(const sim_scenario_schema* schema, const char* path, char* err, size_t errsz);
+
 /* The configuration of block def: the file's, or its defaults; NULL when def is not in the schema
  * the scenario was loaded with.  *present (when not NULL): 1 if the file has the block. */
 const void* sim_scenario_block(const sim_scenario* sc, const sim_block* def, int* present);

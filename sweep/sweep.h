@@ -6,12 +6,14 @@
  *   base: sweep_base_pitch1.yaml   # the scenario every case starts from (relative to this file)
  *   seed: 7                        # Monte Carlo seed (default 0)
  *   samples: 50                    # Monte Carlo draws per grid point (default 1; needs a distribution)
- *   vary:                          # canonical parameters ('mmcsim params'), at most SWEEP_VARY_MAX
+ *   vary:                          # canonical parameters ('mmcsim params') or scenario fields, at most SWEEP_VARY_MAX
  *     - {param: Kp_in, values: [0.5, 0.7, 1.0]}     # a list
  *     - {param: Kp_out, linspace: [1, 15, 15]}      # first, last, count
  *     - {param: I_yy, logspace: [4, 9, 5]}          # first, last, count (geometric)
  *     - {param: z_m, uniform: [-0.1, 0.1]}          # Monte Carlo: uniform on [lo, hi]
  *     - {param: I_yy, normal: [6.5, 0.5]}           # Monte Carlo: mean, standard deviation
+ *     - {field: timestep_s, values: [0.001, 0.0005]} # any scenario field, by its dotted path
+ *     - {field: controller, values: [mmc, rotor]}    #   (words too); schedule.1.pitch_deg, ...
  *   metrics:                       # columns: a dotted path into the case's JSON document
  *     - {column: rise_s, path: steps.0.rise_time_s}
  *     - {path: response.stable}                     # column defaults to the path
@@ -84,7 +86,9 @@ enum {
 typedef enum sweep_vary_kind { SWEEP_VARY_GRID = 0, SWEEP_VARY_UNIFORM, SWEEP_VARY_NORMAL } sweep_vary_kind;
 
 typedef struct sweep_vary {
-  int param;          /* index into mmc_param_table() */
+  int param;          /* index into mmc_param_table(), or -1: a scenario field */
+  char field[SWEEP_PATHLEN_MAX]; /* the scenario field's dotted path (sim_field_set), "" for a parameter */
+  char** texts;       /* a field's values: list: the values as written (owned; numbers or words) */
   sweep_vary_kind kind;
   int n_values;       /* grid: number of values */
   double* values;     /* grid: the values (owned) */
@@ -125,8 +129,13 @@ typedef struct sweep_spec {
 int sweep_load(const char* path, sweep_spec* sw, mmc_err* e);
 void sweep_free(sweep_spec* sw);
 
-/* The varied parameters' values of case idx (0 <= idx < n_cases), vals[n_vary]. */
+/* The varied parameters' values of case idx (0 <= idx < n_cases), vals[n_vary] (a field's word: NaN). */
 void sweep_case_values(const sweep_spec* sw, long idx, double* vals);
+/* The text of vary entry j's value in case idx (vals from sweep_case_values): a field's value as
+ * written in the list, else the number with the digits that read back (%.17g). */
+void sweep_case_text(const sweep_spec* sw, long idx, int j, const double* vals, char* buf, size_t n);
+/* The column (header) name of vary entry j: the parameter's name or the field's path. */
+const char* sweep_vary_name(const sweep_spec* sw, int j);
 
 /* Seconds between two progress lines when o->progress is not a terminal (then the first line comes
  * after that long too: a short sweep prints none). */

@@ -128,9 +128,26 @@ void sweep_run_case(sweep_worker* w, long idx, case_result* r) {
   sim_overrides_clear(&ov);
   void* res = NULL;
   int ok = 1;
-  for (int j = 0; ok && j < sw->n_vary; j++) ok = sim_overrides_add(&ov, sw->vary[j].param, vals[j], &e) == 0;
+  sim_field_set sets[SWEEP_VARY_MAX];
+  char texts[SWEEP_VARY_MAX][SWEEP_PATHLEN_MAX];
+  int n_sets = 0;
+  for (int j = 0; ok && j < sw->n_vary; j++) {
+    if (sw->vary[j].param >= 0) {
+      ok = sim_overrides_add(&ov, sw->vary[j].param, vals[j], &e) == 0;
+      continue;
+    }
+    sweep_case_text(sw, idx, j, vals, texts[n_sets], sizeof texts[n_sets]);
+    sets[n_sets] = (sim_field_set){.path = sw->vary[j].field, .value = texts[n_sets]};
+    n_sets++;
+  }
+  const sim_scenario* sc = &sw->base; /* the case's scenario: the base with its fields set */
+  if (ok && n_sets) {
+    ok = w->sc && exp_scenario_load_set(sw->base.path, sets, n_sets, w->sc, &e) == 0;
+    if (!w->sc) mmc_err_set(&e, MMC_ERR_NOMEM, "out of memory for the case's scenario");
+    sc = w->sc;
+  }
   if (ok) {
-    exp_ctx c = {.sc = &sw->base, .model = w->model, .ov = &ov, .m_work = w->m, .d_work = w->d};
+    exp_ctx c = {.sc = sc, .model = w->model, .ov = &ov, .m_work = w->m, .d_work = w->d};
     res = exp_result_run(kind, &c, &e);
   }
   double t_post = mmc_now_s(), loop_s = t_post - t0, steps = 0.0;
@@ -156,6 +173,12 @@ void sweep_run_case(sweep_worker* w, long idx, case_result* r) {
   sb_add(&b, "%ld", idx);
   char cell[64];
   for (int j = 0; j < sw->n_vary; j++) {
+    if (sw->vary[j].texts) { /* a field's value as written */
+      char t[SWEEP_PATHLEN_MAX];
+      sweep_case_text(sw, idx, j, vals, t, sizeof t);
+      sb_cell(&b, t);
+      continue;
+    }
     fmt_num(cell, sizeof cell, vals[j]);
     sb_add(&b, ",%s", cell);
   }

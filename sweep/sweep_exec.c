@@ -111,6 +111,9 @@ static int worker_init(sweep_worker* w, const sweep_spec* sw, const sim_model* m
   w->m = mj_copyModel(NULL, model->m);
   w->d = w->m ? mj_makeData(w->m) : NULL;
   if (!w->m || !w->d) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for a worker's model and data");
+  for (int j = 0; j < sw->n_vary; j++)
+    if (sw->vary[j].param < 0 && !w->sc && !(w->sc = malloc(sizeof *w->sc)))
+      return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for a worker's scenario");
   return 0;
 }
 
@@ -119,6 +122,8 @@ static void worker_free(sweep_worker* w) {
   if (w->m) mj_deleteModel(w->m);
   w->d = NULL;
   w->m = NULL;
+  free(w->sc);
+  w->sc = NULL;
 }
 
 /* ------------------------------------------------------------ the run */

@@ -22,6 +22,7 @@
 
 typedef struct ysw_vary {
   char* param;
+  char* field;
   char** values;
   unsigned values_count;
   char** linspace;
@@ -62,7 +63,8 @@ typedef struct ysw_top {
 #define SW_SEQ_OPT(key, type, member) MMC_YAML_STR_LIST(key, CYAML_FLAG_FLOW, type, member, 0, CYAML_UNLIMITED)
 
 static const cyaml_schema_field_t k_vary_fields[] = {
-    SW_STR_REQ("param", ysw_vary, param),     SW_SEQ_OPT("values", ysw_vary, values),
+    SW_STR_OPT("param", ysw_vary, param),     SW_STR_OPT("field", ysw_vary, field),
+    SW_SEQ_OPT("values", ysw_vary, values),
     SW_SEQ_OPT("linspace", ysw_vary, linspace), SW_SEQ_OPT("logspace", ysw_vary, logspace),
     SW_SEQ_OPT("uniform", ysw_vary, uniform), SW_SEQ_OPT("normal", ysw_vary, normal),
     CYAML_FIELD_END};
@@ -108,8 +110,18 @@ static int sw_msg_line(const char* path, const char* msg) {
   for (int k = 0; k < 3 && !line; k++) {
     size_t l = strlen(lists[k][0]);
     if (strncmp(msg, lists[k][0], l) || msg[l] != '[') continue;
-    int from = sw_key_line(text, lists[k][0], 0, 1);
-    line = from ? sw_key_line(text, lists[k][1], atoi(msg + l + 1), from) : 0;
+    int from = sw_key_line(text, lists[k][0], 0, 1), nth = atoi(msg + l + 1);
+    if (from && k == 0) { /* a vary entry starts with param: or field: */
+      int lp = sw_key_line(text, "param", 0, from), lf = sw_key_line(text, "field", 0, from), np = 0, nf = 0;
+      for (int n = 0; n <= nth && (lp || lf); n++) {
+        int take_p = lp && (!lf || lp < lf);
+        line = take_p ? lp : lf;
+        if (take_p) lp = sw_key_line(text, "param", ++np, from);
+        else lf = sw_key_line(text, "field", ++nf, from);
+      }
+    } else {
+      line = from ? sw_key_line(text, lists[k][1], nth, from) : 0;
+    }
   }
   static const char* const keys[] = {"seed", "samples", "base", "name"};
   for (int k = 0; k < 4 && !line; k++) {
@@ -151,21 +163,112 @@ static void dir_of(const char* path, char* out, size_t outsz) {
   out[n] = '\0';
 }
 
-static int load_vary(const char* path, int i, const ysw_vary* y, sweep_vary* v, char* err, size_t errsz) {
+/* A field entry's value v (its text t): the base scenario loaded with it, as a case would be.  0, or
+ * -1 with err naming the sweep file, the entry, the value and the loader's message (the field's
+ * range). */
+static int check_field_value(const char* path, int i, const sweep_spec* sw, const sweep_vary* v, const char* t,
+                             char* err, size_t errsz) {
+  sim_field_set set = {.path = v->field, .value = t};
+  static sim_scenario sc; /* large; the sweep file is loaded by one thread */
+  mmc_err e;
+  if (exp_scenario_load_set(sw->base.path, &set, 1, &sc, &e) == 0) {
+    if (exp_kind_of(&sc) == sw->kind && !strcmp(sc.model_path, sw->base.model_path)) return 0;
+    return sw_fail(path, err, errsz, "vary[%d].field %s: the kind and the model are the base's for every case", i,
+                   v->field);
+  }
+  return sw_fail(path, err, errsz, "vary[%d] (field %s = %s): %s", i, v->field, t, e.msg);
+}
+
+/* A field entry: its path checked against the scenario loader's schema; values kept as written. */
+static int load_vary_field(const char* path, int i, const ysw_vary* y, const sweep_spec* sw, sweep_vary* v, char* err,
+                           size_t errsz) {
+  char why[700];
+  v->param = -1;
+  if (strlen(y->field) >= sizeof v->field || strpbrk(y->field, ",\"\n"))
+    return sw_fail(path, err, errsz, "vary[%d].field: '%.80s' too long or with , \" in it", i, y->field);
+  snprintf(v->field, sizeof v->field, "%s", y->field);
+  if (exp_scenario_field_check(v->field, why, sizeof why) != 0)
+    return sw_fail(path, err, errsz, "vary[%d].%s (a scenario field: %s)", i, why,
+                   "timestep_s, duration_s, controller, initial.height_m, schedule.N.pitch_deg, BLOCK.FIELD, ...");
+  if (!strcmp(v->field, "kind") || !strcmp(v->field, "model"))
+    return sw_fail(path, err, errsz, "vary[%d].field %s: the kind and the model are the base's for every case", i,
+                   v->field);
+  if (!y->values) return 0; /* numbers: checked after their forms (load_vary) */
+  if (y->values_count < 1 || y->values_count > SWEEP_GRID_MAX)
+    return sw_fail(path, err, errsz, "vary[%d].values: 1 to %d values", i, SWEEP_GRID_MAX);
+  v->kind = SWEEP_VARY_GRID;
+  v->n_values = (int)y->values_count;
+  v->values = malloc(sizeof(double) * (size_t)v->n_values);
+  v->texts = calloc((size_t)v->n_values, sizeof *v->texts);
+  if (!v->values || !v->texts) return sw_fail(path, err, errsz, "out of memory");
+  for (int k = 0; k < v->n_values; k++) {
+    if (!y->values[k][0] || strpbrk(y->values[k], "\n\r") || !(v->texts[k] = strdup(y->values[k])))
+      return sw_fail(path, err, errsz, "vary[%d].values[%d]: empty or several lines", i, k);
+    if (mmc_parse_double(v->texts[k], &v->values[k]) != MMC_PARSE_OK) v->values[k] = NAN; /* a word */
+    if (check_field_value(path, i, sw, v, v->texts[k], err, errsz) != 0) return -1;
+  }
+  return 0;
+}
+
+/* The numbers of a field entry (linspace, logspace, a distribution's bounds) through the loader. */
+static int check_field_numbers(const char* path, int i, const sweep_spec* sw, const sweep_vary* v, char* err,
+                               size_t errsz) {
+  char t[40];
+  if (v->kind == SWEEP_VARY_GRID) {
+    for (int k = 0; k < v->n_values; k++) {
+      snprintf(t, sizeof t, "%.17g", v->values[k]);
+      if (check_field_value(path, i, sw, v, t, err, errsz) != 0) return -1;
+    }
+    return 0;
+  }
+  double ends[2] = {v->a, v->kind == SWEEP_VARY_UNIFORM ? v->b : v->a}; /* normal: its mean */
+  for (int k = 0; k < 2; k++) {
+    snprintf(t, sizeof t, "%.17g", ends[k]);
+    if (check_field_value(path, i, sw, v, t, err, errsz) != 0) return -1;
+  }
+  return 0;
+}
+
+static int load_vary_numbers(const char* path, int i, const ysw_vary* y, sweep_vary* v, const char* range, char* err,
+                             size_t errsz);
+
+static int load_vary(const char* path, int i, const ysw_vary* y, const sweep_spec* sw, sweep_vary* v, char* err,
+                     size_t errsz) {
+  if (!y->param == !y->field)
+    return sw_fail(path, err, errsz, "vary[%d]: give one of param (a canonical parameter) or field (a scenario field)",
+                   i);
+  int forms = (y->values != NULL) + (y->linspace != NULL) + (y->logspace != NULL) + (y->uniform != NULL) +
+              (y->normal != NULL);
+  if (forms != 1)
+    return sw_fail(path, err, errsz, "vary[%d] (%s): give exactly one of values, linspace, logspace, uniform, normal",
+                   i, y->param ? y->param : y->field);
+  if (y->field) {
+    if (load_vary_field(path, i, y, sw, v, err, errsz) != 0) return -1;
+    if (y->values) return 0;
+    if (load_vary_numbers(path, i, y, v, "", err, errsz) != 0) return -1;
+    return check_field_numbers(path, i, sw, v, err, errsz);
+  }
   v->param = mmc_param_find(y->param);
   if (v->param < 0) {
     const char* s = mmc_param_suggest(y->param);
     return sw_fail(path, err, errsz, "vary[%d].param: '%s' is not a canonical parameter%s%s%s (see 'mmcsim params')",
                    i, y->param, s ? " (did you mean '" : "", s ? s : "", s ? "'?)" : "");
   }
-  const char* pname = mmc_param_table()[v->param].name;
+  char range[64];
+  mmc_param_range_str(v->param, range, sizeof range);
+  return load_vary_numbers(path, i, y, v, range, err, errsz);
+}
+
+/* The numeric forms of an entry (values, linspace, logspace, uniform, normal); a parameter's range
+ * checked (range: its text; "" for a field, checked by the loader). */
+static int load_vary_numbers(const char* path, int i, const ysw_vary* y, sweep_vary* v, const char* range, char* err,
+                             size_t errsz) {
+  const char* pname = v->param >= 0 ? mmc_param_table()[v->param].name : v->field;
   int forms = (y->values != NULL) + (y->linspace != NULL) + (y->logspace != NULL) + (y->uniform != NULL) +
               (y->normal != NULL);
   if (forms != 1)
     return sw_fail(path, err, errsz, "vary[%d] (%s): give exactly one of values, linspace, logspace, uniform, normal",
                    i, pname);
-  char range[64];
-  mmc_param_range_str(v->param, range, sizeof range);
   if (y->values) {
     if (y->values_count < 1 || y->values_count > SWEEP_GRID_MAX)
       return sw_fail(path, err, errsz, "vary[%d].values: 1 to %d values", i, SWEEP_GRID_MAX);
@@ -210,6 +313,7 @@ static int load_vary(const char* path, int i, const ysw_vary* y, sweep_vary* v, 
     if (y->normal && !(v->b >= 0))
       return sw_fail(path, err, errsz, "vary[%d].normal: sd %g < 0", i, v->b);
     v->kind = y->uniform ? SWEEP_VARY_UNIFORM : SWEEP_VARY_NORMAL;
+    if (v->param < 0) return 0; /* a field: its loader checks (check_field_numbers) */
     if (y->uniform && (!mmc_param_in_range(v->param, v->a) || !mmc_param_in_range(v->param, v->b)))
       return sw_fail(path, err, errsz, "vary[%d].uniform: [%g, %g] leaves %s's range %s", i, v->a, v->b, pname,
                      range);
@@ -217,7 +321,7 @@ static int load_vary(const char* path, int i, const ysw_vary* y, sweep_vary* v, 
       return sw_fail(path, err, errsz, "vary[%d].normal: mean %g outside %s's range %s", i, v->a, pname, range);
     return 0;
   }
-  for (int k = 0; k < v->n_values; k++)
+  for (int k = 0; v->param >= 0 && k < v->n_values; k++)
     if (!mmc_param_in_range(v->param, v->values[k]))
       return sw_fail(path, err, errsz, "vary[%d] (%s): value %s is out of range (allowed %s)", i, pname,
                      mmc_num_str(v->values[k]).s, range);
@@ -260,7 +364,7 @@ static int load_failed(const char* path, cyaml_err_t ce, const mmc_yaml_log* lg,
     if (kl > 0) snprintf(lines, sizeof lines, ":%d", kl);
     snprintf(err, errsz,
              "%s%s: unknown key '%s'%s%s%s (allowed: name base seed samples vary metrics compare; vary entries: "
-             "param values linspace logspace uniform normal; metrics entries: column path; compare entries: a b)",
+             "param or field, values linspace logspace uniform normal; metrics entries: column path; compare entries: a b)",
              path, lines, key, hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "");
     return -1;
   }
@@ -312,11 +416,10 @@ static int load_vary_all(const char* path, const ysw_top* y, sweep_spec* sw, cha
   int n_dist = 0;
   double cases = 1.0;
   for (int i = 0; i < sw->n_vary; i++) {
-    if (load_vary(path, i, &y->vary[i], &sw->vary[i], err, errsz) != 0) return -1;
+    if (load_vary(path, i, &y->vary[i], sw, &sw->vary[i], err, errsz) != 0) return -1;
     for (int j = 0; j < i; j++)
-      if (sw->vary[j].param == sw->vary[i].param) {
-        sw_fail(path, err, errsz, "vary[%d]: %s is already varied by vary[%d]", i,
-                mmc_param_table()[sw->vary[i].param].name, j);
+      if (!strcmp(sweep_vary_name(sw, j), sweep_vary_name(sw, i))) {
+        sw_fail(path, err, errsz, "vary[%d]: %s is already varied by vary[%d]", i, sweep_vary_name(sw, i), j);
         return -1;
       }
     if (sw->vary[i].kind == SWEEP_VARY_GRID)
@@ -426,8 +529,27 @@ int sweep_load(const char* path, sweep_spec* sw, mmc_err* e) {
 
 void sweep_free(sweep_spec* sw) {
   for (int i = 0; i < SWEEP_VARY_MAX; i++) {
+    for (int k = 0; sw->vary[i].texts && k < sw->vary[i].n_values; k++) free(sw->vary[i].texts[k]);
+    free(sw->vary[i].texts);
     free(sw->vary[i].values);
+    sw->vary[i].texts = NULL;
     sw->vary[i].values = NULL;
+  }
+}
+
+const char* sweep_vary_name(const sweep_spec* sw, int j) {
+  return sw->vary[j].param >= 0 ? mmc_param_table()[sw->vary[j].param].name : sw->vary[j].field;
+}
+
+void sweep_case_text(const sweep_spec* sw, long idx, int j, const double* vals, char* buf, size_t n) {
+  const sweep_vary* v = &sw->vary[j];
+  if (v->texts) { /* the grid index of entry j in case idx, as sweep_case_values walks it */
+    long g = idx / sw->samples;
+    for (int k = sw->n_vary - 1; k > j; k--)
+      if (sw->vary[k].kind == SWEEP_VARY_GRID) g /= sw->vary[k].n_values;
+    snprintf(buf, n, "%s", v->texts[g % v->n_values]);
+  } else {
+    snprintf(buf, n, "%.17g", vals[j]);
   }
 }
 

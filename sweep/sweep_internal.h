@@ -24,6 +24,7 @@ typedef struct sweep_worker {
   const sim_model* model;   /* loaded once, read only */
   mjModel* m;               /* this thread's working copy, re-copied per case */
   mjData* d;                /* this thread's data */
+  sim_scenario* sc;         /* this thread's case scenario when fields vary (else NULL: the base) */
   double setup_s, sim_s, post_s, case_s, steps;
 } sweep_worker;
 

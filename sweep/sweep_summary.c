@@ -15,7 +15,7 @@
 
 void sweep_header_line(const sweep_spec* sw, FILE* f) {
   fprintf(f, "case");
-  for (int j = 0; j < sw->n_vary; j++) fprintf(f, ",%s", mmc_param_table()[sw->vary[j].param].name);
+  for (int j = 0; j < sw->n_vary; j++) fprintf(f, ",%s", sweep_vary_name(sw, j));
   fprintf(f, ",status");
   for (int i = 0; i < sw->n_metrics; i++) fprintf(f, ",%s", sw->metrics[i].column);
   fprintf(f, ",message\n");
