@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "mmc_fs.h"
 #include "mmc_outdir.h"
+#include "report_figs.h"
 #include "sim_stop.h"
 #include "sweep.h"
 
@@ -19,7 +20,8 @@ enum { k_large_cases = 1000 };
 
 static void usage(FILE* f) {
   fprintf(f,
-          "usage: mmcsim sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--resume] [--quiet]\n"
+          "usage: mmcsim sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--resume]\n"
+          "                         [--keep-logs all|N] [--quiet]\n"
           "       mmcsim sweep --merge [SWEEP.yaml] [--out DIR] SHARD.csv...\n"
           "\n"
           "Runs every case of a parameter sweep or Monte Carlo study over a base scenario (kind\n"
@@ -37,6 +39,9 @@ static void usage(FILE* f) {
           "                DIR/cases.shard-I-of-N.csv: spread one sweep over machines (a Slurm\n"
           "                array: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT), then --merge\n"
           "  --out DIR     output directory (default out/<sweep name>)\n"
+          "  --keep-logs all|N  keep the time series (log.csv) of every case, or of N cases drawn\n"
+          "                with the sweep's seed (the same whatever the shards), in\n"
+          "                DIR/logs/case-IDX/\n"
           "  --resume      keep the rows an earlier run of the same sweep (and shard) left in DIR\n"
           "                (interrupted, killed, or whole) and run only the other cases: cases.csv\n"
           "                is then byte for byte that of an uninterrupted run.  The rows come from\n"
@@ -70,6 +75,9 @@ static void usage(FILE* f) {
           "    - {column: over, path: steps.axis=pitch.overshoot_pct}\n"
           "    - {path: response.stable}\n"
           "  compare: [{a: stable, b: lin_stable}]       optional: agreement of boolean columns\n"
+          "  envelope: {columns: [pitch_deg], quantiles: [0.05, 0.5, 0.95]}   optional: with\n"
+          "                 --keep-logs, DIR/envelope.csv (per time n, min, max, mean, quantiles of\n"
+          "                 the kept logs' columns) and its figure DIR/envelope_COL.png\n"
           "\n",
           SWEEP_PROGRESS_LINE_S);
   fprintf(f,
@@ -118,6 +126,7 @@ typedef struct sweep_args {
   const char* out_dir;
   long jobs, shard_i, shard_n;
   int merge, quiet, no_progress, resume;
+  long keep_logs;
   const char** files;
   int n_files;
 } sweep_args;
@@ -160,6 +169,14 @@ static int parse_args(int argc, char** argv, sweep_args* a) {
       a->no_progress = 1;
     } else if (!strcmp(x, "--resume")) {
       a->resume = 1;
+    } else if (!strcmp(x, "--keep-logs")) {
+      long n = 0;
+      if (i + 1 >= argc || (strcmp(argv[i + 1], "all") && parse_int(argv[i + 1], 1, 10000000, &n) != 0)) {
+        fprintf(stderr, "mmcsim sweep: --keep-logs expects 'all' or a number of cases 1..10000000, got '%s'\n",
+                i + 1 < argc ? argv[i + 1] : "");
+        return CLI_EXIT_USAGE;
+      }
+      a->keep_logs = strcmp(argv[++i], "all") ? n : -1;
     } else if (!strcmp(x, "--jobs") || !strcmp(x, "--shard") || !strcmp(x, "--out")) {
       if (i + 1 >= argc) {
         fprintf(stderr, "mmcsim sweep: %s needs a value (see mmcsim sweep --help)\n", x);
@@ -204,6 +221,19 @@ static int claim_out(const sweep_args* a, const char* cmdline, mmc_err* e) {
   return mmc_outdir_claim(a->out_dir, tag, cmdline, e);
 }
 
+/* The band figures of the envelope this command wrote (report_band_figure), one per column; a
+ * machine without gnuplot's pngcairo gets a note instead.  0, or -1 with e. */
+static int draw_bands(const sweep_spec* sw, const char* out_dir, mmc_err* e) {
+  if (!report_have_pngcairo()) {
+    fprintf(stderr, "mmcsim sweep: gnuplot with pngcairo not found: the band figures of %s/envelope.csv not drawn\n",
+            out_dir);
+    return 0;
+  }
+  for (int k = 0; k < sw->n_env_cols; k++)
+    if (report_band_figure(out_dir, sw->env_cols[k], sw->env_quant, sw->n_env_quant, e) != 0) return -1;
+  return 0;
+}
+
 /* The sweep's cases in threads; the exit code. */
 static int run_sweep(const sweep_args* a, const sweep_spec* sw, mmc_err* e) {
   long jobs = a->jobs, cpus = sysconf(_SC_NPROCESSORS_ONLN);
@@ -217,6 +247,7 @@ static int run_sweep(const sweep_args* a, const sweep_spec* sw, mmc_err* e) {
                   .shard_n = (int)a->shard_n,
                   .out_dir = a->out_dir,
                   .resume = a->resume,
+                  .keep_logs = a->keep_logs,
                   .progress = a->no_progress ? NULL : stderr,
                   .out = a->quiet ? NULL : stdout};
   sweep_stats st;
@@ -229,6 +260,9 @@ static int run_sweep(const sweep_args* a, const sweep_spec* sw, mmc_err* e) {
             a->no_progress ? "" : "; progress below");
   fflush(stdout);
   int rc = sweep_execute(sw, &o, &st, e) == 0 ? CLI_EXIT_OK : cli_fail("sweep", e);
+  if (rc == CLI_EXIT_OK && !st.stop_signal && a->shard_n == 1 && a->keep_logs && sw->n_env_cols &&
+      draw_bands(sw, a->out_dir, e) != 0)
+    rc = cli_fail("sweep", e);
   if (rc == CLI_EXIT_OK && st.stop_signal) {
     fprintf(stderr, "mmcsim sweep: interrupted by %s at case %ld: %ld of the shard's rows in %s\n",
             sim_signal_name(st.stop_signal), st.stop_case, st.n_written, st.csv_path);
@@ -264,9 +298,12 @@ int cli_cmd_sweep(int argc, char** argv) {
   if (claim_out(&a, cmdline, &e) != 0) {
     rc = cli_outputs_end(cli_fail(a.merge ? "sweep --merge" : "sweep", &e), 0);
   } else if (a.merge) {
-    rc = sweep_merge(a.path ? &sw : NULL, a.files, a.n_files, a.out_dir, a.quiet ? NULL : stdout, &e) == 0
-             ? cli_outputs_end(CLI_EXIT_OK, 1)
-             : cli_outputs_end(cli_fail("sweep --merge", &e), 0);
+    char logs[MMC_FS_PATH_MAX];
+    int ok = sweep_merge(a.path ? &sw : NULL, a.files, a.n_files, a.out_dir, a.quiet ? NULL : stdout, &e) == 0;
+    if (ok && a.path && sw.n_env_cols && mmc_fs_path(logs, sizeof logs, "%s/logs", a.out_dir) == 0 &&
+        mmc_fs_is_real_dir(logs)) /* the merge wrote the band (sweep_merge) */
+      ok = draw_bands(&sw, a.out_dir, &e) == 0;
+    rc = ok ? cli_outputs_end(CLI_EXIT_OK, 1) : cli_outputs_end(cli_fail("sweep --merge", &e), 0);
   } else {
     rc = run_sweep(&a, &sw, &e);
   }

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "mmc_fs.h"
+#include "mmc_outdir.h"
 #include "mmc_png.h"
 
 /* Data files, relative to the report folder (report.c writes them there). */
@@ -329,6 +330,45 @@ int report_exec(char* const argv[], const char* cwd, const char* stdout_path, co
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return mmc_err_set(e, MMC_ERR_TOOL, "'%s' was killed by signal %d", argv[0],
                      WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+int report_band_figure(const char* dir, const char* column, const double* quant, int n_quant, mmc_err* e) {
+  char gp[MMC_FS_PATH_MAX], gdir[MMC_FS_PATH_MAX], png[MMC_FS_PATH_MAX], log[MMC_FS_PATH_MAX], rel[400], err[2400];
+  if (mmc_fs_path(gdir, sizeof gdir, "%s/gp", dir) != 0 ||
+      mmc_fs_path(gp, sizeof gp, "%s/envelope_%s.gp", gdir, column) != 0 ||
+      mmc_fs_path(png, sizeof png, "%s/envelope_%s.png", dir, column) != 0 ||
+      mmc_fs_path(log, sizeof log, "%s/envelope_%s.log", gdir, column) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "'%.64s...': path too long", dir);
+  if (mmc_fs_mkdir_p(gdir) != 0)
+    return mmc_err_set(e, MMC_ERR_IO, "cannot create '%s': %s", gdir, mmc_err_reason(errno));
+  mmc_fs_file a;
+  FILE* o = mmc_fs_open(&a, gp, err, sizeof err);
+  if (!o) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  fprintf(o,
+          "# the band of %s over the kept logs of a sweep (envelope.csv)\n# run from the sweep's folder: gnuplot "
+          "gp/envelope_%s.gp\n"
+          "set terminal pngcairo size 800,450 enhanced font 'DejaVu Sans,10'\nset output 'envelope_%s.png'\n"
+          "set datafile separator ','\nset grid\nset key top left\nset xlabel 't (s)'\nset ylabel '%s' noenhanced\n"
+          "set style fill transparent solid 0.25 noborder\nf = 'envelope.csv'\n",
+          column, column, column, column);
+  fprintf(o, "plot f using 't_s':'%s_min':'%s_max' with filledcurves lc rgb '#4a7ab5' title 'min-max'", column, column);
+  if (n_quant >= 2)
+    fprintf(o, ", \\\n  f using 't_s':'%s_q%g':'%s_q%g' with filledcurves lc rgb '#1f4e8c' title 'q%g-q%g'", column,
+            100 * quant[0], column, 100 * quant[n_quant - 1], 100 * quant[0], 100 * quant[n_quant - 1]);
+  for (int q = 0; q < n_quant; q++)
+    if (quant[q] == 0.5) fprintf(o, ", \\\n  f using 't_s':'%s_q50' with lines lw 2 lc rgb '#102a4c' title 'median'", column);
+  fprintf(o, ", \\\n  f using 't_s':'%s_mean' with lines lw 1 dt 2 lc rgb '#b5482a' title 'mean'\n", column);
+  if (mmc_fs_commit(&a, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
+  snprintf(rel, sizeof rel, "gp/envelope_%s.gp", column);
+  remove(png); /* gnuplot writes it anew (a link there removed, not followed) */
+  char* ga[] = {"gnuplot", rel, NULL};
+  int rc = report_exec(ga, dir, NULL, log, e);
+  if (rc != 0) {
+    remove(png);
+    return rc < 0 ? -1 : mmc_err_set(e, MMC_ERR_TOOL, "gnuplot exit %d drawing %s (see %s)", rc, png, log);
+  }
+  mmc_outdir_record(png);
+  return 0;
 }
 
 int report_have_pngcairo(void) {

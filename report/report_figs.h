@@ -45,6 +45,13 @@ int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p,
  * (MMC_ERR_TOOL; e may be NULL) when it could not be forked or waited for, or was killed by a signal. */
 int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path, mmc_err* e);
 
+/* The band of a Monte Carlo sweep's column (DIR/envelope.csv of `mmcsim sweep`, columns COL_min,
+ * COL_max, COL_mean and COL_qP for the quantiles quant[n_quant]) as DIR/envelope_COL.png: min to max
+ * shaded light, the first to the last quantile darker, the median (q = 0.5, when asked for) and the
+ * mean as lines, against t_s.  Its script: DIR/gp/envelope_COL.gp (redraw: cd DIR && gnuplot
+ * gp/envelope_COL.gp).  0, or -1 with e (gnuplot failed: MMC_ERR_TOOL, its log gp/envelope_COL.log). */
+int report_band_figure(const char* dir, const char* column, const double* quant, int n_quant, mmc_err* e);
+
 /* 1 if gnuplot is on PATH and has the pngcairo terminal, else 0. */
 int report_have_pngcairo(void);
 

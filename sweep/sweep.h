@@ -19,6 +19,9 @@
  *     - {path: response.stable}                     # column defaults to the path
  *   compare:                       # optional: boolean columns whose agreement the summary counts
  *     - {a: stable, b: analysis.stable}
+ *   envelope:                      # optional: the band of the logs kept (--keep-logs)
+ *     columns: [pitch_deg]         #   log columns; per time: n, min, max, mean and
+ *     quantiles: [0.05, 0.5, 0.95] #   these quantiles (GSL, linear between order statistics)
  *
  * Cases: the grid entries' cartesian product in file order (the first `vary`
  * entry varies slowest), times `samples` draws (innermost).  A draw depends only
@@ -80,7 +83,9 @@ enum {
   SWEEP_COLUMN_MAX = 64,
   SWEEP_PATHLEN_MAX = 160,
   SWEEP_GRID_MAX = 100000, /* values of one grid entry */
-  SWEEP_CASES_MAX = 10000000
+  SWEEP_CASES_MAX = 10000000,
+  SWEEP_ENV_COLS_MAX = 8,   /* envelope: log columns */
+  SWEEP_ENV_QUANT_MAX = 8   /* envelope: quantiles */
 };
 
 typedef enum sweep_vary_kind { SWEEP_VARY_GRID = 0, SWEEP_VARY_UNIFORM, SWEEP_VARY_NORMAL } sweep_vary_kind;
@@ -122,6 +127,12 @@ typedef struct sweep_spec {
   /* FNV-1a 64 of the bytes of the sweep file, its base scenario and the base's model file: what a
    * resume checks (the rows kept were computed from these inputs). */
   unsigned long long inputs_hash;
+  /* envelope: (optional) the band of the kept logs (sweep_envelope): these log columns, per time
+   * n, min, max, mean and these quantiles (increasing, in [0, 1]) */
+  int n_env_cols;
+  char env_cols[SWEEP_ENV_COLS_MAX][SWEEP_COLUMN_MAX];
+  int n_env_quant;
+  double env_quant[SWEEP_ENV_QUANT_MAX];
 } sweep_spec;
 
 /* Load and validate a sweep file and its base scenario.  Returns 0, or -1 with e (MMC_ERR_INPUT: a
@@ -137,6 +148,13 @@ void sweep_case_text(const sweep_spec* sw, long idx, int j, const double* vals, 
 /* The column (header) name of vary entry j: the parameter's name or the field's path. */
 const char* sweep_vary_name(const sweep_spec* sw, int j);
 
+/* Whether case idx keeps its log under keep_logs (sweep_opts): every case (-1), none (0), or one
+ * of the N cases of the sweep whose hash of (seed, case) is smallest: a sample drawn by the sweep's
+ * seed, the same whatever the shards and threads. */
+int sweep_keep_log(const sweep_spec* sw, long keep_logs, long idx);
+/* The sample's threshold (the N-th smallest hash): sweep_keep_log compares with it (0: keep all). */
+unsigned long long sweep_keep_threshold(const sweep_spec* sw, long keep_logs);
+
 /* Seconds between two progress lines when o->progress is not a terminal (then the first line comes
  * after that long too: a short sweep prints none). */
 #define SWEEP_PROGRESS_LINE_S 5.0
@@ -146,6 +164,8 @@ typedef struct sweep_opts {
   int shard_i, shard_n; /* run the cases idx with idx % shard_n == shard_i (0 <= i < n) */
   const char* out_dir; /* created if missing */
   int resume;          /* keep the rows of an earlier run of the same sweep into out_dir; run the rest */
+  long keep_logs;      /* time series kept: 0 none, -1 every case, N > 0 a seeded sample of N cases
+                        * (sweep_keep_log), each case's log in out_dir/logs/case-IDX/log.csv */
   FILE* progress;      /* NULL, or where progress goes: a bar on a terminal, else lines */
   FILE* out;           /* NULL, or where the summary is printed */
 } sweep_opts;
@@ -188,6 +208,14 @@ int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, mm
  * match, and for its comparisons.  Returns 0, or -1 with err (different
  * headers, a case twice or missing: MMC_ERR_INPUT; I/O: MMC_ERR_IO).  The summary is printed on
  * out (NULL: not printed). */
+/* The envelope of the logs kept in out_dir/logs/case-IDX/log.csv (sw->env_cols, sw->env_quant) into
+ * out_dir/envelope.csv: t_s, n (the logs that reach that time), then per column COL_min, COL_max,
+ * COL_mean and COL_qP (P = 100 q, %g) per row of the logs' common time grid (the first log's t_s;
+ * a log whose time at a row differs by more than 1e-9 s is another grid: refused).  Nothing to do
+ * without columns.  *n_logs: the logs read.  0, or -1 with e (no kept log, a column missing:
+ * MMC_ERR_INPUT; I/O). */
+int sweep_envelope(const sweep_spec* sw, const char* out_dir, long* n_logs, mmc_err* e);
+
 int sweep_merge(const sweep_spec* sw, const char* const* files, int n_files, const char* out_dir, FILE* out,
                 mmc_err* e);
 

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmc_fs.h"
 #include "mmc_parse.h"
 #include "mmc_time.h"
 #include "sim_setup.h"
@@ -111,7 +112,7 @@ static void fmt_num(char* buf, size_t n, double v) {
 
 /* Run case idx into r (row text, metrics, status): the kind's run on the worker's model and data,
  * the case's values as typed overrides after the base scenario's params:, then its case document. */
-void sweep_run_case(sweep_worker* w, long idx, case_result* r) {
+void sweep_run_case(sweep_worker* w, long idx, const char* log_dir, case_result* r) {
   const sweep_spec* sw = w->sw;
   const exp_kind* kind = sw->kind;
   double vals[SWEEP_VARY_MAX];
@@ -146,8 +147,10 @@ void sweep_run_case(sweep_worker* w, long idx, case_result* r) {
     if (!w->sc) mmc_err_set(&e, MMC_ERR_NOMEM, "out of memory for the case's scenario");
     sc = w->sc;
   }
+  if (ok && log_dir && mmc_fs_mkdir_p(log_dir) != 0)
+    ok = mmc_err_set(&e, MMC_ERR_IO, "cannot create '%s' for the case's log: %s", log_dir, mmc_err_reason(errno)) == 0;
   if (ok) {
-    exp_ctx c = {.sc = sc, .model = w->model, .ov = &ov, .m_work = w->m, .d_work = w->d};
+    exp_ctx c = {.sc = sc, .model = w->model, .ov = &ov, .m_work = w->m, .d_work = w->d, .out_dir = log_dir};
     res = exp_result_run(kind, &c, &e);
   }
   double t_post = mmc_now_s(), loop_s = t_post - t0, steps = 0.0;

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "mmc_fs.h"
+#include "mmc_outdir.h"
 #include "mmc_time.h"
 #include "sim_setup.h"
 #include "sim_stop.h"
@@ -28,6 +29,10 @@ typedef struct sweep_shared {
   int n_running;          /* workers not yet returned (under lock) */
   int halt;               /* the CSV cannot be written: take no more cases (under lock) */
   int jfd;                /* the journal, open for appending (-1: none) */
+  const char* out_dir;
+  long keep_logs;         /* sweep_opts.keep_logs */
+  unsigned long long keep_t; /* its threshold (sweep_keep_threshold; 0: every case) */
+  int log_width;          /* digits of the case numbers in the logs' directory names */
   int jerr;               /* errno of its first failed write (under lock) */
   pthread_mutex_t lock;
   pthread_cond_t cond;
@@ -69,6 +74,11 @@ static int journal_row(int fd, const char* row) {
   return rc;
 }
 
+/* DIR/logs/case-IDX of a case whose log is kept (IDX zero-padded to the sweep's digits). */
+static void case_log_dir(const sweep_shared* sh, long idx, char* buf, size_t n) {
+  mmc_fs_path(buf, n, "%s/logs/case-%0*ld", sh->out_dir, sh->log_width, idx);
+}
+
 static void* worker_main(void* varg) {
   worker_arg* a = varg;
   sweep_shared* sh = a->sh;
@@ -80,7 +90,11 @@ static void* worker_main(void* varg) {
     if (k < 0) break;
     case_result r;
     memset(&r, 0, sizeof r);
-    sweep_run_case(&a->w, sh->shard_i + k * (long)sh->shard_n, &r);
+    long idx = sh->shard_i + k * (long)sh->shard_n;
+    char log_dir[MMC_FS_PATH_MAX];
+    int keep = sh->keep_logs != 0 && (sh->keep_t == 0 || sweep_case_hash(sh->sw, idx) <= sh->keep_t);
+    if (keep) case_log_dir(sh, idx, log_dir, sizeof log_dir);
+    sweep_run_case(&a->w, idx, keep ? log_dir : NULL, &r);
     if (sim_stop_requested()) { /* the case ran while the stop came: its loop may have been cut short */
       free(r.row);
       free(r.metric);
@@ -255,6 +269,11 @@ static int resume_rows(sweep_run* R, char* text, const char* from, mmc_err* e) {
     c->status = status;
     c->done = 1;
     if (!c->row) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+    if (sh->keep_logs && (sh->keep_t == 0 || sweep_case_hash(sw, idx) <= sh->keep_t)) {
+      char log_dir[MMC_FS_PATH_MAX]; /* its log, kept by the earlier run: this run's too (not stale) */
+      case_log_dir(sh, idx, log_dir, sizeof log_dir);
+      if (mmc_fs_is_real_dir(log_dir)) mmc_outdir_record_dir(log_dir);
+    }
     R->st->n_resumed++;
   }
   return 0;
@@ -349,6 +368,13 @@ static int run_prepare(sweep_run* R, mmc_err* e) {
   sh->shard_i = o->shard_i;
   sh->shard_n = o->shard_n;
   sh->n_local = sw->n_cases > o->shard_i ? (sw->n_cases - o->shard_i + o->shard_n - 1) / o->shard_n : 0;
+  sh->out_dir = o->out_dir;
+  sh->keep_logs = o->keep_logs;
+  sh->keep_t = o->keep_logs ? sweep_keep_threshold(sw, o->keep_logs) : 0;
+  sh->log_width = 1;
+  for (long c = sw->n_cases - 1; c >= 10; c /= 10) sh->log_width++;
+  if (o->keep_logs && mmc_fs_dir_fits(o->out_dir, 32, "--out", NULL, 0) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long for its logs", o->out_dir);
   sh->res = calloc((size_t)(sh->n_local ? sh->n_local : 1), sizeof *sh->res);
   R->header = sweep_header_text(sw);
   if (!sh->res || !R->header) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for %ld cases", sh->n_local);
@@ -590,6 +616,11 @@ int sweep_execute(const sweep_spec* sw, const sweep_opts* o, sweep_stats* st, mm
     run_start(R, e);
     run_collect(R);
     if (run_finish_rows(R, e) == 0) rc = run_summary(R, e);
+    long n_logs = 0; /* a whole sweep's kept logs: their band (a sharded one's: by the merge) */
+    if (rc == 0 && !st->stop_signal && o->shard_n == 1 && o->keep_logs && sw->n_env_cols) {
+      rc = sweep_envelope(sw, o->out_dir, &n_logs, e);
+      if (rc == 0 && o->out) fprintf(o->out, "  envelope of %ld logs: %s/envelope.csv\n", n_logs, o->out_dir);
+    }
   }
   run_free(R);
   free(R);

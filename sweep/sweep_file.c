@@ -45,6 +45,13 @@ typedef struct ysw_compare {
   char* b;
 } ysw_compare;
 
+typedef struct ysw_envelope {
+  char** columns;
+  unsigned columns_count;
+  char** quantiles;
+  unsigned quantiles_count;
+} ysw_envelope;
+
 typedef struct ysw_top {
   char* name;
   char* base;
@@ -56,6 +63,7 @@ typedef struct ysw_top {
   unsigned metrics_count;
   ysw_compare* compare;
   unsigned compare_count;
+  ysw_envelope* envelope;
 } ysw_top;
 
 #define SW_STR_OPT MMC_YAML_STR_OPT
@@ -81,6 +89,10 @@ static const cyaml_schema_field_t k_compare_fields[] = {
 static const cyaml_schema_value_t k_compare_value = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, ysw_compare, k_compare_fields),
 };
+static const cyaml_schema_field_t k_envelope_fields[] = {
+    MMC_YAML_STR_LIST("columns", CYAML_FLAG_FLOW, ysw_envelope, columns, 1, SWEEP_ENV_COLS_MAX),
+    MMC_YAML_STR_LIST("quantiles", CYAML_FLAG_FLOW, ysw_envelope, quantiles, 0, SWEEP_ENV_QUANT_MAX),
+    CYAML_FIELD_END};
 static const cyaml_schema_field_t k_top_fields[] = {
     SW_STR_OPT("name", ysw_top, name),
     SW_STR_REQ("base", ysw_top, base),
@@ -91,6 +103,8 @@ static const cyaml_schema_field_t k_top_fields[] = {
                          SWEEP_METRICS_MAX),
     CYAML_FIELD_SEQUENCE("compare", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, ysw_top, compare,
                          &k_compare_value, 0, SWEEP_COMPARE_MAX),
+    CYAML_FIELD_MAPPING_PTR("envelope", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, ysw_top, envelope,
+                            k_envelope_fields),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t k_top_value = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, ysw_top, k_top_fields),
@@ -363,7 +377,7 @@ static int load_failed(const char* path, cyaml_err_t ce, const mmc_yaml_log* lg,
     free(text);
     if (kl > 0) snprintf(lines, sizeof lines, ":%d", kl);
     snprintf(err, errsz,
-             "%s%s: unknown key '%s'%s%s%s (allowed: name base seed samples vary metrics compare; vary entries: "
+             "%s%s: unknown key '%s'%s%s%s (allowed: name base seed samples vary metrics compare envelope; vary entries: "
              "param or field, values linspace logspace uniform normal; metrics entries: column path; compare entries: a b)",
              path, lines, key, hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "");
     return -1;
@@ -464,6 +478,32 @@ static int load_metrics(const char* path, const ysw_top* y, sweep_spec* sw, char
   return 0;
 }
 
+/* envelope: the log columns and quantiles of the kept logs' band. */
+static int load_envelope(const char* path, const ysw_top* y, sweep_spec* sw, char* err, size_t errsz) {
+  if (!y->envelope) return 0;
+  const ysw_envelope* v = y->envelope;
+  if (!v->columns) return sw_fail(path, err, errsz, "envelope: columns: the log columns of the band (e.g. [pitch_deg])");
+  sw->n_env_cols = (int)v->columns_count;
+  for (int i = 0; i < sw->n_env_cols; i++) {
+    if (!v->columns[i][0] || strlen(v->columns[i]) >= SWEEP_COLUMN_MAX || strpbrk(v->columns[i], ",\"\n") ||
+        !strcmp(v->columns[i], "t_s"))
+      return sw_fail(path, err, errsz, "envelope: columns[%d]: '%s' is not a log column name", i, v->columns[i]);
+    snprintf(sw->env_cols[i], sizeof sw->env_cols[i], "%s", v->columns[i]);
+  }
+  sw->n_env_quant = (int)v->quantiles_count;
+  for (int i = 0; i < sw->n_env_quant; i++) {
+    double q;
+    if (mmc_parse_double(v->quantiles[i], &q) != MMC_PARSE_OK || !(q >= 0 && q <= 1))
+      return sw_fail(path, err, errsz, "envelope: quantiles[%d]: '%s' is not a probability (allowed [0, 1])", i,
+                     v->quantiles[i]);
+    if (i > 0 && !(q > sw->env_quant[i - 1]))
+      return sw_fail(path, err, errsz, "envelope: quantiles: increasing, each once (%s after %s)", v->quantiles[i],
+                     v->quantiles[i - 1]);
+    sw->env_quant[i] = q;
+  }
+  return 0;
+}
+
 /* compare: pairs of metric columns. */
 static int load_compare(const char* path, const ysw_top* y, sweep_spec* sw, char* err, size_t errsz) {
   sw->n_compare = (int)y->compare_count;
@@ -514,7 +554,8 @@ int sweep_load(const char* path, sweep_spec* sw, mmc_err* e) {
     return mmc_err_set(e, ce == CYAML_ERR_OOM ? MMC_ERR_NOMEM : MMC_ERR_INPUT, "%s", err);
   }
   int rc = load_head(path, y, sw, err, sizeof err) || load_vary_all(path, y, sw, err, sizeof err) ||
-                   load_metrics(path, y, sw, err, sizeof err) || load_compare(path, y, sw, err, sizeof err)
+                   load_metrics(path, y, sw, err, sizeof err) || load_compare(path, y, sw, err, sizeof err) ||
+                   load_envelope(path, y, sw, err, sizeof err)
                ? -1
                : 0;
   cyaml_free(&cfg, &k_top_value, y, 0);
@@ -535,6 +576,32 @@ void sweep_free(sweep_spec* sw) {
     sw->vary[i].texts = NULL;
     sw->vary[i].values = NULL;
   }
+}
+
+unsigned long long sweep_case_hash(const sweep_spec* sw, long idx) {
+  return mmc_rng_hash(mmc_rng_hash((uint64_t)sw->seed ^ 0x4C0651A3ull) ^ mmc_rng_hash((uint64_t)idx));
+}
+
+static int cmp_u64(const void* a, const void* b) {
+  uint64_t x = *(const uint64_t*)a, y = *(const uint64_t*)b;
+  return (x > y) - (x < y);
+}
+
+unsigned long long sweep_keep_threshold(const sweep_spec* sw, long keep_logs) {
+  if (keep_logs <= 0 || keep_logs >= sw->n_cases) return 0;
+  uint64_t* h = malloc(sizeof *h * (size_t)sw->n_cases);
+  if (!h) return 0; /* out of memory: keep every log rather than a wrong sample */
+  for (long k = 0; k < sw->n_cases; k++) h[k] = sweep_case_hash(sw, k);
+  qsort(h, (size_t)sw->n_cases, sizeof *h, cmp_u64);
+  uint64_t t = h[keep_logs - 1];
+  free(h);
+  return t ? t : 1;
+}
+
+int sweep_keep_log(const sweep_spec* sw, long keep_logs, long idx) {
+  if (keep_logs == 0) return 0;
+  unsigned long long t = sweep_keep_threshold(sw, keep_logs);
+  return t == 0 || sweep_case_hash(sw, idx) <= t;
 }
 
 const char* sweep_vary_name(const sweep_spec* sw, int j) {

@@ -28,8 +28,11 @@ typedef struct sweep_worker {
   double setup_s, sim_s, post_s, case_s, steps;
 } sweep_worker;
 
-/* Run case idx into r (row text, metrics, status): sweep_case.c. */
-void sweep_run_case(sweep_worker* w, long idx, case_result* r);
+/* Run case idx into r (row text, metrics, status), its log into log_dir when not NULL (created):
+ * sweep_case.c. */
+void sweep_run_case(sweep_worker* w, long idx, const char* log_dir, case_result* r);
+/* The hash of case idx that a sample of kept logs ranks (sweep_file.c). */
+unsigned long long sweep_case_hash(const sweep_spec* sw, long idx);
 
 /* The CSV header line of sw's rows (sweep_summary.c); the same as a string without the newline
  * (malloc'd; NULL: out of memory). */

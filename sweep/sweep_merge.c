@@ -294,6 +294,13 @@ int sweep_merge(const sweep_spec* sw, const char* const* files, int n_files, con
   int rc = merge_read(&m, files, n_files, e);
   if (rc == 0) rc = merge_check(&m, sw, files, n_files, e);
   if (rc == 0) rc = merge_write(&m, sw, n_files, out_dir, out, e);
+  char logs[MMC_FS_PATH_MAX]; /* the shards' kept logs: their band */
+  if (rc == 0 && sw && sw->n_env_cols && mmc_fs_path(logs, sizeof logs, "%s/logs", out_dir) == 0 &&
+      mmc_fs_is_real_dir(logs)) {
+    long n_logs = 0;
+    rc = sweep_envelope(sw, out_dir, &n_logs, e);
+    if (rc == 0 && out) fprintf(out, "  envelope of %ld logs: %s/envelope.csv\n", n_logs, out_dir);
+  }
   for (long k = 0; k < m.n_rows; k++) {
     free(m.rows[k].line);
     free(m.rows[k].metric);
