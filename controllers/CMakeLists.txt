@@ -1,11 +1,12 @@
 # mmc_controllers: the flight controllers, pure C (no MuJoCo): PID, PT1, attitude
-# cascade, height, yaw, mixer and the complete ctl_flight.
+# cascade, height, yaw, horizontal position, mixer and the complete ctl_flight.
 add_library(mmc_controllers STATIC
   ctl_pt1.c
   ctl_pid.c
   ctl_attitude.c
   ctl_height.c
   ctl_yaw.c
+  ctl_position.c
   ctl_mixer.c
   ctl_flight.c
   ctl_law.c

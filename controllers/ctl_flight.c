@@ -48,6 +48,14 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
   c.domega_z_max_rad_s = d > 0.0 ? d : 0.0;
   c.T_d_vz_s = k_T_d_vz_in_T_s * p->T_s;
   c.tilt_cos_min = k_tilt_cos_min;
+  c.position_enabled = 0;
+  c.position = (ctl_position_cfg){.Kp_xy = p->Kp_xy,
+                                  .Kp_vxy = p->Kp_vxy,
+                                  .Ki_vxy = p->Ki_vxy,
+                                  .v_max_m_s = p->v_xy_max,
+                                  .tilt_max_rad = p->tilt_max,
+                                  .g = p->g,
+                                  .T_s = p->T_s};
   *cfg = c;
 }
 
@@ -55,6 +63,8 @@ void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg) {
   c->mode = cfg->mode;
   c->height_enabled = cfg->height_enabled != 0;
   c->yaw_enabled = cfg->yaw_enabled != 0;
+  c->position_enabled = cfg->position_enabled != 0;
+  ctl_position_init(&c->position, &cfg->position);
   const int rotor = cfg->mode == CTL_ATT_ROTOR;
   ctl_attitude_cfg ac = {.Kp_out = cfg->Kp_out,
                          .Ki_out = cfg->Ki_out,
@@ -89,13 +99,25 @@ void ctl_flight_reset(ctl_flight* c) {
   ctl_attitude_reset(&c->att[1]);
   ctl_height_reset(&c->height);
   ctl_yaw_reset(&c->yaw);
+  ctl_position_reset(&c->position);
   ctl_mixer_reset(&c->mixer);
 }
 
 void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_output* out) {
   ctl_mixer_input mi;
+  double att_ref[2] = {in->ref_euler_rad[0], in->ref_euler_rad[1]};
+  if (c->position_enabled) {
+    ctl_position_step(&c->position, in->pos_w_m, in->vel_w_m_s, in->ref_xy_m, in->ref_vel_xy_m_s,
+                      in->ref_acc_xy_m_s2, in->euler_rad[2], att_ref);
+    for (int i = 0; i < 2; i++) {
+      out->euler_ref_rad[i] = att_ref[i];
+      out->vel_ref_xy_m_s[i] = c->position.vel_ref_m_s[i];
+    }
+  } else {
+    for (int i = 0; i < 2; i++) out->euler_ref_rad[i] = out->vel_ref_xy_m_s[i] = 0.0;
+  }
   for (int ax = 0; ax < 2; ax++) {
-    out->u_att[ax] = ctl_attitude_step(&c->att[ax], in->ref_euler_rad[ax], in->euler_rad[ax],
+    out->u_att[ax] = ctl_attitude_step(&c->att[ax], att_ref[ax], in->euler_rad[ax],
                                        in->rate_b_rad_s[ax], in->u_att_add[ax]);
     out->rate_ref_rad_s[ax] = c->att[ax].rate_ref_rad_s;
   }
@@ -195,6 +217,7 @@ static void law_init(void* state, const mmc_params* p, const ctl_law_env* env, c
   ctl_flight_cfg_from_params(p, mode, &cfg);
   if (env && env->height_locked) cfg.height_enabled = 0;
   if (env && env->yaw_locked) cfg.yaw_enabled = 0;
+  if (env && env->position && !env->height_locked) cfg.position_enabled = 1;
   ctl_flight_init(state, &cfg);
 }
 static void law_init_mmc(void* state, const mmc_params* p, const ctl_law_env* env) {

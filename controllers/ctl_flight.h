@@ -60,6 +60,7 @@
 #include "ctl_attitude.h"
 #include "ctl_height.h"
 #include "ctl_mixer.h"
+#include "ctl_position.h"
 #include "ctl_yaw.h"
 #include "mmc_params.h"
 
@@ -91,6 +92,9 @@ typedef struct ctl_flight_cfg {
   double domega_z_max_rad_s;   /* collective correction bound of the climb-rate PID, rad/s */
   double T_d_vz_s;             /* low-pass time constant of the climb-rate D term, s */
   double tilt_cos_min;         /* lower bound of cos(phi) cos(theta) in tilt compensation */
+  /* the horizontal position loop (ctl_position.h), off unless position_enabled */
+  int position_enabled;        /* 1: roll and pitch references from the position loop */
+  ctl_position_cfg position;   /* its gains and bounds */
 } ctl_flight_cfg;
 
 /* Fill cfg from the canonical parameters for a mode. */
@@ -105,12 +109,17 @@ typedef struct ctl_flight_input {
   double ref_height_m;
   double u_att_add[2];     /* added to the roll, pitch commands before saturation
                               (excitation for frequency-response experiments; 0 normally) */
-  /* added, for user controllers (ctl_plugin.h); the built-in laws do not read them */
+  /* added, for user controllers (ctl_plugin.h) and the position loop (pos_w_m, vel_w_m_s x and y,
+     read only when it is enabled); the built-in attitude, height and yaw loops do not read them */
   double t_s;              /* time of the tick */
   double pos_w_m[3];       /* vehicle origin, world (z: the measured height_m) */
   double vel_w_m_s[3];     /* its velocity (z: the measured vz_m_s) */
   double mass_pos_m[4];    /* mass displacements x1, y2, x3, y4 */
   double omega_rad_s[4];   /* rotor speeds */
+  /* the position loop's references (read only when it is enabled) */
+  double ref_xy_m[2];      /* horizontal position reference, world x, y */
+  double ref_vel_xy_m_s[2];/* the reference's own velocity (feed-forward; 0 for a fixed point) */
+  double ref_acc_xy_m_s2[2];/* the reference's own acceleration (feed-forward) */
 } ctl_flight_input;
 
 typedef struct ctl_flight_output {
@@ -124,6 +133,9 @@ typedef struct ctl_flight_output {
   double vz_ref_m_s;          /* climb-rate reference, m/s */
   double yaw_rate_ref_rad_s;  /* yaw-rate reference, rad/s */
   int n_rotor_clamped;        /* rotor references clamped by the mixer this tick */
+  /* the position loop's, when it is enabled (else 0) */
+  double euler_ref_rad[2];    /* the roll, pitch references it gave the attitude loops */
+  double vel_ref_xy_m_s[2];   /* its horizontal velocity reference, world x, y */
 } ctl_flight_output;
 
 /* Attitude axes of ctl_flight (the index of att[], u_att[], euler_rad[]). */
@@ -136,7 +148,9 @@ typedef struct ctl_flight {
   ctl_att_mode mode;   /* from cfg at init */
   int height_enabled;  /* 0: collective held at hover, no tilt compensation */
   int yaw_enabled;     /* 0: no yaw differential */
+  int position_enabled; /* 1: roll and pitch references from the position loop (fixed at init) */
   ctl_attitude att[2]; /* roll, pitch */
+  ctl_position position;
   ctl_height height;
   ctl_yaw yaw;
   ctl_mixer mixer;

@@ -24,10 +24,13 @@ typedef enum ctl_u_kind {
   CTL_U_ROTOR_RAD_S = 1, /* a differential rotor speed, rad/s */
 } ctl_u_kind;
 
-/* What the vehicle's mounting takes away: on the gimbal testbed translation and yaw are locked. */
+/* What the vehicle's mounting takes away (on the gimbal testbed translation and yaw are locked), and
+ * whether the scenario asks for position control. */
 typedef struct ctl_law_env {
   int height_locked; /* 1: no height loop (the collective stays at hover) */
   int yaw_locked;    /* 1: no yaw loop */
+  int position;      /* 1: the scenario flies to positions (x_m, y_m, waypoints): the roll and pitch
+                        references come from the horizontal position loop (ctl_position.h) */
 } ctl_law_env;
 
 typedef struct ctl_law {

@@ -21,6 +21,11 @@
        Kp_in_rotor = 20, Kp_out_rotor = 0.8   classic rotor-speed attitude cascade
        Kp_z = 1.0, Kp_vz = 40, Ki_vz = 10, Kd_vz = 0   height cascade
        Kp_yaw = 0.2, Kp_yaw_rate = 400        yaw cascade
+       Kp_xy = 0.2, Kp_vxy = 0.7, Ki_vxy = 0.05   horizontal position cascade (on with x_m, y_m or
+                                              waypoints): crossovers 0.22 (position) and 0.73 rad/s
+                                              (velocity), below the attitude loop's 1.28 (docs/MODEL.md
+                                              section 5)
+       v_xy_max = 2 m/s, tilt_max = 0.2618 rad (15 deg)   its bounds
      The testbed-only values (Ki_out, T_f, x_b, y_b, z_b, gimbal_damping, gimbal_friction, thrust_scale)
      belong to each top-level model (mmc_quad.xml holds the free-flight ones, mmc_gimbal.xml the
      testbed's), not here. -->
@@ -61,6 +66,11 @@
     <numeric name="Kd_vz" data="0"/>
     <numeric name="Kp_yaw" data="0.2"/>
     <numeric name="Kp_yaw_rate" data="400"/>
+    <numeric name="Kp_xy" data="0.2"/>
+    <numeric name="Kp_vxy" data="0.7"/>
+    <numeric name="Ki_vxy" data="0.05"/>
+    <numeric name="v_xy_max" data="2.0"/>
+    <numeric name="tilt_max" data="0.2618"/>
   </custom>
 
   <default>

@@ -45,6 +45,11 @@ MMC_PARAM(Ki_vz,     "(rad/s)/m", 0.0, 1.0e5, 0,        "climb-rate loop integra
 MMC_PARAM(Kd_vz,     "(rad/s)/(m/s^2)", 0.0, 1.0e5, 0,  "climb-rate loop derivative gain")
 MMC_PARAM(Kp_yaw,    "1/s",    0.0, 1.0e3, 0,           "yaw angle loop P gain: yaw-rate reference per yaw error")
 MMC_PARAM(Kp_yaw_rate, "(rad/s)/(rad/s)", 0.0, 1.0e5, 0, "yaw rate loop P gain: differential rotor speed per yaw-rate error")
+MMC_PARAM(Kp_xy,     "1/s",    0.0, 1.0e3, 0,           "horizontal position loop P gain: velocity reference per position error (on with x_m, y_m or waypoints)")
+MMC_PARAM(Kp_vxy,    "1/s",    0.0, 1.0e3, 0,           "horizontal velocity loop P gain: acceleration per velocity error")
+MMC_PARAM(Ki_vxy,    "1/s^2",  0.0, 1.0e3, 0,           "horizontal velocity loop I gain")
+MMC_PARAM(v_xy_max,  "m/s",    0.0, 100.0, MMC_LO_OPEN, "bound of the horizontal velocity reference (a waypoint's speed limit may be lower)")
+MMC_PARAM(tilt_max,  "rad",    0.0, 1.2,   MMC_LO_OPEN, "largest tilt the position loop asks for (roll and pitch references)")
 /* --- gimbal testbed (section 4) --- */
 MMC_PARAM(x_b,       "m",     -10.0, 10.0, 0,           "gimbal: rigid body's CoG relative to the rotation point, x")
 MMC_PARAM(y_b,       "m",     -10.0, 10.0, 0,           "gimbal: rigid body's CoG relative to the rotation point, y")

@@ -1,5 +1,5 @@
 # Tests of controllers/ (pure C: mmc_controllers, mmc_params, libm).
-foreach(t ctl_pt1 ctl_pid ctl_attitude ctl_height ctl_yaw ctl_mixer ctl_flight ctl_setters ctl_design)
+foreach(t ctl_pt1 ctl_pid ctl_attitude ctl_height ctl_yaw ctl_position ctl_mixer ctl_flight ctl_setters ctl_design)
   mmc_test(${t} LIBS mmc_controllers mmc_params)
 endforeach()
 
@@ -18,3 +18,5 @@ endforeach()
 mmc_test(ctl_plugin LIBS PkgConfig::CJSON MMCSIM TIMEOUT 300
   ARGS $<TARGET_FILE:ctl_plugin_cascade> $<TARGET_FILE:ctl_plugin_pd> $<TARGET_FILE:ctl_plugin_bad_abi>
        $<TARGET_FILE:ctl_plugin_no_symbol> $<TARGET_FILE:ctl_plugin_nan_after_1s>)
+# The position loop's design check runs the analysis (transfer functions, margins) on the cascade.
+mmc_test(ctl_position_design LIBS mmc_controllers mmc_analysis mmc_params)
