@@ -8,6 +8,7 @@ add_library(mmc_sim STATIC
   sim_sensors.c
   sim_wind.c
   sim_forces.c
+  sim_waypoints.c
   sim_modules.c
   sim_log.c
   sim_stop.c

@@ -185,6 +185,22 @@ static int check_mounting(sim* s, const char* where, const char* kind, unsigned 
   return 0;
 }
 
+/* The tilt at which the vehicle standing on its gear tips over: atan(b / h), b the smallest
+ * distance of a foot (a sphere of the vehicle that collides) from the body's x or y axis, h the
+ * height of the origin (about the CoG) above the feet's lowest points; NaN without such feet.
+ * The nominal gear: atan(0.30 / 0.535) = 29.3 deg. */
+static double gear_tilt_rad(const mjModel* m, int body) {
+  double b = INFINITY, h = 0.0;
+  for (int g = 0; g < m->ngeom; g++) {
+    if (m->geom_bodyid[g] != body || m->geom_type[g] != mjGEOM_SPHERE || !(m->geom_contype[g] || m->geom_conaffinity[g]))
+      continue;
+    const mjtNum* pos = m->geom_pos + 3 * g;
+    b = fmin(b, fmin(fabs(pos[0]), fabs(pos[1])));
+    h = fmax(h, -(pos[2] - m->geom_size[3 * g]));
+  }
+  return isfinite(b) && h > 0.0 ? atan(b / h) : NAN;
+}
+
 /* What every simulation needs: the working model edited to p with the step timestep_s, the vehicle
  * and its mounting, the plugin, the data. */
 static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const char* where, const char* kind,
@@ -202,6 +218,7 @@ static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const c
   if (check_mounting(s, where, kind, models, mdl->path, e) != 0 || check_hover(s, where, e) != 0 ||
       check_stops(s, where, e) != 0)
     return -1;
+  s->gear_tilt_rad = gear_tilt_rad(s->m, s->v.body);
   s->plugin = mmc_plugin_attach(s->m, &s->p, lerr, sizeof lerr);
   if (!s->plugin) return mmc_err_set(e, MMC_ERR_INPUT, "%s: plugin: %s", mdl->path, lerr);
   s->d = d_work ? d_work : mj_makeData(s->m);
@@ -242,7 +259,8 @@ int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_par
     mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the controller");
     goto fail;
   }
-  ctl_law_env env = {.height_locked = s->gimbal, .yaw_locked = s->gimbal}; /* the testbed locks both */
+  /* the testbed locks height and yaw (and so translation: no position loop there) */
+  ctl_law_env env = {.height_locked = s->gimbal, .yaw_locked = s->gimbal, .position = sc->position && !s->gimbal};
   if (s->law->open) { /* a user's controller: its file, its own init */
     char lerr[MMC_ERR_MSG_MAX];
     if (s->law->open(s->ctl, &sc->controller_cfg, &s->p, &env, lerr, sizeof lerr) != 0) {
@@ -311,7 +329,9 @@ void sim_reset(sim* s) {
   mj_resetData(s->m, s->d);
   if (s->free_qpos >= 0) {
     double* q = s->d->qpos + s->free_qpos;
-    q[2] = sc->init_height_m; /* x, y as in the model */
+    q[0] = sc->init_xy_m[0];
+    q[1] = sc->init_xy_m[1];
+    q[2] = sc->init_height_m;
     euler_to_quat(sc->init_euler_deg[0] / MMC_DEG_PER_RAD, sc->init_euler_deg[1] / MMC_DEG_PER_RAD,
                   sc->init_euler_deg[2] / MMC_DEG_PER_RAD, q + 3);
   } else if (s->gimbal) { /* the hinge angles are the Euler pitch and roll; yaw is locked at 0 */
@@ -329,13 +349,13 @@ void sim_reset(sim* s) {
 int sim_set_ref(sim* s, int axis, double value, mmc_err* e) {
   /* the scenario's own ranges: roll and pitch (-80, 80) deg (the divergence bound), yaw [-180, 180] deg,
    * height [-1e4, 1e4] m */
-  static const double k_lim[SIM_AXIS_COUNT] = {80.0, 80.0, 180.0, 1.0e4};
+  static const double k_lim[SIM_AXIS_COUNT] = {80.0, 80.0, 180.0, 1.0e4, 1.0e5, 1.0e5};
   if (axis < 0 || axis >= SIM_AXIS_COUNT)
     return mmc_err_set(e, MMC_ERR_INPUT, "reference axis %d: allowed 0..%d", axis, SIM_AXIS_COUNT - 1);
   int open = axis <= SIM_AXIS_PITCH;
   if (!(open ? fabs(value) < k_lim[axis] : fabs(value) <= k_lim[axis]))
     return mmc_err_set(e, MMC_ERR_INPUT, "reference %s is out of range (allowed %c-%g, %g%c %s)", mmc_num_str(value).s, open ? '(' : '[',
-                       k_lim[axis], k_lim[axis], open ? ')' : ']', axis == SIM_AXIS_HEIGHT ? "m" : "deg");
+                       k_lim[axis], k_lim[axis], open ? ')' : ']', axis >= SIM_AXIS_HEIGHT ? "m" : "deg");
   s->run.ref_hold[axis] = value;
   s->run.ref_hold_mask |= 1u << axis;
   return 0;
@@ -421,6 +441,15 @@ static int diverged(const sim* s, const mmc_state* st, double t, char* msg, size
                     t, descent, mj_id2name(m, mjOBJ_GEOM, geom) ? mj_id2name(m, mjOBJ_GEOM, geom) : "?",
                     SIM_TOUCHDOWN_MAX_M_S),
            1;
+  /* on the ground tilted beyond what the gear stands: it tips over */
+  double tilt = acos(fmin(1.0, cos(st->euler_rad[0]) * cos(st->euler_rad[1])));
+  if (s->free_qpos >= 0 && tilt > s->gear_tilt_rad && ground_contact(s, &dist, &geom))
+    return snprintf(msg, msgsz,
+                    "crashed at t = %.3f s: touched the ground (geom '%s') tilted %.1f deg, beyond the %.1f deg at "
+                    "which the landing gear tips over",
+                    t, mj_id2name(m, mjOBJ_GEOM, geom) ? mj_id2name(m, mjOBJ_GEOM, geom) : "?", tilt * MMC_DEG_PER_RAD,
+                    s->gear_tilt_rad * MMC_DEG_PER_RAD),
+           1;
   for (i = 0; i < 4; i++)
     if (!(fabs(st->mass_pos_m[i]) <= s->p.dl + SIM_RAIL_OVERTRAVEL_M))
       return snprintf(msg, msgsz,
@@ -486,6 +515,15 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
                        s->d->qpos[s->free_qpos + 2] - dist);
   }
   snprintf(r->res.status, sizeof r->res.status, "ok");
+  if (s->sc->n_waypoints > 0) {
+    sim_wp_cfg wc = {.wp = s->sc->waypoints,
+                     .n = s->sc->n_waypoints,
+                     .T_s = s->p.T_s,
+                     .v_default_m_s = s->p.v_xy_max,
+                     .vz_max_m_s = SIM_WP_VZ_MAX_M_S};
+    double start[3] = {s->sc->init_xy_m[0], s->sc->init_xy_m[1], s->sc->init_height_m};
+    sim_wp_init(&r->wp, &wc, start, s->sc->init_euler_deg[2]);
+  }
   r->n_ticks = n_ticks > 0 ? n_ticks : s->n_ticks;
   size_t cap = (size_t)r->n_ticks + 1;
   if (keep_rows && !(r->res.rows = calloc(cap, sizeof *r->res.rows)))
@@ -547,6 +585,16 @@ int sim_tick(sim* s, mmc_err* e) {
   double ref[SIM_AXIS_COUNT];
   mmc_state_read(m, d, &s->v, &s->p, &st);
   sim_scenario_refs_at(sc, t, ref);
+  double wp_ctl[3] = {0.0, 0.0, 0.0}, ff[4] = {0.0, 0.0, 0.0, 0.0}; /* the mission's feed-forwards: vx, vy, ax, ay */
+  if (sc->n_waypoints > 0) { /* the mission's reference (after mj_step1: the contacts are this state's) */
+    double dist, wp_ref[3];
+    int geom;
+    int contact = s->free_qpos >= 0 && ground_contact(s, &dist, &geom);
+    sim_wp_step(&r->wp, t, st.pos_w_m, contact, wp_ref, &ref[SIM_AXIS_YAW], wp_ctl, ff);
+    ref[SIM_AXIS_X] = wp_ref[0];
+    ref[SIM_AXIS_Y] = wp_ref[1];
+    ref[SIM_AXIS_HEIGHT] = wp_ref[2];
+  }
   for (int a = 0; a < SIM_AXIS_COUNT; a++)
     if (r->ref_hold_mask & (1u << a)) ref[a] = r->ref_hold[a];
   ctl_flight_input in;
@@ -566,6 +614,16 @@ int sim_tick(sim* s, mmc_err* e) {
   memcpy(in.vel_w_m_s, st.vel_w_m_s, sizeof in.vel_w_m_s);
   memcpy(in.mass_pos_m, st.mass_pos_m, sizeof in.mass_pos_m);
   memcpy(in.omega_rad_s, st.omega_rad_s, sizeof in.omega_rad_s);
+  for (int a = 0; a < 2; a++) {
+    in.ref_xy_m[a] = ref[SIM_AXIS_X + a];
+    in.ref_vel_xy_m_s[a] = ff[a];
+    in.ref_acc_xy_m_s2[a] = ff[2 + a];
+  }
+  if (sc->n_waypoints > 0) { /* the controller's reference: below the ground and at the touchdown once landed */
+    if (!(r->ref_hold_mask & (1u << SIM_AXIS_HEIGHT))) in.ref_height_m = wp_ctl[2];
+    for (int a = 0; a < 2; a++)
+      if (!(r->ref_hold_mask & (1u << (SIM_AXIS_X + a)))) in.ref_xy_m[a] = wp_ctl[a];
+  }
   sim_tick_info tk = {.k = k, .t_s = t, .st = &st, .ref = ref};
   for (int i = 0; i < s->n_hooks; i++)
     if (s->hooks[i].before_control && s->hooks[i].before_control(s->hooks[i].ctx, s, &tk, &in, e) != 0) return -1;

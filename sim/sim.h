@@ -21,7 +21,8 @@
  *   3. the control law's step, the commands written to d->ctrl (mmc_command_write)
  *      -> after_control hooks
  *   4. the log row (sim_log.h) and the online metrics (sim_metrics.h); the checks: NaN/Inf in qpos, qvel or act, a MuJoCo warning,
- *      touching the ground faster than SIM_TOUCHDOWN_MAX_M_S (crashed, free flight), a mass more
+ *      touching the ground faster than SIM_TOUCHDOWN_MAX_M_S or tilted beyond gear_tilt_rad (crashed,
+ *      free flight; a slower, level touchdown is a landing), a mass more
  *      than SIM_RAIL_OVERTRAVEL_M through its stop, |roll| or |pitch| > 80 deg, a body rate > 1000
  *      deg/s (diverged), a stop request (a termination signal: sim_stop.h); either ends the run at
  *      this tick, the log keeping every row
@@ -68,6 +69,7 @@
 #include "sim_scenario.h"
 #include "sim_sensors.h"
 #include "sim_setup.h"
+#include "sim_waypoints.h"
 
 /* Attitude beyond which a run counts as diverged, deg. */
 #define SIM_DIVERGE_ANGLE_DEG 80.0
@@ -149,6 +151,7 @@ typedef struct sim {
   int gimbal;                /* 1 on a testbed model (mmc_gimbal_find), free_qpos is then -1 */
   mmc_gimbal g;              /* its hinges */
   int free_qpos;             /* qpos address of the free joint */
+  double gear_tilt_rad;      /* tilt at which the vehicle on its gear tips over (NaN: no feet found) */
   int steps_per_tick;        /* T_s / timestep_s */
   long n_ticks;              /* controller ticks after t = 0 (duration / T_s) */
   const ctl_law* law;        /* the controller */
@@ -171,6 +174,7 @@ typedef struct sim {
     double descent_prev_m_s; /* -vz of the tick before (the touchdown's speed) */
     double ref_hold[SIM_AXIS_COUNT]; /* references set with sim_set_ref */
     unsigned ref_hold_mask;          /* 1 << axis: set, the schedule no longer moves it */
+    sim_wp wp;               /* the waypoint mission's reference (sc->n_waypoints > 0) */
     double t0_wall_s;
     sim_metrics_acc metrics; /* the step and hold metrics, row by row: no rows need be kept */
     sim_result res;

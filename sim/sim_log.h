@@ -44,10 +44,16 @@
   X(p_deg_s, "deg/s", "body roll rate", st->rate_b_rad_s[0] * MMC_DEG_PER_RAD)                              \
   X(q_deg_s, "deg/s", "body pitch rate", st->rate_b_rad_s[1] * MMC_DEG_PER_RAD)                             \
   X(r_deg_s, "deg/s", "body yaw rate", st->rate_b_rad_s[2] * MMC_DEG_PER_RAD)                               \
-  X(roll_ref_deg, "deg", "roll reference", ref[SIM_AXIS_ROLL])                                              \
-  X(pitch_ref_deg, "deg", "pitch reference", ref[SIM_AXIS_PITCH])                                           \
+  X(roll_ref_deg, "deg", "roll reference (the position loop's output when it flies)",                       \
+    s->sc->position ? out->euler_ref_rad[0] * MMC_DEG_PER_RAD : ref[SIM_AXIS_ROLL])                         \
+  X(pitch_ref_deg, "deg", "pitch reference",                                                                \
+    s->sc->position ? out->euler_ref_rad[1] * MMC_DEG_PER_RAD : ref[SIM_AXIS_PITCH])                        \
   X(yaw_ref_deg, "deg", "yaw reference", ref[SIM_AXIS_YAW])                                                 \
   X(height_ref_m, "m", "height reference", ref[SIM_AXIS_HEIGHT])                                            \
+  X(x_ref_m, "m", "position reference, world x (x_m)", ref[SIM_AXIS_X])                                     \
+  X(y_ref_m, "m", "position reference, world y (y_m)", ref[SIM_AXIS_Y])                                     \
+  X(vel_x_ref_m_s, "m/s", "velocity reference of the position loop, world x (0 when off)", out->vel_ref_xy_m_s[0]) \
+  X(vel_y_ref_m_s, "m/s", "velocity reference of the position loop, world y", out->vel_ref_xy_m_s[1])       \
   X(p_ref_deg_s, "deg/s", "roll rate reference (angle loop output)", out->rate_ref_rad_s[0] * MMC_DEG_PER_RAD) \
   X(q_ref_deg_s, "deg/s", "pitch rate reference", out->rate_ref_rad_s[1] * MMC_DEG_PER_RAD)                 \
   X(pos_x_m, "m", "vehicle origin position, world x", st->pos_w_m[0])                                       \

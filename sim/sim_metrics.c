@@ -1,5 +1,7 @@
 #include "sim_metrics.h"
 
+#include "mmc_units.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,15 +95,17 @@ int sim_step_response_compute(const double* t, size_t ts, const double* y, size_
 }
 
 const char* sim_axis_name(int axis) {
-  static const char* const names[SIM_AXIS_COUNT] = {"roll", "pitch", "yaw", "height"};
+  static const char* const names[SIM_AXIS_COUNT] = {"roll", "pitch", "yaw", "height", "x", "y"};
   return axis >= 0 && axis < SIM_AXIS_COUNT ? names[axis] : "?";
 }
 
 static const size_t k_val_off[SIM_AXIS_COUNT] = {offsetof(sim_log_row, roll_deg), offsetof(sim_log_row, pitch_deg),
-                                                 offsetof(sim_log_row, yaw_deg), offsetof(sim_log_row, pos_z_m)};
+                                                 offsetof(sim_log_row, yaw_deg),  offsetof(sim_log_row, pos_z_m),
+                                                 offsetof(sim_log_row, pos_x_m),  offsetof(sim_log_row, pos_y_m)};
 static const size_t k_ref_off[SIM_AXIS_COUNT] = {offsetof(sim_log_row, roll_ref_deg),
                                                  offsetof(sim_log_row, pitch_ref_deg),
-                                                 offsetof(sim_log_row, yaw_ref_deg), offsetof(sim_log_row, height_ref_m)};
+                                                 offsetof(sim_log_row, yaw_ref_deg), offsetof(sim_log_row, height_ref_m),
+                                                 offsetof(sim_log_row, x_ref_m),     offsetof(sim_log_row, y_ref_m)};
 
 static double field(const sim_log_row* r, size_t off) {
   double v;
@@ -122,6 +126,8 @@ void sim_metrics_begin(sim_metrics_acc* a, const sim_scenario* sc, double dl_m, 
   a->prev_ref[1] = sc->init_euler_deg[1];
   a->prev_ref[2] = sc->init_euler_deg[2];
   a->prev_ref[3] = sc->init_height_m;
+  a->prev_ref[4] = sc->init_xy_m[0];
+  a->prev_ref[5] = sc->init_xy_m[1];
 }
 
 /* Open entry e's window: a step (out[]) for every axis whose reference changes there. */
@@ -224,14 +230,27 @@ static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
   double dy = fmod(r->yaw_deg - r->yaw_ref_deg + 540.0, 360.0) - 180.0; /* wrap to [-180, 180) */
   if ((d = fabs(dy)) > h->yaw_dev_deg) h->yaw_dev_deg = d;
   if ((d = hypot(r->pos_x_m - a->x0_m, r->pos_y_m - a->y0_m)) > h->horiz_drift_m) h->horiz_drift_m = d;
+  double ex = r->pos_x_m - r->x_ref_m, ey = r->pos_y_m - r->y_ref_m, ez = r->pos_z_m - r->height_ref_m;
+  double e = sqrt(ex * ex + ey * ey + ez * ez);
+  a->err2_sum_m2 += e * e;
+  if (e > h->pos_err_max_m) h->pos_err_max_m = e;
+  h->pos_err_final_m = e;
+  h->horiz_err_final_m = hypot(ex, ey);
+  if (a->n_rows == 0) a->t_out_s = -INFINITY;
+  if (!(e <= SIM_SETTLE_BAND_M)) a->t_out_s = r->t_s;
+  double tilt = acos(fmin(1.0, cos(r->roll_deg / MMC_DEG_PER_RAD) * cos(r->pitch_deg / MMC_DEG_PER_RAD)));
+  if ((d = tilt * MMC_DEG_PER_RAD) > h->tilt_max_deg) h->tilt_max_deg = d;
   double mp[4] = {r->mass1_m, r->mass2_m, r->mass3_m, r->mass4_m};
+  int at_stop = 0;
   for (int k = 0; k < 4; k++) {
     if ((d = fabs(mp[k])) > h->mass_max_m) h->mass_max_m = d;
+    at_stop |= fabs(mp[k]) >= a->dl_m - SIM_STOP_MARGIN_M;
     int side = fabs(mp[k]) >= a->dl_m - SIM_STOP_MARGIN_M ? (mp[k] > 0.0 ? 1 : -1) : 0;
     if (side == 0) continue;
     if (a->side[k] != 0 && side != a->side[k]) a->swing_t_s[k][a->n_swings[k]++ % SIM_SWING_RING] = r->t_s;
     a->side[k] = side;
   }
+  a->n_at_stop += at_stop;
 }
 
 void sim_metrics_add(sim_metrics_acc* a, const sim_log_row* r) {
@@ -264,6 +283,11 @@ int sim_metrics_end(sim_metrics_acc* a, sim_hold_metrics* hold) {
     if (late > a->hold.rail_swings) a->hold.rail_swings = (int)late;
   }
   a->hold.limit_cycle = a->hold.rail_swings >= SIM_LIMIT_CYCLE_SWINGS;
+  sim_hold_metrics* h = &a->hold;
+  h->pos_err_rms_m = a->n_rows ? sqrt(a->err2_sum_m2 / (double)a->n_rows) : NAN;
+  h->mass_stop_share = a->n_rows ? (double)a->n_at_stop / (double)a->n_rows : NAN;
+  /* settled from the row after the last one outside the band; NaN when the last row is outside */
+  h->settle_01_s = !a->n_rows || a->t_out_s >= a->t_last_row_s ? NAN : a->t_out_s == -INFINITY ? a->t_first_s : a->t_out_s;
   if (hold) *hold = a->hold;
   return a->count;
 }

@@ -73,7 +73,21 @@ typedef struct sim_hold_metrics {
    * limit_cycle when it reaches SIM_LIMIT_CYCLE_SWINGS (two periods of chatter between the rails) */
   int rail_swings;
   int limit_cycle;
+  /* mission metrics: the position error e = |(x, y, height) - (x_ref, y_ref, height_ref)| (3-D, to
+   * the reference in force: a waypoint mission's moving reference, a hold's fixed point) */
+  double pos_err_rms_m;     /* root mean square of e over the rows */
+  double pos_err_max_m;     /* peak e */
+  double pos_err_final_m;   /* e of the last row */
+  double horiz_err_final_m; /* horizontal part of it, |(x, y) - (x_ref, y_ref)| */
+  double settle_01_s;       /* settling into SIM_SETTLE_BAND_M: the last time e was outside it (e stays
+                               within from the next row on; the first row's time when never outside; NaN
+                               when the last row is outside) */
+  double tilt_max_deg;      /* peak tilt acos(cos(roll) cos(pitch)), the angle of the thrust from vertical */
+  double mass_stop_share;   /* share of the rows in which a mass was at its stop (within SIM_STOP_MARGIN_M) */
 } sim_hold_metrics;
+
+/* The band of the mission's settling time, m. */
+#define SIM_SETTLE_BAND_M 0.1
 
 /* Swings stop to stop in the last quarter of a run that make it a limit cycle: two full periods. */
 #define SIM_LIMIT_CYCLE_SWINGS 4
@@ -131,6 +145,9 @@ typedef struct sim_metrics_acc {
   size_t n_rows;
   double x0_m, y0_m, t_first_s, t_last_row_s;
   sim_hold_metrics hold;
+  double err2_sum_m2;    /* sum of e^2 */
+  long n_at_stop;        /* rows with a mass at its stop */
+  double t_out_s;        /* the last row's time with e outside the band (-inf: none) */
   int side[4];           /* the stop each mass was last at: -1, +1, 0 none yet */
   long n_swings[4];
   double swing_t_s[4][SIM_SWING_RING];

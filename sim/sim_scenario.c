@@ -30,6 +30,8 @@ typedef struct yaml_initial {
   char* roll_deg;
   char* pitch_deg;
   char* yaw_deg;
+  char* x_m;
+  char* y_m;
 } yaml_initial;
 
 typedef struct yaml_ref {
@@ -38,7 +40,20 @@ typedef struct yaml_ref {
   char* pitch_deg;
   char* yaw_deg;
   char* height_m;
+  char* x_m;
+  char* y_m;
 } yaml_ref;
+
+typedef struct yaml_waypoint {
+  char* x_m;
+  char* y_m;
+  char* height_m;
+  char* yaw_deg;
+  char* speed_m_s;
+  char* radius_m;
+  char* hold_s;
+  char* land;
+} yaml_waypoint;
 
 typedef struct yaml_scenario {
   char* name;
@@ -51,6 +66,8 @@ typedef struct yaml_scenario {
   yaml_initial* initial;
   yaml_ref* schedule;
   unsigned schedule_count;
+  yaml_waypoint* waypoints;
+  unsigned waypoints_count;
   void* block[SIM_BLOCKS_MAX]; /* the raw text of each block of the schema, NULL when absent */
 } yaml_scenario;
 
@@ -67,15 +84,28 @@ static const cyaml_schema_field_t k_params_fields[] = {
 static const cyaml_schema_field_t k_initial_fields[] = {
     STR_OPT("height_m", yaml_initial, height_m), STR_OPT("roll_deg", yaml_initial, roll_deg),
     STR_OPT("pitch_deg", yaml_initial, pitch_deg), STR_OPT("yaw_deg", yaml_initial, yaw_deg),
+    STR_OPT("x_m", yaml_initial, x_m), STR_OPT("y_m", yaml_initial, y_m),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t k_ref_fields[] = {
     STR_REQ("t_s", yaml_ref, t_s),           STR_OPT("roll_deg", yaml_ref, roll_deg),
     STR_OPT("pitch_deg", yaml_ref, pitch_deg), STR_OPT("yaw_deg", yaml_ref, yaw_deg),
-    STR_OPT("height_m", yaml_ref, height_m),  CYAML_FIELD_END};
+    STR_OPT("height_m", yaml_ref, height_m),  STR_OPT("x_m", yaml_ref, x_m),
+    STR_OPT("y_m", yaml_ref, y_m),            CYAML_FIELD_END};
 
 static const cyaml_schema_value_t k_ref_value = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, yaml_ref, k_ref_fields),
+};
+
+static const cyaml_schema_field_t k_waypoint_fields[] = {
+    STR_REQ("x_m", yaml_waypoint, x_m),         STR_REQ("y_m", yaml_waypoint, y_m),
+    STR_REQ("height_m", yaml_waypoint, height_m), STR_OPT("yaw_deg", yaml_waypoint, yaw_deg),
+    STR_OPT("speed_m_s", yaml_waypoint, speed_m_s), STR_OPT("radius_m", yaml_waypoint, radius_m),
+    STR_OPT("hold_s", yaml_waypoint, hold_s),   STR_OPT("land", yaml_waypoint, land),
+    CYAML_FIELD_END};
+
+static const cyaml_schema_value_t k_waypoint_value = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, yaml_waypoint, k_waypoint_fields),
 };
 
 /* The core fields; the blocks' fields follow them in the schema built for each load. */
@@ -93,6 +123,8 @@ static const cyaml_schema_field_t k_core_fields[] = {
                             k_initial_fields),
     CYAML_FIELD_SEQUENCE("schedule", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, schedule,
                          &k_ref_value, 0, SIM_SCHEDULE_MAX),
+    CYAML_FIELD_SEQUENCE("waypoints", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, waypoints,
+                         &k_waypoint_value, 0, SIM_WAYPOINTS_MAX),
 };
 enum { k_n_core = sizeof k_core_fields / sizeof k_core_fields[0] };
 
@@ -107,11 +139,25 @@ const char sim_scenario_help[] =
     "                                relative to the scenario file; mmcsim/controller.h)\n"
     "  seed: 1                       optional, for seeded noise\n"
     "  params: {Kp_in: 0.7}          optional overrides, canonical names ('mmcsim params')\n"
-    "  initial: {height_m: 5, roll_deg: 0, pitch_deg: 0, yaw_deg: 0}   optional, default 0\n"
+    "  initial: {height_m: 5, roll_deg: 0, pitch_deg: 0, yaw_deg: 0, x_m: 0, y_m: 0}\n"
+    "                                optional, default 0 (x_m, y_m: the vehicle's world position)\n"
     "  schedule:                     reference steps, times strictly increasing, within duration,\n"
     "                                at most 256 entries\n"
-    "    - {t_s: 2, roll_deg: 5}     keys: t_s, roll_deg, pitch_deg, yaw_deg, height_m;\n"
+    "    - {t_s: 2, roll_deg: 5}     keys: t_s, roll_deg, pitch_deg, yaw_deg, height_m, x_m, y_m;\n"
     "    - {t_s: 8, roll_deg: 0}     absent keys keep the previous reference\n"
+    "  waypoints:                    optional, flown in order from t = 0, at most 64:\n"
+    "    - {x_m: 0, y_m: 0, height_m: 5, speed_m_s: 1, radius_m: 0.1, hold_s: 5}\n"
+    "                                the reference moves from the last point to this one at\n"
+    "                                speed_m_s (default v_xy_max; climbing at most 1 m/s), the\n"
+    "                                point is reached when the vehicle is within radius_m (default\n"
+    "                                0.1 m) of it, then held hold_s (default 0); yaw_deg optional\n"
+    "    - {x_m: 0, y_m: 0, height_m: 0.535, land: true, speed_m_s: 0.5}\n"
+    "                                land: descend at speed_m_s (at most 0.9 m/s) to the ground\n"
+    "                                and stay there, rotors drawn down (height_m: where it stands)\n"
+    "  x_m, y_m (in initial or the schedule) or waypoints switch the horizontal position loop on: roll and\n"
+    "  pitch then follow from it (Kp_xy, Kp_vxy, Ki_vxy, v_xy_max, tilt_max) and a schedule\n"
+    "  may not set roll_deg or pitch_deg.  Without them the attitude references are flown as\n"
+    "  given (the paper's experiments) and the position is free.\n"
     "  Before the first entry the references equal the initial state.  Numbers are checked\n"
     "  strictly (no trailing text, no NaN/Inf, ranges); errors name file, line and field.\n";
 
@@ -193,12 +239,13 @@ static const num_rule k_timestep = {0.0, 1.0, 1, 0, "s"};
 static const num_rule k_angle = {-80.0, 80.0, 1, 1, "deg"}; /* the divergence bound is 80 deg */
 static const num_rule k_yaw = {-180.0, 180.0, 0, 0, "deg"};
 static const num_rule k_height = {-1.0e4, 1.0e4, 0, 0, "m"};
+static const num_rule k_pos = {-1.0e5, 1.0e5, 0, 0, "m"};
 
 static const num_rule* axis_rule(int axis) {
-  return axis == SIM_AXIS_YAW ? &k_yaw : axis == SIM_AXIS_HEIGHT ? &k_height : &k_angle;
+  return axis == SIM_AXIS_YAW ? &k_yaw : axis == SIM_AXIS_HEIGHT ? &k_height : axis >= SIM_AXIS_X ? &k_pos : &k_angle;
 }
 
-static const char* const k_axis_key[SIM_AXIS_COUNT] = {"roll_deg", "pitch_deg", "yaw_deg", "height_m"};
+static const char* const k_axis_key[SIM_AXIS_COUNT] = {"roll_deg", "pitch_deg", "yaw_deg", "height_m", "x_m", "y_m"};
 
 const char* sim_axis_key(int axis) { return axis >= 0 && axis < SIM_AXIS_COUNT ? k_axis_key[axis] : NULL; }
 
@@ -404,6 +451,61 @@ static int convert_blocks(load_ctx* c, const yaml_scenario* y, sim_scenario* sc,
   return 0;
 }
 
+static const num_rule k_speed = {0.0, 100.0, 1, 0, "m/s"};
+static const num_rule k_radius = {0.0, 100.0, 1, 0, "m"};
+static const num_rule k_hold = {0.0, 1.0e6, 0, 0, "s"};
+
+/* The waypoints; a schedule may then set only yaw_deg (the waypoints give x, y, height). */
+static int convert_waypoints(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
+  char field[96];
+  sc->n_waypoints = (int)y->waypoints_count;
+  int wline = find_key_line(c->text, "waypoints", 0, 1);
+  for (int i = 0; i < sc->n_waypoints; i++) {
+    const yaml_waypoint* w = &y->waypoints[i];
+    sim_waypoint* o = &sc->waypoints[i];
+    int line = find_key_line(c->text, "x_m", i, wline ? wline : 1);
+    memset(o, 0, sizeof *o);
+    o->speed_m_s = 0.0; /* 0: the parameter v_xy_max */
+    o->radius_m = 0.1;
+    const char* txt[3] = {w->x_m, w->y_m, w->height_m};
+    const char* key[3] = {"x_m", "y_m", "height_m"};
+    for (int a = 0; a < 3; a++) {
+      snprintf(field, sizeof field, "waypoints[%d].%s", i, key[a]);
+      if (get_number(c, line, field, txt[a], a == 2 ? &k_height : &k_pos, &o->pos_m[a], err, errsz)) return -1;
+    }
+    struct { const char* text; const char* key; const num_rule* r; double* dst; } opt[] = {
+        {w->yaw_deg, "yaw_deg", &k_yaw, &o->yaw_deg},
+        {w->speed_m_s, "speed_m_s", &k_speed, &o->speed_m_s},
+        {w->radius_m, "radius_m", &k_radius, &o->radius_m},
+        {w->hold_s, "hold_s", &k_hold, &o->hold_s}};
+    for (size_t k = 0; k < sizeof opt / sizeof opt[0]; k++) {
+      if (!opt[k].text) continue;
+      snprintf(field, sizeof field, "waypoints[%d].%s", i, opt[k].key);
+      if (get_number(c, line, field, opt[k].text, opt[k].r, opt[k].dst, err, errsz)) return -1;
+    }
+    o->has_yaw = w->yaw_deg != NULL;
+    if (w->land) {
+      if (strcmp(w->land, "true") && strcmp(w->land, "false"))
+        return fail(c, line, err, errsz, "waypoints[%d].land: '%s' is not a boolean (allowed true, false)", i, w->land);
+      o->land = !strcmp(w->land, "true");
+    }
+    if (o->land && o->speed_m_s > SIM_LAND_SPEED_MAX_M_S)
+      return fail(c, line, err, errsz,
+                  "waypoints[%d].speed_m_s = %s: a landing descends at most at %g m/s (a touchdown faster than 1 m/s "
+                  "is a crash)",
+                  i, mmc_num_str(o->speed_m_s).s, SIM_LAND_SPEED_MAX_M_S);
+  }
+  if (sc->n_waypoints == 0) return 0;
+  sc->position = 1;
+  for (int i = 0; i < sc->n_schedule; i++)
+    if (sc->schedule[i].set_mask & (SIM_REF_X | SIM_REF_Y | SIM_REF_HEIGHT))
+      return fail(c, schedule_line(c, i), err, errsz,
+                  "schedule[%d]: with waypoints the waypoints give x_m, y_m and height_m (allowed keys then: t_s, "
+                  "yaw_deg)",
+                  i);
+  return 0;
+}
+
 static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
   char field[96];
 
@@ -472,12 +574,15 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
   /* initial state */
   sc->init_height_m = 0.0;
   sc->init_euler_deg[0] = sc->init_euler_deg[1] = sc->init_euler_deg[2] = 0.0;
+  sc->init_xy_m[0] = sc->init_xy_m[1] = 0.0;
+  sc->position = 0;
   if (y->initial) {
     int iline = find_key_line(c->text, "initial", 0, 1);
     const char* txt[SIM_AXIS_COUNT] = {y->initial->roll_deg, y->initial->pitch_deg, y->initial->yaw_deg,
-                                       y->initial->height_m};
+                                       y->initial->height_m, y->initial->x_m,     y->initial->y_m};
     double* dst[SIM_AXIS_COUNT] = {&sc->init_euler_deg[0], &sc->init_euler_deg[1], &sc->init_euler_deg[2],
-                                   &sc->init_height_m};
+                                   &sc->init_height_m,     &sc->init_xy_m[0],     &sc->init_xy_m[1]};
+    sc->position = y->initial->x_m || y->initial->y_m;
     for (int a = 0; a < SIM_AXIS_COUNT; a++) {
       if (!txt[a]) continue;
       snprintf(field, sizeof field, "initial.%s", k_axis_key[a]);
@@ -489,7 +594,7 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
 
   /* schedule: resolved so that every entry carries every reference */
   double prev[SIM_AXIS_COUNT] = {sc->init_euler_deg[0], sc->init_euler_deg[1], sc->init_euler_deg[2],
-                                 sc->init_height_m};
+                                 sc->init_height_m,     sc->init_xy_m[0],     sc->init_xy_m[1]};
   sc->n_schedule = (int)y->schedule_count;
   for (int i = 0; i < sc->n_schedule; i++) {
     const yaml_ref* e = &y->schedule[i];
@@ -501,7 +606,7 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
     if (i > 0 && !(pt->t_s > sc->schedule[i - 1].t_s))
       return fail(c, line, err, errsz, "%s = %g must be later than schedule[%d].t_s = %g (times strictly increasing)",
                   field, pt->t_s, i - 1, sc->schedule[i - 1].t_s);
-    const char* txt[SIM_AXIS_COUNT] = {e->roll_deg, e->pitch_deg, e->yaw_deg, e->height_m};
+    const char* txt[SIM_AXIS_COUNT] = {e->roll_deg, e->pitch_deg, e->yaw_deg, e->height_m, e->x_m, e->y_m};
     pt->set_mask = 0;
     for (int a = 0; a < SIM_AXIS_COUNT; a++) {
       pt->ref[a] = prev[a];
@@ -511,7 +616,16 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
       pt->set_mask |= 1u << a;
       prev[a] = pt->ref[a];
     }
+    if (pt->set_mask & (SIM_REF_X | SIM_REF_Y)) sc->position = 1;
   }
+  if (convert_waypoints(c, y, sc, err, errsz) != 0) return -1;
+  /* position control gives the roll and pitch references: a schedule cannot give them too */
+  for (int i = 0; sc->position && i < sc->n_schedule; i++)
+    if (sc->schedule[i].set_mask & (SIM_REF_ROLL | SIM_REF_PITCH))
+      return fail(c, schedule_line(c, i), err, errsz,
+                  "schedule[%d].%s: with x_m, y_m (position control) the roll and pitch references come from the "
+                  "position loop (allowed keys then: t_s, x_m, y_m, height_m, yaw_deg)",
+                  i, sc->schedule[i].set_mask & SIM_REF_ROLL ? "roll_deg" : "pitch_deg");
   return convert_blocks(c, y, sc, err, errsz);
 }
 
@@ -549,7 +663,8 @@ static int load_failed(load_ctx* c, cyaml_err_t ce, char* err, size_t errsz) {
     return fail(c, kl ? kl : log_line, err, errsz,
                 "unknown key '%s'%s (allowed: name kind model duration_s timestep_s controller seed params "
                 "initial schedule%s; params: the names of 'mmcsim params'; initial: height_m roll_deg pitch_deg "
-                "yaw_deg; schedule entries: t_s roll_deg pitch_deg yaw_deg height_m)",
+                "yaw_deg x_m y_m; schedule entries: t_s roll_deg pitch_deg yaw_deg height_m x_m y_m; waypoints: x_m y_m "
+                "height_m yaw_deg speed_m_s radius_m hold_s land)",
                 key, hint, blocks);
   }
   char what[512];
@@ -788,6 +903,8 @@ void sim_scenario_refs_at(const sim_scenario* sc, double t_s, double ref[SIM_AXI
   ref[SIM_AXIS_PITCH] = sc->init_euler_deg[1];
   ref[SIM_AXIS_YAW] = sc->init_euler_deg[2];
   ref[SIM_AXIS_HEIGHT] = sc->init_height_m;
+  ref[SIM_AXIS_X] = sc->init_xy_m[0];
+  ref[SIM_AXIS_Y] = sc->init_xy_m[1];
   for (int i = 0; i < sc->n_schedule && sc->schedule[i].t_s <= t_s + 1e-9; i++) /* tick times carry rounding */
     for (int a = 0; a < SIM_AXIS_COUNT; a++) ref[a] = sc->schedule[i].ref[a];
 }

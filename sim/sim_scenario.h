@@ -18,6 +18,8 @@
  *     roll_deg: 0
  *     pitch_deg: 0
  *     yaw_deg: 0
+ *     x_m: 0                      # world position; x_m or y_m here or in the schedule switches
+ *     y_m: 0                      # the horizontal position loop on (roll, pitch then its outputs)
  *   schedule:                     # optional reference steps, times strictly increasing
  *     - {t_s: 2, roll_deg: 5}     # absent keys keep the previous reference
  *     - {t_s: 8, roll_deg: 0, pitch_deg: -10}
@@ -52,16 +54,25 @@ enum {
   SIM_PATH_MAX = 1024,
   SIM_NAME_MAX = 128,
   SIM_SCHEDULE_MAX = 256,
+  SIM_WAYPOINTS_MAX = 64,
   SIM_BLOCKS_MAX = 16,      /* blocks one schema may name */
   SIM_BLOCK_CFG_MAX = 1024, /* bytes of one block's typed configuration */
   SIM_KIND_NAME_MAX = 32
 };
 
 /* Which references a schedule entry sets (bit mask). */
-enum { SIM_REF_ROLL = 1, SIM_REF_PITCH = 2, SIM_REF_YAW = 4, SIM_REF_HEIGHT = 8 };
+enum { SIM_REF_ROLL = 1, SIM_REF_PITCH = 2, SIM_REF_YAW = 4, SIM_REF_HEIGHT = 8, SIM_REF_X = 16, SIM_REF_Y = 32 };
 
 /* Reference axes, indices into sim_ref_point.ref. */
-enum { SIM_AXIS_ROLL = 0, SIM_AXIS_PITCH = 1, SIM_AXIS_YAW = 2, SIM_AXIS_HEIGHT = 3, SIM_AXIS_COUNT = 4 };
+enum {
+  SIM_AXIS_ROLL = 0,
+  SIM_AXIS_PITCH = 1,
+  SIM_AXIS_YAW = 2,
+  SIM_AXIS_HEIGHT = 3,
+  SIM_AXIS_X = 4, /* world x position, m (x_m) */
+  SIM_AXIS_Y = 5, /* world y position, m (y_m) */
+  SIM_AXIS_COUNT = 6
+};
 
 /* The models a kind runs on (bit mask). */
 enum { SIM_MODEL_FREE = 1, SIM_MODEL_GIMBAL = 2 };
@@ -69,9 +80,23 @@ enum { SIM_MODEL_FREE = 1, SIM_MODEL_GIMBAL = 2 };
 /* One resolved schedule entry: every reference is filled (absent = previous). */
 typedef struct sim_ref_point {
   double t_s;                 /* time the references take effect, s */
-  double ref[SIM_AXIS_COUNT]; /* roll, pitch, yaw (deg), height (m) */
+  double ref[SIM_AXIS_COUNT]; /* roll, pitch, yaw (deg), height, x, y (m) */
   unsigned set_mask;          /* SIM_REF_* keys present in the file */
 } sim_ref_point;
+
+/* A landing waypoint descends at most this fast (the touchdown limit is 1 m/s, sim.h). */
+#define SIM_LAND_SPEED_MAX_M_S 0.9
+
+/* One waypoint (sim_waypoints.h flies them). */
+typedef struct sim_waypoint {
+  double pos_m[3];   /* world x, y, height of the vehicle origin, m */
+  double yaw_deg;    /* yaw reference there (has_yaw) */
+  int has_yaw;
+  double speed_m_s;  /* speed of the reference towards it; 0: the parameter v_xy_max */
+  double radius_m;   /* reached when the vehicle is this close to it */
+  double hold_s;     /* held this long once reached */
+  int land;          /* 1: descend to the ground at speed_m_s and stay there */
+} sim_waypoint;
 
 struct sim_scenario;
 
@@ -133,8 +158,12 @@ typedef struct sim_scenario {
   double param_value[64];        /* the override values */
   double init_height_m;          /* initial height of the vehicle origin, m */
   double init_euler_deg[3];      /* initial roll, pitch, yaw, deg */
+  double init_xy_m[2];           /* initial world x, y of the vehicle origin, m */
+  int position;                  /* 1: x_m / y_m given: the horizontal position loop flies it */
   int n_schedule;                /* entries in schedule[] */
   sim_ref_point schedule[SIM_SCHEDULE_MAX];
+  int n_waypoints;               /* entries in waypoints[] (0: none) */
+  sim_waypoint waypoints[SIM_WAYPOINTS_MAX];
   int n_blocks;
   sim_block_slot block[SIM_BLOCKS_MAX];
 } sim_scenario;

@@ -21,7 +21,7 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
           "rise_s", "over_%", "settl_s", "ss_err", "wrongway", "wrong_%", "cross", "cross_dev", "alt_dev", "stop");
   for (int i = 0; i < s->n_steps; i++) {
     const sim_step_metrics* m = &s->steps[i];
-    const char* unit = m->axis == SIM_AXIS_HEIGHT ? "m" : "deg";
+    const char* unit = m->axis >= SIM_AXIS_HEIGHT ? "m" : "deg";
     char ft[80], rise[16], os[16], st[16], ss[16], uw[16], uwp[16], cd[16], alt[16], stop[16];
     snprintf(ft, sizeof ft, "%g -> %g %s", m->ref_from, m->ref_to, unit);
     fmt(rise, sizeof rise, "%.3f", m->resp.rise_time_s);
@@ -45,6 +45,15 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
           "largest mass displacement %.4f m (stop at %g m)\n",
           s->hold.altitude_dev_m, s->hold.roll_dev_deg, s->hold.pitch_dev_deg, s->hold.yaw_dev_deg,
           s->hold.horiz_drift_m, s->hold.mass_max_m, s->params.dl);
+  char settle[32] = "-";
+  if (!isnan(s->hold.settle_01_s)) snprintf(settle, sizeof settle, "%.2f", s->hold.settle_01_s);
+  if (s->sc->position)
+    fprintf(f,
+            "mission: position error rms %.4f m, max %.4f m, final %.4f m (horizontal %.4f m); settled into %g m "
+            "at %s s; peak tilt %.3f deg; a mass at its stop %.2f %% of the time\n",
+            s->hold.pos_err_rms_m, s->hold.pos_err_max_m, s->hold.pos_err_final_m, s->hold.horiz_err_final_m,
+            SIM_SETTLE_BAND_M, settle,
+            s->hold.tilt_max_deg, 100.0 * s->hold.mass_stop_share);
   if (s->hold.limit_cycle)
     fprintf(f,
             "limit cycle: a mass swung from one end stop to the other %d times in the last quarter of the run "
@@ -122,6 +131,16 @@ cJSON* sim_summary_json(const sim_summary* s) {
     mmc_json_add(h, "mass_max_m", s->hold.mass_max_m);
     cJSON_AddNumberToObject(h, "rail_swings", s->hold.rail_swings);
     cJSON_AddBoolToObject(h, "limit_cycle", s->hold.limit_cycle);
+  }
+  cJSON* mi = s->sc->position ? cJSON_AddObjectToObject(o, "mission") : NULL;
+  if (mi) {
+    mmc_json_add(mi, "pos_err_rms_m", s->hold.pos_err_rms_m);
+    mmc_json_add(mi, "pos_err_max_m", s->hold.pos_err_max_m);
+    mmc_json_add(mi, "pos_err_final_m", s->hold.pos_err_final_m);
+    mmc_json_add(mi, "horiz_err_final_m", s->hold.horiz_err_final_m);
+    mmc_json_add(mi, "settle_01_s", s->hold.settle_01_s);
+    mmc_json_add(mi, "tilt_max_deg", s->hold.tilt_max_deg);
+    mmc_json_add(mi, "mass_stop_share", s->hold.mass_stop_share);
   }
   cJSON* perf = cJSON_AddObjectToObject(o, "performance");
   if (perf) {

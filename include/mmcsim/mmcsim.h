@@ -63,7 +63,7 @@ int mmcsim_get(const mmcsim_sim* s, const char* column, double* value);
 int mmcsim_get_param(const mmcsim_sim* s, const char* name, double* value);
 
 /* Hold a reference from the next tick on, in place of the schedule's: key roll_deg, pitch_deg,
- * yaw_deg or height_m, value in the scenario's range for it.  0, or -1 (unknown key, out of range). */
+ * yaw_deg, height_m, x_m or y_m (x_m, y_m act when the scenario flies positions), value in the scenario's range for it.  0, or -1 (unknown key, out of range). */
 int mmcsim_set_ref(mmcsim_sim* s, const char* key, double value);
 
 /* ---- bulk state ----
