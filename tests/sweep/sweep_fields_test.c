@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
 
   /* refused at load: paths outside the schema, values outside the fields' ranges or lists */
   refused("{field: timestep, values: [0.001]}", "no 'timestep' there (allowed: name kind model duration_s timestep_s");
-  refused("{field: initial.height, values: [1]}", "no 'height' there (allowed: height_m roll_deg pitch_deg yaw_deg)");
+  refused("{field: initial.height, values: [1]}", "no 'height' there (allowed: height_m roll_deg pitch_deg yaw_deg x_m y_m)");
   refused("{field: schedule.3.roll_deg, values: [1]}", "the scenario's schedule has 1 entries (0..0)");
   refused("{field: schedule.roll_deg, values: [1]}", "'schedule' is a list: name an entry and its field");
   refused("{field: initial, values: [1]}", "field 'initial' is a mapping, not a value");
