@@ -291,7 +291,8 @@ static void add_stopped(cJSON* o, int sig, int run_complete) {
 
 /* The table, the kind's CSV, summary.json; the claims released; the exit code.  A stop signal
  * received by the time the summary is made decides the exit code (128 + signal) and is in it. */
-static int finish_run(const exp_kind* kind, void* res, const char* out_dir, int json, mmc_err* e) {
+static int finish_run(const exp_kind* kind, void* res, const char* out_dir, const run_args* a, mmc_err* e) {
+  int json = a->json;
   kind->print(json ? stderr : stdout, res);
   int rc = kind->write ? kind->write(res, out_dir, e) : 0;
   int sig = 0;
@@ -301,6 +302,8 @@ static int finish_run(const exp_kind* kind, void* res, const char* out_dir, int 
   mmc_json_stamp(o, "mmcsim.run");
   int stop = end == MMC_ERR_INTERRUPTED ? sig : sim_stop_requested();
   if (o && stop) add_stopped(o, stop, end != MMC_ERR_INTERRUPTED);
+  cJSON* sets = o ? cJSON_AddArrayToObject(o, "sets") : NULL; /* the --set options, as given (a legend of plot) */
+  for (int i = 0; sets && i < a->n_sets; i++) cJSON_AddItemToArray(sets, cJSON_CreateString(a->sets[i]));
   if (rc == 0) rc = write_json(o, out_dir, json, e);
   cJSON_Delete(o);
   if (rc == 0 && end == MMC_ERR_INTERRUPTED)
@@ -348,5 +351,5 @@ int cli_cmd_run(int argc, char** argv) {
   if (prepare_outputs(&a, out_dir, &cr, cmdline, &e) != 0) return fail_run(&e, &cr, e.code == MMC_ERR_INPUT);
   void* res = run_kind(kind, &sc, &ov, out_dir, &a, &fcfg, &e);
   if (!res) return fail_run(&e, &cr, e.code == MMC_ERR_INPUT);
-  return finish_run(kind, res, out_dir, a.json, &e);
+  return finish_run(kind, res, out_dir, &a, &e);
 }

@@ -57,6 +57,8 @@ static void usage(FILE* f) {
           "  check-model MODEL.xml [--set NAME=VALUE]... [--json]\n"
           "                      what the plugin needs, mass properties vs Table 1, usable mass\n"
           "                      travel against the hub, stops, engines, gimbal frame (libccd)\n"
+          "  plot LOG.csv [LOG2.csv ...] --y COL[,COL...] [--x COL] [--t0 S --t1 S] [--out FIG]\n"
+          "                      overlay columns of runs' logs in one figure (gnuplot: PNG, SVG, PDF)\n"
           "  report [--out DIR] [--quick]\n"
           "                      run the experiments, draw the paper's figures (gnuplot), write\n"
           "                      DIR/index.html with tables, figures and rendered frames\n"
@@ -107,6 +109,7 @@ int main(int argc, char** argv) {
   if (!strcmp(cmd, "params")) return cli_cmd_params(argc - 1, argv + 1);
   if (!strcmp(cmd, "report")) return cli_cmd_report(argc - 1, argv + 1);
   if (!strcmp(cmd, "check-model")) return cli_cmd_check_model(argc - 1, argv + 1);
+  if (!strcmp(cmd, "plot")) return cli_cmd_plot(argc - 1, argv + 1);
   fprintf(stderr, "mmcsim: unknown command '%s'\n\n", cmd);
   usage(stderr);
   return CLI_EXIT_USAGE;

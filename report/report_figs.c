@@ -266,6 +266,28 @@ int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p,
   return 0;
 }
 
+void report_gp_terminal(FILE* o, int width_px, int height_px) {
+  fprintf(o,
+          "if (!exists('fmt')) fmt = 'png'\n"
+          "if (fmt eq 'svg') {\n  set terminal svg size %d,%d dynamic enhanced font 'DejaVu Sans,10' background rgb 'white'\n"
+          "} else { if (fmt eq 'pdf') {\n  set terminal pdfcairo size %.4gin,%.4gin enhanced font 'DejaVu Sans,10'\n"
+          "} else {\n  set terminal pngcairo size %d,%d enhanced font 'DejaVu Sans,10'\n} }\n",
+          width_px, height_px, width_px / 72.0, height_px / 72.0, width_px, height_px);
+}
+
+void report_gp_align_zero(FILE* o) {
+  /* zero at the fraction fz of each axis' height, fz the larger of the two data's own (so the axis
+   * whose data reach further below zero keeps its shape), kept off the edges; each axis then spans
+   * R = the smallest length that holds its data below and above that zero */
+  fputs("y1lo = y1lo < 0 ? y1lo : 0; y1hi = y1hi > 0 ? y1hi : 0; y2lo = y2lo < 0 ? y2lo : 0; y2hi = y2hi > 0 ? y2hi : 0\n"
+        "fz1 = y1hi > y1lo ? -y1lo / (y1hi - y1lo) : 0.5; fz2 = y2hi > y2lo ? -y2lo / (y2hi - y2lo) : 0.5\n"
+        "fz = fz1 > fz2 ? fz1 : fz2; fz = fz < 0.05 ? 0.05 : (fz > 0.95 ? 0.95 : fz)\n"
+        "R1 = 1.05 * (-y1lo / fz > y1hi / (1 - fz) ? -y1lo / fz : y1hi / (1 - fz)); R1 = R1 > 0 ? R1 : 1\n"
+        "R2 = 1.05 * (-y2lo / fz > y2hi / (1 - fz) ? -y2lo / fz : y2hi / (1 - fz)); R2 = R2 > 0 ? R2 : 1\n"
+        "set yrange [-fz * R1 : (1 - fz) * R1]\nset y2range [-fz * R2 : (1 - fz) * R2]\n",
+        o);
+}
+
 /* A child's stdout or stderr: /dev/null as it is, a file through its temporary (util/mmc_fs.h:
  * created exclusively, never through a link planted at its name), renamed into place when the child
  * has ended.  0, or -1 with e. */

@@ -15,6 +15,7 @@
 #define REPORT_FIGS_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "mmc_err.h"
 #include "mmc_params.h"
@@ -34,6 +35,16 @@ const report_fig* report_figs(int* count);
 
 /* Write DIR/gp/<id>.gp for figure f with parameters p.  0, or -1 and e (MMC_ERR_IO). */
 int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, mmc_err* e);
+
+/* The terminal of a figure script, chosen by the gnuplot variable fmt ('png' unless given, e.g.
+ * `gnuplot -e "fmt='svg'" gp/fig4.gp`): pngcairo, svg or pdfcairo, of the same size in pixels (the
+ * PDF at 72 pixels per inch) and the same font. */
+void report_gp_terminal(FILE* o, int width_px, int height_px);
+
+/* gnuplot commands that set yrange and y2range so that both axes have their zero at the same
+ * height: from the variables y1lo, y1hi, y2lo, y2hi (each axis' data range, which the ranges set
+ * contain, with 5 % room). */
+void report_gp_align_zero(FILE* o);
 
 /* Run argv[0] (searched on PATH unless it contains '/') with argv, in
  * directory cwd (NULL: unchanged), stdout to stdout_path (NULL: inherited),
