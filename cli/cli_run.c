@@ -22,7 +22,7 @@ enum { k_max_sets = SIM_OVERRIDES_MAX };
 static void usage(FILE* f) {
   fprintf(f,
           "usage: mmcsim run SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--json]\n"
-          "                  [--frames DIR [--fps N] [--size WxH] [--camera NAME] [--video FILE.mp4]]\n"
+          "                  [--frames DIR] [--video FILE.mp4] [--fps N] [--size WxH] [--camera NAME] [--hud]\n"
           "\n"
           "Simulates a scenario headless (MuJoCo physics, the plugin's rotors and mass servos, the\n"
           "flight controllers every T_s with zero-order hold) as its kind says: writes DIR/log.csv (the\n"
@@ -41,7 +41,10 @@ static void usage(FILE* f) {
           "  --fps N           frames per simulated second (default %g)\n"
           "  --size WxH        frame size in pixels (default %dx%d)\n"
           "  --camera NAME     chase (tracks the vehicle, default), side (fixed), or a camera of the MJCF\n"
-          "  --video FILE.mp4  encode the frames with ffmpeg when it is installed (else a message only)\n"
+          "  --video FILE.mp4  a video of the same frames (rate, size, camera), piped to ffmpeg as they\n"
+          "                    are rendered (with or without --frames; needs ffmpeg, Debian: ffmpeg)\n"
+          "  --hud             draw the head-up display on the frames: time, angles and their\n"
+          "                    references, height, mass positions and stops, rotor speeds\n"
           "  -h, --help        this text\n"
           "\n"
           "scenario file (YAML):\n%s",
@@ -100,6 +103,7 @@ typedef struct run_args {
   const char* sets[k_max_sets];
   int n_sets, json, help;
   const char *frames_dir, *fps, *size, *camera, *video;
+  int hud;
 } run_args;
 
 static int usage_error(const char* fmt, const char* a, const char* b) {
@@ -120,6 +124,9 @@ static int parse_args(int argc, char** argv, run_args* a) {
       return 0;
     } else if (!strcmp(x, "--json")) {
       a->json = 1;
+      continue;
+    } else if (!strcmp(x, "--hud")) {
+      a->hud = 1;
       continue;
     } else if (!strncmp(x, "--set=", 6) || !strncmp(x, "--out=", 6)) {
       v = x + 6;
@@ -167,11 +174,16 @@ static int parse_args(int argc, char** argv, run_args* a) {
 /* The frame options, checked before any work.  0, or an exit code after a message. */
 static int frames_options(const run_args* a, sim_frames_cfg* fcfg) {
   sim_frames_cfg_default(fcfg, a->frames_dir);
-  if (!a->frames_dir && (a->fps || a->size || a->camera || a->video)) {
-    fprintf(stderr, "mmcsim run: --fps, --size, --camera and --video need --frames DIR\n");
+  if (!a->frames_dir && !a->video && (a->fps || a->size || a->camera || a->hud)) {
+    fprintf(stderr, "mmcsim run: --fps, --size, --camera and --hud need --frames DIR or --video FILE.mp4\n");
     return CLI_EXIT_USAGE;
   }
-  if (!a->frames_dir) return 0;
+  if (!a->frames_dir && !a->video) return 0;
+  if (a->video && !mmc_video_available()) { /* before any output is made */
+    fprintf(stderr, "mmcsim run: --video %s: ffmpeg is not installed (Debian: apt-get install ffmpeg; scripts/deps.sh "
+            "installs it)\n", a->video);
+    return CLI_EXIT_FAIL;
+  }
   char ferr[512];
   if (a->fps && (mmc_parse_double(a->fps, &fcfg->fps_hz) != MMC_PARSE_OK ||
                  !(fcfg->fps_hz >= MMC_FRAMES_MIN_FPS && fcfg->fps_hz <= MMC_FRAMES_MAX_FPS))) {
@@ -185,6 +197,7 @@ static int frames_options(const run_args* a, sim_frames_cfg* fcfg) {
   }
   if (a->camera) fcfg->camera = a->camera;
   fcfg->video = a->video;
+  fcfg->hud = a->hud;
   return 0;
 }
 
@@ -250,7 +263,8 @@ static void* run_kind(const exp_kind* kind, const sim_scenario* sc, const sim_ov
   if (sim_model_load(&mdl, sc->model_path, sc->path, e) != 0) return NULL;
   sim_hooks hooks[2];
   int n_hooks = 0;
-  if (a->frames_dir) {
+  int framed = a->frames_dir || a->video;
+  if (framed) {
     if (sim_frames_init(&frames, fcfg, e) != 0) {
       sim_frames_free(&frames);
       sim_model_free(&mdl);
@@ -261,17 +275,19 @@ static void* run_kind(const exp_kind* kind, const sim_scenario* sc, const sim_ov
   cli_progress_hooks(&prog, "run", &hooks[n_hooks++]);
   exp_ctx c = {.sc = sc, .model = &mdl, .ov = ov, .out_dir = out_dir, .hooks = hooks, .n_hooks = n_hooks};
   void* res = exp_result_run(kind, &c, e);
-  if (res && a->frames_dir) {
+  if (res && framed) {
     char note[512];
     if (sim_frames_finish(&frames, note, sizeof note, e) != 0) {
       exp_result_free(kind, res);
       res = NULL;
     } else {
       if (note[0]) fprintf(stderr, "mmcsim run: %s\n", note);
-      fprintf(stderr, "mmcsim run: %ld frames in %s\n", frames.n_frames, a->frames_dir);
+      if (a->frames_dir) fprintf(stderr, "mmcsim run: %ld frames in %s\n", frames.n_frames, a->frames_dir);
+      if (a->video && frames.video.frames)
+        fprintf(stderr, "mmcsim run: %ld frames in the video %s\n", frames.video.frames, a->video);
     }
   }
-  if (a->frames_dir) sim_frames_free(&frames);
+  if (framed) sim_frames_free(&frames);
   sim_model_free(&mdl);
   return res;
 }

@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -25,13 +27,16 @@ extern char** environ;
 int mmc_frames_init(mmc_frame_clock* c, const char* dir, double fps_hz, double t0_s, char* err,
                     size_t errsz) {
   memset(c, 0, sizeof *c);
-  if (!dir || !dir[0]) {
-    mmc_err_text(err, errsz, "frames: empty output directory");
-    return -1;
-  }
   if (!(fps_hz >= MMC_FRAMES_MIN_FPS && fps_hz <= MMC_FRAMES_MAX_FPS)) {
     mmc_err_text(err, errsz, "frames: fps %g out of range [%g, %g]", fps_hz, MMC_FRAMES_MIN_FPS,
                  MMC_FRAMES_MAX_FPS);
+    return -1;
+  }
+  c->fps_hz = fps_hz;
+  c->t0_s = t0_s;
+  if (!dir) return 0; /* frames for a video only: no files */
+  if (!dir[0]) {
+    mmc_err_text(err, errsz, "frames: empty output directory");
     return -1;
   }
   /* room for "/frame_%05d.png" with up to 10 digits and its temporary (util/mmc_fs.h) */
@@ -45,8 +50,6 @@ int mmc_frames_init(mmc_frame_clock* c, const char* dir, double fps_hz, double t
     return -1;
   }
   snprintf(c->dir, sizeof c->dir, "%s", dir);
-  c->fps_hz = fps_hz;
-  c->t0_s = t0_s;
   return 0;
 }
 
@@ -74,14 +77,20 @@ void mmc_frames_advance(mmc_frame_clock* c, double t_s) {
 }
 
 int mmc_frames_step(mmc_frame_clock* c, mmc_renderer* r, const mjModel* m, mjData* d,
-                    const char* camera, char* err, size_t errsz) {
+                    const char* camera, mmc_video* video, char* err, size_t errsz) {
   if (!mmc_frames_due(c, d->time)) return 0;
-  char path[sizeof c->dir + 32];
-  if (mmc_frames_path(c, path, sizeof path) != 0) {
-    mmc_err_text(err, errsz, "frames: path of frame %ld too long", c->count);
+  if (c->dir[0]) {
+    char path[sizeof c->dir + 32];
+    if (mmc_frames_path(c, path, sizeof path) != 0) {
+      mmc_err_text(err, errsz, "frames: path of frame %ld too long", c->count);
+      return -1;
+    }
+    if (mmc_render_png(r, m, d, camera, path, err, errsz) != 0) return -1;
+  } else if (mmc_render_frame(r, m, d, camera, NULL) != 0) {
+    mmc_err_text(err, errsz, "%s", mmc_render_error(r));
     return -1;
   }
-  if (mmc_render_png(r, m, d, camera, path, err, errsz) != 0) return -1;
+  if (video && video->open && mmc_video_write(video, mmc_render_pixels(r), err, errsz) != 0) return -1;
   mmc_frames_advance(c, d->time);
   return 1;
 }
@@ -108,113 +117,160 @@ static int find_on_path(const char* name, char* out, size_t n) {
   return -1;
 }
 
-int mmc_video_encode(const char* frames_dir, int fps, const char* out_mp4, char* err, size_t errsz) {
-  if (!frames_dir || !frames_dir[0] || !out_mp4 || !out_mp4[0]) {
-    mmc_err_text(err, errsz, "video: empty frames directory or output path");
+int mmc_video_available(void) {
+  char path[4096];
+  return find_on_path("ffmpeg", path, sizeof path) == 0;
+}
+
+int mmc_video_open(mmc_video* v, const char* out_mp4, int width_px, int height_px, double fps, char* err,
+                   size_t errsz) {
+  memset(v, 0, sizeof *v);
+  v->fd = -1;
+  if (!out_mp4 || !out_mp4[0]) {
+    mmc_err_text(err, errsz, "video: empty output path");
     return MMC_VIDEO_ERROR;
   }
-  if (fps < 1 || fps > 1000) {
-    mmc_err_text(err, errsz, "video: fps %d out of range [1, 1000]", fps);
+  if (!(fps >= MMC_FRAMES_MIN_FPS && fps <= MMC_FRAMES_MAX_FPS) || width_px < 1 || height_px < 1) {
+    mmc_err_text(err, errsz, "video: %dx%d at %g fps: bad size or frame rate", width_px, height_px, fps);
     return MMC_VIDEO_ERROR;
   }
   char ffmpeg[4096];
   if (find_on_path("ffmpeg", ffmpeg, sizeof ffmpeg) != 0) {
     mmc_err_text(err, errsz,
-                 "video: ffmpeg not found on PATH; frames are in %s, no video written to %s "
-                 "(install ffmpeg to get one)",
-                 frames_dir, out_mp4);
+                 "video: ffmpeg not found on PATH, so no video %s (Debian: apt-get install ffmpeg; "
+                 "scripts/deps.sh installs it)",
+                 out_mp4);
     return MMC_VIDEO_NO_FFMPEG;
   }
-  char first[MMC_FS_PATH_MAX];
-  if (mmc_fs_path(first, sizeof first, "%s/frame_00000.png", frames_dir) != 0) {
-    mmc_err_text(err, errsz, "video: frames directory '%.64s...': path too long", frames_dir);
-    return MMC_VIDEO_ERROR;
-  }
-  if (access(first, R_OK) != 0) {
-    mmc_err_text(err, errsz, "video: no frames to encode: %s: %s", first, strerror(errno));
-    return MMC_VIDEO_ERROR;
-  }
-  /* ffmpeg's image-sequence pattern treats '%' specially: escape it in the
-   * directory part. */
-  char pattern[8400];
-  size_t j = 0;
-  for (const char* s = frames_dir; *s && j + 3 < sizeof pattern; s++) {
-    if (*s == '%') pattern[j++] = '%';
-    pattern[j++] = *s;
-  }
-  pattern[j] = '\0';
-  if (j + 20 >= sizeof pattern) {
-    mmc_err_text(err, errsz, "video: frames directory name too long");
-    return MMC_VIDEO_ERROR;
-  }
-  strcat(pattern, "/frame_%05d.png");
-
   /* Temporary output beside the target, named as incomplete (util/mmc_fs.h: DIR/.NAME.incomplete-PID,
    * here with mkstemp's unique suffix; O_EXCL, so never through a planted link); "./" keeps a name
    * starting with '-' from being read as an option. */
-  char tmp[MMC_FS_PATH_MAX];
   const char* slash = strrchr(out_mp4, '/');
   int dlen = slash ? (int)(slash - out_mp4 + 1) : 0;
-  if (mmc_fs_path(tmp, sizeof tmp, "%s%.*s.%s.incomplete-%ld-XXXXXX", out_mp4[0] == '-' ? "./" : "", dlen, out_mp4,
+  if (snprintf(v->path, sizeof v->path, "%s", out_mp4) >= (int)sizeof v->path ||
+      mmc_fs_path(v->tmp, MMC_FS_PATH_MAX,
+                  "%s%.*s.%s.incomplete-%ld-XXXXXX", out_mp4[0] == '-' ? "./" : "", dlen, out_mp4,
                   slash ? slash + 1 : out_mp4, (long)getpid()) != 0) {
     mmc_err_text(err, errsz, "video: output path '%.64s...' too long (at most %d bytes with its temporary)", out_mp4,
                  MMC_FS_PATH_MAX - 1);
     return MMC_VIDEO_ERROR;
   }
-  int fd = mkstemp(tmp);
+  int fd = mkstemp(v->tmp);
   if (fd < 0) {
     mmc_err_text(err, errsz, "video: cannot create %s: %s", out_mp4, strerror(errno));
     return MMC_VIDEO_ERROR;
   }
   close(fd);
-
-  char fps_s[16];
-  snprintf(fps_s, sizeof fps_s, "%d", fps);
-  /* pad to even sizes: yuv420p needs them */
-  char* argv[] = {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", fps_s,
-                  "-i", pattern, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p",
-                  "-f", "mp4", tmp, NULL};
+  int sv[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+    unlink(v->tmp);
+    mmc_err_text(err, errsz, "video: socketpair: %s", strerror(errno));
+    return MMC_VIDEO_ERROR;
+  }
+  char fps_s[32], size_s[32];
+  snprintf(fps_s, sizeof fps_s, "%.9g", fps);
+  snprintf(size_s, sizeof size_s, "%dx%d", width_px, height_px);
+  /* the rows arrive bottom first (OpenGL's order): vflip; yuv420p needs even sizes: pad */
+  char* argv[] = {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24",
+                  "-video_size", size_s, "-framerate", fps_s, "-i", "pipe:0", "-vf",
+                  "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-f", "mp4", v->tmp, NULL};
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&fa, sv[1], 0);
   pid_t pid;
   int rc = posix_spawn(&pid, ffmpeg, &fa, NULL, argv, environ);
   posix_spawn_file_actions_destroy(&fa);
+  close(sv[1]);
   if (rc != 0) {
-    unlink(tmp);
+    close(sv[0]);
+    unlink(v->tmp);
     mmc_err_text(err, errsz, "video: cannot start %s: %s", ffmpeg, strerror(rc));
     return MMC_VIDEO_ERROR;
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      unlink(tmp);
-      mmc_err_text(err, errsz, "video: waiting for ffmpeg: %s", strerror(errno));
-      return MMC_VIDEO_ERROR;
-    }
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    unlink(tmp);
-    if (WIFEXITED(status))
-      mmc_err_text(err, errsz, "video: ffmpeg failed (exit status %d) encoding %s into %s",
-                   WEXITSTATUS(status), pattern, out_mp4);
-    else
-      mmc_err_text(err, errsz, "video: ffmpeg killed by signal %d encoding into %s", WTERMSIG(status),
-                   out_mp4);
-    return MMC_VIDEO_ERROR;
-  }
-  struct stat st;
-  if (stat(tmp, &st) != 0 || st.st_size == 0) {
-    unlink(tmp);
-    mmc_err_text(err, errsz, "video: ffmpeg wrote no output for %s", out_mp4);
-    return MMC_VIDEO_ERROR;
-  }
-  (void)chmod(tmp, 0644);
-  if (rename(tmp, out_mp4) != 0) {
-    int e = errno;
-    unlink(tmp);
-    mmc_err_text(err, errsz, "video: cannot rename the temporary file onto %s: %s", out_mp4, strerror(e));
-    return MMC_VIDEO_ERROR;
-  }
+  v->fd = sv[0];
+  v->pid = (int)pid;
+  v->width_px = width_px;
+  v->height_px = height_px;
+  v->open = 1;
   return MMC_VIDEO_OK;
+}
+
+/* ffmpeg's end: its status, -1 when it was killed (status in *st). */
+static int video_wait(mmc_video* v, int* st) {
+  while (waitpid((pid_t)v->pid, st, 0) < 0)
+    if (errno != EINTR) return -1;
+  return 0;
+}
+
+/* The message of ffmpeg's end in err; the temporary removed; closed. */
+static int video_failed(mmc_video* v, int status, char* err, size_t errsz) {
+  if (WIFEXITED(status))
+    mmc_err_text(err, errsz, "video: ffmpeg failed (exit status %d) encoding %s", WEXITSTATUS(status), v->path);
+  else
+    mmc_err_text(err, errsz, "video: ffmpeg killed by signal %d encoding %s", WIFSIGNALED(status) ? WTERMSIG(status) : 0,
+                 v->path);
+  unlink(v->tmp);
+  v->open = 0;
+  return -1;
+}
+
+int mmc_video_write(mmc_video* v, const unsigned char* rgb, char* err, size_t errsz) {
+  size_t n = 3u * (size_t)v->width_px * (size_t)v->height_px, done = 0;
+  while (done < n) {
+    ssize_t k = send(v->fd, rgb + done, n - done, MSG_NOSIGNAL);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) { /* ffmpeg has gone: why */
+      int e = errno, st = 0;
+      close(v->fd);
+      v->fd = -1;
+      if (video_wait(v, &st) == 0) return video_failed(v, st, err, errsz);
+      unlink(v->tmp);
+      v->open = 0;
+      mmc_err_text(err, errsz, "video: writing to ffmpeg: %s", strerror(e));
+      return -1;
+    }
+    done += (size_t)k;
+  }
+  v->frames++;
+  return 0;
+}
+
+int mmc_video_close(mmc_video* v, char* err, size_t errsz) {
+  if (!v->open) return 0;
+  close(v->fd);
+  v->fd = -1;
+  int st = 0;
+  if (video_wait(v, &st) != 0) {
+    unlink(v->tmp);
+    v->open = 0;
+    mmc_err_text(err, errsz, "video: waiting for ffmpeg: %s", strerror(errno));
+    return -1;
+  }
+  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) return video_failed(v, st, err, errsz);
+  v->open = 0;
+  struct stat sb;
+  if (stat(v->tmp, &sb) != 0 || sb.st_size == 0) {
+    unlink(v->tmp);
+    mmc_err_text(err, errsz, "video: ffmpeg wrote no output for %s", v->path);
+    return -1;
+  }
+  (void)chmod(v->tmp, 0644);
+  if (rename(v->tmp, v->path) != 0) {
+    int e = errno;
+    unlink(v->tmp);
+    mmc_err_text(err, errsz, "video: cannot rename the temporary file onto %s: %s", v->path, strerror(e));
+    return -1;
+  }
+  return 0;
+}
+
+void mmc_video_abort(mmc_video* v) {
+  if (!v->open) return;
+  if (v->fd >= 0) close(v->fd);
+  v->fd = -1;
+  kill((pid_t)v->pid, SIGTERM);
+  int st = 0;
+  video_wait(v, &st);
+  unlink(v->tmp);
+  v->open = 0;
 }

@@ -39,6 +39,8 @@ struct mmc_renderer {
   mjrContext con;            /* MuJoCo GL resources (textures, offscreen FBO, fonts) */
   mjvCamera cam;             /* camera being used for the current frame */
   int overlay;               /* draw time and camera name */
+  char hud_labels[1024];     /* a head-up display at the bottom left ("": none), two columns */
+  char hud_values[1024];
   int vehicle_body;          /* body "vehicle", or -1 */
   int cameras_ready;         /* side_lookat_m and radius_m captured */
   mjtNum side_lookat_m[3];   /* vehicle position in the first frame, world */
@@ -276,6 +278,28 @@ void mmc_render_free(mmc_renderer* r) {
 int mmc_render_width(const mmc_renderer* r) { return r->width; }
 int mmc_render_height(const mmc_renderer* r) { return r->height; }
 void mmc_render_set_overlay(mmc_renderer* r, int on) { r->overlay = on ? 1 : 0; }
+void mmc_render_set_hud(mmc_renderer* r, const char* labels, const char* values) {
+  snprintf(r->hud_labels, sizeof r->hud_labels, "%s", labels ? labels : "");
+  snprintf(r->hud_values, sizeof r->hud_values, "%s", values ? values : "");
+}
+
+void mmc_render_mark_masses(const mjModel* m, const mjData* d, mjvScene* scn) {
+  static const float rgba[4] = {1.0f, 0.45f, 0.0f, 1.0f};
+  char name[16];
+  /* the translucent geoms (the rotor discs) fainter, so the masses under them stay orange */
+  for (int i = 0; i < scn->ngeom; i++)
+    if (scn->geoms[i].rgba[3] < 1.0f) scn->geoms[i].rgba[3] *= MMC_RENDER_TRANSLUCENT_SCALE;
+  for (int j = 1; j <= 4; j++) {
+    snprintf(name, sizeof name, "mass%d", j);
+    int b = mj_name2id(m, mjOBJ_BODY, name);
+    if (b < 0 || scn->ngeom >= scn->maxgeom) continue;
+    mjtNum size[3] = {MMC_RENDER_MASS_MARK_M, 0, 0};
+    mjvGeom* g = &scn->geoms[scn->ngeom++];
+    mjv_initGeom(g, mjGEOM_SPHERE, size, d->xpos + 3 * b, NULL, rgba);
+    g->category = mjCAT_DECOR;
+    g->emission = 0.4f; /* lit from within: seen in the shadow of the rotor discs */
+  }
+}
 void mmc_render_reset_cameras(mmc_renderer* r) { r->cameras_ready = 0; }
 const char* mmc_render_error(const mmc_renderer* r) { return r->err; }
 const unsigned char* mmc_render_pixels(const mmc_renderer* r) { return r->rgb; }
@@ -306,7 +330,8 @@ static void capture_cameras(mmc_renderer* r, const mjModel* m, const mjData* d) 
 int mmc_render_frame(mmc_renderer* r, const mjModel* m, mjData* d, const char* camera,
                      unsigned char* rgb_out) {
   r->err[0] = '\0';
-  if (!m || !d || !rgb_out) {
+  if (!rgb_out) rgb_out = r->rgb;
+  if (!m || !d) {
     mmc_err_text(r->err, sizeof r->err, "render: missing model, data or output buffer");
     return -1;
   }
@@ -354,6 +379,7 @@ int mmc_render_frame(mmc_renderer* r, const mjModel* m, mjData* d, const char* c
   /* Reads d (positions, orientations, contacts for optional decorations);
    * writes only r->scn and r->cam. */
   mjv_updateScene(m, d, &r->opt, NULL, cam, mjCAT_ALL, &r->scn);
+  mmc_render_mark_masses(m, d, &r->scn);
   mjr_setBuffer(mjFB_OFFSCREEN, &r->con);
   mjrRect viewport = {0, 0, r->width, r->height};
   mjr_render(viewport, &r->scn, &r->con);
@@ -363,6 +389,7 @@ int mmc_render_frame(mmc_renderer* r, const mjModel* m, mjData* d, const char* c
     snprintf(name, sizeof name, "%s", (camera && camera[0]) ? camera : "chase");
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, stamp, name, &r->con);
   }
+  if (r->hud_labels[0]) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, r->hud_labels, r->hud_values, &r->con);
   mjr_readPixels(rgb_out, NULL, viewport, &r->con);
   r->rendered = 1;
   int glerr = mjr_getError();

@@ -66,6 +66,24 @@ int mmc_render_height(const mmc_renderer* r); /* pixels */
  * (default on). */
 void mmc_render_set_overlay(mmc_renderer* r, int on);
 
+/* A head-up display in the bottom-left corner: labels and values, one line each ("\n"), as
+ * mjr_overlay draws them (copied; NULL or "": none, the default). */
+void mmc_render_set_hud(mmc_renderer* r, const char* labels, const char* values);
+
+/* Radius of the markers of the moving masses, m: an 8 cm mass cube is a few pixels at the chase
+ * camera's distance (about 4 m), a 12 cm sphere around it is seen. */
+#define MMC_RENDER_MASS_MARK_M 0.06
+
+/* The alpha of translucent geoms (the rotor discs) is scaled by this in the frames, so that the
+ * markers of the masses under them keep their colour. */
+#define MMC_RENDER_TRANSLUCENT_SCALE 0.4f
+
+/* Add to scn (after mjv_updateScene) an orange sphere at each body "mass1".."mass4" of m, so the
+ * masses are seen at the default camera distance (decorations: the simulation is not touched), and
+ * make its translucent geoms fainter (MMC_RENDER_TRANSLUCENT_SCALE).
+ * Every frame of the renderer has them; a viewer calls it on its own scene. */
+void mmc_render_mark_masses(const mjModel* m, const mjData* d, mjvScene* scn);
+
 /* Forget the "side" camera's look-at point and the vehicle size, so the next
  * frame captures them again (call when the simulation is reset). */
 void mmc_render_reset_cameras(mmc_renderer* r);
@@ -81,7 +99,7 @@ size_t mmc_render_camera_list(const mjModel* m, char* buf, size_t n);
 
 /* Render the current state of d (positions as left by mj_forward / mj_step) from
  * `camera` into rgb_out (3 * width * height bytes, RGB8, OpenGL row order: the
- * BOTTOM row first, as mjr_readPixels gives it).  m must be the model the
+ * BOTTOM row first, as mjr_readPixels gives it; NULL: the renderer's own buffer, mmc_render_pixels).  m must be the model the
  * renderer was created for (sizes are checked).  Returns 0, or -1 with the
  * reason in mmc_render_error(r). */
 int mmc_render_frame(mmc_renderer* r, const mjModel* m, mjData* d, const char* camera,
@@ -105,7 +123,7 @@ int mmc_render_camera_pos(const mmc_renderer* r, double pos_w_m[3]);
 const char* mmc_render_error(const mmc_renderer* r);
 
 /* The renderer's frame buffer (3 * width * height, bottom row first), as left by
- * the last mmc_render_png. */
+ * the last mmc_render_png or mmc_render_frame into it. */
 const unsigned char* mmc_render_pixels(const mmc_renderer* r);
 
 #endif

@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "exp.h"
+#include "mmc_frames.h"
 #include "mmc_fs.h"
 #include "mmc_outdir.h"
 #include "mmc_params.h"
@@ -246,7 +247,7 @@ static void run_args(const report_state* st, const exp_report_run* x, run_paths*
     args[na++] = (char*)st->size;
     args[na++] = "--camera";
     args[na++] = (char*)x->camera;
-    if (!st->o->quick) {
+    if (!st->o->quick && mmc_video_available()) { /* a video: ffmpeg (scripts/deps.sh) */
       args[na++] = "--video";
       args[na++] = p->video;
     }

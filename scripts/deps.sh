@@ -4,7 +4,7 @@
 # (tests/slurm). Does nothing when they are already there.
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config libmujoco-dev libqhull-dev libosmesa6-dev libccd-dev
-      libgsl-dev libcyaml-dev libyaml-dev libcjson-dev libpng-dev gnuplot-nox python3 python3-numpy python3-pytest python3-jsonschema
+      libgsl-dev libcyaml-dev libyaml-dev libcjson-dev libpng-dev gnuplot-nox ffmpeg python3 python3-numpy python3-pytest python3-jsonschema
       slurm-wlm munge)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -15,6 +15,7 @@ add_library(mmc_sim STATIC
   sim_metrics.c
   sim_summary.c
   sim_frames.c
+  sim_hud.c
   sim_check_model.c)
 target_include_directories(mmc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmc_sim PUBLIC mmc_util mmc_params mmc_plugin mmc_controllers mmc_render

@@ -1,5 +1,6 @@
 /* Tests of render/: headless frames, PNG files, frame schedule, video.
  * One executable, one ctest per case: render_test CASE [args]. */
+#include <dirent.h>
 #include <errno.h>
 #include <pthread.h>
 #include <math.h>
@@ -493,7 +494,7 @@ static int case_clock(void) {
     CHECK(mmc_frames_init(&c, "render_out/clock/sim", 10.0, s.d->time, err, sizeof err) == 0);
     int written = 0;
     while (s.r && s.d->time < 0.35) {
-      int rc = mmc_frames_step(&c, s.r, s.m, s.d, "chase", err, sizeof err);
+      int rc = mmc_frames_step(&c, s.r, s.m, s.d, "chase", NULL, err, sizeof err);
       CHECK(rc >= 0);
       written += rc == 1;
       mj_step(s.m, s.d);
@@ -520,80 +521,99 @@ static int write_file(const char* path, const char* text, int exec) {
   return exec ? chmod(path, 0755) : 0;
 }
 
+/* No temporary of a video left in dir (render/mmc_frames.h: .NAME.incomplete-PID-XXXXXX). */
+static int no_video_temporary(const char* dir) {
+  DIR* d = opendir(dir);
+  int none = d != NULL;
+  for (struct dirent* de; d && (de = readdir(d));) none &= strstr(de->d_name, ".incomplete-") == NULL;
+  if (d) closedir(d);
+  return none;
+}
+
+/* Three frames of 17x15 (odd sizes: yuv420p needs even ones, which the encoder's pad filter makes)
+ * into out; the mmc_video_open code, and the close's when it opened. */
+static int video_three_frames(const char* out, char* err, size_t errsz, int* close_rc) {
+  unsigned char px[3 * 17 * 15];
+  mmc_video v;
+  int rc = mmc_video_open(&v, out, 17, 15, 25.0, err, errsz);
+  *close_rc = -2;
+  if (rc != MMC_VIDEO_OK) return rc;
+  int wrc = 0;
+  for (int k = 0; k < 3 && wrc == 0; k++) {
+    memset(px, 40 * k, sizeof px);
+    wrc = mmc_video_write(&v, px, err, errsz);
+  }
+  *close_rc = wrc != 0 ? wrc : mmc_video_close(&v, err, errsz);
+  mmc_video_abort(&v);
+  return rc;
+}
+
 static int case_video(void) {
   make_outdir("video");
   char err[1024] = "";
   const char* old_path = getenv("PATH");
   char saved[8192];
   snprintf(saved, sizeof saved, "%s", old_path ? old_path : "/usr/bin:/bin");
-  /* Frames: three small PNGs in a directory whose name has a space, a quote, a
-   * semicolon and a '%': passed as one argument, never through a shell. */
+  /* a directory whose name has a space, a quote, a semicolon and a '%': passed as one argument,
+   * never through a shell */
   const char* dir = "render_out/video/we ird;'$x%d";
   mkdir(dir, 0777);
-  /* odd sizes: yuv420p needs even ones, which the encoder's pad filter makes */
-  unsigned char px[3 * 17 * 15];
-  char path[4200];
-  for (int k = 0; k < 3; k++) {
-    memset(px, 40 * k, sizeof px);
-    snprintf(path, sizeof path, "%s/frame_%05d.png", dir, k);
-    CHECK(mmc_png_write_rgb(path, px, 17, 15, 0, err, sizeof err) == 0);
-  }
+  char out[4200];
+  int crc = 0;
   /* no ffmpeg on PATH: the distinct code and a message, no output */
   mkdir("render_out/video/emptybin", 0777);
   setenv("PATH", "render_out/video/emptybin", 1);
-  int rc = mmc_video_encode(dir, 10, "render_out/video/none.mp4", err, sizeof err);
+  snprintf(out, sizeof out, "%s/none.mp4", dir);
+  int rc = video_three_frames(out, err, sizeof err, &crc);
   CHECK(rc == MMC_VIDEO_NO_FFMPEG);
   CHECK(strstr(err, "ffmpeg") != NULL);
-  CHECK(access("render_out/video/none.mp4", F_OK) != 0);
+  CHECK(access(out, F_OK) != 0 && no_video_temporary(dir));
 
-  /* a stand-in ffmpeg that records its arguments one per line and writes the
-   * output file (its last argument) */
+  /* a stand-in ffmpeg that records its arguments one per line and copies its standard input to
+   * the output file (its last argument): the frames arrive whole, in order */
   char cwd[4096];
   CHECK(getcwd(cwd, sizeof cwd) != NULL);
   mkdir("render_out/video/fakebin", 0777);
   char script[8192];
   snprintf(script, sizeof script,
            "#!/bin/sh\nfor a in \"$@\"; do printf '%%s\\n' \"$a\"; done > '%s/render_out/video/args.txt'\n"
-           "for a in \"$@\"; do last=\"$a\"; done\nprintf 'fake' > \"$last\"\n",
+           "for a in \"$@\"; do last=\"$a\"; done\nexec /bin/cat > \"$last\"\n",
            cwd);
   CHECK(write_file("render_out/video/fakebin/ffmpeg", script, 1) == 0);
   setenv("PATH", "render_out/video/emptybin:render_out/video/fakebin", 1);
-  unlink("render_out/video/out.mp4");
-  rc = mmc_video_encode(dir, 25, "render_out/video/out.mp4", err, sizeof err);
-  if (rc) fprintf(stderr, "%s\n", err);
-  CHECK(rc == MMC_VIDEO_OK);
-  CHECK(access("render_out/video/out.mp4", R_OK) == 0);
+  snprintf(out, sizeof out, "%s/out.mp4", dir);
+  rc = video_three_frames(out, err, sizeof err, &crc);
+  if (rc || crc) fprintf(stderr, "%s\n", err);
+  CHECK(rc == MMC_VIDEO_OK && crc == 0);
+  struct stat st;
+  CHECK(stat(out, &st) == 0 && st.st_size == 3 * 3 * 17 * 15);
+  CHECK(no_video_temporary(dir));
   FILE* f = fopen("render_out/video/args.txt", "r");
   CHECK(f != NULL);
   if (f) {
     char line[4200];
-    int found_pattern = 0, found_fps = 0, nargs = 0;
+    int found_size = 0, found_fps = 0, found_in = 0, nargs = 0;
     char prev[4200] = "";
     while (fgets(line, sizeof line, f)) {
       line[strcspn(line, "\n")] = '\0';
       nargs++;
-      if (strcmp(prev, "-i") == 0)
-        found_pattern = strcmp(line, "render_out/video/we ird;'$x%%d/frame_%05d.png") == 0;
+      if (strcmp(prev, "-video_size") == 0) found_size = strcmp(line, "17x15") == 0;
       if (strcmp(prev, "-framerate") == 0) found_fps = strcmp(line, "25") == 0;
+      if (strcmp(prev, "-i") == 0) found_in = strcmp(line, "pipe:0") == 0;
       snprintf(prev, sizeof prev, "%s", line);
     }
     fclose(f);
-    CHECK(found_pattern); /* the directory arrives intact, '%' escaped for ffmpeg */
-    CHECK(found_fps);
-    CHECK(nargs == 15);   /* exactly the argument vector (less argv[0]), nothing split */
+    CHECK(found_size && found_fps && found_in);
+    CHECK(strstr(prev, "we ird;'$x%d/.out.mp4.incomplete-") != NULL); /* the directory intact, a temporary */
+    CHECK(nargs == 21); /* exactly the argument vector (less argv[0]), nothing split */
   }
-  /* a failing ffmpeg: an error, not "unavailable", and no output */
+  /* a failing ffmpeg: an error, not "unavailable", no output, no temporary */
   CHECK(write_file("render_out/video/fakebin/ffmpeg", "#!/bin/sh\nexit 3\n", 1) == 0);
-  unlink("render_out/video/fail.mp4");
-  rc = mmc_video_encode(dir, 25, "render_out/video/fail.mp4", err, sizeof err);
-  CHECK(rc == MMC_VIDEO_ERROR);
+  snprintf(out, sizeof out, "%s/fail.mp4", dir);
+  rc = video_three_frames(out, err, sizeof err, &crc);
+  CHECK(rc == MMC_VIDEO_OK && crc != 0);
   CHECK(strstr(err, "exit status 3") != NULL);
-  CHECK(access("render_out/video/fail.mp4", F_OK) != 0);
-  /* no frames */
-  mkdir("render_out/video/noframes", 0777);
-  rc = mmc_video_encode("render_out/video/noframes", 25, "render_out/video/x.mp4", err, sizeof err);
-  CHECK(rc == MMC_VIDEO_ERROR);
-  CHECK(strstr(err, "frame_00000.png") != NULL);
+  CHECK(access(out, F_OK) != 0 && no_video_temporary(dir));
   setenv("PATH", saved, 1);
 
   /* the real ffmpeg, when the machine has it: an MP4 starts with an 'ftyp' box */
@@ -602,12 +622,12 @@ static int case_video(void) {
   int have = which && fgets(real, sizeof real, which) != NULL;
   if (which) pclose(which);
   if (have) {
-    unlink("render_out/video/real.mp4");
-    rc = mmc_video_encode(dir, 10, "render_out/video/real.mp4", err, sizeof err);
-    if (rc) fprintf(stderr, "%s\n", err);
-    CHECK(rc == MMC_VIDEO_OK);
+    snprintf(out, sizeof out, "%s/real.mp4", dir);
+    rc = video_three_frames(out, err, sizeof err, &crc);
+    if (rc || crc) fprintf(stderr, "%s\n", err);
+    CHECK(rc == MMC_VIDEO_OK && crc == 0);
     unsigned char head[12] = {0};
-    FILE* mp4 = fopen("render_out/video/real.mp4", "rb");
+    FILE* mp4 = fopen(out, "rb");
     CHECK(mp4 && fread(head, 1, 12, mp4) == 12);
     if (mp4) fclose(mp4);
     CHECK(memcmp(head + 4, "ftyp", 4) == 0);
@@ -697,6 +717,19 @@ static int case_size(void) {
  * are 0.5 m below the mass plane, keep their pixels: the change is the masses',
  * not a shift of the whole view (the chase camera, tracking the centre of mass,
  * does shift: 2 m 2 dl / M = 2.9 cm, so it gets the mass check only). */
+/* Pixels of the masses' markers (render/mmc_render.h: orange, 1 0.45 0, lit and emissive) in the
+ * window of half-width half around (x, y), top-down rows: red well above blue, green between. */
+static int window_orange(const unsigned char* a, int w, int h, double x, double y, int half) {
+  int n = 0;
+  for (int yy = (int)y - half; yy <= (int)y + half; yy++)
+    for (int xx = (int)x - half; xx <= (int)x + half; xx++) {
+      if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+      const unsigned char* p = a + 3u * ((size_t)yy * w + xx);
+      n += p[0] > 120 && p[0] > 2 * p[2] + 40 && p[1] > p[2] && p[1] < p[0];
+    }
+  return n;
+}
+
 static int vehicle_view(const char* camera) {
   char err[1000] = "";
   scene s;
@@ -779,9 +812,50 @@ static int vehicle_view(const char* camera) {
   return scene_close(&s);
 }
 
+/* The masses at mid-arm (hover trim), the chase camera at its default distance: each mass's
+ * marker (a sphere 1.5 times the 8 cm cube's edge, render/mmc_render.h) covers at least the cube's
+ * projected area in orange around the mass's projected centre, where the bare cube is a few pixels
+ * across (the rotor discs, translucent, are further out on the arms). */
+static int vehicle_markers(void) {
+  scene s;
+  const int w = 640, h = 480;
+  if (scene_load(&s, NULL, MMC_SOURCE_DIR "/models/mmc_quad.xml", 0) != 0 || scene_renderer(&s, w, h) != 0)
+    return TEST_SUMMARY();
+  mmc_render_set_overlay(s.r, 0);
+  mj_resetData(s.m, s.d);
+  mj_forward(s.m, s.d);
+  unsigned char* rgb = malloc(3u * w * h);
+  unsigned char* top = malloc(3u * w * h);
+  CHECK(rgb && top && mmc_render_frame(s.r, s.m, s.d, "chase", rgb) == 0);
+  for (int y = 0; rgb && top && y < h; y++) memcpy(top + 3u * w * y, rgb + 3u * w * (h - 1 - y), 3u * w);
+  double cam[3];
+  CHECK(mmc_render_camera_pos(s.r, cam) == 0);
+  double f_px = 0.5 * h / tan(0.5 * s.m->vis.global.fovy * mjPI / 180.0);
+  for (int j = 1; j <= 4 && top; j++) {
+    char name[16];
+    snprintf(name, sizeof name, "mass%d", j);
+    int b = mj_name2id(s.m, mjOBJ_BODY, name);
+    CHECK(b >= 0);
+    if (b < 0) continue;
+    double x, y, rel[3];
+    CHECK(mmc_render_project(s.r, s.d->xpos + 3 * b, &x, &y) == 0);
+    mju_sub3(rel, s.d->xpos + 3 * b, cam);
+    double cube_px = 2.0 * s.m->geom_size[3 * s.m->body_geomadr[b]] * f_px / mju_norm3(rel);
+    int orange = window_orange(top, w, h, x, y, (int)ceil(cube_px));
+    const unsigned char* c = top + 3u * ((size_t)y * w + (size_t)x);
+    printf("chase %s at (%.0f, %.0f): cube %.1f px, %d orange pixels, centre %d %d %d\n", name, x, y, cube_px, orange,
+           c[0], c[1], c[2]);
+    CHECK(orange >= cube_px * cube_px);
+  }
+  free(rgb);
+  free(top);
+  return scene_close(&s);
+}
+
 static int case_vehicle(void) {
   make_outdir("vehicle");
-  int rc = vehicle_view("chase");
+  int rc = vehicle_markers();
+  rc |= vehicle_view("chase");
   return vehicle_view("side") | rc;
 }
 
