@@ -24,14 +24,11 @@ mkdir -p "$out/corpus" "$out/artifacts"
 # the simulation core, controllers, analysis and plugin), instrumented; libcyaml, libyaml, cJSON, GSL
 # and MuJoCo are the system's.
 clang -g -O1 -std=c11 -D_POSIX_C_SOURCE=200809L -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -I"$root/sim" -I"$root/exp" -I"$root/controllers" -I"$root/analysis" -I"$root/plugin" -I"$root/params" \
-  -I"$root/util" $(pkg-config --cflags libcyaml libcjson gsl) \
-  "$root/tests/fuzz/fuzz_scenario.c" "$root"/exp/*.c \
-  "$root/sim/sim_scenario.c" "$root/sim/sim_setup.c" "$root/sim/sim.c" "$root/sim/sim_sensors.c" \
-  "$root/sim/sim_modules.c" "$root/sim/sim_log.c" "$root/sim/sim_stop.c" "$root/sim/sim_metrics.c" \
-  "$root/sim/sim_summary.c" \
+  -I"$root/include" -I"$root/sim" -I"$root/exp" -I"$root/controllers" -I"$root/analysis" -I"$root/plugin" \
+  -I"$root/render" -I"$root/params" -I"$root/util" $(pkg-config --cflags libcyaml yaml-0.1 libcjson gsl libpng osmesa) \
+  "$root/tests/fuzz/fuzz_scenario.c" "$root"/exp/*.c "$root"/sim/*.c "$root"/render/*.c \
   "$root"/controllers/*.c "$root"/analysis/*.c "$root"/plugin/*.c "$root"/params/*.c "$root"/util/*.c \
-  $(pkg-config --libs libcyaml libcjson gsl) -lmujoco -lpthread -lm -o "$out/fuzz_scenario"
+  $(pkg-config --libs libcyaml yaml-0.1 libcjson gsl libpng osmesa) -lmujoco -lccd -ldl -lpthread -lm -o "$out/fuzz_scenario"
 cp "$root"/tests/fuzz/corpus/* "$root"/tests/fuzz/regressions/* "$out/corpus/" 2>/dev/null || true
 echo "fuzzing the scenario loader for ${secs} s ..."
 set +e
