@@ -3,6 +3,7 @@
 # stop request, metrics, the summary, frames, and the model checks of check-model.
 add_library(mmc_sim STATIC
   sim_scenario.c
+  sim_scenario_ctl.c
   sim_setup.c
   sim.c
   sim_sensors.c

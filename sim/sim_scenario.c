@@ -2,9 +2,7 @@
 
 #include <cyaml/cyaml.h>
 #include <errno.h>
-#include <float.h>
 #include <math.h>
-#include <yaml.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -16,6 +14,7 @@
 #include "mmc_suggest.h"
 #include "mmc_yaml.h"
 #include "sim_modules.h"
+#include "sim_scenario_ctl.h"
 
 /* ---- the raw schema: every scalar is loaded as text and parsed here ---- */
 
@@ -249,7 +248,7 @@ static const char* const k_axis_key[SIM_AXIS_COUNT] = {"roll_deg", "pitch_deg", 
 
 const char* sim_axis_key(int axis) { return axis >= 0 && axis < SIM_AXIS_COUNT ? k_axis_key[axis] : NULL; }
 
-static void resolve_model_path(const char* scenario_path, const char* model, char* out, size_t outsz) {
+void sim_scenario_resolve_path(const char* scenario_path, const char* model, char* out, size_t outsz) {
   if (model[0] == '/') {
     snprintf(out, outsz, "%s", model);
     return;
@@ -286,151 +285,6 @@ static int convert_kind(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, c
     snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", i ? ", " : "", sch->kinds[i].name);
   return fail(c, find_key_line(c->text, "kind", 0, 1), err, errsz, "kind: '%s' is not a known kind (allowed: %s)",
               y->kind, allowed);
-}
-
-/* ---- controller: a name, or {plugin: PATH, params: {...}}: libcyaml has no "either", so this one
- * field is read from the text with libyaml (libcyaml has checked the file's syntax and keys) ---- */
-
-typedef struct yaml_walk {
-  yaml_parser_t p;
-  yaml_event_t ev;
-  int has_ev;
-  int no_lines; /* a text that is not the file's (a value set from outside): no line in messages */
-} yaml_walk;
-
-static int walk_next(yaml_walk* w) {
-  if (w->has_ev) yaml_event_delete(&w->ev);
-  w->has_ev = yaml_parser_parse(&w->p, &w->ev) != 0;
-  return w->has_ev ? 0 : -1;
-}
-
-static int walk_line(const yaml_walk* w) { return w->no_lines ? 0 : (int)w->ev.start_mark.line + 1; }
-
-/* Past the node that starts with the current event. */
-static int walk_skip(yaml_walk* w) {
-  int depth = 0;
-  do {
-    yaml_event_type_t t = w->ev.type;
-    if (t == YAML_MAPPING_START_EVENT || t == YAML_SEQUENCE_START_EVENT) depth++;
-    if (t == YAML_MAPPING_END_EVENT || t == YAML_SEQUENCE_END_EVENT) depth--;
-    if (depth > 0 && walk_next(w) != 0) return -1;
-  } while (depth > 0);
-  return 0;
-}
-
-static int walk_scalar(const yaml_walk* w, const char* text) {
-  return w->ev.type == YAML_SCALAR_EVENT && !strcmp((const char*)w->ev.data.scalar.value, text);
-}
-
-static int controller_params(load_ctx* c, yaml_walk* w, ctl_plugin_cfg* pc, char* err, size_t errsz) {
-  if (w->ev.type != YAML_MAPPING_START_EVENT)
-    return fail(c, walk_line(w), err, errsz, "controller.params: expected a mapping {NAME: VALUE, ...}");
-  static const mmc_num_rule any = {-DBL_MAX, DBL_MAX, 0, 0, ""};
-  while (walk_next(w) == 0 && w->ev.type == YAML_SCALAR_EVENT) {
-    const char* key = (const char*)w->ev.data.scalar.value;
-    int line = walk_line(w);
-    if (!key[0] || strlen(key) >= CTL_PLUGIN_NAME_MAX)
-      return fail(c, line, err, errsz, "controller.params: a name of 1 to %d characters expected", CTL_PLUGIN_NAME_MAX - 1);
-    for (int i = 0; i < pc->n_params; i++)
-      if (!strcmp(pc->param_name[i], key)) return fail(c, line, err, errsz, "controller.params.%s: given twice", key);
-    if (pc->n_params == CTL_PLUGIN_PARAMS_MAX)
-      return fail(c, line, err, errsz, "controller.params: more than %d entries", CTL_PLUGIN_PARAMS_MAX);
-    snprintf(pc->param_name[pc->n_params], CTL_PLUGIN_NAME_MAX, "%s", key);
-    char field[96];
-    snprintf(field, sizeof field, "controller.params.%s", key);
-    if (walk_next(w) != 0) break;
-    if (w->ev.type != YAML_SCALAR_EVENT) return fail(c, walk_line(w), err, errsz, "%s: expected a number", field);
-    if (mmc_yaml_number(&c->doc, walk_line(w), field, (const char*)w->ev.data.scalar.value, &any,
-                        &pc->param_value[pc->n_params], err, errsz) != 0)
-      return -1;
-    pc->n_params++;
-  }
-  return 0;
-}
-
-/* The controller: value at the current event. */
-static int controller_value(load_ctx* c, yaml_walk* w, sim_scenario* sc, char* err, size_t errsz) {
-  int line = walk_line(w);
-  if (w->ev.type == YAML_SCALAR_EVENT) {
-    const char* name = (const char*)w->ev.data.scalar.value;
-    sc->controller = ctl_law_find(name);
-    if (sc->controller) return 0;
-    char allowed[256] = "";
-    for (int i = 0; i < ctl_law_count(); i++)
-      snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s%s", i ? ", " : "", ctl_law_at(i)->name);
-    return fail(c, line, err, errsz,
-                "controller: '%s' is not a known controller (allowed: %s, or {plugin: PATH.so, params: {...}})", name,
-                allowed);
-  }
-  if (w->ev.type != YAML_MAPPING_START_EVENT)
-    return fail(c, line, err, errsz, "controller: expected a name or {plugin: PATH.so, params: {...}}");
-  ctl_plugin_cfg* pc = &sc->controller_cfg;
-  char plugin[SIM_PATH_MAX] = "";
-  while (walk_next(w) == 0 && w->ev.type == YAML_SCALAR_EVENT) {
-    int kline = walk_line(w);
-    if (walk_scalar(w, "plugin")) {
-      if (walk_next(w) != 0) break;
-      if (w->ev.type != YAML_SCALAR_EVENT || !w->ev.data.scalar.length)
-        return fail(c, walk_line(w), err, errsz, "controller.plugin: expected the path of a shared object");
-      snprintf(plugin, sizeof plugin, "%s", (const char*)w->ev.data.scalar.value);
-      line = walk_line(w);
-    } else if (walk_scalar(w, "params")) {
-      if (walk_next(w) != 0 || controller_params(c, w, pc, err, errsz) != 0) return -1;
-    } else {
-      const char* keys[] = {"plugin", "params"};
-      const char* near = mmc_suggest((const char*)w->ev.data.scalar.value, keys, 2, 2, 0);
-      char dym[64] = "";
-      if (near) snprintf(dym, sizeof dym, " (did you mean '%s'?)", near);
-      return fail(c, kline, err, errsz, "controller: unknown key '%s'%s (allowed: plugin params)",
-                  (const char*)w->ev.data.scalar.value, dym);
-    }
-  }
-  if (!plugin[0]) return fail(c, line, err, errsz, "controller: plugin: missing (required: the shared object's path)");
-  /* relative to the scenario file; "./" makes a bare name a file, not one of dlopen's search paths */
-  char path[SIM_PATH_MAX];
-  resolve_model_path(c->doc.path, plugin, path, sizeof path);
-  if (strlen(path) + 2 >= sizeof pc->path) return fail(c, line, err, errsz, "controller.plugin: path too long");
-  snprintf(pc->path, sizeof pc->path, "%s%.*s", strchr(path, '/') ? "" : "./", (int)(sizeof pc->path - 3), path);
-  char why[1024];
-  if (ctl_plugin_check(pc->path, why, sizeof why) != 0)
-    return fail(c, line, err, errsz, "controller.plugin '%s': %s", pc->path, why);
-  sc->controller = &ctl_law_plugin;
-  return 0;
-}
-
-static int parse_controller(load_ctx* c, sim_scenario* sc, char* err, size_t errsz) {
-  memset(&sc->controller_cfg, 0, sizeof sc->controller_cfg);
-  yaml_walk w = {.has_ev = 0};
-  if (!yaml_parser_initialize(&w.p)) return fail(c, 0, err, errsz, "out of memory for the YAML parser");
-  int rc = 1; /* 1: not found yet */
-  if (c->controller_set) { /* a value set from outside: a name, or the mapping in flow style */
-    yaml_parser_set_input_string(&w.p, (const unsigned char*)c->controller_set, strlen(c->controller_set));
-    w.no_lines = 1;
-    while (walk_next(&w) == 0 && (w.ev.type == YAML_STREAM_START_EVENT || w.ev.type == YAML_DOCUMENT_START_EVENT)) {
-    }
-    rc = w.has_ev ? controller_value(c, &w, sc, err, errsz)
-                  : fail(c, 0, err, errsz, "controller: '%s' is not a name nor {plugin: PATH.so, params: {...}}",
-                         c->controller_set);
-    if (w.has_ev) yaml_event_delete(&w.ev);
-    yaml_parser_delete(&w.p);
-    return rc;
-  }
-  yaml_parser_set_input_string(&w.p, (const unsigned char*)c->text, strlen(c->text));
-  while (rc == 1 && walk_next(&w) == 0 && w.ev.type != YAML_MAPPING_START_EVENT && w.ev.type != YAML_STREAM_END_EVENT) {
-  }
-  while (rc == 1 && w.has_ev && w.ev.type != YAML_STREAM_END_EVENT && walk_next(&w) == 0 &&
-         w.ev.type == YAML_SCALAR_EVENT) {
-    int is_ctl = walk_scalar(&w, "controller");
-    if (walk_next(&w) != 0) break;
-    if (is_ctl)
-      rc = controller_value(c, &w, sc, err, errsz);
-    else if (walk_skip(&w) != 0)
-      break;
-  }
-  if (rc == 1) rc = fail(c, 1, err, errsz, "controller: missing (required)");
-  if (w.has_ev) yaml_event_delete(&w.ev);
-  yaml_parser_delete(&w.p);
-  return rc;
 }
 
 /* Every block of the schema: defaults, then the file's values when it has the block. */
@@ -506,6 +360,34 @@ static int convert_waypoints(load_ctx* c, const yaml_scenario* y, sim_scenario* 
   return 0;
 }
 
+/* params: canonical names only (libcyaml rejects others), each range-checked. */
+static int convert_params(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
+  char field[96];
+  memset(sc->param_set, 0, sizeof sc->param_set);
+  if (y->params) {
+    static const size_t k_off[] = {
+#define MMC_PARAM(name, unit, lo, hi, flags, desc) offsetof(yaml_params, name),
+#include "mmc_params_list.h"
+#undef MMC_PARAM
+    };
+    int pline = find_key_line(c->text, "params", 0, 1);
+    for (int i = 0; i < mmc_param_count(); i++) {
+      const char* val = *(char* const*)(const void*)((const char*)y->params + k_off[i]);
+      if (!val) continue;
+      const mmc_param_info* t = &mmc_param_table()[i];
+      num_rule r = {t->lo, t->hi, (t->flags & MMC_LO_OPEN) != 0, (t->flags & MMC_HI_OPEN) != 0, t->unit};
+      snprintf(field, sizeof field, "params.%s", t->name);
+      double v;
+      if (get_number(c, find_key_line(c->text, t->name, 0, pline), field, val, &r, &v, err, errsz)) return -1;
+      if (!mmc_param_in_range(i, v))
+        return fail(c, find_key_line(c->text, t->name, 0, pline), err, errsz, "%s = %s is out of range", field, mmc_num_str(v).s);
+      sc->param_set[i] = 1;
+      sc->param_value[i] = v;
+    }
+  }
+  return 0;
+}
+
 static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* err, size_t errsz) {
   char field[96];
 
@@ -520,8 +402,8 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
   if (convert_kind(c, y, sc, err, errsz) != 0) return -1;
 
   if (!y->model[0]) return fail(c, find_key_line(c->text, "model", 0, 1), err, errsz, "model: empty path");
-  resolve_model_path(c->doc.path, y->model, sc->model_path, sizeof sc->model_path);
-  if (parse_controller(c, sc, err, errsz) != 0) return -1;
+  sim_scenario_resolve_path(c->doc.path, y->model, sc->model_path, sizeof sc->model_path);
+  if (sim_scenario_parse_controller(&c->doc, c->controller_set, sc, err, errsz) != 0) return -1;
 
   if (get_number(c, find_key_line(c->text, "duration_s", 0, 1), "duration_s", y->duration_s, &k_duration,
                  &sc->duration_s, err, errsz))
@@ -547,29 +429,7 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
     sc->seed = v;
   }
 
-  /* params: canonical names only (libcyaml rejects others), each range-checked. */
-  memset(sc->param_set, 0, sizeof sc->param_set);
-  if (y->params) {
-    static const size_t k_off[] = {
-#define MMC_PARAM(name, unit, lo, hi, flags, desc) offsetof(yaml_params, name),
-#include "mmc_params_list.h"
-#undef MMC_PARAM
-    };
-    int pline = find_key_line(c->text, "params", 0, 1);
-    for (int i = 0; i < mmc_param_count(); i++) {
-      const char* val = *(char* const*)(const void*)((const char*)y->params + k_off[i]);
-      if (!val) continue;
-      const mmc_param_info* t = &mmc_param_table()[i];
-      num_rule r = {t->lo, t->hi, (t->flags & MMC_LO_OPEN) != 0, (t->flags & MMC_HI_OPEN) != 0, t->unit};
-      snprintf(field, sizeof field, "params.%s", t->name);
-      double v;
-      if (get_number(c, find_key_line(c->text, t->name, 0, pline), field, val, &r, &v, err, errsz)) return -1;
-      if (!mmc_param_in_range(i, v))
-        return fail(c, find_key_line(c->text, t->name, 0, pline), err, errsz, "%s = %s is out of range", field, mmc_num_str(v).s);
-      sc->param_set[i] = 1;
-      sc->param_value[i] = v;
-    }
-  }
+  if (convert_params(c, y, sc, err, errsz) != 0) return -1;
 
   /* initial state */
   sc->init_height_m = 0.0;
