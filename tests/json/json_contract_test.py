@@ -21,11 +21,17 @@ def check(cond, what):
         print("FAILED:", what, file=sys.stderr)
 
 
+_validators = {}
+
+
 def schema(name):
-    with open(os.path.join(src, "docs", "schema", name + ".schema.json")) as f:
-        s = json.load(f)
-    jsonschema.Draft202012Validator.check_schema(s)  # the schema itself is well formed
-    return jsonschema.Draft202012Validator(s)
+    """The validator of docs/schema/NAME.schema.json, read and checked once."""
+    if name not in _validators:
+        with open(os.path.join(src, "docs", "schema", name + ".schema.json")) as f:
+            s = json.load(f)
+        jsonschema.Draft202012Validator.check_schema(s)  # the schema itself is well formed
+        _validators[name] = jsonschema.Draft202012Validator(s)
+    return _validators[name]
 
 
 def one(args, name, out=None):
