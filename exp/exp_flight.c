@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "ana_vehicle.h"
+#include "exp_plant.h"
 #include "mmc_units.h"
 #include "sim_stop.h"
 
@@ -45,9 +46,18 @@ int exp_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const c
   return rc;
 }
 
-static void flight_print(FILE* f, const void* result) { sim_summary_print(f, &((const exp_flight_result*)result)->sum); }
+static void flight_print(FILE* f, const void* result) {
+  const sim_summary* sum = &((const exp_flight_result*)result)->sum;
+  sim_summary_print(f, sum);
+  exp_plant_print(f, sum); /* the plant simulated, when it is not the parameters' own */
+}
 
-static cJSON* flight_json(const void* result) { return sim_summary_json(&((const exp_flight_result*)result)->sum); }
+static cJSON* flight_json(const void* result) {
+  const sim_summary* sum = &((const exp_flight_result*)result)->sum;
+  cJSON* doc = sim_summary_json(sum);
+  if (doc) exp_plant_json(doc, sum);
+  return doc;
+}
 
 static mmc_status flight_ended(const void* result, int* signal, const char** status) {
   const exp_flight_result* r = result;
@@ -99,11 +109,13 @@ static void add_response(cJSON* doc, const sim_summary* sum) {
   cJSON_AddBoolToObject(o, "stable", stable);
 }
 
-/* analysis.*: the exact sampled cascade for the same parameters (exp_flight.h). */
-static void add_analysis(cJSON* doc, const mmc_params* p0, int axis) {
+/* analysis.*: the exact sampled cascade for the same parameters (exp_flight.h), on the plant the run
+ * simulated at its start when that is not the parameters' own (a model with a payload body). */
+static void add_analysis(cJSON* doc, const sim_summary* sum, int axis) {
   cJSON* o = cJSON_AddObjectToObject(doc, "analysis");
   if (!o) return;
-  mmc_params p = *p0;
+  mmc_params p = sum->params;
+  if (sim_summary_plant_changed(sum) && sum->n_phases > 0) exp_plant_params(&sum->params, &sum->phase[0].plant, &p);
   if (axis == SIM_AXIS_ROLL) p.I_yy = p.I_xx; /* (38) for roll: the same with I_xx */
   ana_tf g;
   ana_ss cl;
@@ -128,7 +140,7 @@ static cJSON* flight_sweep_doc(const void* result, int with_analysis) {
   cJSON_DeleteItemFromObjectCaseSensitive(doc, "performance"); /* wall times: not reproducible */
   add_response(doc, &r->sum);
   if (with_analysis)
-    add_analysis(doc, &r->sum.params, r->sum.n_steps > 0 ? r->sum.steps[r->sum.n_steps - 1].axis : SIM_AXIS_PITCH);
+    add_analysis(doc, &r->sum, r->sum.n_steps > 0 ? r->sum.steps[r->sum.n_steps - 1].axis : SIM_AXIS_PITCH);
   return doc;
 }
 

@@ -10,6 +10,8 @@ add_library(mmc_sim STATIC
   sim_wind.c
   sim_forces.c
   sim_waypoints.c
+  sim_payload.c
+  sim_plant.c
   sim_modules.c
   sim_log.c
   sim_stop.c

@@ -259,6 +259,12 @@ int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_par
     mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the controller");
     goto fail;
   }
+  s->n_phases = 1;
+  snprintf(s->phase[0].name, sizeof s->phase[0].name, "run");
+  if (sim_plant_from_model(s->m, &s->v, &s->phase[0].plant) != 0) {
+    mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the vehicle's mass properties");
+    goto fail;
+  }
   /* the testbed locks height and yaw (and so translation: no position loop there) */
   ctl_law_env env = {.height_locked = s->gimbal, .yaw_locked = s->gimbal, .position = sc->position && !s->gimbal};
   if (s->law->open) { /* a user's controller: its file, its own init */
@@ -373,12 +379,6 @@ static const char* const k_warn_name[mjNWARNING] = {
     "mjWARN_BADQPOS (bad qpos)",         "mjWARN_BADQVEL (bad qvel)", "mjWARN_BADQACC (bad qacc)",
     "mjWARN_BADCTRL (bad ctrl)"};
 
-/* 1 if body b is b0 or below it. */
-static int in_subtree(const mjModel* m, int b, int b0) {
-  while (b > 0 && b != b0) b = m->body_parentid[b];
-  return b == b0;
-}
-
 /* The deepest contact between the vehicle and anything else (the ground) in d's contacts (of the last
  * mj_step1 or mj_forward): 1 with its distance (negative: penetration) and the vehicle's geom, or 0. */
 static int ground_contact(const sim* s, double* dist_m, int* geom) {
@@ -387,8 +387,8 @@ static int ground_contact(const sim* s, double* dist_m, int* geom) {
   int found = 0;
   for (int i = 0; i < d->ncon; i++) {
     const mjContact* c = &d->contact[i];
-    int in1 = in_subtree(m, m->geom_bodyid[c->geom1], s->v.body);
-    int in2 = in_subtree(m, m->geom_bodyid[c->geom2], s->v.body);
+    int in1 = sim_body_in_subtree(m, m->geom_bodyid[c->geom1], s->v.body);
+    int in2 = sim_body_in_subtree(m, m->geom_bodyid[c->geom2], s->v.body);
     if (in1 == in2) continue;
     if (!found || c->dist < *dist_m) {
       *dist_m = c->dist;
@@ -495,6 +495,33 @@ static void fill_row(sim_log_row* r, const sim* s, double t, const mmc_state* st
 #undef SIM_LOG_X
 }
 
+/* The phase of the row's time: its largest deviations. */
+static void phase_metrics_add(sim* s, const sim_log_row* r) {
+  int i = 0;
+  while (i + 1 < s->n_phases && r->t_s >= s->phase[i + 1].t0_s - 1e-9) i++; /* tick times carry rounding */
+  sim_phase* ph = &s->phase[i];
+  double dh = r->height_ref_m - r->pos_z_m;
+  double tilt = fmax(fabs(r->roll_deg), fabs(r->pitch_deg));
+  double att = fmax(fabs(r->roll_deg - r->roll_ref_deg), fabs(r->pitch_deg - r->pitch_ref_deg));
+  ph->alt_dev_max_m = fmax(ph->alt_dev_max_m, fabs(dh));
+  ph->alt_dip_max_m = fmax(ph->alt_dip_max_m, dh);
+  ph->tilt_max_deg = fmax(ph->tilt_max_deg, tilt);
+  ph->att_dev_max_deg = fmax(ph->att_dev_max_deg, att);
+  ph->ticks++;
+}
+
+int sim_phase_add(sim* s, const char* name, double t0_s, const sim_plant* plant, mmc_err* e) {
+  if (s->n_phases >= SIM_PHASES_MAX || !(t0_s > s->phase[s->n_phases - 1].t0_s))
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "phase %s at t = %g s: at most %d phases, times increasing", name, t0_s,
+                       SIM_PHASES_MAX);
+  sim_phase* ph = &s->phase[s->n_phases++];
+  memset(ph, 0, sizeof *ph);
+  snprintf(ph->name, sizeof ph->name, "%s", name);
+  ph->t0_s = t0_s;
+  ph->plant = *plant;
+  return 0;
+}
+
 int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err* e) {
   struct sim_run_state* r = &s->run;
   sim_result_free(&r->res);
@@ -503,6 +530,11 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
     free(r->log);
   }
   memset(r, 0, sizeof *r);
+  for (int i = 0; i < s->n_phases; i++) {
+    sim_phase* ph = &s->phase[i];
+    ph->alt_dev_max_m = ph->alt_dip_max_m = ph->tilt_max_deg = ph->att_dev_max_deg = 0.0;
+    ph->ticks = 0;
+  }
   sim_reset(s);
   double dist;
   int geom;
@@ -648,6 +680,7 @@ int sim_tick(sim* s, mmc_err* e) {
   if (res->rows) r->last = *row;
   res->n_rows++;
   sim_metrics_add(&r->metrics, row);
+  phase_metrics_add(s, row);
   if (r->log && sim_log_append(r->log, row) != 0) r->io_error = 1;
   res->t_end_s = t;
   r->k = k + 1;
@@ -716,6 +749,8 @@ int sim_end(sim* s, int aborted, sim_result* out, mmc_err* e) {
     return rc;
   }
   r->res.n_steps = sim_metrics_end(&r->metrics, &r->res.hold);
+  r->res.n_phases = s->n_phases;
+  memcpy(r->res.phase, s->phase, sizeof s->phase);
   *out = r->res;
   memset(&r->res, 0, sizeof r->res);
   return 0;
@@ -751,41 +786,3 @@ void sim_result_free(sim_result* r) {
   r->steps = NULL;
   r->n_steps = 0;
 }
-
-
-void sim_vehicle_inertia(const mjModel* m, const mjData* d, const mmc_vehicle* v, double* mass_kg,
-                         double inertia_b[9]) {
-  int b0 = v->body;
-  double mt = 0.0, com[3] = {0, 0, 0};
-  for (int b = 1; b < m->nbody; b++) {
-    if (!in_subtree(m, b, b0)) continue;
-    mt += m->body_mass[b];
-    for (int k = 0; k < 3; k++) com[k] += m->body_mass[b] * d->xipos[3 * b + k];
-  }
-  for (int k = 0; k < 3; k++) com[k] /= mt;
-  double I[9] = {0};
-  for (int b = 1; b < m->nbody; b++) {
-    if (!in_subtree(m, b, b0)) continue;
-    const double* R = d->ximat + 9 * b; /* principal inertia frame to world */
-    const double* dI = m->body_inertia + 3 * b;
-    double rr[3] = {d->xipos[3 * b] - com[0], d->xipos[3 * b + 1] - com[1], d->xipos[3 * b + 2] - com[2]};
-    double r2 = rr[0] * rr[0] + rr[1] * rr[1] + rr[2] * rr[2];
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        double rot = 0.0;
-        for (int k = 0; k < 3; k++) rot += R[3 * i + k] * dI[k] * R[3 * j + k];
-        I[3 * i + j] += rot + m->body_mass[b] * ((i == j ? r2 : 0.0) - rr[i] * rr[j]);
-      }
-  }
-  /* world to the rigid body's frame: Rv^T I Rv */
-  const double* Rv = d->xmat + 9 * b0;
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) {
-      double acc = 0.0;
-      for (int k = 0; k < 3; k++)
-        for (int l = 0; l < 3; l++) acc += Rv[3 * k + i] * I[3 * k + l] * Rv[3 * l + j];
-      inertia_b[3 * i + j] = acc;
-    }
-  *mass_kg = mt;
-}
-

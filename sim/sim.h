@@ -113,6 +113,39 @@ typedef struct sim_loads {
 /* Add to the record (any of the vectors may be NULL). */
 void sim_loads_add(sim_loads* l, const double air_w_m_s[3], const double force_w_n[3], const double torque_w_nm[3]);
 
+/* The plant a run simulates, measured on the working model (masses at mid-arm, the rigid body's
+ * frame): what the linear analysis needs instead of the nominal parameters when a model or a payload
+ * changes them. */
+typedef struct sim_plant {
+  double mass_kg;         /* the whole vehicle (body vehicle and everything below it) */
+  double cog_b_m[3];      /* its CoG in body vehicle's frame */
+  double inertia_kgm2[3]; /* I_xx, I_yy, I_zz about that CoG, body axes */
+  double z_m_m;           /* the masses' height above the CoG of the rest (rigid body, payload): (38)'s z_m */
+} sim_plant;
+
+/* The plant from a model's mass properties: every body below v->body (its joints at qpos0, the
+ * masses at mid-arm); 0, or -1 out of memory (sim/sim_plant.c). */
+int sim_plant_from_model(const mjModel* m, const mmc_vehicle* v, sim_plant* out);
+/* 1 if body b is b0 or below it. */
+int sim_body_in_subtree(const mjModel* m, int b, int b0);
+
+enum { SIM_PHASES_MAX = 4, SIM_PHASE_NAME_MAX = 24 };
+
+/* A phase of a run: from t0_s on the model is the plant given (a payload carried or not); measured
+ * in it (ticks with t >= t0_s until the next phase): the largest |height - ref|, the largest sag
+ * ref - height, the largest |roll| or |pitch| and |angle - ref|. */
+typedef struct sim_phase {
+  char name[SIM_PHASE_NAME_MAX];
+  double t0_s;
+  sim_plant plant;
+  double alt_dev_max_m, alt_dip_max_m, tilt_max_deg, att_dev_max_deg;
+  long ticks;
+} sim_phase;
+
+/* A module that changes the plant during the run adds its phases when it attaches (times
+ * increasing; phase 0, from t = 0, is the model's own plant, its name "run" unless renamed). */
+int sim_phase_add(struct sim* s, const char* name, double t0_s, const sim_plant* plant, mmc_err* e);
+
 typedef struct sim_hooks {
   const char* name; /* for messages */
   void* ctx;        /* the hook's own context, passed back to each function */
@@ -136,6 +169,8 @@ typedef struct sim_result {
   sim_step_metrics* steps;   /* the step metrics, computed tick by tick (sim_metrics.h), owned */
   int n_steps;
   sim_hold_metrics hold;     /* the whole-run hold metrics, rail swings, limit cycle */
+  int n_phases;              /* the plant's phases and what was measured in each */
+  sim_phase phase[SIM_PHASES_MAX];
   long physics_steps;        /* mj_step equivalents done */
   double wall_s;             /* wall-clock time of the loop */
 } sim_result;
@@ -160,6 +195,8 @@ typedef struct sim {
   int n_hooks;
   sim_hooks hooks[SIM_HOOKS_MAX];
   int own_m, own_d;          /* 1: m / d are freed by sim_close */
+  int n_phases;              /* the phases of the plant (sim_phase_add), phase 0 the model's own */
+  sim_phase phase[SIM_PHASES_MAX];
   sim_loads* loads;          /* &loads_rec: writable through a const sim (after_kinematics hooks) */
   sim_loads loads_rec;
   /* state of the run in progress (sim_begin .. sim_end) */

@@ -59,6 +59,22 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
             "limit cycle: a mass swung from one end stop to the other %d times in the last quarter of the run "
             "(bounded chatter between the rails, not a settled response)\n",
             s->hold.rail_swings);
+  if (sim_summary_plant_changed(s)) {
+    fprintf(f, "%-14s %7s %8s %21s %8s %8s %8s %8s %8s %8s %8s\n", "phase", "from_s", "M_kg", "CoG_m (x, y, z)",
+            "I_xx", "I_yy", "I_zz", "z_m", "alt_dip", "tilt", "att_dev");
+    for (int i = 0; i < s->n_phases; i++) {
+      const sim_phase* ph = &s->phase[i];
+      const sim_plant* pl = &ph->plant;
+      char cog[48];
+      snprintf(cog, sizeof cog, "%.4f %.4f %.4f", pl->cog_b_m[0], pl->cog_b_m[1], pl->cog_b_m[2]);
+      fprintf(f, "%-14s %7.2f %8.3f %21s %8.4f %8.4f %8.4f %8.5f %8.4f %8.4f %8.4f\n", ph->name, ph->t0_s,
+              pl->mass_kg, cog, pl->inertia_kgm2[0], pl->inertia_kgm2[1], pl->inertia_kgm2[2], pl->z_m_m,
+              ph->alt_dip_max_m, ph->tilt_max_deg, ph->att_dev_max_deg);
+    }
+    fprintf(f, "phases: the plant simulated (model mass properties, masses at mid-arm; CoG in the body frame; z_m "
+               "the masses' height above the CoG of the rest), alt_dip = largest ref - height (m), tilt = largest "
+               "|roll|, |pitch| (deg), att_dev = largest |angle - ref| (deg) in the phase\n");
+  }
   fprintf(f, "columns: rise 10-90 %%, overshoot %% of the step, settling 2 %%, ss_err = ref - final, wrongway = "
              "largest excursion opposite to the step (unit of the axis) and %% of the step, cross_dev = peak "
              "|angle - ref| of the held axis (deg), alt_dev = peak |height - ref| (m), stop = time a mass reached "
@@ -142,6 +158,26 @@ cJSON* sim_summary_json(const sim_summary* s) {
     mmc_json_add(mi, "tilt_max_deg", s->hold.tilt_max_deg);
     mmc_json_add(mi, "mass_stop_share", s->hold.mass_stop_share);
   }
+  cJSON* phases = cJSON_AddArrayToObject(o, "phases");
+  for (int i = 0; phases && i < s->n_phases; i++) {
+    const sim_phase* ph = &s->phase[i];
+    cJSON* e = cJSON_CreateObject();
+    if (!e) break;
+    cJSON_AddStringToObject(e, "name", ph->name);
+    mmc_json_add(e, "t0_s", ph->t0_s);
+    mmc_json_add(e, "mass_kg", ph->plant.mass_kg);
+    cJSON* c = cJSON_AddArrayToObject(e, "cog_m");
+    for (int k = 0; c && k < 3; k++) cJSON_AddItemToArray(c, mmc_json_num(ph->plant.cog_b_m[k]));
+    mmc_json_add(e, "I_xx", ph->plant.inertia_kgm2[0]);
+    mmc_json_add(e, "I_yy", ph->plant.inertia_kgm2[1]);
+    mmc_json_add(e, "I_zz", ph->plant.inertia_kgm2[2]);
+    mmc_json_add(e, "z_m", ph->plant.z_m_m);
+    mmc_json_add(e, "altitude_dev_m", ph->alt_dev_max_m);
+    mmc_json_add(e, "altitude_dip_m", ph->alt_dip_max_m);
+    mmc_json_add(e, "tilt_max_deg", ph->tilt_max_deg);
+    mmc_json_add(e, "attitude_dev_deg", ph->att_dev_max_deg);
+    cJSON_AddItemToArray(phases, e);
+  }
   cJSON* perf = cJSON_AddObjectToObject(o, "performance");
   if (perf) {
     cJSON_AddNumberToObject(perf, "physics_steps", (double)s->physics_steps);
@@ -164,6 +200,19 @@ void sim_summary_from_result(sim_summary* sum, const sim_scenario* sc, const mmc
   sum->physics_steps = res->physics_steps;
   if (out_dir) snprintf(sum->log_path, sizeof sum->log_path, "%s/log.csv", out_dir);
   sum->hold = res->hold;
+  sum->n_phases = res->n_phases;
+  memcpy(sum->phase, res->phase, sizeof sum->phase);
   sum->n_steps = res->n_steps < SIM_STEPS_MAX ? res->n_steps : SIM_STEPS_MAX;
   if (sum->n_steps > 0) memcpy(sum->steps, res->steps, sizeof sum->steps[0] * (size_t)sum->n_steps);
+}
+
+static int differs(double a, double b) { return !(fabs(a - b) <= 1e-9 * fmax(fabs(a), fabs(b))); }
+
+int sim_summary_plant_changed(const sim_summary* s) {
+  if (s->n_phases > 1) return 1;
+  if (s->n_phases < 1) return 0;
+  const sim_plant* pl = &s->phase[0].plant;
+  const mmc_params* p = &s->params;
+  return differs(pl->mass_kg, p->M) || differs(pl->inertia_kgm2[0], p->I_xx) ||
+         differs(pl->inertia_kgm2[1], p->I_yy) || differs(pl->inertia_kgm2[2], p->I_zz) || differs(pl->z_m_m, p->z_m);
 }

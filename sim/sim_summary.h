@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "mmc_params.h"
+#include "sim.h"
 #include "sim_metrics.h"
 #include "sim_scenario.h"
 
@@ -23,11 +24,17 @@ typedef struct sim_summary {
   double wall_s;              /* wall-clock time of the loop, s */
   long physics_steps;
   sim_hold_metrics hold;
+  int n_phases;               /* the plant's phases (sim.h: a payload's), each with its plant and peaks */
+  sim_phase phase[SIM_PHASES_MAX];
   int n_steps;
   sim_step_metrics steps[SIM_STEPS_MAX];
 } sim_summary;
 
 void sim_summary_print(FILE* f, const sim_summary* s);
+
+/* 1 when the run's plant is not the one its parameters describe: phases (a payload), or a model whose
+ * mass, I_xx, I_yy, I_zz or z_m differ from p's by more than 1e-9 relative (a body added to it). */
+int sim_summary_plant_changed(const sim_summary* s);
 
 /* A new cJSON object (caller frees with cJSON_Delete), or NULL on OOM. */
 cJSON* sim_summary_json(const sim_summary* s);
