@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <limits.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -17,7 +18,7 @@
 
 static void usage(FILE* f) {
   fprintf(f,
-          "usage: mmcsim report [--out DIR] [--quick] [--scenarios DIR]\n"
+          "usage: mmcsim report [--out DIR] [--quick] [--scenarios DIR] [--jobs N]\n"
           "\n"
           "Runs the experiments (mmcsim analyze --plot-data, mmcsim run of scenarios/flight_steps.yaml with\n"
           "rendered frames), draws the paper's figures with gnuplot (pngcairo) and writes DIR/index.html:\n"
@@ -28,6 +29,8 @@ static void usage(FILE* f) {
           "                   gnuplot script (cd DIR && gnuplot gp/fig4.gp redraws fig/fig4.png)\n"
           "  --quick          fewer and smaller frames (%s fps, %s) and no video, for CI\n"
           "  --scenarios DIR  where flight_steps.yaml is (default %s/scenarios)\n"
+          "  --jobs N         experiments run at once (default, and at most: the online CPUs); the\n"
+          "                   page is the same whatever N (but for the timings it shows)\n"
           "  -h, --help       this text\n"
           "\n"
           "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox, installed by scripts/deps.sh).\n"
@@ -49,6 +52,22 @@ static int parse(int argc, char** argv, report_opts* o, int* rc) {
       return -1;
     } else if (!strcmp(a, "--quick")) {
       o->quick = 1;
+    } else if (!strcmp(a, "--jobs")) {
+      char* end = NULL;
+      long j = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : 0;
+      if (i + 1 >= argc || end == argv[i + 1] || *end || j < 1 || j > 1024) {
+        fprintf(stderr, "mmcsim report: --jobs expects 1..1024, got '%s'\n", i + 1 < argc ? argv[i + 1] : "");
+        *rc = CLI_EXIT_USAGE;
+        return -1;
+      }
+      long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+      if (cpus >= 1 && j > cpus) {
+        fprintf(stderr, "mmcsim report: --jobs %ld is more than the %ld online CPUs: running %ld at once\n", j, cpus,
+                cpus);
+        j = cpus;
+      }
+      o->jobs = (int)j;
+      i++;
     } else if (!strcmp(a, "--out") || !strcmp(a, "--scenarios")) {
       if (i + 1 >= argc || !argv[i + 1][0]) {
         fprintf(stderr, "mmcsim report: %s needs a value (see mmcsim report --help)\n", a);
@@ -67,8 +86,9 @@ static int parse(int argc, char** argv, report_opts* o, int* rc) {
 }
 
 int cli_cmd_report(int argc, char** argv) {
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
   report_opts o = {.out_dir = "out/report", .scenarios_dir = MMC_SOURCE_DIR "/scenarios", .version = MMC_VERSION,
-                   .progress = stderr};
+                   .progress = stderr, .jobs = cpus >= 1 ? (int)cpus : 1};
   int rc = CLI_EXIT_OK;
   if (parse(argc, argv, &o, &rc) != 0) return rc;
   char self[PATH_MAX];

@@ -125,14 +125,19 @@ static void params_from_json(const cJSON* j, mmc_params* p) {
   }
 }
 
-/* A child mmcsim with args (NULL-terminated); its stdout and stderr go to files.  Its exit code, or
- * -1 (said) when it could not be run. */
-static int child(const report_state* st, char* const* args, const char* out_path, const char* err_path) {
-  char* argv[k_child_args_max];
+/* The argument vector of a child mmcsim with args (NULL-terminated). */
+static void child_argv(const report_state* st, char* const* args, char** argv) {
   int n = 0;
   argv[n++] = (char*)st->o->self;
   for (; args[n - 1] && n < k_child_args_max - 1; n++) argv[n] = args[n - 1];
   argv[n] = NULL;
+}
+
+/* A child mmcsim with args; its stdout and stderr go to files.  Its exit code, or -1 (said) when it
+ * could not be run. */
+static int child(const report_state* st, char* const* args, const char* out_path, const char* err_path) {
+  char* argv[k_child_args_max];
+  child_argv(st, args, argv);
   mmc_err e;
   mmc_err_clear(&e);
   int rc = report_exec(argv, NULL, out_path, err_path, &e);
@@ -270,56 +275,123 @@ static void run_result(report_state* st, const exp_report_run* x, const run_path
   }
 }
 
-/* One of the kinds' report runs: scenarios/<name>.yaml as `mmcsim run` into data/<name>/ with its
- * JSON in data/<name>.json; a scenario that is not there is left out (the page says what it needs). */
-static void run_one(report_state* st, const exp_report_run* x, int slot) {
-  report_doc* d = &st->doc;
+/* One of the kinds' report runs, from its start to its result. */
+typedef struct run_job {
+  const exp_report_run* x;
+  int slot;             /* its place in the kinds' table: the page's order, whatever the finishing order */
   run_paths p;
-  if (run_paths_of(st, x, &p) != 0) return;
-  report_strip* strip = NULL;
+  report_strip* strip;  /* its frame strip (NULL: none) */
+  report_child c;
+  int running, rc;      /* rc: its exit code, -1 when it could not be run */
+} run_job;
+
+/* scenarios/<name>.yaml as `mmcsim run` into data/<name>/ with its JSON in data/<name>.json; a
+ * scenario that is not there is left out (the page says what it needs).  1 when it is to be run. */
+static int run_prepare(report_state* st, const exp_report_run* x, int slot, run_job* j) {
+  report_doc* d = &st->doc;
+  memset(j, 0, sizeof *j);
+  j->x = x;
+  j->slot = slot;
+  j->rc = -1;
+  if (run_paths_of(st, x, &j->p) != 0) return 0;
   if (x->camera && d->n_strips < REPORT_STRIPS_MAX) {
-    strip = &d->strips[d->n_strips++];
-    spf(strip->title, sizeof strip->title, "%s", x->strip_title);
-    spf(strip->dir_rel, sizeof strip->dir_rel, "frames/%s", x->scenario);
+    j->strip = &d->strips[d->n_strips++];
+    spf(j->strip->title, sizeof j->strip->title, "%s", x->strip_title);
+    spf(j->strip->dir_rel, sizeof j->strip->dir_rel, "frames/%s", x->scenario);
   }
-  if (!mmc_fs_exists(p.scen)) {
-    if (strip) spf(strip->missing, sizeof strip->missing, "needs scenarios/%s.yaml", x->scenario);
-    say(st, "no %s: left out", p.scen);
-    return;
+  if (!mmc_fs_exists(j->p.scen)) {
+    if (j->strip) spf(j->strip->missing, sizeof j->strip->missing, "needs scenarios/%s.yaml", x->scenario);
+    say(st, "no %s: left out", j->p.scen);
+    return 0;
   }
   if (st->o->quick && !x->in_quick) {
     st->skipped[st->n_skipped++] = x->scenario;
-    if (strip) spf(strip->missing, sizeof strip->missing, "not run with --quick");
+    if (j->strip) spf(j->strip->missing, sizeof j->strip->missing, "not run with --quick");
     say(st, "%s: not run with --quick", x->scenario);
-    return;
+    return 0;
   }
-  if (run_dirs_ok(st, x, &p) != 0) return;
+  return run_dirs_ok(st, x, &j->p) == 0;
+}
+
+/* The child of j started (or its failure said). */
+static void run_start(report_state* st, run_job* j) {
   char* args[20];
-  run_args(st, x, &p, args);
-  say(st, "run %s%s ...", p.scen, x->camera ? " with frames" : "");
-  int rc = child(st, args, p.json, p.log);
+  run_args(st, j->x, &j->p, args);
+  char* argv[k_child_args_max];
+  child_argv(st, args, argv);
+  say(st, "run %s%s ...", j->p.scen, j->x->camera ? " with frames" : "");
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (report_spawn(&j->c, argv, NULL, j->p.json, j->p.log, &e) == 0) j->running = 1;
+  else say(st, "%s", e.msg);
+}
+
+/* The result of a run that has ended, into the document (in slot order). */
+static void run_finish(report_state* st, run_job* j) {
+  const exp_report_run* x = j->x;
   /* exit 1 = the run diverged (a result, e.g. a gain ramp's end), still reported */
-  if (rc != 0 && rc != 1) {
-    say(st, "%s failed (exit %d, see %s)", x->scenario, rc, p.log);
+  if (j->rc != 0 && j->rc != 1) {
+    say(st, "%s failed (exit %d, see %s)", x->scenario, j->rc, j->p.log);
     st->out->failures++;
   }
-  run_result(st, x, &p, slot);
+  run_result(st, x, &j->p, j->slot);
+  report_strip* strip = j->strip;
   if (!strip) return;
-  load_strip(st, strip, p.frames);
+  load_strip(st, strip, j->p.frames);
   if (strip->n == 0)
     spf(strip->missing, sizeof strip->missing, "the run wrote no frames (see data/%s.stderr.txt)", x->scenario);
-  if (!st->o->quick && mmc_fs_exists(p.video)) {
+  if (!st->o->quick && mmc_fs_exists(j->p.video)) {
     spf(strip->video_rel, sizeof strip->video_rel, "%s.mp4", x->scenario);
-    mmc_outdir_record(p.video); /* written by the child, into this folder */
+    mmc_outdir_record(j->p.video); /* written by the child, into this folder */
   }
 }
 
-/* 2. the experiments on the simulation: the kinds' report runs (exp/exp_kinds.c), in the table's order. */
+/* Wait for one of the running jobs; its exit code kept.  0, or -1 when none could be waited for. */
+static int run_wait_one(report_state* st, run_job* jobs, int n) {
+  report_child* cs[k_runs_max];
+  int idx[k_runs_max], m = 0;
+  for (int i = 0; i < n; i++)
+    if (jobs[i].running) {
+      cs[m] = &jobs[i].c;
+      idx[m++] = i;
+    }
+  if (!m) return -1;
+  mmc_err e;
+  mmc_err_clear(&e);
+  int which = -1;
+  int rc = report_wait_any(cs, m, &which, &e);
+  if (which < 0) {
+    say(st, "%s", e.msg);
+    for (int k = 0; k < m; k++) jobs[idx[k]].running = 0; /* nothing left to wait for */
+    return -1;
+  }
+  run_job* j = &jobs[idx[which]];
+  j->running = 0;
+  j->rc = rc;
+  if (rc < 0) say(st, "%s", e.msg);
+  return 0;
+}
+
+/* 2. the experiments on the simulation: the kinds' report runs (exp/exp_kinds.c), o->jobs at a time,
+ * their results in the table's order. */
 static void step_experiments(report_state* st) {
-  int slot = 0;
+  static run_job jobs[k_runs_max];
+  int n = 0, todo[k_runs_max], n_todo = 0;
   for (int i = 0; i < exp_kind_count(); i++)
-    for (int j = 0; j < EXP_REPORT_RUNS_MAX && exp_kind_at(i)->report[j].scenario && slot < k_runs_max; j++)
-      run_one(st, &exp_kind_at(i)->report[j], slot++);
+    for (int j = 0; j < EXP_REPORT_RUNS_MAX && exp_kind_at(i)->report[j].scenario && n < k_runs_max; j++, n++)
+      if (run_prepare(st, &exp_kind_at(i)->report[j], n, &jobs[n])) todo[n_todo++] = n;
+  int width = st->o->jobs >= 1 ? st->o->jobs : 1, running = 0;
+  for (int k = 0; k < n_todo || running > 0;) {
+    if (k < n_todo && running < width) {
+      run_start(st, &jobs[todo[k++]]);
+      running += jobs[todo[k - 1]].running;
+    } else if (run_wait_one(st, jobs, n) == 0) {
+      running--;
+    } else {
+      running = 0;
+    }
+  }
+  for (int k = 0; k < n_todo; k++) run_finish(st, &jobs[todo[k]]);
 }
 
 /* `gnuplot --version` into data/gnuplot_version.txt and the document. */
@@ -348,7 +420,29 @@ static void fig_no_data(report_state* st, report_item* it) {
   st->out->figs_not_available++;
 }
 
-/* Its script, gnuplot, and a check that the PNG is there and not blank. */
+/* The figure again as fig/<id>.<fmt> (svg, pdf) from the same script: 0, or -1 with the note. */
+static int fig_vector(report_state* st, const report_fig* fig, const char* fmt, report_item* it) {
+  char gp[PATH_MAX], def[32], path[PATH_MAX + 64], gplog[PATH_MAX + 64];
+  spf(gp, sizeof gp, "gp/%s.gp", fig->id);
+  spf(def, sizeof def, "fmt='%s'", fmt);
+  if (pth(st, path, sizeof path, "%s/fig/%s.%s", st->o->out_dir, fig->id, fmt) |
+      pth(st, gplog, sizeof gplog, "%s/gp/%s.%s.log", st->o->out_dir, fig->id, fmt))
+    return -1;
+  remove(path);
+  char* ga[] = {"gnuplot", "-e", def, gp, NULL};
+  mmc_err e;
+  mmc_err_clear(&e);
+  int rc = report_exec(ga, st->o->out_dir, NULL, gplog, &e);
+  struct stat sb;
+  if (rc == 0 && stat(path, &sb) == 0 && sb.st_size > 0) {
+    mmc_outdir_record(path);
+    return 0;
+  }
+  spf(it->note, sizeof it->note, "fig/%s.%s not drawn (see gp/%s.%s.log)", fig->id, fmt, fig->id, fmt);
+  return -1;
+}
+
+/* Its script, gnuplot, and a check that the PNG is there and not blank, then its SVG and PDF. */
 static void fig_draw(report_state* st, report_item* it) {
   const report_fig* fig = it->fig;
   const char* out = st->o->out_dir;
@@ -373,7 +467,7 @@ static void fig_draw(report_state* st, report_item* it) {
     spf(it->note, sizeof it->note, "gnuplot exit %d (see gp/%s.log)", rc, fig->id);
   } else if (!report_png_ok(png, FIG_MIN_VARIANCE, &var)) {
     spf(it->note, sizeof it->note, "fig/%s.png missing or blank (luminance variance %.1f)", fig->id, var);
-  } else {
+  } else if (fig_vector(st, fig, "svg", it) == 0 && fig_vector(st, fig, "pdf", it) == 0) {
     mmc_outdir_record(png); /* gnuplot's file, the report's */
     it->status = REPORT_FIG_DRAWN;
     st->out->figs_drawn++;

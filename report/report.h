@@ -43,6 +43,7 @@ typedef struct report_opts {
   const char* version;       /* mmcsim's version, shown on the page (NULL: "unknown") */
   const char* self;          /* the mmcsim executable the experiments run as */
   FILE* progress;            /* one line per step and per failure ("mmcsim report: ..."); NULL: none */
+  int jobs;                  /* experiments run at once (child processes; < 1: one); the page is the same */
 } report_opts;
 
 typedef struct report_outcome {

@@ -18,6 +18,14 @@
 #define AN "data/analyze/"
 #define FLIGHT "data/flight_steps/log.csv"
 
+/* The data ranges of a twin-axis plot, for REPORT_GP_ALIGN_ZERO (report_figs.h): reset, then the
+ * range of each curve (a using expression) added to its axis' (ax "1" left, "2" right). */
+#define SPAN_RESET "set autoscale y\nset autoscale y2\ny1lo = 0; y1hi = 0; y2lo = 0; y2hi = 0\n"
+#define SPAN(ax, expr)                                                                               \
+  "stats f using " expr " name 'S' nooutput\n"                                                       \
+  "y" ax "lo = S_min < y" ax "lo ? S_min : y" ax "lo; y" ax "hi = S_max > y" ax "hi ? S_max : y" ax \
+  "hi\n"
+
 /* Unit circle of the z-plane, for the discrete root loci. */
 #define UNIT_CIRCLE "set object 1 circle at 0,0 size 1 fc rgb 'gray40' lw 1 dt 2 front\n"
 
@@ -26,7 +34,7 @@ static const report_fig k_figs[] = {
      "Bode plots of the rate plants: MMC with the PT2S servo (38), MMC with a PT1 servo, classic rotor-speed "
      "control (48); continuous (solid) and ZOH at T_s (dashed)",
      "mmcsim analyze --plot-data (A2)", AN "fig4_bode.csv", 900, 700,
-     "set multiplot layout 2,1 title 'Fig. 4: Bode of omega_y / u (unit gain)'\n"
+     "set multiplot layout 2,1 title 'Bode of omega_y / u (unit gain)'\n"
      "set logscale x\nset format x '10^{%L}'\n"
      "set ylabel 'magnitude [dB]'\nset key top right\n"
      "plot f using 'w_rad_s':'mmc_db' w l lw 2 lc 1 t 'MMC, PT2S servo (38)', "
@@ -45,16 +53,17 @@ static const report_fig k_figs[] = {
      "Maximum angular acceleration (56) over moving mass m and arm length L, I_b,yy solved from (57), "
      "with the chosen point (m, L) of the parameter set",
      "mmcsim analyze --plot-data (A3)", AN "fig5_surface.csv", 800, 600,
-     "set title 'Fig. 5: maximum angular acceleration [rad/s^2]'\n"
+     "set title 'maximum angular acceleration [rad/s^2]'\n"
      "set xlabel 'arm length L [m]'\nset ylabel 'moving mass m [kg]'\nset cblabel 'max. angular acceleration [rad/s^2]'\n"
-     "set palette rgbformulae 33,13,10\nset key bottom right opaque\nset autoscale xfix\nset autoscale yfix\n"
+     "set palette rgbformulae 33,13,10\nunset key\nset autoscale xfix\nset autoscale yfix\n"
+     "set label 1 sprintf('chosen: m = %g kg, L = %g m', m_kg, L_m) at L_m, m_kg offset 2,0 front\n"
      "plot f using 'L_m':'m_kg':'max_ang_acc_rad_s2' with image notitle, "
-     "'+' using (L_m):(m_kg) every ::0::0 w p pt 6 ps 3 lw 3 lc rgb 'black' t sprintf('chosen: m = %g kg, L = %g m', m_kg, L_m)\n"},
+     "'+' using (L_m):(m_kg) every ::0::0 w p pt 6 ps 3 lw 3 lc rgb 'black' notitle\n"},
     {"fig7", "Fig. 7",
      "Gain margin, phase margin and crossover of (38) vs the servo's natural frequency omega_mm (zeta 0.7, z_m = 0) "
      "for several I_yy, with the limits GM 5 and PM 60 deg",
      "mmcsim analyze --plot-data (A4)", AN "fig7_sweep.csv", 900, 900,
-     "set multiplot layout 3,1 title 'Fig. 7: margins and crossover vs omega_{mm} (z_m = 0, zeta_{mm} = 0.7)'\n"
+     "set multiplot layout 3,1 title 'margins and crossover vs omega_{mm} (z_m = 0, zeta_{mm} = 0.7)'\n"
      "set key bottom right\nIs = '2 4 6 8 10'\n"
      "set ylabel 'gain margin [dB]'\n"
      "plot for [I in Is] f using 'omega_mm_rad_s':(($1 == 0 && $2 == I + 0) ? $5 : NaN) w l lw 2 "
@@ -68,13 +77,13 @@ static const report_fig k_figs[] = {
      "unset multiplot\n"},
     {"fig8", "Fig. 8", "Servo speed-torque demand of a 0.25 m mass step through the PT2S (58)-(59), inside the stepper's curve",
      "mmcsim analyze --plot-data (A5)", AN "fig8_speed_torque.csv", 800, 600,
-     "set title 'Fig. 8: servo demand of a 0.25 m step'\n"
+     "set title 'servo demand of a 0.25 m step'\n"
      "set xlabel 'pinion speed [rad/s]'\nset ylabel 'torque [N m]'\nset key top right\n"
      "plot f using 'speed_rad_s':'torque_nm' w l lw 2 t 'demand: torque m a r vs speed v / r', "
      "f using 'speed_rad_s':'curve_torque_nm_at_speed' w l lw 2 dt 2 t 'stepper speed-torque curve'\n"},
     {"fig9", "Fig. 9", "Sensitivity |S_z| (60) of G_mm to z_m, for z_m = +-0.05, +-0.1, +-0.2 m",
      "mmcsim analyze --plot-data (A6)", AN "fig9_sensitivity.csv", 800, 600,
-     "set title 'Fig. 9: sensitivity of G_{mm} to z_m'\n"
+     "set title 'sensitivity of G_{mm} to z_m'\n"
      "set logscale x\nset format x '10^{%L}'\nset xlabel 'frequency [rad/s]'\nset ylabel '|S_z| [dB]'\n"
      "set key bottom right\n"
      "plot f using 1:2 w l lw 2 t 'z_m = -0.2 m', f using 1:3 w l lw 2 t 'z_m = -0.1 m', "
@@ -84,20 +93,20 @@ static const report_fig k_figs[] = {
      "Discrete root loci of the rate loop (ZOH of (38), P gain 0 to the critical region) for z_m < 0, z_m = 0, z_m > 0; "
      "unit circle dashed",
      "mmcsim analyze --plot-data (A7)", AN "fig10_12_root_loci.csv", 1350, 500,
-     "set multiplot layout 1,3 title 'Figs. 10-12: rate-loop root loci in the z-plane'\n"
+     "set multiplot layout 1,3 title 'rate-loop root loci in the z-plane'\n"
      "set size ratio -1\nset xrange [-1.5:1.5]\nset yrange [-1.5:1.5]\n" UNIT_CIRCLE
      "set xlabel 'Re z'\nset ylabel 'Im z'\nset cblabel 'z_m [m]'\nset palette rgbformulae 22,13,-31\n"
-     "set title 'Fig. 10: z_m < 0'\nset cbrange [-0.2:0]\n"
+     "set title 'z_m < 0'\nset cbrange [-0.2:0]\n"
      "plot f using 5:(strcol(1) eq 'rate' && $2 < 0 ? $6 : NaN):2 w p pt 7 ps 0.3 lc palette notitle\n"
      "set xrange [0.4:1.4]\nset yrange [-0.5:0.5]\n"
-     "set title 'Fig. 11: z_m = 0 (zoom)'\n"
+     "set title 'z_m = 0 (zoom)'\n"
      "plot f using 5:(strcol(1) eq 'rate' && $2 == 0 ? $6 : NaN) w p pt 7 ps 0.3 lc 1 notitle\n"
-     "set title 'Fig. 12: z_m > 0 (zoom)'\n"
+     "set title 'z_m > 0 (zoom)'\n"
      "set cbrange [0:0.2]\nplot f using 5:(strcol(1) eq 'rate' && $2 > 0 ? $6 : NaN):2 w p pt 7 ps 0.3 lc palette notitle\n"
      "unset multiplot\n"},
     {"fig13", "Fig. 13", "Rate-loop steps with the P gain 1.5 designed for z_m = 0, run at z_m = -0.2, 0, +0.2 m",
      "mmcsim analyze --plot-data (A8)", AN "fig13_rate_steps.csv", 800, 600,
-     "set title 'Fig. 13: rate-loop unit steps, Kp = 1.5'\n"
+     "set title 'rate-loop unit steps, Kp = 1.5'\n"
      "set xlabel 'time [s]'\nset ylabel 'omega_y / reference'\nset key bottom right\n"
      "plot f using 1:2 w l lw 2 t 'z_m = -0.2 m', f using 1:3 w l lw 2 t 'z_m = 0', "
      "f using 1:4 w l lw 2 t 'z_m = +0.2 m', 1 w l dt 2 lc rgb 'black' notitle\n"},
@@ -105,7 +114,7 @@ static const report_fig k_figs[] = {
      "Rate-loop steps (angle loop open, P gain 1.5 on the pitch rate) on the nonlinear simulation (solid) against "
      "the ZOH of (38) (dashed), z_m = -0.2, 0, +0.2 m",
      "a rate-steps experiment, scenarios/rate_steps_zm.yaml", "data/rate_steps_zm/rate_steps.csv", 900, 600,
-     "set title 'Fig. 13 on the simulation: rate-loop steps, Kp = 1.5'\n"
+     "set title 'rate-loop steps on the simulation, Kp = 1.5'\n"
      "set xlabel 'time [s]'\nset ylabel 'omega_y / reference'\nset key bottom right\nset xrange [0:5]\n"
      "zs = '-0.2 0 0.2'\n"
      "plot for [i=1:3] f using 't_s':(abs($1 - (word(zs, i) + 0)) < 1e-9 ? column('rate_sim_norm') : NaN) "
@@ -116,7 +125,7 @@ static const report_fig k_figs[] = {
     {"fig14", "Fig. 14",
      "Design root loci at the parameter set's z_m: inner (rate) loop, and the outer (angle) loop (61) with Kp_in",
      "mmcsim analyze --plot-data (A9)", AN "fig14_root_loci_design.csv", 1100, 550,
-     "set multiplot layout 1,2 title sprintf('Fig. 14: design root loci (z_m = %g m), zoom on z = 1', z_m)\n"
+     "set multiplot layout 1,2 title sprintf('design root loci (z_m = %g m), zoom on z = 1', z_m)\n"
      "set size ratio -1\nset xrange [0.3:1.5]\nset yrange [-0.6:0.6]\n" UNIT_CIRCLE
      "set xlabel 'Re z'\nset ylabel 'Im z'\n"
      "set title 'inner loop: ZOH of (38), gain Kp_{in}'\n"
@@ -127,9 +136,11 @@ static const report_fig k_figs[] = {
     {"fig15", "Fig. 15",
      "Free flight (scenarios/flight_steps.yaml): roll angle and reference, and the roll masses' positions y2, y4",
      "mmcsim run scenarios/flight_steps.yaml", FLIGHT, 900, 600,
-     "set title sprintf('Fig. 15: roll steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
+     "set title sprintf('roll steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "set ytics nomirror\nset y2tics\nset key top right\n" SPAN_RESET SPAN("1", "'roll_ref_deg'")
+     SPAN("1", "'roll_deg'") SPAN("1", "'pitch_deg'") SPAN("2", "(100*column('mass4_m'))")
+     SPAN("2", "(100*column('mass2_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
      "f using 't_s':'roll_deg' w l lw 2 lc 1 t 'roll', "
      "f using 't_s':'pitch_deg' w l lw 1 lc 3 t 'pitch (other axis)', "
@@ -138,9 +149,11 @@ static const report_fig k_figs[] = {
     {"fig16", "Fig. 16",
      "Free flight (scenarios/flight_steps.yaml): pitch angle and reference, and the pitch masses' positions x1, x3",
      "mmcsim run scenarios/flight_steps.yaml", FLIGHT, 900, 600,
-     "set title sprintf('Fig. 16: pitch steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
+     "set title sprintf('pitch steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "set ytics nomirror\nset y2tics\nset key top right\n" SPAN_RESET SPAN("1", "'pitch_ref_deg'")
+     SPAN("1", "'pitch_deg'") SPAN("1", "'roll_deg'") SPAN("2", "(100*column('mass3_m'))")
+     SPAN("2", "(100*column('mass1_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
      "f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
      "f using 't_s':'roll_deg' w l lw 1 lc 3 t 'roll (other axis)', "
@@ -151,14 +164,15 @@ static const report_fig k_figs[] = {
      "masses reach their stops; angle, reference and gain (Fig. 17), mass positions (Fig. 18)",
      "a gain-ramp experiment, scenarios/gain_ramp.yaml (kind gain_ramp)", "data/gain_ramp/gain_ramp.csv",
      900, 800,
-     "set multiplot layout 2,1 title 'Figs. 17-18: outer-gain ramp on the nonlinear simulation'\n"
+     "set multiplot layout 2,1 title 'outer-gain ramp on the nonlinear simulation (pitch)'\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'Kp_{out} [1/s]'\nset ytics nomirror\nset y2tics\n"
-     "set key top left\n"
+     "set key top left\n" SPAN_RESET SPAN("1", "'ref_deg'") SPAN("1", "'angle_deg'") SPAN("2", "'Kp_out'")
+     REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'ref_deg' w l dt 2 lc rgb 'black' t 'reference', f using 't_s':'angle_deg' w l lw 1.5 lc 1 "
      "t 'angle', f using 't_s':'Kp_out' axes x1y2 w l lw 2 lc 7 t 'Kp_{out} (right axis)'\n"
-     "unset y2label\nunset y2tics\nset ytics mirror\nset ylabel 'mass position [m]'\n"
-     "plot f using 't_s':'mass_a_m' w l lw 1.5 lc 2 t 'mass a', f using 't_s':'mass_b_m' w l lw 1 dt 2 lc 4 "
-     "t 'mass b', dl_m w l dt 3 lc rgb 'black' t 'stops +-dl', -dl_m w l dt 3 lc rgb 'black' notitle\n"
+     "unset y2label\nunset y2tics\nset ytics mirror\nset autoscale y\nset ylabel 'mass position [m]'\n"
+     "plot f using 't_s':'mass_a_m' w l lw 1.5 lc 2 t 'mass x_1', f using 't_s':'mass_b_m' w l lw 1 dt 2 lc 4 "
+     "t 'mass x_3', dl_m w l dt 3 lc rgb 'black' t 'stops +-dl', -dl_m w l dt 3 lc rgb 'black' notitle\n"
      "unset multiplot\n"},
     {"fig20", "Fig. 20",
      "Identification of I_xx (roll) and I_yy (pitch), A12: the masses held at full displacement, the vehicle "
@@ -169,7 +183,7 @@ static const report_fig k_figs[] = {
      "the identification scenario scenarios/identify_inertia.yaml (kind identify_inertia)",
      "data/identify_inertia/fit.csv", 900, 1100,
      "deg = 180 / pi\n"
-     "set multiplot layout 3,1 title 'Fig. 20: identification of the moments of inertia (62)'\n"
+     "set multiplot layout 3,1 title 'identification of the moments of inertia (62)'\n"
      "set xlabel 'time after the release [s]'\nset ylabel 'angle [deg]'\nset key top left\n"
      "do for [a=0:1] {\n"
      "  set title (a == 0 ? 'roll: I_{xx}' : 'pitch: I_{yy}')\n"
@@ -197,26 +211,28 @@ static const report_fig k_figs[] = {
      "omega_mm, zeta_mm (dashed)",
      "the identification scenario scenarios/identify_servo.yaml (kind identify_servo)",
      "data/identify_servo/fit.csv", 900, 600,
-     "set title 'Fig. 21: identification of the mass servo, PT2S (29)'\n"
+     "set title 'identification of the mass servo, PT2S (29)'\n"
      "set xlabel 'time after the step [s]'\nset ylabel 'mass displacement [cm]'\nset key bottom right\n"
      "plot for [j=1:4] f using (column('mass') == j ? column('t_s') : 1/0):(100*column('x_meas_m')) every 10 "
-     "w p pt 7 ps 0.5 lc j t (j == 1 ? 'measured, masses 1-4 (colours)' : ''), "
+     "w p pt 7 ps 0.5 lc j t sprintf('mass %d, measured', j), "
      "for [j=1:4] f using (column('mass') == j ? column('t_s') : 1/0):(100*column('x_fit_m')) w l lw 1.5 lc j "
-     "t (j == 1 ? 'fit (29), per mass' : ''), "
+     "t sprintf('mass %d, fit (29)', j), "
      "f using (column('mass') == 1 ? column('t_s') : 1/0):(100*column('x_config_m')) w l lw 2 dt 2 "
      "lc rgb 'black' t 'configured omega_{mm}, zeta_{mm}'\n"},
     {"fig22_23", "Figs. 22-23",
      "Gimbal testbed (scenarios/gimbal_steps.yaml): roll (Fig. 22) and pitch (Fig. 23) steps with the PI-P cascade, "
      "rate low-pass, hinge friction, CoG offset and noisy sensors; references and mass positions",
      "the gimbal scenario scenarios/gimbal_steps.yaml", "data/gimbal_steps/log.csv", 900, 900,
-     "set multiplot layout 2,1 title 'Figs. 22-23: steps on the gimbal testbed'\n"
+     "set multiplot layout 2,1 title 'steps on the gimbal testbed'\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
      "set ytics nomirror\nset y2tics\nset key top right\n"
-     "set title 'Fig. 22: roll'\n"
+     "set title 'roll'\n" SPAN_RESET SPAN("1", "'roll_ref_deg'") SPAN("1", "'roll_deg'")
+     SPAN("2", "(100*column('mass2_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
      "f using 't_s':'roll_deg' w l lw 1.5 lc 1 t 'roll', "
      "f using 't_s':(100*column('mass2_m')) axes x1y2 w l lw 1 lc 2 t 'mass y_2 (right axis)'\n"
-     "set title 'Fig. 23: pitch'\n"
+     "set title 'pitch'\n" SPAN_RESET SPAN("1", "'pitch_ref_deg'") SPAN("1", "'pitch_deg'")
+     SPAN("2", "(100*column('mass1_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
      "f using 't_s':'pitch_deg' w l lw 1.5 lc 1 t 'pitch', "
      "f using 't_s':(100*column('mass1_m')) axes x1y2 w l lw 1 lc 2 t 'mass x_1 (right axis)'\n"
@@ -254,13 +270,15 @@ int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p,
   if (!o) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   fprintf(o,
           "# %s: %s\n# data: %s (made by: %s)\n# run from the report folder: gnuplot gp/%s.gp\n"
-          "set terminal pngcairo size %d,%d enhanced font 'DejaVu Sans,10'\n"
-          "set output 'fig/%s.png'\n"
+          "# fig/%s.png; gnuplot -e \"fmt='svg'\" (or 'pdf') gp/%s.gp draws fig/%s.svg (.pdf)\n",
+          f->label, f->caption, f->data, f->needs, f->id, f->id, f->id, f->id);
+  report_gp_terminal(o, f->width_px, f->height_px);
+  fprintf(o,
+          "set output 'fig/%s.'.fmt\n"
           "set datafile separator ','\nset datafile commentschars '#'\nset grid\n"
           "f = '%s'\n"
           "m_kg = %.9g\nL_m = %.9g\nz_m = %.9g\ndl_m = %.9g\nKp_in = %.9g\nKp_out = %.9g\n",
-          f->label, f->caption, f->data, f->needs, f->id, f->width_px, f->height_px, f->id, f->data, p->m, p->L,
-          p->z_m, p->dl, p->Kp_in, p->Kp_out);
+          f->id, f->data, p->m, p->L, p->z_m, p->dl, p->Kp_in, p->Kp_out);
   fputs(f->script ? f->script : "", o);
   if (mmc_fs_commit(&a, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", err);
   return 0;
@@ -275,18 +293,7 @@ void report_gp_terminal(FILE* o, int width_px, int height_px) {
           width_px, height_px, width_px / 72.0, height_px / 72.0, width_px, height_px);
 }
 
-void report_gp_align_zero(FILE* o) {
-  /* zero at the fraction fz of each axis' height, fz the larger of the two data's own (so the axis
-   * whose data reach further below zero keeps its shape), kept off the edges; each axis then spans
-   * R = the smallest length that holds its data below and above that zero */
-  fputs("y1lo = y1lo < 0 ? y1lo : 0; y1hi = y1hi > 0 ? y1hi : 0; y2lo = y2lo < 0 ? y2lo : 0; y2hi = y2hi > 0 ? y2hi : 0\n"
-        "fz1 = y1hi > y1lo ? -y1lo / (y1hi - y1lo) : 0.5; fz2 = y2hi > y2lo ? -y2lo / (y2hi - y2lo) : 0.5\n"
-        "fz = fz1 > fz2 ? fz1 : fz2; fz = fz < 0.05 ? 0.05 : (fz > 0.95 ? 0.95 : fz)\n"
-        "R1 = 1.05 * (-y1lo / fz > y1hi / (1 - fz) ? -y1lo / fz : y1hi / (1 - fz)); R1 = R1 > 0 ? R1 : 1\n"
-        "R2 = 1.05 * (-y2lo / fz > y2hi / (1 - fz) ? -y2lo / fz : y2hi / (1 - fz)); R2 = R2 > 0 ? R2 : 1\n"
-        "set yrange [-fz * R1 : (1 - fz) * R1]\nset y2range [-fz * R2 : (1 - fz) * R2]\n",
-        o);
-}
+void report_gp_align_zero(FILE* o) { fputs(REPORT_GP_ALIGN_ZERO, o); }
 
 /* A child's stdout or stderr: /dev/null as it is, a file through its temporary (util/mmc_fs.h:
  * created exclusively, never through a link planted at its name), renamed into place when the child
@@ -318,40 +325,76 @@ static int out_close(mmc_fs_file* o, mmc_fs_file* r, int abort, mmc_err* e) {
   return rc;
 }
 
-int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path, mmc_err* e) {
+int report_spawn(report_child* c, char* const argv[], const char* cwd, const char* stdout_path,
+                 const char* stderr_path, mmc_err* e) {
   fflush(stdout);
   fflush(stderr);
-  mmc_fs_file fo, fe;
-  memset(&fe, 0, sizeof fe);
-  if (out_open(&fo, stdout_path, e) != 0 || out_open(&fe, stderr_path, e) != 0) {
-    out_close(&fo, &fe, 1, NULL);
+  memset(c, 0, sizeof *c);
+  c->name = argv[0];
+  if (out_open(&c->out, stdout_path, e) != 0 || out_open(&c->err, stderr_path, e) != 0) {
+    out_close(&c->out, &c->err, 1, NULL);
     return -1;
   }
   pid_t pid = fork();
   if (pid < 0) {
-    out_close(&fo, &fe, 1, NULL);
+    out_close(&c->out, &c->err, 1, NULL);
     return mmc_err_set(e, MMC_ERR_TOOL, "cannot start '%s': fork: %s", argv[0], strerror(errno));
   }
   if (pid == 0) {
     /* the output paths are relative to the caller's directory: opened before chdir */
     if (redirect(NULL, "/dev/null", 0) != 0) _exit(127);
-    if (stdout_path && redirect(&fo, stdout_path, 1) != 0) _exit(127);
-    if (stderr_path && redirect(&fe, stderr_path, 2) != 0) _exit(127);
+    if (stdout_path && redirect(&c->out, stdout_path, 1) != 0) _exit(127);
+    if (stderr_path && redirect(&c->err, stderr_path, 2) != 0) _exit(127);
     if (cwd && chdir(cwd) != 0) _exit(127);
     execvp(argv[0], argv);
     _exit(127);
   }
+  c->pid = (int)pid;
+  return 0;
+}
+
+/* c has ended with status: its outputs committed, its result. */
+static int reaped(report_child* c, int status, mmc_err* e) {
+  if (out_close(&c->out, &c->err, 0, e) != 0) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return mmc_err_set(e, MMC_ERR_TOOL, "'%s' was killed by signal %d", c->name,
+                     WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+int report_wait(report_child* c, mmc_err* e) {
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
+  while (waitpid((pid_t)c->pid, &status, 0) < 0) {
     if (errno != EINTR) {
-      out_close(&fo, &fe, 1, NULL);
-      return mmc_err_set(e, MMC_ERR_TOOL, "waiting for '%s': %s", argv[0], strerror(errno));
+      out_close(&c->out, &c->err, 1, NULL);
+      return mmc_err_set(e, MMC_ERR_TOOL, "waiting for '%s': %s", c->name, strerror(errno));
     }
   }
-  if (out_close(&fo, &fe, 0, e) != 0) return -1;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return mmc_err_set(e, MMC_ERR_TOOL, "'%s' was killed by signal %d", argv[0],
-                     WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return reaped(c, status, e);
+}
+
+int report_wait_any(report_child* const* cs, int n, int* which, mmc_err* e) {
+  *which = -1;
+  for (;;) {
+    int status = 0;
+    pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0 && errno == EINTR) continue;
+    if (pid < 0) {
+      for (int i = 0; i < n; i++) out_close(&cs[i]->out, &cs[i]->err, 1, NULL);
+      return mmc_err_set(e, MMC_ERR_TOOL, "waiting for the experiments: %s", strerror(errno));
+    }
+    for (int i = 0; i < n; i++)
+      if (cs[i]->pid == (int)pid) {
+        *which = i;
+        return reaped(cs[i], status, e);
+      }
+    /* another child of this process (none is expected): not one of these */
+  }
+}
+
+int report_exec(char* const argv[], const char* cwd, const char* stdout_path, const char* stderr_path, mmc_err* e) {
+  report_child c;
+  if (report_spawn(&c, argv, cwd, stdout_path, stderr_path, e) != 0) return -1;
+  return report_wait(&c, e);
 }
 
 int report_band_figure(const char* dir, const char* column, const double* quant, int n_quant, mmc_err* e) {

@@ -18,6 +18,7 @@
 #include <stdio.h>
 
 #include "mmc_err.h"
+#include "mmc_fs.h"
 #include "mmc_params.h"
 
 typedef struct report_fig {
@@ -45,6 +46,16 @@ void report_gp_terminal(FILE* o, int width_px, int height_px);
  * height: from the variables y1lo, y1hi, y2lo, y2hi (each axis' data range, which the ranges set
  * contain, with 5 % room). */
 void report_gp_align_zero(FILE* o);
+/* Its text: zero at the fraction fz of each axis' height, fz the larger of the two data's own (so
+ * the axis whose data reach further below zero keeps its shape), kept off the edges; each axis then
+ * spans R = the smallest length that holds its data below and above that zero. */
+#define REPORT_GP_ALIGN_ZERO                                                                                        \
+  "y1lo = y1lo < 0 ? y1lo : 0; y1hi = y1hi > 0 ? y1hi : 0; y2lo = y2lo < 0 ? y2lo : 0; y2hi = y2hi > 0 ? y2hi : 0\n" \
+  "fz1 = y1hi > y1lo ? -y1lo / (y1hi - y1lo) : 0.5; fz2 = y2hi > y2lo ? -y2lo / (y2hi - y2lo) : 0.5\n"            \
+  "fz = fz1 > fz2 ? fz1 : fz2; fz = fz < 0.05 ? 0.05 : (fz > 0.95 ? 0.95 : fz)\n"                                  \
+  "R1 = 1.05 * (-y1lo / fz > y1hi / (1 - fz) ? -y1lo / fz : y1hi / (1 - fz)); R1 = R1 > 0 ? R1 : 1\n"              \
+  "R2 = 1.05 * (-y2lo / fz > y2hi / (1 - fz) ? -y2lo / fz : y2hi / (1 - fz)); R2 = R2 > 0 ? R2 : 1\n"              \
+  "set yrange [-fz * R1 : (1 - fz) * R1]\nset y2range [-fz * R2 : (1 - fz) * R2]\n"
 
 /* Run argv[0] (searched on PATH unless it contains '/') with argv, in
  * directory cwd (NULL: unchanged), stdout to stdout_path (NULL: inherited),
@@ -62,6 +73,21 @@ int report_exec(char* const argv[], const char* cwd, const char* stdout_path, co
  * mean as lines, against t_s.  Its script: DIR/gp/envelope_COL.gp (redraw: cd DIR && gnuplot
  * gp/envelope_COL.gp).  0, or -1 with e (gnuplot failed: MMC_ERR_TOOL, its log gp/envelope_COL.log). */
 int report_band_figure(const char* dir, const char* column, const double* quant, int n_quant, mmc_err* e);
+
+/* report_exec in two halves, for children that run at once (the report's --jobs): report_spawn
+ * starts it (0, or -1 and e), report_wait waits for it and commits its outputs (report_exec's
+ * result).  Every spawned child must be waited for. */
+typedef struct report_child {
+  int pid;
+  const char* name;      /* argv[0], for messages */
+  mmc_fs_file out, err;  /* its stdout and stderr files, through their temporaries */
+} report_child;
+int report_spawn(report_child* c, char* const argv[], const char* cwd, const char* stdout_path,
+                 const char* stderr_path, mmc_err* e);
+int report_wait(report_child* c, mmc_err* e);
+/* Wait for whichever of the n children cs ends first: *which its index (-1 when none could be
+ * waited for), the result as report_wait's. */
+int report_wait_any(report_child* const* cs, int n, int* which, mmc_err* e);
 
 /* 1 if gnuplot is on PATH and has the pngcairo terminal, else 0. */
 int report_have_pngcairo(void);

@@ -337,9 +337,10 @@ static void write_figure(FILE* f, const report_fig* fig) {
   report_html_escape(f, fig->label);
   fputs(".</b> ", f);
   report_html_escape(f, fig->caption);
-  fprintf(f, ". <small>Data <a href=\"%s\">%s</a>, script <a href=\"gp/%s.gp\">gp/%s.gp</a>.</small>"
-             "</figcaption></figure>\n",
-          fig->data, fig->data, fig->id, fig->id);
+  fprintf(f,
+          ". <small>Also as <a href=\"fig/%s.svg\">SVG</a> and <a href=\"fig/%s.pdf\">PDF</a>; data <a "
+          "href=\"%s\">%s</a>, script <a href=\"gp/%s.gp\">gp/%s.gp</a>.</small></figcaption></figure>\n",
+          fig->id, fig->id, fig->data, fig->data, fig->id, fig->id);
 }
 
 /* A figure that is not drawn: why (its note, or what it needs). */

@@ -14,7 +14,13 @@
  *    as the page prints it (%.5g; a run's steps as their mean, %.4g);
  *  - a strip of rendered flight frames, the parameter table, the versions and
  *    the command are on the page.
- * usage: run_report_test MMCSIM */
+ *  - every figure also as SVG and PDF, its number not in the picture (the caption has it); the
+ *    twin axes of Figs. 15, 16, 22-23 with their zeros at one height;
+ *  - --jobs 2 and --jobs 1 give the same page but for the command and the timings.
+ *  - in headless chromium (tests/report/browser_check.sh) every image of the page loads and the
+ *    console stays empty; the screenshot is kept (SCREENSHOT.png, in the build folder).
+ * usage: run_report_test MMCSIM SCREENSHOT.png */
+#define _GNU_SOURCE /* memmem */
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -165,9 +171,64 @@ static void check_quantities(const char* html, const char* dir) {
   cJSON_Delete(an);
 }
 
+/* Every figure also as SVG and PDF, without its number in the picture (that is the caption's). */
+static void check_vectors(const char* dir, const report_fig* figs, int nf) {
+  for (int i = 0; i < nf; i++) {
+    if (quick_skip(figs[i].id)) continue;
+    char p[800];
+    snprintf(p, sizeof p, "%s/fig/%s.svg", dir, figs[i].id);
+    char* svg = test_slurp(p);
+    CHECK(svg && strstr(svg, "<svg"));
+    int numbered = svg && (strstr(svg, "Fig. ") || strstr(svg, "Figs. "));
+    if (numbered) fprintf(stderr, "%s: the figure's number is in the picture\n", p);
+    CHECK(!numbered);
+    free(svg);
+    snprintf(p, sizeof p, "%s/fig/%s.pdf", dir, figs[i].id);
+    char* pdf = test_slurp(p);
+    CHECK(pdf && !strncmp(pdf, "%PDF", 4));
+    free(pdf);
+  }
+}
+
+/* A twin-axis figure: its script drawn again prints the ranges gnuplot drew; the fraction of each
+ * axis below zero is the same (zeros aligned; gnuplot prints 6 significant digits). */
+static void check_aligned(const char* dir, const char* id) {
+  char cmd[1200];
+  snprintf(cmd, sizeof cmd,
+           "cd '%s' && gnuplot -e \"fmt='png'\" -e \"set output '/dev/null'\" gp/%s.gp -e 'print GPVAL_Y_MIN, "
+           "GPVAL_Y_MAX, GPVAL_Y2_MIN, GPVAL_Y2_MAX' 2>&1 | tail -1",
+           dir, id);
+  FILE* gp = popen(cmd, "r");
+  double y[4] = {NAN, NAN, NAN, NAN};
+  CHECK(gp && fscanf(gp, "%lf %lf %lf %lf", &y[0], &y[1], &y[2], &y[3]) == 4);
+  if (gp) pclose(gp);
+  double f1 = -y[0] / (y[1] - y[0]), f2 = -y[2] / (y[3] - y[2]);
+  printf("%s: zero at %.6f of the left axis, %.6f of the right\n", id, f1, f2);
+  CHECK(fabs(f1 - f2) < 1e-5);
+}
+
+/* text without what differs from one run to the next: the lines with a wall time (the
+ * experiments' tables and their progress lines), the date and the command of the page, in place. */
+static void untimed(char* text) {
+  char* w = text;
+  for (char* r = text; *r;) {
+    char* nl = strchr(r, '\n');
+    size_t n = nl ? (size_t)(nl - r + 1) : strlen(r);
+    int timed = (memmem(r, n, " wall", 5) || memmem(r, n, "<th>date (UTC)</th>", 19) ||
+                 memmem(r, n, "<th>command</th>", 16) || memmem(r, n, "wall_s", 6) ||
+                 memmem(r, n, "mmcsim run: t = ", 16)); /* a long run's progress, every 5 s of wall time */
+    if (!timed) {
+      memmove(w, r, n);
+      w += n;
+    }
+    r += n;
+  }
+  *w = '\0';
+}
+
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    fprintf(stderr, "usage: run_report_test MMCSIM\n");
+  if (argc != 3) {
+    fprintf(stderr, "usage: run_report_test MMCSIM SCREENSHOT.png\n");
     return 2;
   }
   char dir[] = "/tmp/mmc_report_test_XXXXXX";
@@ -176,7 +237,8 @@ int main(int argc, char** argv) {
   snprintf(out, sizeof out, "%s/report", dir);
   /* a relative --out, as a user types it: the children (gnuplot runs inside the
    * report folder) must resolve it from the caller's directory */
-  snprintf(cmd, sizeof cmd, "cd '%s' && '%s' report --quick --out report > stdout.txt 2> stderr.txt", dir, argv[1]);
+  snprintf(cmd, sizeof cmd, "cd '%s' && '%s' report --quick --jobs 2 --out report > stdout.txt 2> stderr.txt", dir,
+           argv[1]);
   int rc = system(cmd);
   if (rc != 0) {
     snprintf(cmd, sizeof cmd, "cat '%s/stderr.txt' >&2", dir);
@@ -240,9 +302,36 @@ int main(int argc, char** argv) {
   /* tables and provenance */
   CHECK(strstr(html, "<code>I_yy</code></td><td class=n>6.5</td>") != NULL); /* Table 1 of the paper */
   CHECK(strstr(html, "<th>MuJoCo</th><td>2.2.2</td>") != NULL);             /* the Debian package's version */
-  CHECK(strstr(html, "mmcsim report --quick --out report") != NULL);
+  CHECK(strstr(html, "mmcsim report --quick --jobs 2 --out report") != NULL);
   CHECK(strstr(html, "<th>paper</th><th>analytical</th><th>simulated</th><th>linearised</th>") != NULL);
 
+  /* in a real browser: every image loads, nothing on the console; the screenshot kept */
+  remove(argv[2]);
+  snprintf(cmd, sizeof cmd, "'%s/tests/report/browser_check.sh' '%s' '%s'", MMC_SOURCE_DIR, out, argv[2]);
+  CHECK(system(cmd) == 0);
+  double shot_var = 0;
+  CHECK(report_png_ok(argv[2], 200.0, &shot_var)); /* the page's top: headings, tables, text */
+  check_vectors(out, figs, nf);
+  check_aligned(out, "fig15");
+  check_aligned(out, "fig16");
+  check_aligned(out, "fig22_23"); /* its last panel, pitch */
+
+  /* one experiment at a time: the same page, but for the command and the timings */
+  snprintf(cmd, sizeof cmd,
+           "mkdir '%s/serial' && cd '%s/serial' && '%s' report --quick --jobs 1 --out report > stdout.txt 2> stderr.txt",
+           dir, dir, argv[1]);
+  CHECK(system(cmd) == 0);
+  snprintf(index, sizeof index, "%s/serial/report/index.html", dir);
+  char* html1 = test_slurp(index);
+  CHECK(html1 != NULL);
+  if (html1) {
+    untimed(html);
+    untimed(html1);
+    int same = !strcmp(html, html1);
+    if (!same) fprintf(stderr, "index.html with --jobs 1 and --jobs 2 differ beyond the timings\n");
+    CHECK(same);
+  }
+  free(html1);
   free(html);
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
   if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", dir);
