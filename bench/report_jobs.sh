@@ -20,7 +20,7 @@ run() { # jobs -> "wall_s cpu_s cores_busy_with_others'_work"
 }
 # the children's CPU time is in /usr/bin/time's user and system (it counts waited-for children)
 r1=$(run 1); r2=$(run 2)
-untimed() { grep -v -e ' wall' -e '<th>date (UTC)</th>' -e '<th>command</th>' -e 'wall_s' -e 'mmcsim run: t = ' "$1" |
+untimed() { grep -v -e ' wall' -e '<th>date (UTC)</th>' -e '<th>command</th>' -e 'wall_s' "$1" |
   sed "s|$out/jobs[12]|OUT|g"; }
 same=no
 cmp -s <(untimed "$out/jobs1/index.html") <(untimed "$out/jobs2/index.html") && same=yes

@@ -248,6 +248,13 @@ static void write_params(FILE* f, const mmc_params* p) {
   fputs("</table>\n", f);
 }
 
+/* A progress line of a long child run ("mmcsim run: t = 32.0 of 68.0 s simulated (47 %) in 5 s, ..."):
+ * how far it had got after so many seconds of wall time, one more line the slower the machine; the
+ * child's stderr file keeps them, the page does not (its tables are the same whatever the load). */
+static int progress_line(const char* line) {
+  return !strncmp(line, "mmcsim ", 7) && strstr(line, ": t = ") && strstr(line, " s simulated (");
+}
+
 static void write_pre_file(FILE* f, const char* path) {
   FILE* in = path ? fopen(path, "r") : NULL;
   if (!in) {
@@ -256,7 +263,8 @@ static void write_pre_file(FILE* f, const char* path) {
   }
   fputs("<pre>", f);
   char line[1024];
-  while (fgets(line, sizeof line, in)) report_html_escape(f, line);
+  while (fgets(line, sizeof line, in))
+    if (!progress_line(line)) report_html_escape(f, line);
   fputs("</pre>\n", f);
   fclose(in);
 }

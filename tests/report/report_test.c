@@ -215,8 +215,7 @@ static void untimed(char* text) {
     char* nl = strchr(r, '\n');
     size_t n = nl ? (size_t)(nl - r + 1) : strlen(r);
     int timed = (memmem(r, n, " wall", 5) || memmem(r, n, "<th>date (UTC)</th>", 19) ||
-                 memmem(r, n, "<th>command</th>", 16) || memmem(r, n, "wall_s", 6) ||
-                 memmem(r, n, "mmcsim run: t = ", 16)); /* a long run's progress, every 5 s of wall time */
+                 memmem(r, n, "<th>command</th>", 16) || memmem(r, n, "wall_s", 6));
     if (!timed) {
       memmove(w, r, n);
       w += n;
@@ -325,6 +324,8 @@ int main(int argc, char** argv) {
   char* html1 = test_slurp(index);
   CHECK(html1 != NULL);
   if (html1) {
+    /* a long run's progress lines (one every 5 s of wall time) are the stderr file's, not the page's */
+    CHECK(strstr(html, " s simulated (") == NULL && strstr(html1, " s simulated (") == NULL);
     untimed(html);
     untimed(html1);
     int same = !strcmp(html, html1);
