@@ -5,6 +5,7 @@
 set -euo pipefail
 build=${1:-build}
 out=${2:-$(mktemp -d /tmp/mmc_report_jobs_XXXXXX)}
+mkdir -p "$out"
 mmcsim=$build/mmcsim
 busy() { awk '/^cpu /{print $2+$3+$4+$6+$7+$8, $2+$3+$4+$5+$6+$7+$8}' /proc/stat; }
 run() { # jobs -> "wall_s cpu_s cores_busy_with_others'_work"
