@@ -12,3 +12,5 @@ sensors:
   att_bias_rad: [0.002, -0.001, 0]
   gyro_noise_rad_s: 0.005        # gyro white noise
   gyro_bias_rad_s: [0.002, -0.002, 0]
+  pos_noise_m: 0.02              # navigation solution: 2 cm white noise per axis (RTK GNSS class)
+  vel_noise_m_s: 0.02            # and 2 cm/s on the velocity

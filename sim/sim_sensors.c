@@ -18,6 +18,7 @@ void sim_sensors_init(sim_sensors* s, const sim_sensors_cfg* cfg) {
 
 void sim_sensors_reset(sim_sensors* s) {
   mmc_rng_seed(&s->rng, s->cfg.seed);
+  mmc_rng_seed(&s->rng_nav, s->cfg.seed ^ UINT64_C(0x6e61762d6e6f6973)); /* another stream of the same seed */
   for (int a = 0; a < 3; a++) s->phase_rad[a] = MMC_TWO_PI * mmc_rng_uniform(&s->rng);
   memset(s->mass_vel_prev, 0, sizeof s->mass_vel_prev);
   memset(s->mass_acc, 0, sizeof s->mass_acc);
@@ -51,6 +52,16 @@ void sim_sensors_step(sim_sensors* s, const double euler_rad[3], const double ra
   s->t_s += c->T_s;
 }
 
+void sim_sensors_nav_step(sim_sensors* s, const double pos_w_m[3], const double vel_w_m_s[3], double pos_meas_m[3],
+                          double vel_meas_m_s[3]) {
+  const sim_sensors_cfg* c = &s->cfg;
+  for (int k = 0; k < 3; k++) {
+    double n_pos = mmc_rng_gauss(&s->rng_nav), n_vel = mmc_rng_gauss(&s->rng_nav);
+    pos_meas_m[k] = pos_w_m[k] + c->pos_noise_m * n_pos;
+    vel_meas_m_s[k] = vel_w_m_s[k] + c->vel_noise_m_s * n_vel;
+  }
+}
+
 /* ---- the sensors: block ---- */
 
 typedef struct yaml_sensors {
@@ -62,6 +73,8 @@ typedef struct yaml_sensors {
   unsigned att_bias_rad_count;
   char* vib_gain;
   char* vib_freq_hz;
+  char* pos_noise_m;
+  char* vel_noise_m_s;
 } yaml_sensors;
 
 #define STR_OPT(key, member) MMC_YAML_STR_OPT(key, yaml_sensors, member)
@@ -71,11 +84,13 @@ static const cyaml_schema_field_t k_fields[] = {
     STR_OPT("gyro_noise_rad_s", gyro_noise_rad_s), STR_SEQ("gyro_bias_rad_s", gyro_bias_rad_s),
     STR_OPT("att_noise_rad", att_noise_rad),       STR_SEQ("att_bias_rad", att_bias_rad),
     STR_OPT("vib_gain", vib_gain),                 STR_OPT("vib_freq_hz", vib_freq_hz),
+    STR_OPT("pos_noise_m", pos_noise_m),           STR_OPT("vel_noise_m_s", vel_noise_m_s),
     CYAML_FIELD_END};
 
 static const mmc_num_rule k_noise = {0.0, 10.0, 0, 0, "(rad, rad/s or (rad/s)/(m/s^2))"};
 static const mmc_num_rule k_bias = {-1.0, 1.0, 0, 0, "(rad or rad/s)"};
 static const mmc_num_rule k_pos = {0.0, 1.0e6, 1, 0, ""};
+static const mmc_num_rule k_nav = {0.0, 10.0, 0, 0, "(m or m/s)"};
 
 static void block_defaults(void* cfg, const sim_scenario* sc) {
   sim_sensors_cfg* o = cfg;
@@ -97,7 +112,9 @@ static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, cons
       mmc_yaml_opt_list(d, b, "att_bias_rad", v->att_bias_rad, v->att_bias_rad_count, &k_bias, o->att_bias_rad, &na,
                         err, errsz) ||
       mmc_yaml_opt_number(d, b, "vib_gain", v->vib_gain, &k_noise, &o->vib_gain_rad_s_per_m_s2, err, errsz) ||
-      mmc_yaml_opt_number(d, b, "vib_freq_hz", v->vib_freq_hz, &k_pos, &o->vib_freq_hz, err, errsz))
+      mmc_yaml_opt_number(d, b, "vib_freq_hz", v->vib_freq_hz, &k_pos, &o->vib_freq_hz, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "pos_noise_m", v->pos_noise_m, &k_nav, &o->pos_noise_m, err, errsz) ||
+      mmc_yaml_opt_number(d, b, "vel_noise_m_s", v->vel_noise_m_s, &k_nav, &o->vel_noise_m_s, err, errsz))
     return -1;
   if ((v->gyro_bias_rad_s && nb != 3) || (v->att_bias_rad && na != 3))
     return mmc_yaml_fail(d, mmc_yaml_key_line(d->text, b, 0, 1), err, errsz,
@@ -108,17 +125,25 @@ static int block_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, cons
 const sim_block sim_sensors_block =
     SIM_BLOCK("sensors", k_fields, yaml_sensors, sim_sensors_cfg, block_defaults, block_convert,
               "  sensors: {att_noise_rad: 0.0005, att_bias_rad: [0, 0, 0], gyro_noise_rad_s: 0.005,\n"
-              "            gyro_bias_rad_s: [0, 0, 0], vib_gain: 0.003, vib_freq_hz: 25}\n"
+              "            gyro_bias_rad_s: [0, 0, 0], vib_gain: 0.003, vib_freq_hz: 25,\n"
+              "            pos_noise_m: 0.02, vel_noise_m_s: 0.01}\n"
               "    any kind: seeded noise, bias, and a rate vibration driven by the masses' acceleration\n"
-              "    in what the controller measures (the log keeps the truth)\n");
+              "    in what the controller measures, white noise on the position and velocity the position\n"
+              "    and height loops see (the log keeps the truth)\n");
 
 /* ---- the sensors module (sim_modules.h): the sensors between the state and the controller ---- */
 
 static int module_before_control(void* ctx, sim* s, const sim_tick_info* tk, ctl_flight_input* in, mmc_err* e) {
   (void)s;
   (void)e;
-  sim_sensors_step(ctx, tk->st->euler_rad, tk->st->rate_b_rad_s, tk->st->mass_vel_m_s, in->euler_rad,
+  sim_sensors* sen = ctx;
+  sim_sensors_step(sen, tk->st->euler_rad, tk->st->rate_b_rad_s, tk->st->mass_vel_m_s, in->euler_rad,
                    in->rate_b_rad_s);
+  if (sen->cfg.pos_noise_m > 0.0 || sen->cfg.vel_noise_m_s > 0.0) {
+    sim_sensors_nav_step(sen, tk->st->pos_w_m, tk->st->vel_w_m_s, in->pos_w_m, in->vel_w_m_s);
+    in->height_m = in->pos_w_m[2];
+    in->vz_m_s = in->vel_w_m_s[2];
+  }
   return 0;
 }
 

@@ -1,5 +1,5 @@
 /* Missions on the nonlinear model: the horizontal position loop, waypoints, take-off and landing.
- *   - scenarios/hover_hold.yaml (60 s at (0, 0, 5 m), noisy sensors with a 0.002 rad roll bias): the
+ *   - scenarios/hover_hold.yaml (60 s at (0, 0, 5 m), noisy sensors with a 0.002 rad roll bias and 2 cm navigation noise): the
  *     position loop ends within 0.05 m of the point (the issue's target; the velocity integral removes
  *     the bias's steady offset, the noise leaves centimetres); the same run without the position loop
  *     drifts: the thrust tilted by the bias accelerates the vehicle at g 0.002 = 0.0196 m/s^2, which

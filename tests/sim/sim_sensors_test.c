@@ -4,6 +4,8 @@
  *  - white noise: sample mean and standard deviation of 20000 samples within their statistical
  *    tolerances (mean: 5 sigma / sqrt(n); std: 5 sigma / sqrt(2 n));
  *  - bias adds exactly;
+ *  - navigation noise: mean and standard deviation of position and velocity samples within the same
+ *    statistical tolerances, and turning it on leaves the attitude and gyro sequence of a seed as it was;
  *  - vibration: zero while the masses do not accelerate; with mass 1 and 3 accelerating at a m/s^2 the
  *    pitch rate's vibration has amplitude vib_gain * 2a (its RMS = amplitude / sqrt 2 over whole
  *    periods) and the roll rate (masses 2, 4) none;
@@ -64,6 +66,34 @@ int main(void) {
   sim_sensors_step(&s2, e0, w0, mv, ea, wa);
   CHECK(e[0] != ea[0]);
 
+  /* navigation noise: its own stream */
+  memset(&c, 0, sizeof c);
+  c.T_s = 0.01;
+  c.att_noise_rad = 0.01;
+  c.seed = 42;
+  sim_sensors_init(&s2, &c); /* attitude noise only */
+  c.pos_noise_m = 0.02;
+  c.vel_noise_m_s = 0.05;
+  sim_sensors_init(&s, &c);
+  double p0[3] = {1, -2, 5}, v0[3] = {0.5, 0, -0.1}, pm[3], vm[3];
+  double psum = 0, psq = 0, vsum = 0, vsq = 0;
+  int att_same = 1;
+  for (int k = 0; k < n; k++) {
+    sim_sensors_step(&s, e0, w0, mv, e, w);
+    sim_sensors_nav_step(&s, p0, v0, pm, vm);
+    sim_sensors_step(&s2, e0, w0, mv, ea, wa);
+    for (int a = 0; a < 3; a++) att_same &= e[a] == ea[a] && w[a] == wa[a];
+    psum += pm[2] - p0[2];
+    psq += (pm[2] - p0[2]) * (pm[2] - p0[2]);
+    vsum += vm[0] - v0[0];
+    vsq += (vm[0] - v0[0]) * (vm[0] - v0[0]);
+  }
+  CHECK(att_same);
+  CHECK_NEAR(psum / n, 0.0, 5 * 0.02 / sqrt(n));
+  CHECK_NEAR(sqrt(psq / n), 0.02, 5 * 0.02 / sqrt(2.0 * n));
+  CHECK_NEAR(vsum / n, 0.0, 5 * 0.05 / sqrt(n));
+  CHECK_NEAR(sqrt(vsq / n), 0.05, 5 * 0.05 / sqrt(2.0 * n));
+
   /* bias */
   memset(&c, 0, sizeof c);
   c.T_s = 0.01;
@@ -110,6 +140,8 @@ int main(void) {
       {"sensors: {gyro_bias_rad_s: [0.1, 0.2]}\n", 0, "lists of 3"},
       {"sensors: {att_noise_rad: -1}\n", 0, "att_noise_rad"},
       {"sensors: {vib_freq_hz: 3x}\n", 0, "vib_freq_hz"},
+      {"sensors: {pos_noise_m: -0.1}\n", 0, "pos_noise_m"},
+      {"sensors: {vel_noise_m_s: 20}\n", 0, "vel_noise_m_s"},
       {"identify: {runs: 0}\n", 0, "identify.runs"},
       {"sensors: {gyro_nosie_rad_s: 1}\n", 0, "gyro_noise_rad_s"},
   };
