@@ -136,6 +136,19 @@ cJSON* ana_results_json(const ana_results* r) {
     mmc_json_add(f, "gain_margin_zoh", r->m_ff.gm);
     mmc_json_add(f, "inner_critical_gain", r->ff_inner_critical_gain);
     mmc_json_add(f, "outer_critical_gain_exact", r->ff_outer_critical_gain_exact);
+    cJSON* pl = cJSON_AddObjectToObject(o, "position_loop");
+    cJSON_AddStringToObject(pl, "model", "near hover on the free-flight plant: L_att = Kp_out T_rate / s, L_v = (Kp_vxy + Ki_vxy / s) T_att / s, L_p = Kp_xy T_v / s");
+    const char* key[3] = {"attitude", "velocity", "position"};
+    const ana_margins* m[3] = {&r->pos_att, &r->pos_vel, &r->pos_pos};
+    for (int i = 0; i < 3; i++) {
+      cJSON* l = cJSON_AddObjectToObject(pl, key[i]);
+      mmc_json_add(l, "crossover_rad_s", m[i]->gc_rad_s);
+      mmc_json_add(l, "phase_margin_deg", m[i]->pm_deg);
+      mmc_json_add(l, "gain_margin", m[i]->gm);
+    }
+    mmc_json_add(pl, "disturbance_peak_m_per_m_s2", r->pos_dist_peak_m_per_m_s2);
+    mmc_json_add(pl, "disturbance_peak_t_s", r->pos_dist_peak_t_s);
+    mmc_json_add(pl, "disturbance_within_1m_m_s2", 1.0 / r->pos_dist_peak_m_per_m_s2);
   }
   mmc_json_add(o, "I_b_yy_kgm2", r->I_b_yy);
   mmc_json_add(o, "I_b_yy_nu_kgm2", r->I_b_yy_nu);

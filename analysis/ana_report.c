@@ -58,6 +58,8 @@ static int free_flight(const mmc_params* p, int gimbal, ana_results* r) {
   if (gimbal) {
     r->ff_omega_mm_rad_s = r->ff_zeta_mm = r->ff_inner_critical_gain = r->ff_outer_critical_gain_exact = NAN;
     r->m_ff.gc_rad_s = r->mc_ff.gc_rad_s = NAN;
+    r->pos_att.gc_rad_s = r->pos_vel.gc_rad_s = r->pos_pos.gc_rad_s = NAN;
+    r->pos_dist_peak_m_per_m_s2 = r->pos_dist_peak_t_s = NAN;
     return 0;
   }
   mmc_params q;
@@ -67,6 +69,14 @@ static int free_flight(const mmc_params* p, int gimbal, ana_results* r) {
   if (ana_g_mm(&q, 0, &r->ff_c) || ana_tf_c2d_zoh(&r->ff_c, p->T_s, &r->ff_d)) return -1;
   ana_margins_compute(&r->ff_d, &r->m_ff);
   ana_margins_compute(&r->ff_c, &r->mc_ff);
+  ana_position_loops pl;
+  if (ana_position_loops_build(&q, &pl) ||
+      ana_position_disturbance_peak(&pl, 0.01, ANA_POSITION_HORIZON_S, &r->pos_dist_peak_m_per_m_s2,
+                                    &r->pos_dist_peak_t_s))
+    return -1;
+  ana_margins_compute(&pl.L_att, &r->pos_att);
+  ana_margins_compute(&pl.L_v, &r->pos_vel);
+  ana_margins_compute(&pl.L_p, &r->pos_pos);
   return ana_critical_gain(&r->ff_d, &r->ff_inner_critical_gain) ||
                  ana_cascade_exact_critical_gain(&r->ff_c, p->T_s, p->Kp_in, &r->ff_outer_critical_gain_exact)
              ? -1

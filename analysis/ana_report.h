@@ -28,6 +28,8 @@
 enum { ANA_A6_NZ = 4, ANA_A7_NZ = 9, ANA_A8_NZ = 3 };
 /* Step-response horizon of the cascade and rate-loop steps, s. */
 #define ANA_STEP_HORIZON_S 10.0
+/* Horizon of the position loop's disturbance response, s. */
+#define ANA_POSITION_HORIZON_S 60.0
 
 typedef struct ana_results {
   mmc_params p;
@@ -47,6 +49,11 @@ typedef struct ana_results {
   ana_tf ff_c, ff_d;
   ana_margins m_ff, mc_ff;
   double ff_inner_critical_gain, ff_outer_critical_gain_exact;
+  /* the horizontal position loop on that plant (ana_position_loops_build): the margins of its
+   * attitude, velocity and position loops, and the largest displacement a held 1 m/s^2 horizontal
+   * disturbance (F = M x 1 N) gives, and when (over ANA_POSITION_HORIZON_S); NANs on the gimbal */
+  ana_margins pos_att, pos_vel, pos_pos;
+  double pos_dist_peak_m_per_m_s2, pos_dist_peak_t_s;
   ana_step_info cascade_step;               /* theta step, (61) closed with Kp_out */
   ana_step_info cascade_step_exact;         /* the exact cascade */
   /* A3, the paper's (50)-(57) for the configured m and L: I_b,yy solved from (57); (56) at (m, L);

@@ -1,6 +1,7 @@
 #include "ana_vehicle.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 double ana_mu(const mmc_params* p, int gimbal) { return gimbal ? 0.0 : p->m / p->M; }
@@ -161,4 +162,41 @@ int ana_ss_step(const ana_ss* d, int n, double* y) {
     memcpy(x, xn, sizeof(double) * (size_t)d->n);
   }
   return 0;
+}
+
+int ana_position_loops_build(const mmc_params* p, ana_position_loops* out) {
+  ana_tf G, one, integ, t1, t2, rate_cl, T_att, C_v, acc;
+  const double k1[1] = {1.0}, s1[2] = {1.0, 0.0}, s2[3] = {1.0, 0.0, 0.0};
+  const double cv[2] = {p->Kp_vxy, p->Ki_vxy}, sp[2] = {1.0, p->Kp_xy};
+  if (ana_g_mm(p, 0, &G) || ana_tf_set(&one, 1, k1, 1, k1, 0.0) || ana_tf_set(&integ, 1, k1, 2, s1, 0.0) ||
+      ana_tf_scale(&G, p->Kp_in, &t1) || ana_tf_feedback(&t1, &one, &rate_cl) || ana_tf_mul(&rate_cl, &integ, &t2) ||
+      ana_tf_scale(&t2, p->Kp_out, &out->L_att) || ana_tf_feedback(&out->L_att, &one, &T_att) ||
+      ana_tf_set(&C_v, 2, cv, 2, s1, 0.0) || ana_tf_mul(&C_v, &T_att, &t1) || ana_tf_mul(&t1, &integ, &out->L_v) ||
+      ana_tf_feedback(&out->L_v, &one, &t2) || ana_tf_mul(&t2, &integ, &t1) || ana_tf_scale(&t1, p->Kp_xy, &out->L_p))
+    return -1;
+  /* X_d = (1 / s^2) / (1 + (1 / s^2) C_v T_att (s + Kp_xy)) */
+  ana_tf dbl, sk;
+  if (ana_tf_set(&dbl, 1, k1, 3, s2, 0.0) || ana_tf_set(&sk, 2, sp, 1, k1, 0.0) || ana_tf_mul(&C_v, &T_att, &t1) ||
+      ana_tf_mul(&t1, &sk, &acc) || ana_tf_feedback(&dbl, &acc, &out->X_d))
+    return -1;
+  return 0;
+}
+
+int ana_position_disturbance_peak(const ana_position_loops* pl, double dt_s, double t_end_s, double* peak_m,
+                                  double* t_peak_s) {
+  ana_tf d;
+  int n = (int)(t_end_s / dt_s) + 1;
+  if (n < 2 || ana_tf_c2d_zoh(&pl->X_d, dt_s, &d)) return -1;
+  double* y = malloc(sizeof *y * (size_t)n);
+  if (!y) return -1;
+  int rc = ana_step_response(&d, n, y);
+  *peak_m = 0.0;
+  *t_peak_s = 0.0;
+  for (int k = 0; rc == 0 && k < n; k++)
+    if (fabs(y[k]) > *peak_m) {
+      *peak_m = fabs(y[k]);
+      *t_peak_s = k * dt_s;
+    }
+  free(y);
+  return rc;
 }

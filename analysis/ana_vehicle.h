@@ -73,4 +73,22 @@ int ana_cascade_exact_critical_gain(const ana_tf* g, double T_s, double Kp_in, d
 /* Unit-step response (theta for r = 1) of a discrete closed-loop system, n samples. */
 int ana_ss_step(const ana_ss* d, int n, double* y);
 
+/* The horizontal position loop over the MMC attitude cascade, linear near hover (small tilt, a = g theta;
+ * the controller asks for theta = atan(a / g), so g cancels), from plant p (its own Kp_in, Kp_out,
+ * Kp_xy, Kp_vxy, Ki_vxy; (38) as p gives it: ana_free_flight_servo first for the flying vehicle):
+ *   L_att = Kp_out T_rate / s, T_rate = Kp_in G / (1 + Kp_in G);  T_att = L_att / (1 + L_att)
+ *   L_v   = (Kp_vxy + Ki_vxy / s) T_att / s;                      T_v = L_v / (1 + L_v)
+ *   L_p   = Kp_xy T_v / s
+ *   X_d   = x / d = 1 / (s^2 + (Kp_vxy + Ki_vxy / s) T_att (s + Kp_xy)): the position's response to a
+ *           horizontal acceleration disturbance d = F / M (a wind's drag, a push), the point held. */
+typedef struct ana_position_loops {
+  ana_tf L_att, L_v, L_p, X_d; /* continuous */
+} ana_position_loops;
+int ana_position_loops_build(const mmc_params* p, ana_position_loops* out);
+
+/* The largest |x| of X_d's response to a unit step of d (1 m/s^2, held), over t_end_s (sampled at
+ * dt_s through the ZOH, exact at the samples): m per m/s^2, and when.  0, or -1. */
+int ana_position_disturbance_peak(const ana_position_loops* pl, double dt_s, double t_end_s, double* peak_m,
+                                  double* t_peak_s);
+
 #endif

@@ -290,6 +290,28 @@ static void table_a10_a11(const ana_results* r) {
   row("wrong-way undershoot, exact cascade [fraction]", NAN, r->cascade_step_exact.undershoot, NULL);
 }
 
+/* Beyond the paper: the position loop over the cascade, near hover, on the free-flight plant. */
+static void table_position(const ana_results* r) {
+  if (r->gimbal) return;
+  char note[160];
+  printf("P1 horizontal position loop (Kp_xy %g, Kp_vxy %g, Ki_vxy %g) on the free-flight plant, near hover\n",
+         r->p.Kp_xy, r->p.Kp_vxy, r->p.Ki_vxy);
+  const char* name[3] = {"attitude", "velocity", "position"};
+  const ana_margins* m[3] = {&r->pos_att, &r->pos_vel, &r->pos_pos};
+  for (int i = 0; i < 3; i++) {
+    char what[64];
+    snprintf(note, sizeof note, "phase margin %.1f deg, gain margin %.2f", m[i]->pm_deg, m[i]->gm);
+    snprintf(what, sizeof what, "%s loop crossover [rad/s]", name[i]);
+    row(what, NAN, m[i]->gc_rad_s, note);
+  }
+  snprintf(note, sizeof note, "at %.2f s; a held force F moves it F / M times this (M = %g kg)", r->pos_dist_peak_t_s,
+           r->p.M);
+  row("peak displacement per 1 m/s^2 held disturbance [m]", NAN, r->pos_dist_peak_m_per_m_s2, note);
+  snprintf(note, sizeof note, "= %.1f N: the largest held push (a wind's onset) kept within 1 m",
+           r->p.M / r->pos_dist_peak_m_per_m_s2);
+  row("held disturbance kept within 1 m [m/s^2]", NAN, 1.0 / r->pos_dist_peak_m_per_m_s2, note);
+}
+
 static void print_table(const ana_results* r, int changed) {
   printf("mmcsim analyze: the paper's linear analysis (Haus, Orsag, Bogdan 2017), %s\n",
          r->gimbal ? "gimbal testbed G_gb (47)" : "free flight G_mm (38)");
@@ -303,6 +325,7 @@ static void print_table(const ana_results* r, int changed) {
   table_a7_a8(r);
   table_a9(r);
   table_a10_a11(r);
+  table_position(r);
   printf("%d quantities differ from the paper's printed value by more than 1%% (see the notes).\n", g_differs);
 }
 

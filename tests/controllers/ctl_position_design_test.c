@@ -35,28 +35,19 @@ int main(void) {
   cfg.position.Ki_vxy = 0.05;
   const ctl_position_cfg* pc = &cfg.position;
 
-  ana_tf G, one, integ, t1, t2, rate_cl, L_att, T_att, C_v, L_v, T_v, L_p;
-  const double k1[1] = {1.0}, s1[2] = {1.0, 0.0};
-  CHECK(ana_g_mm(&p, 0, &G) == 0);
-  ana_tf_set(&one, 1, k1, 1, k1, 0.0);
-  ana_tf_set(&integ, 1, k1, 2, s1, 0.0); /* 1 / s */
-  ana_tf_scale(&G, cfg.Kp_in, &t1);
-  ana_tf_feedback(&t1, &one, &rate_cl);
-  ana_tf_mul(&rate_cl, &integ, &t2);
-  ana_tf_scale(&t2, cfg.Kp_out, &L_att);
-  ana_tf_feedback(&L_att, &one, &T_att);
-  const double cv[2] = {pc->Kp_vxy, pc->Ki_vxy};
-  ana_tf_set(&C_v, 2, cv, 2, s1, 0.0); /* (Kp_vxy s + Ki_vxy) / s */
-  ana_tf_mul(&C_v, &T_att, &t1);
-  ana_tf_mul(&t1, &integ, &L_v);
-  ana_tf_feedback(&L_v, &one, &T_v);
-  ana_tf_mul(&T_v, &integ, &t1);
-  ana_tf_scale(&t1, pc->Kp_xy, &L_p);
-
+  mmc_params q = p; /* the controller's gains into the parameters the analysis reads */
+  q.Kp_in = cfg.Kp_in;
+  q.Kp_out = cfg.Kp_out;
+  q.Kp_xy = pc->Kp_xy;
+  q.Kp_vxy = pc->Kp_vxy;
+  q.Ki_vxy = pc->Ki_vxy;
+  ana_position_loops pl;
+  CHECK(ana_position_loops_build(&q, &pl) == 0);
+  const ana_tf *L_att = &pl.L_att, *L_v = &pl.L_v, *L_p = &pl.L_p;
   ana_margins ma, mv, mp;
-  loop("attitude", &L_att, &ma);
-  loop("velocity", &L_v, &mv);
-  loop("position", &L_p, &mp);
+  loop("attitude", L_att, &ma);
+  loop("velocity", L_v, &mv);
+  loop("position", L_p, &mp);
   const ana_margins* all[3] = {&ma, &mv, &mp};
   for (int i = 0; i < 3; i++) {
     CHECK(all[i]->pm_deg >= 45.0);

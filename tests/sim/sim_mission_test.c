@@ -10,12 +10,24 @@
  *     point (the target), having reached 5 m; past each corner the vehicle overshoots the 10 m leg by
  *     less than 2 % of it (0.2 m: the reference slows down at 0.25 m/s^2 and the loops follow its
  *     velocity and acceleration);
+ *   - a held push in position hold against the linear position loop (analysis/ana_vehicle.h,
+ *     ana_position_loops_build on the free-flight plant): a 20 N world-x force at the vehicle's CoG
+ *     from t = 5 s moves it at most (20 / M) X_peak, X_peak the peak of X_d's unit-step response, at
+ *     the time the analysis gives.  One nonlinear effect is not in the near-hover model and is
+ *     computed instead: held tilted by theta, each mass feels g sin(theta) along its rail and the servo
+ *     (stiffness m omega_mm^2) gives way by g theta / omega_mm^2, which the P-P attitude loop reads as
+ *     an attitude error; the tilt asked for, and the displacement, are short by the fraction
+ *     g / (omega_mm^2 Kp_in Kp_out) (3.5 % at Table 1).  Asserted: the simulated peak within 1 % of
+ *     the linear one times (1 - that fraction) (measured 0.13 %: the rest is the sampled controller's
+ *     delay, 0.2 deg at the 0.22 rad/s crossover), its time within 0.2 s (3 % of the 6.6 s);
  *   - a touchdown tilted beyond the gear's tip-over angle (29.3 deg, atan(0.30 / 0.535)) is a crash,
  *     with its reason, even slow. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "ana_vehicle.h"
 #include "exp_flight.h"
 #include "sim.h"
 #include "sim_summary.h"
@@ -109,8 +121,66 @@ static void tipped(void) {
         strstr(g_sum.status, "29.3 deg"));
 }
 
+static void pushed(void) {
+  char dir[] = "/tmp/mmc_pushed_XXXXXX";
+  if (!mkdtemp(dir)) {
+    CHECK(0);
+    return;
+  }
+  static sim_scenario sc;
+  const char* hold = "initial: {height_m: 5, x_m: 0, y_m: 0}\n";
+  test_write_scenario(dir, "base.yaml", "flight", "mmc_quad.xml", 1.0, hold);
+  char path[600], rest[1024];
+  snprintf(path, sizeof path, "%s/base.yaml", dir);
+  sim s;
+  test_ctx t;
+  if (test_scenario(path, &sc) != 0 || test_sim_open(&s, &sc, NULL, 0, &t) != 0) {
+    CHECK(0);
+    return;
+  }
+  mmc_params p = s.p;
+  sim_close(&s);
+  test_ctx_close(&t);
+  /* the force acts at the rigid body's CoG, 4 m z_m / M below the vehicle's: a torque moves it to the
+   * vehicle's CoG (pure translation, as the linear model has it) */
+  const double F = 20.0, t0 = 5.0, c = 4.0 * p.m * p.z_m / p.M;
+  snprintf(rest, sizeof rest,
+           "%sforces:\n  pulses:\n    - {t_s: %g, duration_s: 50, force_n: [%g, 0, 0], torque_nm: [0, %.9g, 0], "
+           "frame: world}\n",
+           hold, t0, F, c * F);
+  test_write_scenario(dir, "push.yaml", "flight", "mmc_quad.xml", 40.0, rest);
+  snprintf(path, sizeof path, "%s/push.yaml", dir);
+  sim_result res;
+  if (test_scenario(path, &sc) != 0 || fly_rows(&sc, NULL, 0, &res) != 0) {
+    CHECK(0);
+    return;
+  }
+  double peak = 0.0, t_peak = 0.0;
+  for (size_t k = 0; k < res.n_rows; k++)
+    if (fabs(res.rows[k].pos_x_m) > peak) {
+      peak = fabs(res.rows[k].pos_x_m);
+      t_peak = res.rows[k].t_s - t0;
+    }
+  CHECK(!res.diverged);
+  sim_result_free(&res);
+  mmc_params q;
+  ana_free_flight_servo(&p, &q);
+  ana_position_loops pl;
+  double x_peak = 0.0, x_t = 0.0;
+  CHECK(ana_position_loops_build(&q, &pl) == 0 && ana_position_disturbance_peak(&pl, 0.01, 35.0, &x_peak, &x_t) == 0);
+  double lin = F / p.M * x_peak, give = p.g / (p.omega_mm * p.omega_mm * p.Kp_in * p.Kp_out);
+  printf("pushed: %.1f N held: peak %.4f m at %.2f s after the onset; linear %.4f m at %.2f s, times (1 - %.4f) = %.4f m\n",
+         F, peak, t_peak, lin, x_t, give, lin * (1.0 - give));
+  CHECK_REL(peak, lin * (1.0 - give), 0.01);
+  CHECK_NEAR(t_peak, x_t, 0.2);
+  char cmd[700];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  CHECK(system(cmd) == 0);
+}
+
 int main(void) {
   hover_hold();
+  pushed();
   waypoints();
   tipped();
   return TEST_SUMMARY();
