@@ -9,6 +9,10 @@ add_library(ctl_plugin_cascade MODULE ctl_plugin_cascade.c)
 target_link_libraries(ctl_plugin_cascade PRIVATE mmc_controllers mmc_params)
 add_library(ctl_plugin_pd MODULE ${PROJECT_SOURCE_DIR}/examples/pd_attitude.c)
 target_include_directories(ctl_plugin_pd PRIVATE ${PROJECT_SOURCE_DIR}/include)
+# the cascade re-implemented on the public header alone (nothing of the project linked)
+add_library(ctl_plugin_mmc MODULE ${PROJECT_SOURCE_DIR}/examples/mmc_cascade.c)
+target_include_directories(ctl_plugin_mmc PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(ctl_plugin_mmc PRIVATE m)
 foreach(bad BAD_ABI NO_SYMBOL NAN_AFTER_1S)
   string(TOLOWER ${bad} b)
   add_library(ctl_plugin_${b} MODULE ctl_plugin_bad.c)
@@ -17,6 +21,6 @@ foreach(bad BAD_ABI NO_SYMBOL NAN_AFTER_1S)
 endforeach()
 mmc_test(ctl_plugin LIBS PkgConfig::CJSON MMCSIM TIMEOUT 300
   ARGS $<TARGET_FILE:ctl_plugin_cascade> $<TARGET_FILE:ctl_plugin_pd> $<TARGET_FILE:ctl_plugin_bad_abi>
-       $<TARGET_FILE:ctl_plugin_no_symbol> $<TARGET_FILE:ctl_plugin_nan_after_1s>)
+       $<TARGET_FILE:ctl_plugin_no_symbol> $<TARGET_FILE:ctl_plugin_nan_after_1s> $<TARGET_FILE:ctl_plugin_mmc>)
 # The position loop's design check runs the analysis (transfer functions, margins) on the cascade.
 mmc_test(ctl_position_design LIBS mmc_controllers mmc_analysis mmc_params)

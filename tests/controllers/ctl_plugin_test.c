@@ -1,8 +1,10 @@
 /* controllers/ctl_plugin.c through `mmcsim run`: the built-in cascade behind the plugin ABI flies
- * flight_steps to the same log, byte for byte; the PD example holds its design; bad plugins (a
- * missing file, no entry point, another ABI version, NaN commands, a failing init, a misspelt key)
- * get their messages.
- * usage: ctl_plugin_test MMCSIM CASCADE.so PD.so BAD_ABI.so NO_SYMBOL.so NAN.so */
+ * flight_steps to the same log, byte for byte; so does examples/mmc_cascade.c, the MMC cascade
+ * re-implemented on mmcsim/controller.h alone (the masses; the built-in height and yaw loops beside
+ * it), on flight_steps and on gimbal_steps (the testbed's PI-P with its rate filter, sensors, both
+ * integrator runs); the PD example holds its design; bad plugins (a missing file, no entry point,
+ * another ABI version, NaN commands, a failing init, a misspelt key) get their messages.
+ * usage: ctl_plugin_test MMCSIM CASCADE.so PD.so BAD_ABI.so NO_SYMBOL.so NAN.so MMC.so */
 #include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
@@ -16,15 +18,18 @@
 static const char* g_exe;
 static char g_dir[] = "/tmp/mmc_plugin_XXXXXX";
 
-/* DIR/name: flight_steps.yaml with its model absolute and its controller line replaced. */
-static void write_flight(const char* name, const char* controller) {
-  char* src = test_slurp(MMC_SOURCE_DIR "/scenarios/flight_steps.yaml");
+/* DIR/name: scenarios/base with its model absolute and its controller line replaced. */
+static void write_scenario(const char* base, const char* name, const char* controller) {
+  char src_path[600];
+  snprintf(src_path, sizeof src_path, "%s/scenarios/%s", MMC_SOURCE_DIR, base);
+  char* src = test_slurp(src_path);
   if (!src) exit(2);
   char text[8192] = "";
   size_t used = 0;
   for (char* line = strtok(src, "\n"); line; line = strtok(NULL, "\n")) {
     if (!strncmp(line, "model:", 6))
-      used += (size_t)snprintf(text + used, sizeof text - used, "model: %s/models/mmc_quad.xml\n", MMC_SOURCE_DIR);
+      used += (size_t)snprintf(text + used, sizeof text - used, "model: %s/models/%s\n", MMC_SOURCE_DIR,
+                               strstr(line, "gimbal") ? "mmc_gimbal.xml" : "mmc_quad.xml");
     else if (!strncmp(line, "controller:", 11))
       used += (size_t)snprintf(text + used, sizeof text - used, "controller: %s\n", controller);
     else
@@ -33,6 +38,8 @@ static void write_flight(const char* name, const char* controller) {
   free(src);
   test_write_in(g_dir, name, text);
 }
+
+static void write_flight(const char* name, const char* controller) { write_scenario("flight_steps.yaml", name, controller); }
 
 /* mmcsim run DIR/scen --out DIR/out, stdout and stderr into msg: the exit code. */
 static int run(const char* scen, const char* out, char* msg, size_t n) {
@@ -57,22 +64,33 @@ static char* json_item(const cJSON* o, const char* key) {
   return cJSON_PrintUnformatted(cJSON_GetObjectItemCaseSensitive(o, key));
 }
 
-static void cascade_same(const char* so) {
-  char ctl[1200], msg[8192];
+/* base flown with controller: mmc and with the plugin so: the same log.csv (and, for the testbed, the
+ * second run's log.csv with the integrator the other way), the same steps, hold, status. */
+static void cascade_same(const char* base, const char* so, const char* tag) {
+  char ctl[1200], msg[8192], sb_[64], sc_[64], ob[64], oc[64];
   snprintf(ctl, sizeof ctl, "{plugin: %s}", so);
-  write_flight("builtin.yaml", "mmc");
-  write_flight("cascade.yaml", ctl);
-  CHECK(run("builtin.yaml", "builtin", msg, sizeof msg) == 0);
-  CHECK(run("cascade.yaml", "cascade", msg, sizeof msg) == 0);
-  char *a = text_of("builtin", "log.csv"), *b = text_of("cascade", "log.csv");
+  snprintf(sb_, sizeof sb_, "builtin_%s.yaml", tag);
+  snprintf(sc_, sizeof sc_, "plugin_%s.yaml", tag);
+  snprintf(ob, sizeof ob, "builtin_%s", tag);
+  snprintf(oc, sizeof oc, "plugin_%s", tag);
+  write_scenario(base, sb_, "mmc");
+  write_scenario(base, sc_, ctl);
+  CHECK(run(sb_, ob, msg, sizeof msg) == 0);
+  CHECK(run(sc_, oc, msg, sizeof msg) == 0);
+  if (strstr(msg, "error")) fprintf(stderr, "%s: %s\n", tag, msg);
+  char *a = text_of(ob, "log.csv"), *b = text_of(oc, "log.csv");
   CHECK(a && b && strlen(a) > 100000 && !strcmp(a, b)); /* every digit of every row */
   free(a);
   free(b);
-  cJSON *sa = summary("builtin"), *sb = summary("cascade");
+  cJSON *sa = summary(ob), *sb = summary(oc);
   CHECK(sa && sb);
   if (!sa || !sb) return;
-  const char* keys[] = {"steps", "hold", "status", "t_end_s"};
-  for (int i = 0; i < 4; i++) {
+  /* the testbed's second run, the integrator the other way, is summarised in "integrator" */
+  const char* keys[] = {"steps", "hold", "status", "t_end_s", "integrator"};
+  for (int i = 0; i < 5; i++) {
+    int has_a = cJSON_HasObjectItem(sa, keys[i]), has_b = cJSON_HasObjectItem(sb, keys[i]);
+    CHECK(has_a == has_b && (has_a || i == 4)); /* integrator: the testbed's only */
+    if (!has_a) continue;
     char *ja = json_item(sa, keys[i]), *jb = json_item(sb, keys[i]);
     CHECK(ja && jb && !strcmp(ja, jb));
     free(ja);
@@ -145,12 +163,14 @@ static void nan_commands(const char* so) {
 }
 
 int main(int argc, char** argv) {
-  if (argc < 7 || test_cli_begin(argc, argv, g_dir) != 0) {
-    fprintf(stderr, "usage: ctl_plugin_test MMCSIM CASCADE.so PD.so BAD_ABI.so NO_SYMBOL.so NAN.so\n");
+  if (argc < 8 || test_cli_begin(argc, argv, g_dir) != 0) {
+    fprintf(stderr, "usage: ctl_plugin_test MMCSIM CASCADE.so PD.so BAD_ABI.so NO_SYMBOL.so NAN.so MMC.so\n");
     return 2;
   }
   g_exe = argv[1];
-  cascade_same(argv[2]);
+  cascade_same("flight_steps.yaml", argv[2], "wrapped");
+  cascade_same("flight_steps.yaml", argv[7], "flight");
+  cascade_same("gimbal_steps.yaml", argv[7], "gimbal");
   pd_example(argv[3]);
   char ctl[1200];
   refused("missing", "{plugin: no_such_plugin.so}", "no_such_plugin.so': cannot load", "No such file");
