@@ -18,7 +18,7 @@
 
 static void usage(FILE* f) {
   fprintf(f,
-          "usage: mmcsim report [--out DIR] [--quick] [--scenarios DIR] [--jobs N]\n"
+          "usage: mmcsim report [--out DIR] [--quick] [--scenarios DIR] [--jobs N] [--scenario FILE.yaml]...\n"
           "\n"
           "Runs the experiments (mmcsim analyze --plot-data, mmcsim run of scenarios/flight_steps.yaml with\n"
           "rendered frames), draws the paper's figures with gnuplot (pngcairo) and writes DIR/index.html:\n"
@@ -31,6 +31,10 @@ static void usage(FILE* f) {
           "  --scenarios DIR  where flight_steps.yaml is (default %s/scenarios)\n"
           "  --jobs N         experiments run at once (default, and at most: the online CPUs); the\n"
           "                   page is the same whatever N (but for the timings it shows)\n"
+          "  --scenario FILE  one's own scenario, run as well (repeatable, at most %d): its table, a\n"
+          "                   figure of its log (attitude and references, masses and stops) and its\n"
+          "                   frames in the page's section 'your scenarios', data in DIR/data/own_NAME/;\n"
+          "                   each file is loaded first (a bad one: exit 2, nothing written)\n"
           "  -h, --help       this text\n"
           "\n"
           "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox, installed by scripts/deps.sh).\n"
@@ -39,11 +43,12 @@ static void usage(FILE* f) {
           "exit codes: 0 ok, 1 an experiment or figure failed (the page still lists what worked) or DIR\n"
           "is in use by another process, 2 usage (a DIR path too long, a link where a folder of the report\n"
           "goes).\n",
-          REPORT_QUICK_FPS, REPORT_QUICK_SIZE, MMC_SOURCE_DIR);
+          REPORT_QUICK_FPS, REPORT_QUICK_SIZE, MMC_SOURCE_DIR, REPORT_OWN_MAX);
 }
 
-/* The options into o; -1 (exit code in *rc: ok for --help, usage) when the command is done. */
-static int parse(int argc, char** argv, report_opts* o, int* rc) {
+/* The options into o (own: the --scenario files); -1 (exit code in *rc: ok for --help, usage) when the
+ * command is done. */
+static int parse(int argc, char** argv, report_opts* o, const char** own, int* rc) {
   for (int i = 1; i < argc; i++) {
     const char* a = argv[i];
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
@@ -68,6 +73,13 @@ static int parse(int argc, char** argv, report_opts* o, int* rc) {
       }
       o->jobs = (int)j;
       i++;
+    } else if (!strcmp(a, "--scenario")) {
+      if (i + 1 >= argc || !argv[i + 1][0] || o->n_own >= REPORT_OWN_MAX) {
+        fprintf(stderr, "mmcsim report: --scenario needs a file (at most %d of them)\n", REPORT_OWN_MAX);
+        *rc = CLI_EXIT_USAGE;
+        return -1;
+      }
+      own[o->n_own++] = argv[++i];
     } else if (!strcmp(a, "--out") || !strcmp(a, "--scenarios")) {
       if (i + 1 >= argc || !argv[i + 1][0]) {
         fprintf(stderr, "mmcsim report: %s needs a value (see mmcsim report --help)\n", a);
@@ -90,7 +102,9 @@ int cli_cmd_report(int argc, char** argv) {
   report_opts o = {.out_dir = "out/report", .scenarios_dir = MMC_SOURCE_DIR "/scenarios", .version = MMC_VERSION,
                    .progress = stderr, .jobs = cpus >= 1 ? (int)cpus : 1};
   int rc = CLI_EXIT_OK;
-  if (parse(argc, argv, &o, &rc) != 0) return rc;
+  const char* own[REPORT_OWN_MAX];
+  o.own = own;
+  if (parse(argc, argv, &o, own, &rc) != 0) return rc;
   char self[PATH_MAX];
   ssize_t sn = readlink("/proc/self/exe", self, sizeof self - 1);
   if (sn <= 0) {

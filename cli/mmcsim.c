@@ -59,7 +59,7 @@ static void usage(FILE* f) {
           "                      travel against the hub, stops, engines, gimbal frame (libccd)\n"
           "  plot LOG.csv [LOG2.csv ...] --y COL[,COL...] [--x COL] [--t0 S --t1 S] [--out FIG]\n"
           "                      overlay columns of runs' logs in one figure (gnuplot: PNG, SVG, PDF)\n"
-          "  report [--out DIR] [--quick] [--jobs N]\n"
+          "  report [--out DIR] [--quick] [--jobs N] [--scenario FILE.yaml]...\n"
           "                      run the experiments, draw the paper's figures (gnuplot), write\n"
           "                      DIR/index.html with tables, figures and rendered frames\n"
           "\n"

@@ -42,6 +42,12 @@ typedef struct report_state {
   int n_skipped;
   char gp_version[128];
   char too_long[96]; /* the start of a path that did not fit ("": none) */
+  /* one's own scenarios (o->own): run as the kinds' report runs are, a figure of each log */
+  exp_report_run own_run[REPORT_OWN_MAX];
+  char own_name[REPORT_OWN_MAX][64], own_title[REPORT_OWN_MAX][160], own_data[REPORT_OWN_MAX][96];
+  char own_caption[REPORT_OWN_MAX][PATH_MAX + 160], own_needs[REPORT_OWN_MAX][PATH_MAX + 32];
+  char own_label[REPORT_OWN_MAX][16];
+  report_fig own_fig[REPORT_OWN_MAX];
 } report_state;
 
 /* snprintf for paths and messages: truncation is acceptable here (a clipped
@@ -260,18 +266,24 @@ static void run_args(const report_state* st, const exp_report_run* x, run_paths*
   args[na] = NULL;
 }
 
-/* Its JSON result into the document (slot: the run's index). */
-static void run_result(report_state* st, const exp_report_run* x, const run_paths* p, int slot) {
+/* Its JSON result into the document (slot: the run's index; own: one's own scenario's index, or -1). */
+static void run_result(report_state* st, const exp_report_run* x, const run_paths* p, int slot, int own) {
   report_doc* d = &st->doc;
   st->exp_json[slot] = read_json(p->json);
-  if (st->exp_json[slot] && d->n_exps < REPORT_EXPS_MAX) {
-    spf(st->exp_txt[slot], sizeof st->exp_txt[slot], "%s", p->log);
+  spf(st->exp_txt[slot], sizeof st->exp_txt[slot], "%s", p->log);
+  if (!st->exp_json[slot]) {
+    say(st, "%s: no JSON result (see %s)", x->scenario, p->log);
+    st->out->failures++;
+  }
+  if (own >= 0) {
+    report_own* w = &d->own[own];
+    w->json = st->exp_json[slot];
+    w->txt = st->exp_txt[slot];
+    if (!w->json) spf(w->note, sizeof w->note, "no result: the run failed (see data/%s.stderr.txt)", x->scenario);
+  } else if (st->exp_json[slot] && d->n_exps < REPORT_EXPS_MAX) {
     d->exp_txt[d->n_exps] = st->exp_txt[slot];
     d->exp_name[d->n_exps] = x->scenario;
     d->exp_json[d->n_exps++] = st->exp_json[slot];
-  } else if (!st->exp_json[slot]) {
-    say(st, "%s: no JSON result (see %s)", x->scenario, p->log);
-    st->out->failures++;
   }
 }
 
@@ -279,22 +291,29 @@ static void run_result(report_state* st, const exp_report_run* x, const run_path
 typedef struct run_job {
   const exp_report_run* x;
   int slot;             /* its place in the kinds' table: the page's order, whatever the finishing order */
+  int own;              /* one's own scenario's index (report_opts.own), -1: a kind's report run */
   run_paths p;
   report_strip* strip;  /* its frame strip (NULL: none) */
   report_child c;
   int running, rc;      /* rc: its exit code, -1 when it could not be run */
 } run_job;
 
-/* scenarios/<name>.yaml as `mmcsim run` into data/<name>/ with its JSON in data/<name>.json; a
- * scenario that is not there is left out (the page says what it needs).  1 when it is to be run. */
-static int run_prepare(report_state* st, const exp_report_run* x, int slot, run_job* j) {
+/* scenarios/<name>.yaml (own >= 0: the file o->own[own]) as `mmcsim run` into data/<name>/ with its
+ * JSON in data/<name>.json; a scenario that is not there is left out (the page says what it needs).
+ * 1 when it is to be run. */
+static int run_prepare(report_state* st, const exp_report_run* x, int slot, int own, run_job* j) {
   report_doc* d = &st->doc;
   memset(j, 0, sizeof *j);
   j->x = x;
   j->slot = slot;
+  j->own = own;
   j->rc = -1;
   if (run_paths_of(st, x, &j->p) != 0) return 0;
+  if (own >= 0 && pth(st, j->p.scen, sizeof j->p.scen, "%s", st->o->own[own]) != 0) return 0;
+  if (own >= 0) d->own[own].strip = -1;
   if (x->camera && d->n_strips < REPORT_STRIPS_MAX) {
+    if (own >= 0) d->own[own].strip = d->n_strips;
+    d->strips[d->n_strips].own = own >= 0;
     j->strip = &d->strips[d->n_strips++];
     spf(j->strip->title, sizeof j->strip->title, "%s", x->strip_title);
     spf(j->strip->dir_rel, sizeof j->strip->dir_rel, "frames/%s", x->scenario);
@@ -334,7 +353,7 @@ static void run_finish(report_state* st, run_job* j) {
     say(st, "%s failed (exit %d, see %s)", x->scenario, j->rc, j->p.log);
     st->out->failures++;
   }
-  run_result(st, x, &j->p, j->slot);
+  run_result(st, x, &j->p, j->slot, j->own);
   report_strip* strip = j->strip;
   if (!strip) return;
   load_strip(st, strip, j->p.frames);
@@ -379,7 +398,9 @@ static void step_experiments(report_state* st) {
   int n = 0, todo[k_runs_max], n_todo = 0;
   for (int i = 0; i < exp_kind_count(); i++)
     for (int j = 0; j < EXP_REPORT_RUNS_MAX && exp_kind_at(i)->report[j].scenario && n < k_runs_max; j++, n++)
-      if (run_prepare(st, &exp_kind_at(i)->report[j], n, &jobs[n])) todo[n_todo++] = n;
+      if (run_prepare(st, &exp_kind_at(i)->report[j], n, -1, &jobs[n])) todo[n_todo++] = n;
+  for (int i = 0; i < st->doc.n_own && n < k_runs_max; i++, n++)
+    if (run_prepare(st, &st->own_run[i], n, i, &jobs[n])) todo[n_todo++] = n;
   int width = st->o->jobs >= 1 ? st->o->jobs : 1, running = 0;
   for (int k = 0; k < n_todo || running > 0;) {
     if (k < n_todo && running < width) {
@@ -442,13 +463,14 @@ static int fig_vector(report_state* st, const report_fig* fig, const char* fmt, 
   return -1;
 }
 
-/* Its script, gnuplot, and a check that the PNG is there and not blank, then its SVG and PDF. */
-static void fig_draw(report_state* st, report_item* it) {
+/* Its script (with the parameters p), gnuplot, and a check that the PNG is there and not blank, then
+ * its SVG and PDF. */
+static void fig_draw(report_state* st, report_item* it, const mmc_params* p) {
   const report_fig* fig = it->fig;
   const char* out = st->o->out_dir;
   mmc_err e;
   mmc_err_clear(&e);
-  if (report_fig_script(out, fig, &st->doc.params, &e) != 0) {
+  if (report_fig_script(out, fig, p, &e) != 0) {
     spf(it->note, sizeof it->note, "%s", e.msg);
     st->out->failures++;
     return;
@@ -499,9 +521,54 @@ static void step_figures(report_state* st) {
       continue;
     }
     it->status = REPORT_FIG_FAILED;
-    if (cairo) fig_draw(st, it);
+    if (cairo) fig_draw(st, it, &st->doc.params);
     else spf(it->note, sizeof it->note, "gnuplot with pngcairo is not installed");
     if (it->status == REPORT_FIG_FAILED) st->out->figs_failed++;
+  }
+}
+
+/* The figure of one's own scenario's log: the attitude with its references, the masses against
+ * their stops (dl_m: the run's own). */
+static const char k_own_script[] =
+    "set multiplot layout 2,1 title 'attitude and moving masses'\n"
+    "set xlabel 'time [s]'\nset key outside right top\nset ylabel 'angle [deg]'\n"
+    "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
+    "f using 't_s':'roll_deg' w l lw 2 lc 1 t 'roll', "
+    "f using 't_s':'pitch_ref_deg' w l lw 2 dt 3 lc rgb 'gray40' t 'pitch reference', "
+    "f using 't_s':'pitch_deg' w l lw 2 lc 2 t 'pitch'\n"
+    "set ylabel 'mass position [cm]'\n"
+    "plot f using 't_s':(100*column('mass1_m')) w l lw 1.5 lc 3 t 'mass x_1', "
+    "f using 't_s':(100*column('mass2_m')) w l lw 1.5 lc 4 t 'mass y_2', "
+    "f using 't_s':(100*column('mass3_m')) w l lw 1 dt 2 lc 6 t 'mass x_3', "
+    "f using 't_s':(100*column('mass4_m')) w l lw 1 dt 2 lc 7 t 'mass y_4', "
+    "100*dl_m w l dt 3 lc rgb 'black' t 'stops +-dl', -100*dl_m w l dt 3 lc rgb 'black' notitle\n"
+    "unset multiplot\n";
+
+/* 3b. one's own scenarios' figures: of each run that wrote a log, with its own parameters (its JSON's). */
+static void step_own_figures(report_state* st) {
+  int cairo = report_have_pngcairo();
+  for (int i = 0; i < st->doc.n_own; i++) {
+    report_own* w = &st->doc.own[i];
+    char data[PATH_MAX + 96];
+    spf(st->own_data[i], sizeof st->own_data[i], "data/%s/log.csv", st->own_name[i]);
+    if (!w->json || pth(st, data, sizeof data, "%s/%s", st->o->out_dir, st->own_data[i]) != 0 || !mmc_fs_exists(data))
+      continue; /* no result, or a kind without a time series */
+    spf(st->own_label[i], sizeof st->own_label[i], "Fig. S%d", i + 1);
+    spf(st->own_caption[i], sizeof st->own_caption[i],
+        "Your scenario %s: roll and pitch with their references (top), the four moving masses against their "
+        "stops +-dl (bottom)",
+        w->file);
+    spf(st->own_needs[i], sizeof st->own_needs[i], "mmcsim run %s", w->file);
+    st->own_fig[i] = (report_fig){.id = st->own_name[i], .label = st->own_label[i], .caption = st->own_caption[i],
+                                  .needs = st->own_needs[i], .data = st->own_data[i], .width_px = 900,
+                                  .height_px = 700, .script = k_own_script};
+    w->fig.fig = &st->own_fig[i];
+    w->fig.status = REPORT_FIG_FAILED;
+    mmc_params p;
+    params_from_json(cJSON_GetObjectItemCaseSensitive(w->json, "params"), &p);
+    if (cairo) fig_draw(st, &w->fig, &p);
+    else spf(w->fig.note, sizeof w->fig.note, "gnuplot with pngcairo is not installed");
+    if (w->fig.status == REPORT_FIG_FAILED) st->out->figs_failed++;
   }
 }
 
@@ -537,6 +604,58 @@ static int check_opts(const report_opts* o, mmc_err* e) {
   return 0;
 }
 
+/* One's own scenarios checked before anything is made: each loads (the loader's message, naming the
+ * file, MMC_ERR_INPUT) and gets its folder name own_<stem> (the file's name without .yaml, other
+ * characters than letters, digits, '-' and '_' made '_'); two of one name are refused.  Frames (the
+ * chase camera) for a kind whose own report runs have a camera. */
+static int own_check(report_state* st, mmc_err* e) {
+  const report_opts* o = st->o;
+  if (o->n_own > REPORT_OWN_MAX)
+    return mmc_err_set(e, MMC_ERR_INPUT, "--scenario: at most %d files (got %d)", REPORT_OWN_MAX, o->n_own);
+  sim_scenario* sc = o->n_own ? malloc(sizeof *sc) : NULL; /* large */
+  if (o->n_own && !sc) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
+  int rc = 0;
+  size_t reserve = 0;
+  for (int i = 0; rc == 0 && i < o->n_own; i++) {
+    const char* file = o->own[i] ? o->own[i] : "";
+    if (!file[0]) {
+      rc = mmc_err_set(e, MMC_ERR_INPUT, "--scenario: an empty file name");
+      break;
+    }
+    if (exp_scenario_load(file, sc, e) != 0) {
+      rc = -1;
+      break;
+    }
+    const exp_kind* k = exp_kind_of(sc);
+    int framed = 0;
+    for (int j = 0; j < EXP_REPORT_RUNS_MAX && k->report[j].scenario; j++) framed |= k->report[j].camera != NULL;
+    const char* base = strrchr(file, '/') ? strrchr(file, '/') + 1 : file;
+    size_t n = strcspn(base, ".");
+    if (n > 40) n = 40;
+    char* name = st->own_name[i];
+    spf(name, sizeof st->own_name[i], "own_%.*s", (int)n, base);
+    for (char* c = name + 4; *c; c++)
+      if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '-' || *c == '_'))
+        *c = '_';
+    for (int j = 0; j < i && rc == 0; j++)
+      if (!strcmp(st->own_name[j], name))
+        rc = mmc_err_set(e, MMC_ERR_INPUT, "--scenario %s and %s: both would be data/%s/ (rename one of the files)",
+                         o->own[j], file, name);
+    spf(st->own_title[i], sizeof st->own_title[i], "%s, chase camera", file);
+    st->own_run[i] = (exp_report_run){.scenario = name, .camera = framed ? "chase" : NULL,
+                                      .strip_title = st->own_title[i], .in_quick = 1};
+    st->doc.own[i] = (report_own){.file = file, .name = name, .strip = -1};
+    size_t k_res = strlen("frames/") + strlen(name) + 1;
+    if (k_res > reserve) reserve = k_res;
+  }
+  free(sc);
+  char err[600];
+  if (rc == 0 && reserve && mmc_fs_dir_fits(o->out_dir, reserve, "--out", err, sizeof err) != 0)
+    rc = mmc_err_set(e, MMC_ERR_INPUT, "%s", err);
+  if (rc == 0) st->doc.n_own = o->n_own;
+  return rc;
+}
+
 int report_make(const report_opts* o, report_outcome* out, mmc_err* e) {
   memset(out, 0, sizeof *out);
   if (check_opts(o, e) != 0) return -1;
@@ -546,9 +665,9 @@ int report_make(const report_opts* o, report_outcome* out, mmc_err* e) {
   st->out = out;
   st->fps = o->quick ? REPORT_QUICK_FPS : REPORT_FULL_FPS;
   st->size = o->quick ? REPORT_QUICK_SIZE : REPORT_FULL_SIZE;
-  int rc = mmc_fs_mkdir_p(o->out_dir) != 0 /* the folder --out names cannot be used: a bad option */
-               ? mmc_err_set(e, MMC_ERR_INPUT, "cannot create '%s': %s", o->out_dir, strerror(errno))
-               : 0;
+  int rc = own_check(st, e);
+  if (rc == 0 && mmc_fs_mkdir_p(o->out_dir) != 0) /* the folder --out names cannot be used: a bad option */
+    rc = mmc_err_set(e, MMC_ERR_INPUT, "cannot create '%s': %s", o->out_dir, strerror(errno));
   /* one report at a time in a folder; the caller releases it (mmc_outdir_release_all) */
   if (rc == 0) rc = mmc_outdir_claim(o->out_dir, NULL, o->command, e);
   if (rc == 0) rc = make_dirs(st, e);
@@ -559,6 +678,7 @@ int report_make(const report_opts* o, report_outcome* out, mmc_err* e) {
     mmc_outdir_prune(o->out_dir, "data/"); /* a previous report's data that this one did not make: */
     mmc_outdir_prune(o->out_dir, "frames/"); /* no figure or strip is drawn from it */
     step_figures(st);
+    step_own_figures(st);
     rc = step_page(st, e);
   }
   cJSON_Delete(st->analyze);

@@ -3,7 +3,8 @@
  * report_make runs the experiments the report needs, each as a child mmcsim process (the
  * executable o->self) writing into OUT/data: `mmcsim analyze --plot-data` and `--json`, then every
  * kind's report runs (exp_kind_at(i)->report[], in the kind table's order), `mmcsim run` of
- * SCENARIOS/<name>.yaml with frames where the run names a camera.  It then draws the figures of
+ * SCENARIOS/<name>.yaml with frames where the run names a camera, and one's own scenarios (o->own).
+ * It then draws the figures of
  * report_figs with gnuplot (pngcairo) into OUT/fig (their scripts in OUT/gp) and writes
  * OUT/index.html (report_html.h).
  *
@@ -35,6 +36,9 @@
 #define REPORT_FULL_FPS "2"
 #define REPORT_FULL_SIZE "640x480"
 
+/* One's own scenarios a report runs besides its own (--scenario), at most this many. */
+enum { REPORT_OWN_MAX = 8 };
+
 typedef struct report_opts {
   const char* out_dir;       /* the report folder (created with its parents) */
   const char* scenarios_dir; /* where the kinds' report scenarios are (<name>.yaml) */
@@ -44,6 +48,10 @@ typedef struct report_opts {
   const char* self;          /* the mmcsim executable the experiments run as */
   FILE* progress;            /* one line per step and per failure ("mmcsim report: ..."); NULL: none */
   int jobs;                  /* experiments run at once (child processes; < 1: one); the page is the same */
+  const char* const* own;    /* one's own scenario files (--scenario), each run as `mmcsim run FILE --json`
+                              * into OUT/data/own_<stem>/ with frames: its table, a figure of its log,
+                              * its frames in a section of the page; checked (loaded) before any work */
+  int n_own;                 /* at most REPORT_OWN_MAX */
 } report_opts;
 
 typedef struct report_outcome {

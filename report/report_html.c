@@ -305,8 +305,10 @@ static void write_made(FILE* f, const report_doc* doc) {
           doc->quick ? "--quick (fewer, smaller frames)" : "full");
   fputs("<h2 id=contents>Contents</h2><ul><li><a href=\"#params\">parameters</a></li>"
         "<li><a href=\"#quantities\">analysed quantities</a></li><li><a href=\"#figures\">figures</a></li>"
-        "<li><a href=\"#frames\">rendered frames</a></li></ul>\n",
+        "<li><a href=\"#frames\">rendered frames</a></li>",
         f);
+  if (doc->n_own) fputs("<li><a href=\"#own\">your scenarios</a></li>", f);
+  fputs("</ul>\n", f);
 }
 
 static void write_params_section(FILE* f, const report_doc* doc) {
@@ -404,7 +406,44 @@ static void write_strip(FILE* f, const report_strip* st) {
 
 static void write_strips(FILE* f, const report_doc* doc) {
   fputs("<h2 id=frames>Rendered frames</h2>\n", f);
-  for (int s = 0; s < doc->n_strips; s++) write_strip(f, &doc->strips[s]);
+  for (int s = 0; s < doc->n_strips; s++)
+    if (!doc->strips[s].own) write_strip(f, &doc->strips[s]);
+}
+
+/* One's own scenarios: each with how its run ended, its table, the figure of its log, its frames. */
+static void write_own(FILE* f, const report_doc* doc) {
+  if (!doc->n_own) return;
+  fputs("<h2 id=own>Your scenarios</h2>\n<p>The scenario files given with <code>--scenario</code>, each run as "
+        "<code>mmcsim run FILE --json</code> with the report's frames; their outputs in <code>data/own_NAME/</code>."
+        "</p>\n",
+        f);
+  for (int i = 0; i < doc->n_own; i++) {
+    const report_own* w = &doc->own[i];
+    fprintf(f, "<h3 id=\"%s\"><code>", w->name);
+    report_html_escape(f, w->file);
+    fputs("</code></h3>\n", f);
+    const cJSON* status = w->json ? cJSON_GetObjectItemCaseSensitive(w->json, "status") : NULL;
+    if (cJSON_IsString(status)) {
+      fputs("<p>status: <b>", f);
+      report_html_escape(f, status->valuestring);
+      fprintf(f, "</b>; summary <a href=\"data/%s/summary.json\">data/%s/summary.json</a></p>\n", w->name, w->name);
+    } else {
+      fputs("<p class=na>", f);
+      report_html_escape(f, w->note[0] ? w->note : "no result");
+      fputs("</p>\n", f);
+    }
+    if (w->txt) write_pre_file(f, w->txt);
+    if (w->fig.fig && w->fig.status == REPORT_FIG_DRAWN) {
+      write_figure(f, w->fig.fig);
+    } else if (w->fig.fig) {
+      fputs("<ul>", f);
+      write_missing_figure(f, &w->fig);
+      fputs("</ul>\n", f);
+    } else if (w->json) {
+      fputs("<p>Its kind writes no <code>log.csv</code>: no time series to draw.</p>\n", f);
+    }
+    if (w->strip >= 0) write_strip(f, &doc->strips[w->strip]);
+  }
 }
 
 static void write_footer(FILE* f) { fputs("</body></html>\n", f); }
@@ -420,6 +459,7 @@ int report_html_write(const char* path, const report_doc* doc, mmc_err* e) {
   write_quantities_section(f, doc);
   write_figures(f, doc);
   write_strips(f, doc);
+  write_own(f, doc);
   write_footer(f);
   if (mmc_fs_commit(&a, ferr, sizeof ferr) != 0) return mmc_err_set(e, MMC_ERR_IO, "%s", ferr);
   return 0;

@@ -6,7 +6,8 @@
  * the table of analysed quantities (paper, analytical, simulated, linearised,
  * differences), with the full `mmcsim analyze` table beneath; every figure of
  * report_figs with its caption, or "not yet available: needs <kind>";
- * strips of rendered frames. */
+ * strips of rendered frames; one's own scenarios (--scenario), each with its table, the figure of
+ * its log and its frames. */
 #ifndef REPORT_HTML_H
 #define REPORT_HTML_H
 
@@ -16,9 +17,10 @@
 
 #include "mmc_err.h"
 #include "mmc_params.h"
+#include "report.h"
 #include "report_figs.h"
 
-enum { REPORT_STRIP_MAX = 12, REPORT_STRIPS_MAX = 4, REPORT_EXPS_MAX = 16 };
+enum { REPORT_STRIP_MAX = 12, REPORT_STRIPS_MAX = 4 + REPORT_OWN_MAX, REPORT_EXPS_MAX = 16 };
 
 typedef enum { REPORT_FIG_DRAWN = 1, REPORT_FIG_NO_DATA = 0, REPORT_FIG_FAILED = -1 } report_fig_status;
 
@@ -36,7 +38,19 @@ typedef struct report_strip {
   int n;
   char missing[256];                /* when n == 0: what is needed */
   char video_rel[64];               /* its video relative to the report, "" if none */
+  int own;                          /* 1: one's own scenario's, shown in its section */
 } report_strip;
+
+/* One's own scenario (report_opts.own): its run's table and JSON, the figure of its log, its frames. */
+typedef struct report_own {
+  const char* file;     /* the scenario file as given */
+  const char* name;     /* own_<stem>: its folder below data/ and frames/ */
+  const cJSON* json;    /* `mmcsim run FILE --json` (NULL: no result, note says why) */
+  const char* txt;      /* its table (the run's stderr), a file path */
+  report_item fig;      /* the figure of its log.csv (fig.fig NULL: the kind writes no log) */
+  int strip;            /* its frame strip in strips[], -1: none */
+  char note[256];       /* why there is no result */
+} report_own;
 
 typedef struct report_doc {
   const char* command;     /* the command line that made the report */
@@ -58,6 +72,8 @@ typedef struct report_doc {
   const cJSON* exp_json[REPORT_EXPS_MAX];
   const char* exp_txt[REPORT_EXPS_MAX]; /* its table (the run's stderr), a file path */
   int n_exps;
+  report_own own[REPORT_OWN_MAX]; /* one's own scenarios, in the order given */
+  int n_own;
 } report_doc;
 
 /* Write the page to `path` (temporary file renamed into place).  0, or -1 and e (MMC_ERR_IO). */

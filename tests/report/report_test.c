@@ -21,11 +21,13 @@
  *    console stays empty; the screenshot is kept (SCREENSHOT.png, in the build folder).
  * usage: run_report_test MMCSIM SCREENSHOT.png */
 #define _GNU_SOURCE /* memmem */
+#define OWN MMC_SOURCE_DIR "/tests/data/short_step.yaml"
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cjson/cJSON.h>
@@ -207,6 +209,56 @@ static void check_aligned(const char* dir, const char* id) {
   CHECK(fabs(f1 - f2) < 1e-5);
 }
 
+/* One's own scenario (--scenario OWN, a 5 s flight with a 5 deg roll step at 1 s): its section with
+ * how it ended, its step table, the figure of its log (PNG not blank, SVG, PDF; the stops of its own
+ * run, dl = 0.25 m in models/mmc_quad.xml) and its frames (5 s at 0.25 fps: 2 frames, t = 0 and 4 s). */
+static void check_own(const char* html, const char* dir) {
+  char want[1200];
+  snprintf(want, sizeof want, "<h3 id=\"own_short_step\"><code>%s</code></h3>\n<p>status: <b>ok</b>", OWN);
+  const char* sec = strstr(html, want);
+  CHECK(sec != NULL && strstr(html, "<h2 id=own>") < sec);
+  if (!sec) return;
+  CHECK(strstr(sec, "0 -&gt; 5 deg") != NULL); /* the step's row of its table (the run's stderr) */
+  CHECK(strstr(sec, "<img src=\"fig/own_short_step.png\"") != NULL);
+  CHECK(strstr(sec, "<b>Fig. S1.</b>") != NULL);
+  CHECK(count(sec, "src=\"frames/own_short_step/frame_") == 2);
+  CHECK(strstr(html, "src=\"frames/own_short_step/") > sec); /* in its section, not in the kinds' strips */
+  char p[800];
+  double var = 0;
+  snprintf(p, sizeof p, "%s/fig/own_short_step.png", dir);
+  CHECK(report_png_ok(p, 200.0, &var));
+  const char* ext[] = {"svg", "pdf"};
+  for (int i = 0; i < 2; i++) {
+    snprintf(p, sizeof p, "%s/fig/own_short_step.%s", dir, ext[i]);
+    char* t = test_slurp(p);
+    CHECK(t && (strstr(t, "<svg") || !strncmp(t, "%PDF", 4)));
+    free(t);
+  }
+  snprintf(p, sizeof p, "%s/gp/own_short_step.gp", dir);
+  char* gp = test_slurp(p);
+  CHECK(gp && strstr(gp, "\ndl_m = 0.25\n") && strstr(gp, "f = 'data/own_short_step/log.csv'"));
+  free(gp);
+}
+
+/* Bad --scenario files: refused before anything is made (exit 2, no report folder). */
+static void check_own_refused(const char* mmcsim, const char* dir) {
+  const char* bad[] = {"--scenario /nonexistent/none.yaml", "--scenario '" OWN "' --scenario '" OWN "'",
+                       "--scenario '" MMC_SOURCE_DIR "/tests/report/report_test.c'"};
+  for (int i = 0; i < 3; i++) {
+    char cmd[2400], out[700];
+    snprintf(out, sizeof out, "%s/refused%d", dir, i);
+    snprintf(cmd, sizeof cmd, "'%s' report --quick %s --out '%s' 2> '%s.txt'", mmcsim, bad[i], out, out);
+    int rc = system(cmd);
+    CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 2);
+    struct stat sb;
+    CHECK(stat(out, &sb) != 0); /* nothing made */
+    snprintf(cmd, sizeof cmd, "%s.txt", out);
+    char* msg = test_slurp(cmd);
+    CHECK(msg && (strstr(msg, "none.yaml") || strstr(msg, "both would be") || strstr(msg, "report_test.c")));
+    free(msg);
+  }
+}
+
 /* text without what differs from one run to the next: the lines with a wall time (the
  * experiments' tables and their progress lines), the date and the command of the page, in place. */
 static void untimed(char* text) {
@@ -236,8 +288,9 @@ int main(int argc, char** argv) {
   snprintf(out, sizeof out, "%s/report", dir);
   /* a relative --out, as a user types it: the children (gnuplot runs inside the
    * report folder) must resolve it from the caller's directory */
-  snprintf(cmd, sizeof cmd, "cd '%s' && '%s' report --quick --jobs 2 --out report > stdout.txt 2> stderr.txt", dir,
-           argv[1]);
+  snprintf(cmd, sizeof cmd,
+           "cd '%s' && '%s' report --quick --jobs 2 --scenario '%s' --out report > stdout.txt 2> stderr.txt", dir,
+           argv[1], OWN);
   int rc = system(cmd);
   if (rc != 0) {
     snprintf(cmd, sizeof cmd, "cat '%s/stderr.txt' >&2", dir);
@@ -301,7 +354,9 @@ int main(int argc, char** argv) {
   /* tables and provenance */
   CHECK(strstr(html, "<code>I_yy</code></td><td class=n>6.5</td>") != NULL); /* Table 1 of the paper */
   CHECK(strstr(html, "<th>MuJoCo</th><td>2.2.2</td>") != NULL);             /* the Debian package's version */
-  CHECK(strstr(html, "mmcsim report --quick --jobs 2 --out report") != NULL);
+  CHECK(strstr(html, "mmcsim report --quick --jobs 2 --scenario") != NULL);
+  check_own(html, out);
+  check_own_refused(argv[1], dir);
   CHECK(strstr(html, "<th>paper</th><th>analytical</th><th>simulated</th><th>linearised</th>") != NULL);
 
   /* in a real browser: every image loads, nothing on the console; the screenshot kept */
@@ -317,8 +372,9 @@ int main(int argc, char** argv) {
 
   /* one experiment at a time: the same page, but for the command and the timings */
   snprintf(cmd, sizeof cmd,
-           "mkdir '%s/serial' && cd '%s/serial' && '%s' report --quick --jobs 1 --out report > stdout.txt 2> stderr.txt",
-           dir, dir, argv[1]);
+           "mkdir '%s/serial' && cd '%s/serial' && '%s' report --quick --jobs 1 --scenario '%s' --out report > stdout.txt "
+           "2> stderr.txt",
+           dir, dir, argv[1], OWN);
   CHECK(system(cmd) == 0);
   snprintf(index, sizeof index, "%s/serial/report/index.html", dir);
   char* html1 = test_slurp(index);
