@@ -507,6 +507,7 @@ static void phase_metrics_add(sim* s, const sim_log_row* r) {
   ph->alt_dip_max_m = fmax(ph->alt_dip_max_m, dh);
   ph->tilt_max_deg = fmax(ph->tilt_max_deg, tilt);
   ph->att_dev_max_deg = fmax(ph->att_dev_max_deg, att);
+  if (s->sc->position) ph->horiz_dev_max_m = fmax(ph->horiz_dev_max_m, hypot(r->pos_x_m - r->x_ref_m, r->pos_y_m - r->y_ref_m));
   ph->ticks++;
 }
 
@@ -533,6 +534,7 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
   for (int i = 0; i < s->n_phases; i++) {
     sim_phase* ph = &s->phase[i];
     ph->alt_dev_max_m = ph->alt_dip_max_m = ph->tilt_max_deg = ph->att_dev_max_deg = 0.0;
+    ph->horiz_dev_max_m = s->sc->position ? 0.0 : NAN;
     ph->ticks = 0;
   }
   sim_reset(s);

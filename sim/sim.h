@@ -133,12 +133,14 @@ enum { SIM_PHASES_MAX = 4, SIM_PHASE_NAME_MAX = 24 };
 
 /* A phase of a run: from t0_s on the model is the plant given (a payload carried or not); measured
  * in it (ticks with t >= t0_s until the next phase): the largest |height - ref|, the largest sag
- * ref - height, the largest |roll| or |pitch| and |angle - ref|. */
+ * ref - height, the largest |roll| or |pitch| and |angle - ref|, and with the position loop on the
+ * largest horizontal distance to the position reference. */
 typedef struct sim_phase {
   char name[SIM_PHASE_NAME_MAX];
   double t0_s;
   sim_plant plant;
   double alt_dev_max_m, alt_dip_max_m, tilt_max_deg, att_dev_max_deg;
+  double horiz_dev_max_m; /* the largest horizontal distance to the position reference (NAN: no position loop) */
   long ticks;
 } sim_phase;
 

@@ -60,20 +60,21 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
             "(bounded chatter between the rails, not a settled response)\n",
             s->hold.rail_swings);
   if (sim_summary_plant_changed(s)) {
-    fprintf(f, "%-14s %7s %8s %21s %8s %8s %8s %8s %8s %8s %8s\n", "phase", "from_s", "M_kg", "CoG_m (x, y, z)",
-            "I_xx", "I_yy", "I_zz", "z_m", "alt_dip", "tilt", "att_dev");
+    fprintf(f, "%-14s %7s %8s %21s %8s %8s %8s %8s %8s %8s %8s %8s\n", "phase", "from_s", "M_kg", "CoG_m (x, y, z)",
+            "I_xx", "I_yy", "I_zz", "z_m", "alt_dip", "tilt", "att_dev", "horiz");
     for (int i = 0; i < s->n_phases; i++) {
       const sim_phase* ph = &s->phase[i];
       const sim_plant* pl = &ph->plant;
       char cog[48];
       snprintf(cog, sizeof cog, "%.4f %.4f %.4f", pl->cog_b_m[0], pl->cog_b_m[1], pl->cog_b_m[2]);
-      fprintf(f, "%-14s %7.2f %8.3f %21s %8.4f %8.4f %8.4f %8.5f %8.4f %8.4f %8.4f\n", ph->name, ph->t0_s,
+      fprintf(f, "%-14s %7.2f %8.3f %21s %8.4f %8.4f %8.4f %8.5f %8.4f %8.4f %8.4f %8.4f\n", ph->name, ph->t0_s,
               pl->mass_kg, cog, pl->inertia_kgm2[0], pl->inertia_kgm2[1], pl->inertia_kgm2[2], pl->z_m_m,
-              ph->alt_dip_max_m, ph->tilt_max_deg, ph->att_dev_max_deg);
+              ph->alt_dip_max_m, ph->tilt_max_deg, ph->att_dev_max_deg, ph->horiz_dev_max_m);
     }
     fprintf(f, "phases: the plant simulated (model mass properties, masses at mid-arm; CoG in the body frame; z_m "
                "the masses' height above the CoG of the rest), alt_dip = largest ref - height (m), tilt = largest "
-               "|roll|, |pitch| (deg), att_dev = largest |angle - ref| (deg) in the phase\n");
+               "|roll|, |pitch| (deg), att_dev = largest |angle - ref| (deg), horiz = largest horizontal distance to the "
+               "position reference (m; nan without the position loop) in the phase\n");
   }
   fprintf(f, "columns: rise 10-90 %%, overshoot %% of the step, settling 2 %%, ss_err = ref - final, wrongway = "
              "largest excursion opposite to the step (unit of the axis) and %% of the step, cross_dev = peak "
@@ -176,6 +177,7 @@ cJSON* sim_summary_json(const sim_summary* s) {
     mmc_json_add(e, "altitude_dip_m", ph->alt_dip_max_m);
     mmc_json_add(e, "tilt_max_deg", ph->tilt_max_deg);
     mmc_json_add(e, "attitude_dev_deg", ph->att_dev_max_deg);
+    mmc_json_add(e, "horiz_dev_m", ph->horiz_dev_max_m); /* null without the position loop */
     cJSON_AddItemToArray(phases, e);
   }
   cJSON* perf = cJSON_AddObjectToObject(o, "performance");

@@ -103,6 +103,8 @@ static void mass_and_phases(const char* dir) {
   CHECK(now.mass_kg == nom->mass_kg && sim_last_row(&s)->payload_kg == 0.0);
   sim_result res;
   sim_end(&s, 1, &res, NULL);
+  CHECK(isnan(s.phase[1].horiz_dev_max_m)); /* no position loop: no horizontal error */
+  CHECK(s.phase[1].alt_dip_max_m > 0.0 && s.phase[1].ticks > 0); /* the pickup's sag, in its phase */
 
   /* the analysis of the phases */
   exp_plant_lin lin_nom, lin_car;
