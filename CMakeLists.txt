@@ -28,6 +28,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 find_library(MATH_LIB m REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -38,7 +39,7 @@ enable_testing()
 
 # The layers of docs/ARCHITECTURE.md, lowest first (util: mmc_util, mkdir -p, atomic writes, did-you-mean);
 # tests/ mirrors the same folders.
-set(MMC_LAYERS util params controllers analysis plugin render sim exp sweep report lib cli)
+set(MMC_LAYERS util params controllers analysis plugin render sim exp sweep report view lib cli)
 foreach(layer ${MMC_LAYERS})
   add_subdirectory(${layer})
 endforeach()

@@ -59,5 +59,6 @@ int cli_cmd_report(int argc, char** argv);      /* cli/cli_report.c */
 int cli_cmd_sweep(int argc, char** argv);       /* cli/cli_sweep.c */
 int cli_cmd_check_model(int argc, char** argv); /* cli/cli_check_model.c */
 int cli_cmd_plot(int argc, char** argv);        /* cli/cli_plot.c */
+int cli_cmd_view(int argc, char** argv);        /* cli/cli_view.c */
 
 #endif

@@ -59,6 +59,9 @@ static void usage(FILE* f) {
           "                      travel against the hub, stops, engines, gimbal frame (libccd)\n"
           "  plot LOG.csv [LOG2.csv ...] --y COL[,COL...] [--x COL] [--t0 S --t1 S] [--out FIG]\n"
           "                      overlay columns of runs' logs in one figure (gnuplot: PNG, SVG, PDF)\n"
+          "  view SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--screenshot PNG --quit-after S]\n"
+          "                      fly a scenario in a window, plugin and controller live, real time:\n"
+          "                      pause, single tick, speed, reference keys, cameras, mouse pulls, HUD\n"
           "  report [--out DIR] [--quick] [--jobs N] [--scenario FILE.yaml]...\n"
           "                      run the experiments, draw the paper's figures (gnuplot), write\n"
           "                      DIR/index.html with tables, figures and rendered frames\n"
@@ -110,6 +113,7 @@ int main(int argc, char** argv) {
   if (!strcmp(cmd, "report")) return cli_cmd_report(argc - 1, argv + 1);
   if (!strcmp(cmd, "check-model")) return cli_cmd_check_model(argc - 1, argv + 1);
   if (!strcmp(cmd, "plot")) return cli_cmd_plot(argc - 1, argv + 1);
+  if (!strcmp(cmd, "view")) return cli_cmd_view(argc - 1, argv + 1);
   fprintf(stderr, "mmcsim: unknown command '%s'\n\n", cmd);
   usage(stderr);
   return CLI_EXIT_USAGE;

@@ -6,7 +6,7 @@ target_include_directories(mmc_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(mmc_lib PUBLIC mmc_exp mmc_sim)
 
 # The archives whose objects make up libmmcsim, highest layer first.
-set(MMC_LIB_PARTS mmc_lib mmc_sweep mmc_report mmc_exp mmc_analysis mmc_sim mmc_render mmc_controllers
+set(MMC_LIB_PARTS mmc_lib mmc_view mmc_sweep mmc_report mmc_exp mmc_analysis mmc_sim mmc_render mmc_controllers
   mmc_plugin mmc_params mmc_util)
 set(objs)
 set(incs)
@@ -27,7 +27,7 @@ set_target_properties(libmmcsim PROPERTIES
 target_link_options(libmmcsim PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libmmcsim.map
   -Wl,--no-undefined)
 target_link_libraries(libmmcsim PRIVATE mujoco::mujoco PkgConfig::GSL PkgConfig::CYAML PkgConfig::CJSON
-  PkgConfig::OSMESA PkgConfig::PNG PkgConfig::CCD PkgConfig::YAML Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIB})
+  PkgConfig::OSMESA PkgConfig::PNG PkgConfig::CCD PkgConfig::YAML PkgConfig::GLFW Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIB})
 target_include_directories(libmmcsim
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${incs})

@@ -16,8 +16,9 @@ ALLOWED = {
     'exp': ['sim', 'plugin', 'controllers', 'analysis', 'params', 'util'],
     'sweep': ['exp', 'sim', 'plugin', 'controllers', 'analysis', 'render', 'params', 'util'],
     'report': ['exp', 'sim', 'plugin', 'controllers', 'analysis', 'render', 'params', 'util'],
+    'view': ['exp', 'sim', 'plugin', 'controllers', 'analysis', 'render', 'params', 'util'],
     'lib': ['exp', 'sim', 'plugin', 'controllers', 'analysis', 'render', 'params', 'util'],
-    'cli': ['lib', 'report', 'sweep', 'exp', 'sim', 'plugin', 'controllers', 'analysis', 'render', 'params', 'util'],
+    'cli': ['lib', 'report', 'sweep', 'view', 'exp', 'sim', 'plugin', 'controllers', 'analysis', 'render', 'params', 'util'],
 }
 
 root = sys.argv[1] if len(sys.argv) > 1 else '.'

@@ -1,0 +1,132 @@
+/* mmcsim view in a window, under a virtual X server (xvfb-run; skipped, exit 77, with a message
+ * when it is not installed: CI installs it, scripts/deps.sh).  On tests/data/short_step.yaml (level
+ * hover, a 5 deg roll step at 1 s, rise ~0.9 s):
+ *  - screenshots at t = 0.5 s and t = 3 s (--quit-after: the simulated time, so the pictures do
+ *    not depend on the machine's speed), HUD off: each is not blank (luminance variance above 200,
+ *    the frames' test of render/), and the roll step shows: at the chase distance (5 m, 45 deg
+ *    field of view, 640x480: about 116 px per metre) the 0.84 m arms tilted 5 deg move their tips
+ *    by ~8 px, so hundreds of pixels change; a second screenshot at 0.5 s is the same picture
+ *    within 1 % of its pixels (the same state, the camera placed on the vehicle every frame);
+ *  - with the HUD, the picture differs from the one without (the text is drawn);
+ *  - nobody touching the keys: the log of `view --out DIR --quit-after 100` (past the 5 s end) is
+ *    byte for byte the log of `mmcsim run` (cmp);
+ *  - a bad option (--quit-after -1) is refused with exit 2 before any window opens.
+ * usage: view_window_test MMCSIM */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "mmc_png.h"
+#include "test_util.h"
+
+#define SCEN MMC_SOURCE_DIR "/tests/data/short_step.yaml"
+#define XVFB "xvfb-run -a -s '-screen 0 1280x1024x24' "
+
+static const char* g_mmcsim;
+static char g_dir[] = "/tmp/mmc_view_test_XXXXXX";
+
+static int sh(const char* cmd) {
+  int rc = system(cmd);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/* A screenshot at simulated time t_s into DIR/name; 0 on success. */
+static int shot(const char* name, double t_s, const char* extra) {
+  char cmd[2048];
+  snprintf(cmd, sizeof cmd,
+           XVFB "'%s' view '%s' --size 640x480 --screenshot '%s/%s' --quit-after %g %s 2> '%s/%s.err'", g_mmcsim,
+           SCEN, g_dir, name, t_s, extra, g_dir, name);
+  int rc = sh(cmd);
+  if (rc != 0) {
+    snprintf(cmd, sizeof cmd, "cat '%s/%s.err' >&2", g_dir, name);
+    if (sh(cmd) != 0) fprintf(stderr, "(no stderr)\n");
+  }
+  return rc;
+}
+
+typedef struct img {
+  unsigned char* rgb;
+  int w, h;
+} img;
+
+static int load(img* im, const char* name) {
+  char p[700], err[600];
+  snprintf(p, sizeof p, "%s/%s", g_dir, name);
+  im->rgb = NULL;
+  if (mmc_png_read_rgb(p, &im->rgb, &im->w, &im->h, err, sizeof err) != 0) {
+    fprintf(stderr, "%s\n", err);
+    return -1;
+  }
+  return 0;
+}
+
+/* Pixels whose colour differs by more than 30 grey levels in a channel (not the encoder's noise). */
+static long differing(const img* a, const img* b) {
+  if (a->w != b->w || a->h != b->h) return -1;
+  long n = 0;
+  for (long i = 0; i < (long)a->w * a->h; i++)
+    for (int c = 0; c < 3; c++)
+      if (abs((int)a->rgb[3 * i + c] - (int)b->rgb[3 * i + c]) > 30) {
+        n++;
+        break;
+      }
+  return n;
+}
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    fprintf(stderr, "usage: view_window_test MMCSIM\n");
+    return 2;
+  }
+  g_mmcsim = argv[1];
+  if (sh("command -v xvfb-run > /dev/null") != 0) {
+    fprintf(stderr, "view_window_test: SKIPPED: xvfb-run is not installed (Debian: xvfb; scripts/deps.sh installs it)\n");
+    return 77;
+  }
+  if (!mkdtemp(g_dir)) return 1;
+  char cmd[2048];
+  snprintf(cmd, sizeof cmd, "'%s' view '%s' --quit-after -1 2> /dev/null", g_mmcsim, SCEN);
+  CHECK(sh(cmd) == 2);
+
+  CHECK(shot("a.png", 0.5, "--no-hud") == 0);
+  CHECK(shot("a2.png", 0.5, "--no-hud") == 0);
+  CHECK(shot("b.png", 3.0, "--no-hud") == 0);
+  CHECK(shot("b_hud.png", 3.0, "") == 0);
+  img a, a2, b, bh;
+  if (load(&a, "a.png") || load(&a2, "a2.png") || load(&b, "b.png") || load(&bh, "b_hud.png")) {
+    CHECK(0);
+    return TEST_SUMMARY();
+  }
+  double va = mmc_png_luma_variance(a.rgb, a.w, a.h), vb = mmc_png_luma_variance(b.rgb, b.w, b.h);
+  long d_step = differing(&a, &b), d_same = differing(&a, &a2), d_hud = differing(&b, &bh);
+  long n_px = (long)a.w * a.h;
+  printf("luminance variance %.1f at 0.5 s, %.1f at 3 s; pixels changed: over the step %ld, same time %ld, HUD %ld "
+         "(of %ld)\n",
+         va, vb, d_step, d_same, d_hud, n_px);
+  CHECK(a.w == 640 && a.h == 480);
+  CHECK(va > 200.0 && vb > 200.0);
+  CHECK(d_step > 200);
+  CHECK(d_same >= 0 && d_same < n_px / 100);
+  CHECK(d_hud > 1000); /* eleven lines of text */
+  free(a.rgb), free(a2.rgb), free(b.rgb), free(bh.rgb);
+
+  /* nobody at the keys: the log of mmcsim run */
+  snprintf(cmd, sizeof cmd,
+           XVFB "'%s' view '%s' --size 320x240 --out '%s/view' --quit-after 100 2> '%s/view.err' && '%s' run '%s' "
+                "--out '%s/run' > /dev/null 2>&1 && cmp '%s/view/log.csv' '%s/run/log.csv'",
+           g_mmcsim, SCEN, g_dir, g_dir, g_mmcsim, SCEN, g_dir, g_dir, g_dir);
+  int rc = sh(cmd);
+  if (rc != 0) {
+    snprintf(cmd, sizeof cmd, "cat '%s/view.err' >&2", g_dir);
+    if (sh(cmd) != 0) fprintf(stderr, "(no stderr)\n");
+  }
+  CHECK(rc == 0);
+  snprintf(cmd, sizeof cmd, "grep -q 'mmcsim view: ok' '%s/view.err'", g_dir);
+  CHECK(sh(cmd) == 0);
+
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+  if (sh(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+  return TEST_SUMMARY();
+}
