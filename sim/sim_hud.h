@@ -1,6 +1,6 @@
 /* sim_hud: the head-up display of a simulation, as text: time, the Euler angles and height with
  * their references, the mass positions against their stops, the rotor speeds.  Drawn over
- * rendered frames and videos (sim_frames.h, --hud) and over the viewer's window (cli/cli_view.c).
+ * rendered frames and videos (sim_frames.h, --hud) and over the viewer's window (view/view.c).
  *
  * Two columns, one line each (MuJoCo's mjr_overlay takes the labels and the values as two texts):
  * the state is read from d's kinematics (an after-kinematics hook: the state at the tick's time),
