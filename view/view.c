@@ -48,6 +48,8 @@ static int perturb_substep(void* ctx, sim* s, double t_s, mmc_err* e) {
   return 0;
 }
 
+sim_hooks view_pull_hook(view* v) { return (sim_hooks){.name = "view pull", .ctx = v, .substep = perturb_substep}; }
+
 /* ---- GLFW callbacks ---- */
 
 static view* of(GLFWwindow* w) { return glfwGetWindowUserPointer(w); }
@@ -184,8 +186,9 @@ int view_open(view* v, const view_cfg* cfg, sim* s, mmc_err* e) {
   glfwSetCursorPosCallback(v->win, on_move);
   glfwSetScrollCallback(v->win, on_scroll);
   snprintf(v->status, sizeof v->status, "running");
-  sim_hooks h = {.name = "view", .ctx = v, .after_kinematics = hud_after_kinematics, .substep = perturb_substep};
-  return sim_hook_add(s, &h, e);
+  sim_hooks h = {.name = "view HUD", .ctx = v, .after_kinematics = hud_after_kinematics};
+  sim_hooks pull = view_pull_hook(v);
+  return sim_hook_add(s, &h, e) == 0 ? sim_hook_add(s, &pull, e) : -1;
 }
 
 /* The status line: how the run goes, the speed, what the last key did. */

@@ -80,6 +80,11 @@ int view_open(view* v, const view_cfg* cfg, sim* s, mmc_err* e);
  * end: "stopped in the viewer at t = ..."), the screenshot written.  0, or -1 with e. */
 int view_run(view* v, const char* out_dir, sim_result* r, mmc_err* e);
 
+/* The mouse's pull as a hook of the simulation (substep: mjv_applyPerturbForce of v->pert before
+ * every physics step, added to the other loads on that body), what view_open adds; a test sets
+ * v->pert itself. */
+sim_hooks view_pull_hook(view* v);
+
 /* The window and contexts released (the hooks stay on s until sim_close, inert). */
 void view_close(view* v);
 

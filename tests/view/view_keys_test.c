@@ -14,6 +14,7 @@
 
 #include "test_exp.h"
 #include "test_util.h"
+#include "view.h"
 #include "view_keys.h"
 
 static void keys(void) {
@@ -119,8 +120,72 @@ static void position(void) {
   close_run(&t, &s);
 }
 
+/* The mouse's pull without a window (view_pull_hook with the perturbation set as ctrl+right drag
+ * sets it): on short_step's hover, body vehicle pulled towards a point 5 cm ahead (+x) of its centre
+ * of mass from t = 0.5 s for 1 s.  MuJoCo's pull is a spring-damper towards the point (stiffness
+ * m->vis.map.stiffness per unit of the body's subtree mass), so the vehicle moves by about those
+ * 5 cm (accepted 2..8 cm: the damping and the controller's thrust tilt are not modelled here) and
+ * towards +x only (|y| below 1 cm); the attitude controller keeps roll and pitch within 2 deg while
+ * it is pulled and after the release (the pull acts at the hub's centre of mass, near the system's).
+ * Without the pull (active 0) the same hook leaves the flight as it was: x within 1 mm of its start. */
+static void pull(void) {
+  static sim_scenario sc;
+  if (test_source_scenario("tests/data/short_step.yaml", &sc) != 0) {
+    CHECK(0);
+    return;
+  }
+  sc.n_schedule = 0; /* hover: no roll step */
+  for (int active = 0; active <= 1; active++) {
+    test_ctx t;
+    if (test_ctx_open(&t, &sc, NULL, 0, NULL) != 0) {
+      CHECK(0);
+      return;
+    }
+    sim s;
+    static view v;
+    memset(&v, 0, sizeof v);
+    v.s = &s;
+    mjv_defaultPerturb(&v.pert);
+    sim_hooks h = view_pull_hook(&v);
+    if (exp_open(&s, &t.c, NULL, 0, &t.e) != 0 || sim_hook_add(&s, &h, &t.e) != 0 || sim_begin(&s, NULL, 0, 0, &t.e) != 0) {
+      fprintf(stderr, "%s\n", t.e.msg);
+      CHECK(0);
+      return;
+    }
+    int b = mj_name2id(s.m, mjOBJ_BODY, "vehicle");
+    mmc_err e;
+    double x0 = 0, max_tilt = 0;
+    long n = (long)(3.0 / s.p.T_s);
+    for (long k = 0; k < n && sim_tick(&s, &e) == 1; k++) {
+      double t_s = s.d->time;
+      if (k == (long)(0.5 / s.p.T_s)) {
+        x0 = s.d->xipos[3 * b];
+        v.pert.select = b;
+        mju_copy3(v.pert.refpos, s.d->xipos + 3 * b);
+        v.pert.refpos[0] += 0.05;
+        mju_copy(v.pert.refquat, s.d->xquat + 4 * b, 4);
+        v.pert.active = active ? mjPERT_TRANSLATE : 0;
+      }
+      if (t_s >= 1.5) v.pert.active = 0;
+      const sim_log_row* r = sim_last_row(&s);
+      if (fabs(r->roll_deg) > max_tilt) max_tilt = fabs(r->roll_deg);
+      if (fabs(r->pitch_deg) > max_tilt) max_tilt = fabs(r->pitch_deg);
+      if (k == (long)(1.5 / s.p.T_s)) {
+        double dx = s.d->xipos[3 * b] - x0, dy = s.d->xipos[3 * b + 1];
+        printf("pull %s: moved %.4f m in x, %.4f m in y by t = 1.5 s\n", active ? "on" : "off", dx, dy);
+        if (active) CHECK(dx > 0.02 && dx < 0.08 && fabs(dy) < 0.01);
+        else CHECK(fabs(dx) < 0.001);
+      }
+    }
+    printf("pull %s: peak |roll|, |pitch| %.3f deg\n", active ? "on" : "off", max_tilt);
+    CHECK(max_tilt < 2.0);
+    close_run(&t, &s);
+  }
+}
+
 int main(void) {
   keys();
+  pull();
   controls_and_attitude();
   position();
   return TEST_SUMMARY();
