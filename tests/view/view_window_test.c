@@ -11,6 +11,7 @@
  *  - nobody touching the keys: the log of `view --out DIR --quit-after 100` (past the 5 s end) is
  *    byte for byte the log of `mmcsim run` (cmp);
  *  - a bad option (--quit-after -1) is refused with exit 2 before any window opens.
+ * Under ASan the window's process runs without the leak check (XVFB below).
  * usage: view_window_test MMCSIM */
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,7 +23,10 @@
 #include "test_util.h"
 
 #define SCEN MMC_SOURCE_DIR "/tests/data/short_step.yaml"
-#define XVFB "xvfb-run -a -s '-screen 0 1280x1024x24' "
+/* In ASan builds the window's process is not leak-checked: Mesa's GLX driver (swrast_dri, LLVM) keeps
+ * ~240 bytes it never frees, reported at exit from a driver already unloaded (no module to suppress
+ * by name).  view_keys checks the viewer's own code (keys, the pull hook) under LeakSanitizer. */
+#define XVFB "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" xvfb-run -a -s '-screen 0 1280x1024x24' "
 
 static const char* g_mmcsim;
 static char g_dir[] = "/tmp/mmc_view_test_XXXXXX";
