@@ -48,6 +48,7 @@ typedef struct report_state {
   char own_caption[REPORT_OWN_MAX][PATH_MAX + 160], own_needs[REPORT_OWN_MAX][PATH_MAX + 32];
   char own_label[REPORT_OWN_MAX][16];
   report_fig own_fig[REPORT_OWN_MAX];
+  mmc_params own_params[REPORT_OWN_MAX]; /* each run's own (its JSON's params) */
 } report_state;
 
 /* snprintf for paths and messages: truncation is acceptable here (a clipped
@@ -139,16 +140,53 @@ static void child_argv(const report_state* st, char* const* args, char** argv) {
   argv[n] = NULL;
 }
 
-/* A child mmcsim with args; its stdout and stderr go to files.  Its exit code, or -1 (said) when it
- * could not be run. */
-static int child(const report_state* st, char* const* args, const char* out_path, const char* err_path) {
-  char* argv[k_child_args_max];
-  child_argv(st, args, argv);
-  mmc_err e;
-  mmc_err_clear(&e);
-  int rc = report_exec(argv, NULL, out_path, err_path, &e);
-  if (rc < 0) say(st, "%s", e.msg);
-  return rc;
+/* A queue of n child processes run width at a time: start(st, ctx, i, c) starts the i-th into c
+ * (0, or -1 when it could not be started, said), whichever ends first is reaped; rc[i] gets each
+ * one's exit code (-1: not started, or not waited for).  The results are the caller's to take in
+ * its own order, so that nothing depends on the finishing order. */
+typedef int (*pool_start_fn)(report_state* st, void* ctx, int i, report_child* c);
+
+static void pool_run(report_state* st, int n, int width, pool_start_fn start, void* ctx, int* rc) {
+  report_child* cs = calloc((size_t)(n > 0 ? n : 1), sizeof *cs);
+  int* running = calloc((size_t)(n > 0 ? n : 1), sizeof *running);
+  report_child** live = calloc((size_t)(n > 0 ? n : 1), sizeof *live);
+  int* idx = calloc((size_t)(n > 0 ? n : 1), sizeof *idx);
+  for (int i = 0; i < n; i++) rc[i] = -1;
+  if (!cs || !running || !live || !idx) {
+    say(st, "out of memory for %d child processes", n);
+    st->out->failures++;
+    n = 0;
+  }
+  if (width < 1) width = 1;
+  int next = 0, n_running = 0;
+  while (next < n || n_running > 0) {
+    if (next < n && n_running < width) {
+      int i = next++;
+      if (start(st, ctx, i, &cs[i]) == 0) running[i] = 1, n_running++;
+      continue;
+    }
+    int m = 0;
+    for (int i = 0; i < n; i++)
+      if (running[i]) live[m] = &cs[i], idx[m++] = i;
+    mmc_err e;
+    mmc_err_clear(&e);
+    int which = -1;
+    int r = report_wait_any(live, m, &which, &e);
+    if (which < 0) { /* nothing left to wait for */
+      say(st, "%s", e.msg);
+      for (int k = 0; k < m; k++) running[idx[k]] = 0;
+      n_running = 0;
+      continue;
+    }
+    running[idx[which]] = 0;
+    n_running--;
+    rc[idx[which]] = r;
+    if (r < 0) say(st, "%s", e.msg);
+  }
+  free(cs);
+  free(running);
+  free(live);
+  free(idx);
 }
 
 /* The report folder and its data, data/analyze, fig, gp and frames folders. */
@@ -185,23 +223,45 @@ static void doc_begin(report_state* st) {
   strftime(d->date_utc, sizeof d->date_utc, "%Y-%m-%d %H:%M:%S", &tm);
 }
 
-/* 1. the linear analysis: its table, JSON and plot data; the parameters from its JSON. */
-static void step_analyze(report_state* st) {
-  char an_json[PATH_MAX + 32], an_log[PATH_MAX + 32];
-  if (pth(st, st->an_txt, sizeof st->an_txt, "%s/analyze.txt", st->p_data) |
-      pth(st, an_json, sizeof an_json, "%s/analyze.json", st->p_data) |
-      pth(st, an_log, sizeof an_log, "%s/analyze.stderr.txt", st->p_data))
-    return;
-  say(st, "analyze ...");
+/* 1. the linear analysis: its table, JSON and plot data (two children, run in the experiments'
+ * queue), then the parameters from its JSON. */
+typedef struct an_paths {
+  char json[PATH_MAX + 32], log[PATH_MAX + 32], log_json[PATH_MAX + 48];
+  int ok; /* the paths fit */
+} an_paths;
+
+static void analyze_paths(report_state* st, an_paths* a) {
+  a->ok = !(pth(st, st->an_txt, sizeof st->an_txt, "%s/analyze.txt", st->p_data) |
+            pth(st, a->json, sizeof a->json, "%s/analyze.json", st->p_data) |
+            pth(st, a->log, sizeof a->log, "%s/analyze.stderr.txt", st->p_data) |
+            pth(st, a->log_json, sizeof a->log_json, "%s/analyze_json.stderr.txt", st->p_data));
+}
+
+/* analyze --plot-data (i = 0) or analyze --json (i = 1) started into c. */
+static int analyze_start(report_state* st, const an_paths* a, int i, report_child* c) {
+  if (!a->ok) return -1;
   char* a1[] = {"analyze", "--plot-data", st->p_an, NULL};
   char* a2[] = {"analyze", "--json", NULL};
-  if (child(st, a1, st->an_txt, an_log) != 0 || child(st, a2, an_json, an_log) != 0) {
-    say(st, "mmcsim analyze failed (see %s)", an_log);
+  char* argv[k_child_args_max];
+  child_argv(st, i == 0 ? a1 : a2, argv);
+  if (i == 0) say(st, "analyze ...");
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (report_spawn(c, argv, NULL, i == 0 ? st->an_txt : a->json, i == 0 ? a->log : a->log_json, &e) == 0) return 0;
+  say(st, "%s", e.msg);
+  return -1;
+}
+
+/* Their exit codes rc[0], rc[1]: the JSON and the parameters into the document. */
+static void analyze_result(report_state* st, const an_paths* a, const int* rc) {
+  if (!a->ok) return;
+  if (rc[0] != 0 || rc[1] != 0) {
+    say(st, "mmcsim analyze failed (see %s, %s)", a->log, a->log_json);
     st->out->failures++;
   }
-  st->analyze = read_json(an_json);
+  st->analyze = read_json(a->json);
   if (!st->analyze) {
-    say(st, "no analysis JSON in %s", an_json);
+    say(st, "no analysis JSON in %s", a->json);
     st->out->failures++;
   }
   st->doc.analyze = st->analyze;
@@ -294,8 +354,7 @@ typedef struct run_job {
   int own;              /* one's own scenario's index (report_opts.own), -1: a kind's report run */
   run_paths p;
   report_strip* strip;  /* its frame strip (NULL: none) */
-  report_child c;
-  int running, rc;      /* rc: its exit code, -1 when it could not be run */
+  int rc;               /* its exit code, -1 when it could not be run */
 } run_job;
 
 /* scenarios/<name>.yaml (own >= 0: the file o->own[own]) as `mmcsim run` into data/<name>/ with its
@@ -332,17 +391,19 @@ static int run_prepare(report_state* st, const exp_report_run* x, int slot, int 
   return run_dirs_ok(st, x, &j->p) == 0;
 }
 
-/* The child of j started (or its failure said). */
-static void run_start(report_state* st, run_job* j) {
+/* The child of j started into c: 0, or -1 (said). */
+static int run_start(report_state* st, const run_job* j, report_child* c) {
   char* args[20];
-  run_args(st, j->x, &j->p, args);
+  run_paths p = j->p;
+  run_args(st, j->x, &p, args);
   char* argv[k_child_args_max];
   child_argv(st, args, argv);
-  say(st, "run %s%s ...", j->p.scen, j->x->camera ? " with frames" : "");
+  say(st, "run %s%s ...", p.scen, j->x->camera ? " with frames" : "");
   mmc_err e;
   mmc_err_clear(&e);
-  if (report_spawn(&j->c, argv, NULL, j->p.json, j->p.log, &e) == 0) j->running = 1;
-  else say(st, "%s", e.msg);
+  if (report_spawn(c, argv, NULL, p.json, p.log, &e) == 0) return 0;
+  say(st, "%s", e.msg);
+  return -1;
 }
 
 /* The result of a run that has ended, into the document (in slot order). */
@@ -365,54 +426,40 @@ static void run_finish(report_state* st, run_job* j) {
   }
 }
 
-/* Wait for one of the running jobs; its exit code kept.  0, or -1 when none could be waited for. */
-static int run_wait_one(report_state* st, run_job* jobs, int n) {
-  report_child* cs[k_runs_max];
-  int idx[k_runs_max], m = 0;
-  for (int i = 0; i < n; i++)
-    if (jobs[i].running) {
-      cs[m] = &jobs[i].c;
-      idx[m++] = i;
-    }
-  if (!m) return -1;
-  mmc_err e;
-  mmc_err_clear(&e);
-  int which = -1;
-  int rc = report_wait_any(cs, m, &which, &e);
-  if (which < 0) {
-    say(st, "%s", e.msg);
-    for (int k = 0; k < m; k++) jobs[idx[k]].running = 0; /* nothing left to wait for */
-    return -1;
-  }
-  run_job* j = &jobs[idx[which]];
-  j->running = 0;
-  j->rc = rc;
-  if (rc < 0) say(st, "%s", e.msg);
-  return 0;
+/* The experiments' queue: analyze's two children, then the runs to do. */
+typedef struct exp_queue {
+  an_paths an;
+  run_job* jobs;
+  int todo[k_runs_max], n_todo;
+} exp_queue;
+
+static int exp_start(report_state* st, void* ctx, int i, report_child* c) {
+  exp_queue* q = ctx;
+  return i < 2 ? analyze_start(st, &q->an, i, c) : run_start(st, &q->jobs[q->todo[i - 2]], c);
 }
 
-/* 2. the experiments on the simulation: the kinds' report runs (exp/exp_kinds.c), o->jobs at a time,
- * their results in the table's order. */
+/* 1 and 2. the linear analysis and the experiments on the simulation: the kinds' report runs
+ * (exp/exp_kinds.c), then one's own scenarios, o->jobs children at a time; their results in the
+ * table's order. */
 static void step_experiments(report_state* st) {
   static run_job jobs[k_runs_max];
-  int n = 0, todo[k_runs_max], n_todo = 0;
+  static exp_queue q;
+  memset(&q, 0, sizeof q);
+  q.jobs = jobs;
+  analyze_paths(st, &q.an);
+  int n = 0;
   for (int i = 0; i < exp_kind_count(); i++)
     for (int j = 0; j < EXP_REPORT_RUNS_MAX && exp_kind_at(i)->report[j].scenario && n < k_runs_max; j++, n++)
-      if (run_prepare(st, &exp_kind_at(i)->report[j], n, -1, &jobs[n])) todo[n_todo++] = n;
+      if (run_prepare(st, &exp_kind_at(i)->report[j], n, -1, &jobs[n])) q.todo[q.n_todo++] = n;
   for (int i = 0; i < st->doc.n_own && n < k_runs_max; i++, n++)
-    if (run_prepare(st, &st->own_run[i], n, i, &jobs[n])) todo[n_todo++] = n;
-  int width = st->o->jobs >= 1 ? st->o->jobs : 1, running = 0;
-  for (int k = 0; k < n_todo || running > 0;) {
-    if (k < n_todo && running < width) {
-      run_start(st, &jobs[todo[k++]]);
-      running += jobs[todo[k - 1]].running;
-    } else if (run_wait_one(st, jobs, n) == 0) {
-      running--;
-    } else {
-      running = 0;
-    }
+    if (run_prepare(st, &st->own_run[i], n, i, &jobs[n])) q.todo[q.n_todo++] = n;
+  int rc[2 + k_runs_max];
+  pool_run(st, 2 + q.n_todo, st->o->jobs, exp_start, &q, rc);
+  analyze_result(st, &q.an, rc);
+  for (int k = 0; k < q.n_todo; k++) {
+    jobs[q.todo[k]].rc = rc[2 + k];
+    run_finish(st, &jobs[q.todo[k]]);
   }
-  for (int k = 0; k < n_todo; k++) run_finish(st, &jobs[todo[k]]);
 }
 
 /* `gnuplot --version` into data/gnuplot_version.txt and the document. */
@@ -441,55 +488,68 @@ static void fig_no_data(report_state* st, report_item* it) {
   st->out->figs_not_available++;
 }
 
-/* The figure again as fig/<id>.<fmt> (svg, pdf) from the same script: 0, or -1 with the note. */
-static int fig_vector(report_state* st, const report_fig* fig, const char* fmt, report_item* it) {
+/* A figure to draw: its item and the parameters of its script. */
+typedef struct fig_todo {
+  report_item* it;
+  const mmc_params* p;
+} fig_todo;
+
+enum { k_figs_todo_max = 32 + REPORT_OWN_MAX };
+static const char* const k_fig_fmts[3] = {"png", "svg", "pdf"};
+
+typedef struct fig_queue {
+  fig_todo f[k_figs_todo_max];
+  int n;
+} fig_queue;
+
+/* fig/<id>.<fmt> of the figure i / 3 in the format i % 3 (png, svg, pdf) from its script, by a gnuplot
+ * child in the report folder (its stderr: gp/<id>.log, gp/<id>.<fmt>.log). */
+static int fig_start(report_state* st, void* ctx, int i, report_child* c) {
+  const fig_queue* q = ctx;
+  const report_fig* fig = q->f[i / 3].it->fig;
+  const char* fmt = k_fig_fmts[i % 3];
   char gp[PATH_MAX], def[32], path[PATH_MAX + 64], gplog[PATH_MAX + 64];
-  spf(gp, sizeof gp, "gp/%s.gp", fig->id);
+  spf(gp, sizeof gp, "gp/%s.gp", fig->id); /* relative to the report folder */
   spf(def, sizeof def, "fmt='%s'", fmt);
   if (pth(st, path, sizeof path, "%s/fig/%s.%s", st->o->out_dir, fig->id, fmt) |
-      pth(st, gplog, sizeof gplog, "%s/gp/%s.%s.log", st->o->out_dir, fig->id, fmt))
+      (i % 3 == 0 ? pth(st, gplog, sizeof gplog, "%s/gp/%s.log", st->o->out_dir, fig->id)
+                  : pth(st, gplog, sizeof gplog, "%s/gp/%s.%s.log", st->o->out_dir, fig->id, fmt)))
     return -1;
-  remove(path);
+  remove(path); /* gnuplot writes it anew (a link there removed, not followed) */
   char* ga[] = {"gnuplot", "-e", def, gp, NULL};
   mmc_err e;
   mmc_err_clear(&e);
-  int rc = report_exec(ga, st->o->out_dir, NULL, gplog, &e);
-  struct stat sb;
-  if (rc == 0 && stat(path, &sb) == 0 && sb.st_size > 0) {
-    mmc_outdir_record(path);
-    return 0;
-  }
-  spf(it->note, sizeof it->note, "fig/%s.%s not drawn (see gp/%s.%s.log)", fig->id, fmt, fig->id, fmt);
+  if (report_spawn(c, ga, st->o->out_dir, NULL, gplog, &e) == 0) return 0;
+  say(st, "%s", e.msg);
   return -1;
 }
 
-/* Its script (with the parameters p), gnuplot, and a check that the PNG is there and not blank, then
- * its SVG and PDF. */
-static void fig_draw(report_state* st, report_item* it, const mmc_params* p) {
-  const report_fig* fig = it->fig;
-  const char* out = st->o->out_dir;
-  mmc_err e;
-  mmc_err_clear(&e);
-  if (report_fig_script(out, fig, p, &e) != 0) {
-    spf(it->note, sizeof it->note, "%s", e.msg);
-    st->out->failures++;
-    return;
+/* fig/<id>.<fmt> (svg, pdf) drawn by a child that exited rc: 1, or 0 with the note. */
+static int fig_vector_ok(report_state* st, const report_fig* fig, const char* fmt, int rc, report_item* it) {
+  char path[PATH_MAX + 64];
+  struct stat sb;
+  if (pth(st, path, sizeof path, "%s/fig/%s.%s", st->o->out_dir, fig->id, fmt) == 0 && rc == 0 &&
+      stat(path, &sb) == 0 && sb.st_size > 0) {
+    mmc_outdir_record(path);
+    return 1;
   }
-  char gp[PATH_MAX], gplog[PATH_MAX + 64], png[PATH_MAX + 64];
-  spf(gp, sizeof gp, "gp/%s.gp", fig->id); /* relative to the report folder */
-  if (pth(st, gplog, sizeof gplog, "%s/gp/%s.log", out, fig->id) | pth(st, png, sizeof png, "%s/fig/%s.png", out, fig->id))
-    return;
-  remove(png); /* gnuplot writes it anew (a link there removed, not followed) */
-  char* ga[] = {"gnuplot", gp, NULL};
-  int rc = report_exec(ga, out, NULL, gplog, &e);
+  spf(it->note, sizeof it->note, "fig/%s.%s not drawn (see gp/%s.%s.log)", fig->id, fmt, fig->id, fmt);
+  return 0;
+}
+
+/* The figure's three children ended with rc[0..2]: the PNG there and not blank, then its SVG and PDF. */
+static void fig_finish(report_state* st, report_item* it, const int* rc) {
+  const report_fig* fig = it->fig;
+  char png[PATH_MAX + 64];
+  if (pth(st, png, sizeof png, "%s/fig/%s.png", st->o->out_dir, fig->id) != 0) return;
   double var = 0;
-  if (rc < 0) {
-    spf(it->note, sizeof it->note, "%s", e.msg);
-  } else if (rc != 0) {
-    spf(it->note, sizeof it->note, "gnuplot exit %d (see gp/%s.log)", rc, fig->id);
+  if (rc[0] < 0) {
+    spf(it->note, sizeof it->note, "gnuplot could not be run (see the report's messages)");
+  } else if (rc[0] != 0) {
+    spf(it->note, sizeof it->note, "gnuplot exit %d (see gp/%s.log)", rc[0], fig->id);
   } else if (!report_png_ok(png, FIG_MIN_VARIANCE, &var)) {
     spf(it->note, sizeof it->note, "fig/%s.png missing or blank (luminance variance %.1f)", fig->id, var);
-  } else if (fig_vector(st, fig, "svg", it) == 0 && fig_vector(st, fig, "pdf", it) == 0) {
+  } else if (fig_vector_ok(st, fig, "svg", rc[1], it) && fig_vector_ok(st, fig, "pdf", rc[2], it)) {
     mmc_outdir_record(png); /* gnuplot's file, the report's */
     it->status = REPORT_FIG_DRAWN;
     st->out->figs_drawn++;
@@ -499,32 +559,22 @@ static void fig_draw(report_state* st, report_item* it, const mmc_params* p) {
   st->out->failures++;
 }
 
-/* 3. the figures: every one of report_figs, drawn, without its data, or failed. */
-static void step_figures(report_state* st) {
-  int nf = 0;
-  const report_fig* figs = report_figs(&nf);
-  int cairo = report_have_pngcairo();
-  gnuplot_version(st);
+/* Queue the figure of it (its script written with p first); without pngcairo, or when the script
+ * cannot be written, it fails here. */
+static void fig_queue_add(report_state* st, fig_queue* q, report_item* it, const mmc_params* p, int cairo) {
+  it->status = REPORT_FIG_FAILED;
+  mmc_err e;
+  mmc_err_clear(&e);
   if (!cairo) {
-    say(st, "gnuplot with the pngcairo terminal is not installed "
-            "(Debian: gnuplot-nox; scripts/deps.sh installs it): no figures");
+    spf(it->note, sizeof it->note, "gnuplot with pngcairo is not installed");
+  } else if (report_fig_script(st->o->out_dir, it->fig, p, &e) != 0) {
+    spf(it->note, sizeof it->note, "%s", e.msg);
     st->out->failures++;
+  } else if (q->n < k_figs_todo_max) {
+    q->f[q->n++] = (fig_todo){it, p};
+    return;
   }
-  report_doc* d = &st->doc;
-  for (int i = 0; i < nf && d->n_figs < (int)(sizeof d->figs / sizeof d->figs[0]); i++) {
-    report_item* it = &d->figs[d->n_figs++];
-    it->fig = &figs[i];
-    char data[PATH_MAX + 64];
-    if (pth(st, data, sizeof data, "%s/%s", st->o->out_dir, figs[i].data) != 0 || !figs[i].script ||
-        !mmc_fs_exists(data)) {
-      fig_no_data(st, it);
-      continue;
-    }
-    it->status = REPORT_FIG_FAILED;
-    if (cairo) fig_draw(st, it, &st->doc.params);
-    else spf(it->note, sizeof it->note, "gnuplot with pngcairo is not installed");
-    if (it->status == REPORT_FIG_FAILED) st->out->figs_failed++;
-  }
+  st->out->figs_failed++;
 }
 
 /* The figure of one's own scenario's log: the attitude with its references, the masses against
@@ -544,9 +594,9 @@ static const char k_own_script[] =
     "100*dl_m w l dt 3 lc rgb 'black' t 'stops +-dl', -100*dl_m w l dt 3 lc rgb 'black' notitle\n"
     "unset multiplot\n";
 
-/* 3b. one's own scenarios' figures: of each run that wrote a log, with its own parameters (its JSON's). */
-static void step_own_figures(report_state* st) {
-  int cairo = report_have_pngcairo();
+/* One's own scenarios' figures queued: of each run that wrote a log, with its own parameters (its
+ * JSON's). */
+static void own_figures(report_state* st, fig_queue* q, int cairo) {
   for (int i = 0; i < st->doc.n_own; i++) {
     report_own* w = &st->doc.own[i];
     char data[PATH_MAX + 96];
@@ -563,12 +613,43 @@ static void step_own_figures(report_state* st) {
                                   .needs = st->own_needs[i], .data = st->own_data[i], .width_px = 900,
                                   .height_px = 700, .script = k_own_script};
     w->fig.fig = &st->own_fig[i];
-    w->fig.status = REPORT_FIG_FAILED;
-    mmc_params p;
-    params_from_json(cJSON_GetObjectItemCaseSensitive(w->json, "params"), &p);
-    if (cairo) fig_draw(st, &w->fig, &p);
-    else spf(w->fig.note, sizeof w->fig.note, "gnuplot with pngcairo is not installed");
-    if (w->fig.status == REPORT_FIG_FAILED) st->out->figs_failed++;
+    params_from_json(cJSON_GetObjectItemCaseSensitive(w->json, "params"), &st->own_params[i]);
+    fig_queue_add(st, q, &w->fig, &st->own_params[i], cairo);
+  }
+}
+
+/* 3. the figures: every one of report_figs, drawn, without its data, or failed, then one's own
+ * scenarios'; their gnuplot children (three formats each) o->jobs at a time. */
+static void step_figures(report_state* st) {
+  int nf = 0;
+  const report_fig* figs = report_figs(&nf);
+  int cairo = report_have_pngcairo();
+  gnuplot_version(st);
+  if (!cairo) {
+    say(st, "gnuplot with the pngcairo terminal is not installed "
+            "(Debian: gnuplot-nox; scripts/deps.sh installs it): no figures");
+    st->out->failures++;
+  }
+  static fig_queue q;
+  memset(&q, 0, sizeof q);
+  report_doc* d = &st->doc;
+  for (int i = 0; i < nf && d->n_figs < (int)(sizeof d->figs / sizeof d->figs[0]); i++) {
+    report_item* it = &d->figs[d->n_figs++];
+    it->fig = &figs[i];
+    char data[PATH_MAX + 64];
+    if (pth(st, data, sizeof data, "%s/%s", st->o->out_dir, figs[i].data) != 0 || !figs[i].script ||
+        !mmc_fs_exists(data)) {
+      fig_no_data(st, it);
+      continue;
+    }
+    fig_queue_add(st, &q, it, &st->doc.params, cairo);
+  }
+  own_figures(st, &q, cairo);
+  int rc[3 * k_figs_todo_max];
+  pool_run(st, 3 * q.n, st->o->jobs, fig_start, &q, rc);
+  for (int k = 0; k < q.n; k++) {
+    fig_finish(st, q.f[k].it, &rc[3 * k]);
+    if (q.f[k].it->status == REPORT_FIG_FAILED) st->out->figs_failed++;
   }
 }
 
@@ -673,12 +754,10 @@ int report_make(const report_opts* o, report_outcome* out, mmc_err* e) {
   if (rc == 0) rc = make_dirs(st, e);
   if (rc == 0) {
     doc_begin(st);
-    step_analyze(st);
     step_experiments(st);
     mmc_outdir_prune(o->out_dir, "data/"); /* a previous report's data that this one did not make: */
     mmc_outdir_prune(o->out_dir, "frames/"); /* no figure or strip is drawn from it */
     step_figures(st);
-    step_own_figures(st);
     rc = step_page(st, e);
   }
   cJSON_Delete(st->analyze);
