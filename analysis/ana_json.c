@@ -150,6 +150,7 @@ cJSON* ana_results_json(const ana_results* r) {
     mmc_json_add(pl, "disturbance_peak_t_s", r->pos_dist_peak_t_s);
     mmc_json_add(pl, "disturbance_within_1m_m_s2", 1.0 / r->pos_dist_peak_m_per_m_s2);
   }
+  if (r->has_hybrid) cJSON_AddItemToObject(o, "hybrid", ana_hybrid_json(&r->hybrid));
   mmc_json_add(o, "I_b_yy_kgm2", r->I_b_yy);
   mmc_json_add(o, "I_b_yy_nu_kgm2", r->I_b_yy_nu);
   mmc_json_add(o, "I_b_yy_points_kgm2", r->I_b_yy_points);

@@ -199,6 +199,7 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
   if (compute_loops(p, gimbal, r, err, errsz) || compute_design(p, r, err, errsz) ||
       compute_z_m_studies(p, gimbal, r, err, errsz))
     return -1;
+  r->has_hybrid = !gimbal && p->omega_h > 0.0 && ana_hybrid_compute(p, &r->hybrid) == 0;
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <cjson/cJSON.h>
 
 #include "ana_design.h"
+#include "ana_hybrid.h"
 #include "ana_tf.h"
 #include "ana_vehicle.h"
 #include "mmc_paper.h"
@@ -72,6 +73,9 @@ typedef struct ana_results {
   double a8_z_m[ANA_A8_NZ];
   ana_step_info a8_step[ANA_A8_NZ];         /* A8: rate-loop steps with Kp = ANA_A8_KP */
   double a8_critical_gain[ANA_A8_NZ];
+  /* the hybrid controller's loop (ana_hybrid.h), pitch; has_hybrid 0 on the gimbal or with omega_h = 0 */
+  int has_hybrid;
+  ana_hybrid hybrid;
 } ana_results;
 
 /* Compute everything.  p must be valid (mmc_params_validate). 0, or -1 with a message. */

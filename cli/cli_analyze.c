@@ -312,6 +312,33 @@ static void table_position(const ana_results* r) {
   row("held disturbance kept within 1 m [m/s^2]", NAN, 1.0 / r->pos_dist_peak_m_per_m_s2, note);
 }
 
+/* The hybrid controller (controller: hybrid): the combined loop of masses and the slow rotor path. */
+static void table_hybrid(const ana_results* r) {
+  if (!r->has_hybrid) return;
+  const ana_hybrid* h = &r->hybrid;
+  const mmc_params* p = &r->p;
+  char note[200];
+  printf("H1  hybrid attitude (controller: hybrid), pitch: masses + rotor differential dO = K_h T_s/(z-1) u (rails not reached),"
+         " omega_h = %g rad/s\n", p->omega_h);
+  row("slow-path gain K_h [(rad/s)/(m s)]", NAN, h->K_h, "omega_h 2 m g / (4 b_f w_h L)");
+  row("handover |rotors| = |masses| [rad/s]", NAN, h->handover_rad_s, "below it the rotors carry the moment");
+  row("handover pole, closed cascade [1/s]", NAN, h->handover_pole_rad_s,
+      "the masses' mean returns to mid-rail as exp(-t times this)");
+  snprintf(note, sizeof note, "masses alone: %.4g rad/s, PM %.4g deg, GM %.4g", h->rate_mmc.gc_rad_s,
+           h->rate_mmc.pm_deg, h->rate_mmc.gm);
+  row("rate loop Kp_in G_h crossover [rad/s]", NAN, h->rate.gc_rad_s, note);
+  row("rate loop phase margin [deg]", NAN, h->rate.pm_deg, NULL);
+  row("rate loop gain margin [abs]", NAN, h->rate.gm, NULL);
+  snprintf(note, sizeof note, "masses alone: %.4g rad/s, PM %.4g deg, GM %.4g", h->outer_mmc.gc_rad_s,
+           h->outer_mmc.pm_deg, h->outer_mmc.gm);
+  row("angle loop Kp_out (61) crossover [rad/s]", NAN, h->outer.gc_rad_s, note);
+  row("angle loop phase margin [deg]", NAN, h->outer.pm_deg, NULL);
+  row("angle loop gain margin [abs]", NAN, h->outer.gm, NULL);
+  row("separation: angle crossover / handover", NAN, h->separation, NULL);
+  row("critical Kp_in of the hybrid rate loop", NAN, h->kp_in_crit, NULL);
+  row("critical Kp_out (61) of the hybrid cascade", NAN, h->kp_out_crit, NULL);
+}
+
 static void print_table(const ana_results* r, int changed) {
   printf("mmcsim analyze: the paper's linear analysis (Haus, Orsag, Bogdan 2017), %s\n",
          r->gimbal ? "gimbal testbed G_gb (47)" : "free flight G_mm (38)");
@@ -326,6 +353,7 @@ static void print_table(const ana_results* r, int changed) {
   table_a9(r);
   table_a10_a11(r);
   table_position(r);
+  table_hybrid(r);
   printf("%d quantities differ from the paper's printed value by more than 1%% (see the notes).\n", g_differs);
 }
 
@@ -434,6 +462,7 @@ int cli_cmd_analyze(int argc, char** argv) {
     fprintf(stderr, "mmcsim analyze: %s\n", err);
     return CLI_EXIT_FAIL;
   }
+
   if (a.plot_dir && (code = plot_data(&r, a.plot_dir, argc, argv)) != CLI_EXIT_OK) return code;
   if (a.json) {
     cJSON* o = ana_results_json(&r);

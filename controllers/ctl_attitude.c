@@ -24,7 +24,7 @@ void ctl_attitude_reset(ctl_attitude* a) {
   ctl_pt1_reset(&a->rate_filter);
   a->rate_ref_rad_s = 0.0;
   a->rate_f_rad_s = 0.0;
-  a->u = 0.0;
+  a->u = a->u_unsat = 0.0;
   a->sat = 0;
 }
 
@@ -36,6 +36,7 @@ double ctl_attitude_step(ctl_attitude* a, double ref_rad, double angle_rad, doub
   a->rate_f_rad_s = ctl_pt1_step(&a->rate_filter, rate_rad_s);
   double u = k->Kp_in * (a->rate_ref_rad_s - a->rate_f_rad_s) + u_add;
   a->sat = 0;
+  a->u_unsat = u;
   if (u > k->u_max) {
     u = k->u_max;
     a->sat = 1;

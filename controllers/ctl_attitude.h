@@ -44,6 +44,7 @@ typedef struct ctl_attitude {
   double rate_ref_rad_s;  /* last rate reference */
   double rate_f_rad_s;    /* last filtered rate */
   double u;               /* last command (saturated) */
+  double u_unsat;         /* last command before the saturation */
   int sat;                /* last saturation of u: -1, 0, +1 */
   int outer_open;         /* 1: angle loop open (a mode, kept by reset; 0 after init) */
 } ctl_attitude;

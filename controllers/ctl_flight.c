@@ -41,7 +41,7 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
   c.yaw_enabled = 1;
   /* the collective correction gets what the other differentials leave of the
    * rotor speed range around hover, on both sides */
-  double att = (mode == CTL_ATT_ROTOR) ? c.domega_att_max_rad_s : 0.0;
+  double att = (mode != CTL_ATT_MMC) ? c.domega_att_max_rad_s : 0.0;
   double up = c.omega_max_rad_s - c.omega_hover_rad_s - c.domega_yaw_max_rad_s - att;
   double down = c.omega_hover_rad_s - c.domega_yaw_max_rad_s - att;
   double d = up < down ? up : down;
@@ -56,6 +56,8 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
                                   .tilt_max_rad = p->tilt_max,
                                   .g = p->g,
                                   .T_s = p->T_s};
+  c.K_o = mode == CTL_ATT_HYBRID ? mmc_params_mass_rotor_ratio(p) : 0.0;
+  c.K_h = p->omega_h * c.K_o;
   *cfg = c;
 }
 
@@ -91,6 +93,9 @@ void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg) {
   ctl_yaw_init(&c->yaw, &yc);
   ctl_mixer_cfg mc = {.rotor_attitude = rotor, .omega_max_rad_s = cfg->omega_max_rad_s};
   ctl_mixer_init(&c->mixer, &mc);
+  ctl_hybrid_cfg yh = {.K_h = cfg->K_h, .K_o = cfg->K_o, .domega_max_rad_s = cfg->domega_att_max_rad_s, .T_s = cfg->T_s};
+  ctl_hybrid_init(&c->hybrid[0], &yh);
+  ctl_hybrid_init(&c->hybrid[1], &yh);
   ctl_flight_reset(c);
 }
 
@@ -101,6 +106,8 @@ void ctl_flight_reset(ctl_flight* c) {
   ctl_yaw_reset(&c->yaw);
   ctl_position_reset(&c->position);
   ctl_mixer_reset(&c->mixer);
+  ctl_hybrid_reset(&c->hybrid[0]);
+  ctl_hybrid_reset(&c->hybrid[1]);
 }
 
 void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_output* out) {
@@ -123,6 +130,10 @@ void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_outpu
   }
   mi.u_phi = out->u_att[0];
   mi.u_theta = out->u_att[1];
+  for (int ax = 0; ax < 2; ax++)
+    out->domega_att_rad_s[ax] = c->mode == CTL_ATT_HYBRID ? ctl_hybrid_step(&c->hybrid[ax], out->u_att[ax], c->att[ax].u_unsat) : 0.0;
+  mi.domega_phi_rad_s = out->domega_att_rad_s[0];
+  mi.domega_theta_rad_s = out->domega_att_rad_s[1];
 
   if (c->height_enabled) {
     mi.collective_rad_s = ctl_height_step(&c->height, in->ref_height_m, in->height_m, in->vz_m_s,
@@ -210,7 +221,7 @@ int ctl_flight_height_enabled(const ctl_flight* c) { return c->height_enabled; }
 
 int ctl_flight_yaw_enabled(const ctl_flight* c) { return c->yaw_enabled; }
 
-/* ---- the two built-in control laws (ctl_law.h): the flight controller in each mode ---- */
+/* ---- the three built-in control laws (ctl_law.h): the flight controller in each mode ---- */
 
 static void law_init(void* state, const mmc_params* p, const ctl_law_env* env, ctl_att_mode mode) {
   ctl_flight_cfg cfg;
@@ -226,6 +237,9 @@ static void law_init_mmc(void* state, const mmc_params* p, const ctl_law_env* en
 static void law_init_rotor(void* state, const mmc_params* p, const ctl_law_env* env) {
   law_init(state, p, env, CTL_ATT_ROTOR);
 }
+static void law_init_hybrid(void* state, const mmc_params* p, const ctl_law_env* env) {
+  law_init(state, p, env, CTL_ATT_HYBRID);
+}
 static void law_reset(void* state) { ctl_flight_reset(state); }
 static void law_step(void* state, const ctl_flight_input* in, ctl_flight_output* out) {
   ctl_flight_step(state, in, out);
@@ -235,3 +249,6 @@ const ctl_law ctl_law_mmc = {"mmc", "roll/pitch by moving masses (the paper's ca
                              CTL_U_MASS_M, sizeof(ctl_flight), 1, law_init_mmc, law_reset, law_step, NULL, NULL, NULL};
 const ctl_law ctl_law_rotor = {"rotor", "roll/pitch by differential rotor speeds (Kp_out_rotor, Kp_in_rotor)",
                                CTL_U_ROTOR_RAD_S, sizeof(ctl_flight), 1, law_init_rotor, law_reset, law_step, NULL, NULL, NULL};
+const ctl_law ctl_law_hybrid = {"hybrid",
+                                "roll/pitch by the masses (Kp_out, Kp_in), their steady part handed to rotor differentials (omega_h)",
+                                CTL_U_MASS_M, sizeof(ctl_flight), 1, law_init_hybrid, law_reset, law_step, NULL, NULL, NULL};

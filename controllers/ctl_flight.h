@@ -19,6 +19,10 @@
  *   Kp_in_rotor commanding differential rotor speeds:
  *   pitch Omega_1 = w - dO_theta, Omega_3 = w + dO_theta;
  *   roll  Omega_2 = w + dO_phi,   Omega_4 = w - dO_phi; masses held at mid-arm.
+ * Hybrid attitude (mode CTL_ATT_HYBRID): the MMC cascade and mixer, plus per axis
+ *   a rotor differential dO = K_h T_s / (z - 1) u + K_o (u_c - u) (ctl_hybrid.h; u_c the
+ *   command before the masses' saturation) mixed as in rotor mode,
+ *   bounded to +-domega_att_max; the collective bound as in rotor mode.
  * Each loop can be opened for experiments: the angle loop of roll or pitch
  * (ctl_flight_set_angle_loop_open), the height and yaw loops
  * (ctl_flight_set_height_enabled / _yaw_enabled, or cfg.height_enabled /
@@ -59,6 +63,7 @@
 
 #include "ctl_attitude.h"
 #include "ctl_height.h"
+#include "ctl_hybrid.h"
 #include "ctl_mixer.h"
 #include "ctl_position.h"
 #include "ctl_yaw.h"
@@ -67,6 +72,7 @@
 typedef enum ctl_att_mode {
   CTL_ATT_MMC = 0,   /* roll/pitch by moving masses */
   CTL_ATT_ROTOR = 1, /* roll/pitch by differential rotor speed (classic) */
+  CTL_ATT_HYBRID = 2, /* masses for the fast part, a slow rotor differential for the steady part (ctl_hybrid.h) */
 } ctl_att_mode;
 
 /* The configuration, read once by ctl_flight_init; the controller keeps no copy
@@ -95,6 +101,9 @@ typedef struct ctl_flight_cfg {
   /* the horizontal position loop (ctl_position.h), off unless position_enabled */
   int position_enabled;        /* 1: roll and pitch references from the position loop */
   ctl_position_cfg position;   /* its gains and bounds */
+  /* hybrid mode: the slow rotor path (ctl_hybrid.h), bounded by domega_att_max_rad_s */
+  double K_h;                  /* (rad/s) per (m s): omega_h mmc_params_mass_rotor_ratio */
+  double K_o;                  /* (rad/s) per m: mmc_params_mass_rotor_ratio (the overflow) */
 } ctl_flight_cfg;
 
 /* Fill cfg from the canonical parameters for a mode. */
@@ -136,6 +145,7 @@ typedef struct ctl_flight_output {
   /* the position loop's, when it is enabled (else 0) */
   double euler_ref_rad[2];    /* the roll, pitch references it gave the attitude loops */
   double vel_ref_xy_m_s[2];   /* its horizontal velocity reference, world x, y */
+  double domega_att_rad_s[2]; /* hybrid mode: the roll, pitch rotor differentials (else 0) */
 } ctl_flight_output;
 
 /* Attitude axes of ctl_flight (the index of att[], u_att[], euler_rad[]). */
@@ -154,6 +164,7 @@ typedef struct ctl_flight {
   ctl_height height;
   ctl_yaw yaw;
   ctl_mixer mixer;
+  ctl_hybrid hybrid[2]; /* roll, pitch: the slow rotor path (hybrid mode only) */
 } ctl_flight;
 
 /* Copies cfg into the sub-controllers (both attitude axes get cfg's gains), takes

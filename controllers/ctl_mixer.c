@@ -18,10 +18,11 @@ void ctl_mixer_step(const ctl_mixer* x, const ctl_mixer_input* in, ctl_mixer_out
     out->mass_ref_m[1] = -in->u_phi;
     out->mass_ref_m[2] = in->u_theta;
     out->mass_ref_m[3] = -in->u_phi;
-    om[0] = w + y;
-    om[1] = w - y;
-    om[2] = w + y;
-    om[3] = w - y;
+    const double dp = in->domega_phi_rad_s, dt = in->domega_theta_rad_s;
+    om[0] = w - dt + y;
+    om[1] = w + dp - y;
+    om[2] = w + dt + y;
+    om[3] = w - dp - y;
   }
   out->n_clamped = 0;
   for (int i = 0; i < 4; i++) {

@@ -5,6 +5,8 @@
  *     x1_ref = x3_ref = u_theta        (CoG to +x: positive pitch moment)
  *     y2_ref = y4_ref = -u_phi         (positive roll moment needs the CoG at -y)
  *     Omega_1,3 = w + dO_psi,  Omega_2,4 = w - dO_psi
+ *     hybrid (controller: hybrid): the same plus the rotor differentials dO_phi, dO_theta of the
+ *     slow path, signed as u_phi, u_theta in rotor mode (Omega_1 = w - dO_theta + dO_psi, ...)
  *   Classic rotor mode (CTL_ATT_ROTOR), masses held at mid-arm:
  *     Omega_1 = w - u_theta + dO_psi,  Omega_3 = w + u_theta + dO_psi
  *     Omega_2 = w + u_phi   - dO_psi,  Omega_4 = w - u_phi   - dO_psi
@@ -24,6 +26,8 @@ typedef struct ctl_mixer_input {
   double u_theta;           /* pitch command: m (MMC) or rad/s (rotor) */
   double collective_rad_s;  /* common rotor speed w */
   double domega_yaw_rad_s;  /* yaw differential dO_psi */
+  double domega_phi_rad_s;  /* MMC mode: the hybrid's roll and pitch rotor differentials (ctl_hybrid.h), */
+  double domega_theta_rad_s;/* added as in rotor mode; 0 for the masses alone */
 } ctl_mixer_input;
 
 typedef struct ctl_mixer_output {

@@ -24,9 +24,68 @@ static int fly(const exp_ctx* c, const sim_overrides* extra, int take_hooks, con
   return rc;
 }
 
+/* ---- compare: {controller: NAME}: the same flight with a second built-in controller ---- */
+
+typedef struct yaml_compare {
+  char* controller;
+} yaml_compare;
+
+typedef struct compare_cfg {
+  const ctl_law* law;
+} compare_cfg;
+
+static const cyaml_schema_field_t k_compare_fields[] = {EXP_FIELD_STR("controller", yaml_compare, controller),
+                                                        CYAML_FIELD_END};
+
+static void compare_defaults(void* cfg, const sim_scenario* sc) {
+  (void)sc;
+  ((compare_cfg*)cfg)->law = NULL;
+}
+
+static int compare_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, const sim_scenario* sc, char* err,
+                           size_t errsz) {
+  const yaml_compare* y = raw;
+  compare_cfg* c = cfg;
+  (void)sc;
+  const ctl_law* law = y->controller ? ctl_law_find(y->controller) : NULL;
+  if (!law || !law->flight) {
+    char names[160] = "";
+    for (int i = 0; i < ctl_law_count(); i++)
+      if (ctl_law_at(i)->flight)
+        snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", names[0] ? ", " : "", ctl_law_at(i)->name);
+    int line = mmc_yaml_key_line(d->text, "controller", 0, mmc_yaml_key_line(d->text, "compare", 0, 1));
+    return mmc_yaml_fail(d, line, err, errsz, "compare.controller: '%s' is not a built-in controller (allowed: %s)",
+                         y->controller ? y->controller : "(missing)", names);
+  }
+  c->law = law;
+  return 0;
+}
+
+const sim_block exp_compare_block =
+    SIM_BLOCK("compare", k_compare_fields, yaml_compare, compare_cfg, compare_defaults, compare_convert,
+              "    compare: {controller: mmc}   # flight: the same scenario flown again with this controller,\n"
+              "                                 # its summary beside the run's (no log)\n");
+
 static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
   exp_flight_result* r = result;
-  return fly(c, NULL, 1, c->out_dir, &r->sum, &r->res, e);
+  if (fly(c, NULL, 1, c->out_dir, &r->sum, &r->res, e) != 0) return -1;
+  int present = 0;
+  const compare_cfg* cc = sim_scenario_block(c->sc, &exp_compare_block, &present);
+  if (!cc || !present || sim_stop_requested()) return 0;
+  /* the scenario as it is, with the other controller: a shallow copy (fly neither frees nor keeps it) */
+  r->other_sc = malloc(sizeof *r->other_sc);
+  r->other = malloc(sizeof *r->other);
+  if (!r->other_sc || !r->other) return mmc_err_set(e, MMC_ERR_NOMEM, "compare: out of memory");
+  *r->other_sc = *c->sc;
+  r->other_sc->controller = cc->law;
+  exp_ctx c2 = *c;
+  c2.sc = r->other_sc;
+  sim_result res;
+  if (fly(&c2, NULL, 0, NULL, r->other, &res, e) != 0) return -1;
+  sim_result_free(&res);
+  r->other->sc = c->sc; /* the run's own scenario (the copy is freed with the result) */
+  r->compared = 1;
+  return 0;
 }
 
 int exp_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir, sim_summary* sum,
@@ -46,16 +105,45 @@ int exp_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const c
   return rc;
 }
 
+/* The end of both runs side by side (hold.final_*, hold's peaks, status). */
+static void compare_print(FILE* f, const exp_flight_result* r) {
+  const sim_summary* s[2] = {&r->sum, r->other};
+  const char* name[2] = {r->sum.sc->controller->name, r->other_sc->controller->name};
+  fprintf(f, "\ncompare: the same flight with controller %s (compare:), the run's last tenth (means):\n", name[1]);
+  fprintf(f, "%-10s %-8s %10s %10s %10s %10s %12s %12s %10s %10s %9s\n", "controller", "status", "roll_err", "pitch_err",
+          "mass_roll", "mass_pitch", "dO_roll", "dO_pitch", "mass_max", "at_stop_%", "tilt_max");
+  for (int i = 0; i < 2; i++) {
+    const sim_hold_metrics* h = &s[i]->hold;
+    fprintf(f, "%-10s %-8s %10.4f %10.4f %10.5f %10.5f %12.4f %12.4f %10.5f %10.2f %9.3f\n", name[i],
+            s[i]->diverged ? "diverged" : "ok", h->final_err_deg[0], h->final_err_deg[1], h->final_mass_m[0],
+            h->final_mass_m[1], h->final_domega_rad_s[0], h->final_domega_rad_s[1], h->mass_max_m,
+            100.0 * h->mass_stop_share, h->tilt_max_deg);
+  }
+  fprintf(f, "columns: angle - ref (deg), the masses' mean displacement of the axis (m, the sign of u), the rotor "
+             "differential of the axis (rad/s, the sign of rotor mode), largest |mass| (m, stop at %g), share of "
+             "the rows with a mass at its stop, largest tilt (deg)\n",
+          r->sum.params.dl);
+}
+
 static void flight_print(FILE* f, const void* result) {
-  const sim_summary* sum = &((const exp_flight_result*)result)->sum;
-  sim_summary_print(f, sum);
-  exp_plant_print(f, sum); /* the plant simulated, when it is not the parameters' own */
+  const exp_flight_result* r = result;
+  sim_summary_print(f, &r->sum);
+  exp_plant_print(f, &r->sum); /* the plant simulated, when it is not the parameters' own */
+  if (r->compared) compare_print(f, r);
 }
 
 static cJSON* flight_json(const void* result) {
-  const sim_summary* sum = &((const exp_flight_result*)result)->sum;
-  cJSON* doc = sim_summary_json(sum);
-  if (doc) exp_plant_json(doc, sum);
+  const exp_flight_result* r = result;
+  cJSON* doc = sim_summary_json(&r->sum);
+  if (doc) exp_plant_json(doc, &r->sum);
+  if (doc && r->compared) {
+    cJSON* o = sim_summary_json(r->other);
+    if (o) {
+      cJSON_DeleteItemFromObjectCaseSensitive(o, "performance");
+      cJSON_AddStringToObject(o, "controller", r->other_sc->controller->name);
+      cJSON_AddItemToObject(doc, "compare", o);
+    }
+  }
   return doc;
 }
 
@@ -77,6 +165,8 @@ static void flight_free(void* result) {
   sim_result_free(&r->res);
   free(r->other);
   r->other = NULL;
+  free(r->other_sc);
+  r->other_sc = NULL;
 }
 
 /* ---- the sweep's verdicts ---- */
@@ -145,7 +235,7 @@ static cJSON* flight_sweep_doc(const void* result, int with_analysis) {
 }
 
 const exp_kind exp_kind_flight = {
-    EXP_KIND("flight", SIM_MODEL_FREE, NULL, exp_flight_result, flight_run, flight_print, flight_json,
+    EXP_KIND("flight", SIM_MODEL_FREE, &exp_compare_block, exp_flight_result, flight_run, flight_print, flight_json,
              "free flight: the schedule's reference steps, DIR/log.csv and the step summary"),
     .takes_hooks = 1,
     .sweep_doc = flight_sweep_doc,

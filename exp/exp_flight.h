@@ -1,6 +1,8 @@
 /* exp_flight: the kinds that fly the scenario's schedule once and summarise every reference step.
  *
  *   flight        free flight (models/mmc_quad.xml): DIR/log.csv, the step summary (sim_summary.h)
+ *                 with a `compare: {controller: NAME}` block, flown again with that built-in controller
+ *                 (no log): the two runs' ends side by side (hold.final_*), summary.json's `compare`
  *   gimbal_steps  the same on the gimbal testbed (models/mmc_gimbal.xml, Figs. 22, 23), then flown
  *                 again with the angle integrator switched the other way (Ki_out = 0 if the run had
  *                 one, else the testbed's 1), and per step the static error of both runs beside the
@@ -33,8 +35,10 @@
 typedef struct exp_flight_result {
   sim_summary sum;     /* the run's summary */
   sim_result res;      /* its result: status, counts, metrics (no rows: the log streams to its file) */
-  int compared;        /* gimbal_steps: 1 when the run with the integrator the other way was flown */
+  int compared;        /* gimbal_steps: 1 when the run with the integrator the other way was flown;
+                          flight: 1 when the compare: block's controller was flown */
   sim_summary* other;  /* that run's summary (owned) */
+  sim_scenario* other_sc; /* flight: the scenario with the compare: controller (owned, a shallow copy) */
   char note[1100];     /* why the comparison is missing, "" otherwise */
 } exp_flight_result;
 

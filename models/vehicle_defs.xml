@@ -19,6 +19,8 @@
                               r speed_max = 13.5 m/s is far above the step's peak speed (1.74 m/s)
        c_d = 2.0 N s/m        viscous drag of a mass on its rail (the servo law compensates it)
        Kp_in_rotor = 20, Kp_out_rotor = 0.8   classic rotor-speed attitude cascade
+       omega_h = 0.2 rad/s    hybrid attitude: the rotor path's handover bandwidth, a sixth of the
+                              attitude loop's crossover (docs/MODEL.md section 5)
        Kp_z = 1.0, Kp_vz = 40, Ki_vz = 10, Kd_vz = 0   height cascade
        Kp_yaw = 0.2, Kp_yaw_rate = 400        yaw cascade
        Kp_xy = 0.2, Kp_vxy = 0.7, Ki_vxy = 0.05   horizontal position cascade (on with x_m, y_m or
@@ -60,6 +62,7 @@
     <numeric name="Kp_out" data="1.4"/>
     <numeric name="Kp_in_rotor" data="20"/>
     <numeric name="Kp_out_rotor" data="0.8"/>
+    <numeric name="omega_h" data="0.2"/>
     <numeric name="Kp_z" data="1.0"/>
     <numeric name="Kp_vz" data="40"/>
     <numeric name="Ki_vz" data="10"/>

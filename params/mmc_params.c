@@ -152,3 +152,7 @@ int mmc_params_validate(const mmc_params* p, char* err, size_t errsz) {
 }
 
 double mmc_params_hover_omega(const mmc_params* p) { return sqrt(p->M * p->g / (4.0 * p->b_f)); }
+
+double mmc_params_mass_rotor_ratio(const mmc_params* p) {
+  return 2.0 * p->m * p->g / (4.0 * p->b_f * mmc_params_hover_omega(p) * p->L);
+}

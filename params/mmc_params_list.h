@@ -39,6 +39,7 @@ MMC_PARAM(Ki_out,    "1/s^2",  0.0, 1.0e3, 0,           "angle loop integral gai
 MMC_PARAM(T_f,       "s",      0.0, 10.0,  0,           "rate low-pass time constant (testbed; 0 = no filter)")
 MMC_PARAM(Kp_in_rotor,  "(rad/s)/(rad/s)", 0.0, 1.0e5, 0, "classic attitude: rate loop P gain, differential rotor speed per rate error")
 MMC_PARAM(Kp_out_rotor, "1/s",  0.0, 1.0e3, 0,          "classic attitude: angle loop P gain")
+MMC_PARAM(omega_h,   "rad/s",  0.0, 1.0e3, 0,           "hybrid attitude: bandwidth of the slow rotor path that takes the masses' steady torque over (controller: hybrid)")
 MMC_PARAM(Kp_z,      "1/s",    0.0, 1.0e3, 0,           "height loop P gain: climb-rate reference per height error")
 MMC_PARAM(Kp_vz,     "(rad/s)/(m/s)", 0.0, 1.0e5, 0,    "climb-rate loop P gain: collective rotor speed per climb-rate error")
 MMC_PARAM(Ki_vz,     "(rad/s)/m", 0.0, 1.0e5, 0,        "climb-rate loop integral gain")

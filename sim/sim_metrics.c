@@ -122,6 +122,7 @@ void sim_metrics_begin(sim_metrics_acc* a, const sim_scenario* sc, double dl_m, 
   a->out = out;
   a->max = max;
   a->entry = -1;
+  a->t_tail_s = 0.9 * sc->duration_s;
   a->prev_ref[0] = sc->init_euler_deg[0];
   a->prev_ref[1] = sc->init_euler_deg[1];
   a->prev_ref[2] = sc->init_euler_deg[2];
@@ -251,6 +252,13 @@ static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
     a->side[k] = side;
   }
   a->n_at_stop += at_stop;
+  if (r->t_s >= a->t_tail_s - 1e-9) {
+    double v[6] = {r->roll_deg - r->roll_ref_deg,   r->pitch_deg - r->pitch_ref_deg,
+                   -0.5 * (r->mass2_m + r->mass4_m), 0.5 * (r->mass1_m + r->mass3_m),
+                   0.5 * (r->omega2_rad_s - r->omega4_rad_s), 0.5 * (r->omega3_rad_s - r->omega1_rad_s)};
+    for (int k = 0; k < 6; k++) a->tail_sum[k] += v[k];
+    a->n_tail++;
+  }
 }
 
 void sim_metrics_add(sim_metrics_acc* a, const sim_log_row* r) {
@@ -286,6 +294,12 @@ int sim_metrics_end(sim_metrics_acc* a, sim_hold_metrics* hold) {
   sim_hold_metrics* h = &a->hold;
   h->pos_err_rms_m = a->n_rows ? sqrt(a->err2_sum_m2 / (double)a->n_rows) : NAN;
   h->mass_stop_share = a->n_rows ? (double)a->n_at_stop / (double)a->n_rows : NAN;
+  for (int k = 0; k < 2; k++) {
+    double n = (double)a->n_tail;
+    h->final_err_deg[k] = a->n_tail ? a->tail_sum[k] / n : NAN;
+    h->final_mass_m[k] = a->n_tail ? a->tail_sum[2 + k] / n : NAN;
+    h->final_domega_rad_s[k] = a->n_tail ? a->tail_sum[4 + k] / n : NAN;
+  }
   /* settled from the row after the last one outside the band; NaN when the last row is outside */
   h->settle_01_s = !a->n_rows || a->t_out_s >= a->t_last_row_s ? NAN : a->t_out_s == -INFINITY ? a->t_first_s : a->t_out_s;
   if (hold) *hold = a->hold;
@@ -309,6 +323,7 @@ void sim_metrics_hold(const sim_log_row* rows, size_t n, double dl_m, sim_hold_m
   memset(out, 0, sizeof *out);
   if (!a) return;
   sim_metrics_begin(a, &k_none, dl_m, NULL, 0);
+  if (n > 0) a->t_tail_s = 0.9 * rows[n - 1].t_s;
   for (size_t i = 0; i < n; i++) sim_metrics_add(a, &rows[i]);
   sim_metrics_end(a, out);
   free(a);

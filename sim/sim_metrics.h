@@ -84,6 +84,14 @@ typedef struct sim_hold_metrics {
                                when the last row is outside) */
   double tilt_max_deg;      /* peak tilt acos(cos(roll) cos(pitch)), the angle of the thrust from vertical */
   double mass_stop_share;   /* share of the rows in which a mass was at its stop (within SIM_STOP_MARGIN_M) */
+  /* the end of the run: means over the rows of its last tenth (t >= 0.9 duration_s; sim_metrics_hold:
+   * 0.9 times the last row's time; NaN without rows
+   * there), roll then pitch: the angle error (angle - ref), the masses' mean displacement of the axis
+   * (roll: -(y2 + y4) / 2, pitch: (x1 + x3) / 2, the sign of u_phi, u_theta) and the rotor differential
+   * of the axis (roll: (Omega_2 - Omega_4) / 2, pitch: (Omega_3 - Omega_1) / 2, the sign of rotor mode) */
+  double final_err_deg[2];
+  double final_mass_m[2];
+  double final_domega_rad_s[2];
 } sim_hold_metrics;
 
 /* The band of the mission's settling time, m. */
@@ -147,6 +155,9 @@ typedef struct sim_metrics_acc {
   sim_hold_metrics hold;
   double err2_sum_m2;    /* sum of e^2 */
   long n_at_stop;        /* rows with a mass at its stop */
+  double t_tail_s;       /* the last tenth's start: 0.9 duration_s (sim_metrics_hold: of the rows' last time) */
+  long n_tail;           /* rows in the run's last tenth, and their sums for hold.final_* */
+  double tail_sum[6];
   double t_out_s;        /* the last row's time with e outside the band (-inf: none) */
   int side[4];           /* the stop each mass was last at: -1, +1, 0 none yet */
   long n_swings[4];

@@ -148,6 +148,13 @@ cJSON* sim_summary_json(const sim_summary* s) {
     mmc_json_add(h, "mass_max_m", s->hold.mass_max_m);
     cJSON_AddNumberToObject(h, "rail_swings", s->hold.rail_swings);
     cJSON_AddBoolToObject(h, "limit_cycle", s->hold.limit_cycle);
+    cJSON* fin = cJSON_AddObjectToObject(h, "final");
+    for (int k = 0; fin && k < 2; k++) {
+      cJSON* ax = cJSON_AddObjectToObject(fin, k ? "pitch" : "roll");
+      mmc_json_add(ax, "err_deg", s->hold.final_err_deg[k]);
+      mmc_json_add(ax, "mass_m", s->hold.final_mass_m[k]);
+      mmc_json_add(ax, "domega_rad_s", s->hold.final_domega_rad_s[k]);
+    }
   }
   cJSON* mi = s->sc->position ? cJSON_AddObjectToObject(o, "mission") : NULL;
   if (mi) {
