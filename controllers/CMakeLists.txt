@@ -9,6 +9,7 @@ add_library(mmc_controllers STATIC
   ctl_position.c
   ctl_mixer.c
   ctl_hybrid.c
+  ctl_adapt.c
   ctl_flight.c
   ctl_law.c
   ctl_plugin.c)

@@ -9,6 +9,18 @@ static const double k_domega_yaw_max_rad_s = 60.0;
 static const double k_domega_att_max_rad_s = 100.0;
 static const double k_tilt_cos_min = 0.5;
 static const double k_T_d_vz_in_T_s = 5.0; /* D-term filter: 5 samples */
+/* The adaptive mode's estimator (ctl_adapt.h, docs/MODEL.md section 5): filter bandwidth, forgetting
+ * (a memory of 1 / (1 - lambda) = 200 updates, 2 s of excited flight), covariance at the start and its
+ * bound (the regressors are centimetres: P ~ 1e4 lets one excited second move the estimate), the
+ * least regressor that teaches (2 cm: the masses' jitter under gyro noise, about 1 cm, is correlated
+ * with the noise in the regression's output through the loop and would bias it), the schedule's
+ * bounds and lag. */
+static const double k_adapt_w_f_rad_s = 10.0;
+static const double k_adapt_lambda = 0.995;
+static const double k_adapt_p0 = 1.0e3, k_adapt_p_max = 1.0e5;
+static const double k_adapt_phi_min_m = 2.0e-2;
+static const double k_adapt_kp_lo = 0.2, k_adapt_kp_hi = 2.0;
+static const double k_adapt_T_k_s = 0.2;
 
 void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flight_cfg* cfg) {
   ctl_flight_cfg c = {0};
@@ -41,7 +53,7 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
   c.yaw_enabled = 1;
   /* the collective correction gets what the other differentials leave of the
    * rotor speed range around hover, on both sides */
-  double att = (mode != CTL_ATT_MMC) ? c.domega_att_max_rad_s : 0.0;
+  double att = (mode == CTL_ATT_ROTOR || mode == CTL_ATT_HYBRID) ? c.domega_att_max_rad_s : 0.0;
   double up = c.omega_max_rad_s - c.omega_hover_rad_s - c.domega_yaw_max_rad_s - att;
   double down = c.omega_hover_rad_s - c.domega_yaw_max_rad_s - att;
   double d = up < down ? up : down;
@@ -56,6 +68,24 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
                                   .tilt_max_rad = p->tilt_max,
                                   .g = p->g,
                                   .T_s = p->T_s};
+  for (int ax = 0; ax < 2; ax++) {
+    double mu = p->m / p->M;
+    c.adapt[ax] = (ctl_adapt_cfg){.T_s = p->T_s,
+                                  .m = p->m,
+                                  .g = p->g,
+                                  .I0_kgm2 = ax == 0 ? p->I_xx : p->I_yy,
+                                  .z0_m = (1.0 - 4.0 * mu) * p->z_m,
+                                  .w_s_rad_s = p->omega_mm / sqrt(1.0 - 2.0 * mu),
+                                  .w_f_rad_s = k_adapt_w_f_rad_s,
+                                  .lambda = k_adapt_lambda,
+                                  .p0 = k_adapt_p0,
+                                  .p_max = k_adapt_p_max,
+                                  .phi_min = k_adapt_phi_min_m,
+                                  .Kp_in0 = c.Kp_in,
+                                  .kp_lo = k_adapt_kp_lo,
+                                  .kp_hi = k_adapt_kp_hi,
+                                  .T_k_s = k_adapt_T_k_s};
+  }
   c.K_o = mode == CTL_ATT_HYBRID ? mmc_params_mass_rotor_ratio(p) : 0.0;
   c.K_h = p->omega_h * c.K_o;
   *cfg = c;
@@ -96,6 +126,8 @@ void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg) {
   ctl_hybrid_cfg yh = {.K_h = cfg->K_h, .K_o = cfg->K_o, .domega_max_rad_s = cfg->domega_att_max_rad_s, .T_s = cfg->T_s};
   ctl_hybrid_init(&c->hybrid[0], &yh);
   ctl_hybrid_init(&c->hybrid[1], &yh);
+  ctl_adapt_init(&c->adapt[0], &cfg->adapt[0]);
+  ctl_adapt_init(&c->adapt[1], &cfg->adapt[1]);
   ctl_flight_reset(c);
 }
 
@@ -108,6 +140,10 @@ void ctl_flight_reset(ctl_flight* c) {
   ctl_mixer_reset(&c->mixer);
   ctl_hybrid_reset(&c->hybrid[0]);
   ctl_hybrid_reset(&c->hybrid[1]);
+  ctl_adapt_reset(&c->adapt[0]);
+  ctl_adapt_reset(&c->adapt[1]);
+  if (c->mode == CTL_ATT_ADAPTIVE)
+    for (int ax = 0; ax < 2; ax++) ctl_attitude_set_Kp_in(&c->att[ax], c->adapt[ax].Kp_in);
 }
 
 void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_output* out) {
@@ -122,6 +158,11 @@ void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_outpu
     }
   } else {
     for (int i = 0; i < 2; i++) out->euler_ref_rad[i] = out->vel_ref_xy_m_s[i] = 0.0;
+  }
+  if (c->mode == CTL_ATT_ADAPTIVE) {
+    double x[2] = {-0.5 * (in->mass_pos_m[1] + in->mass_pos_m[3]), 0.5 * (in->mass_pos_m[0] + in->mass_pos_m[2])};
+    for (int ax = 0; ax < 2; ax++)
+      ctl_attitude_set_Kp_in(&c->att[ax], ctl_adapt_step(&c->adapt[ax], in->rate_b_rad_s[ax], x[ax]));
   }
   for (int ax = 0; ax < 2; ax++) {
     out->u_att[ax] = ctl_attitude_step(&c->att[ax], att_ref[ax], in->euler_rad[ax],
@@ -221,7 +262,7 @@ int ctl_flight_height_enabled(const ctl_flight* c) { return c->height_enabled; }
 
 int ctl_flight_yaw_enabled(const ctl_flight* c) { return c->yaw_enabled; }
 
-/* ---- the three built-in control laws (ctl_law.h): the flight controller in each mode ---- */
+/* ---- the four built-in control laws (ctl_law.h): the flight controller in each mode ---- */
 
 static void law_init(void* state, const mmc_params* p, const ctl_law_env* env, ctl_att_mode mode) {
   ctl_flight_cfg cfg;
@@ -240,6 +281,9 @@ static void law_init_rotor(void* state, const mmc_params* p, const ctl_law_env* 
 static void law_init_hybrid(void* state, const mmc_params* p, const ctl_law_env* env) {
   law_init(state, p, env, CTL_ATT_HYBRID);
 }
+static void law_init_adaptive(void* state, const mmc_params* p, const ctl_law_env* env) {
+  law_init(state, p, env, CTL_ATT_ADAPTIVE);
+}
 static void law_reset(void* state) { ctl_flight_reset(state); }
 static void law_step(void* state, const ctl_flight_input* in, ctl_flight_output* out) {
   ctl_flight_step(state, in, out);
@@ -252,3 +296,6 @@ const ctl_law ctl_law_rotor = {"rotor", "roll/pitch by differential rotor speeds
 const ctl_law ctl_law_hybrid = {"hybrid",
                                 "roll/pitch by the masses (Kp_out, Kp_in), their steady part handed to rotor differentials (omega_h)",
                                 CTL_U_MASS_M, sizeof(ctl_flight), 1, law_init_hybrid, law_reset, law_step, NULL, NULL, NULL};
+const ctl_law ctl_law_adaptive = {"adaptive",
+                                  "roll/pitch by the masses, Kp_in scheduled on an RLS estimate of I and z_m (gain margin kept)",
+                                  CTL_U_MASS_M, sizeof(ctl_flight), 1, law_init_adaptive, law_reset, law_step, NULL, NULL, NULL};

@@ -23,6 +23,9 @@
  *   a rotor differential dO = K_h T_s / (z - 1) u + K_o (u_c - u) (ctl_hybrid.h; u_c the
  *   command before the masses' saturation) mixed as in rotor mode,
  *   bounded to +-domega_att_max; the collective bound as in rotor mode.
+ * Adaptive (mode CTL_ATT_ADAPTIVE): the MMC cascade whose Kp_in of each axis follows
+ *   ctl_adapt (an RLS estimate of I and z_m from the rate and the masses' positions, and
+ *   the schedule that keeps the rate loop's gain margin), through the Kp_in setter each tick.
  * Each loop can be opened for experiments: the angle loop of roll or pitch
  * (ctl_flight_set_angle_loop_open), the height and yaw loops
  * (ctl_flight_set_height_enabled / _yaw_enabled, or cfg.height_enabled /
@@ -61,6 +64,7 @@
 #ifndef CTL_FLIGHT_H
 #define CTL_FLIGHT_H
 
+#include "ctl_adapt.h"
 #include "ctl_attitude.h"
 #include "ctl_height.h"
 #include "ctl_hybrid.h"
@@ -73,6 +77,7 @@ typedef enum ctl_att_mode {
   CTL_ATT_MMC = 0,   /* roll/pitch by moving masses */
   CTL_ATT_ROTOR = 1, /* roll/pitch by differential rotor speed (classic) */
   CTL_ATT_HYBRID = 2, /* masses for the fast part, a slow rotor differential for the steady part (ctl_hybrid.h) */
+  CTL_ATT_ADAPTIVE = 3, /* masses, Kp_in scheduled on an online estimate of the rate plant (ctl_adapt.h) */
 } ctl_att_mode;
 
 /* The configuration, read once by ctl_flight_init; the controller keeps no copy
@@ -104,6 +109,8 @@ typedef struct ctl_flight_cfg {
   /* hybrid mode: the slow rotor path (ctl_hybrid.h), bounded by domega_att_max_rad_s */
   double K_h;                  /* (rad/s) per (m s): omega_h mmc_params_mass_rotor_ratio */
   double K_o;                  /* (rad/s) per m: mmc_params_mass_rotor_ratio (the overflow) */
+  /* adaptive mode: the estimator and schedule of each axis (ctl_adapt.h), roll then pitch */
+  ctl_adapt_cfg adapt[2];
 } ctl_flight_cfg;
 
 /* Fill cfg from the canonical parameters for a mode. */
@@ -165,6 +172,7 @@ typedef struct ctl_flight {
   ctl_yaw yaw;
   ctl_mixer mixer;
   ctl_hybrid hybrid[2]; /* roll, pitch: the slow rotor path (hybrid mode only) */
+  ctl_adapt adapt[2];   /* roll, pitch: the estimator and schedule of Kp_in (adaptive mode only) */
 } ctl_flight;
 
 /* Copies cfg into the sub-controllers (both attitude axes get cfg's gains), takes

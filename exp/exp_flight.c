@@ -12,16 +12,37 @@
 
 /* ---- flying the schedule once ---- */
 
-static int fly(const exp_ctx* c, const sim_overrides* extra, int take_hooks, const char* out_dir, sim_summary* sum,
-               sim_result* res, mmc_err* e) {
+/* The adaptive controller's state at the end of a run (ad->have 0 for another law). */
+static void adapt_take(sim* s, exp_flight_adapt* ad) {
+  const ctl_flight* f = sim_flight(s);
+  memset(ad, 0, sizeof *ad);
+  if (!f || f->mode != CTL_ATT_ADAPTIVE) return;
+  ad->have = 1;
+  for (int ax = 0; ax < 2; ax++) {
+    ad->I_kgm2[ax] = f->adapt[ax].I_kgm2;
+    ad->z_m[ax] = f->adapt[ax].z_m;
+    ad->Kp_in[ax] = f->adapt[ax].Kp_in;
+    ad->Kp_in0[ax] = f->adapt[ax].cfg.Kp_in0;
+    ad->n_updates[ax] = f->adapt[ax].n_updates;
+  }
+}
+
+static int fly_adapt(const exp_ctx* c, const sim_overrides* extra, int take_hooks, const char* out_dir,
+                     sim_summary* sum, sim_result* res, exp_flight_adapt* ad, mmc_err* e) {
   sim s;
   memset(sum, 0, sizeof *sum);
   sum->sc = c->sc;
   if (exp_open(&s, c, extra, take_hooks, e) != 0) return -1;
   int rc = sim_run(&s, out_dir, res, e);
   if (rc == 0) sim_summary_from_result(sum, c->sc, &s.p, res, out_dir);
+  if (ad) adapt_take(&s, ad);
   sim_close(&s);
   return rc;
+}
+
+static int fly(const exp_ctx* c, const sim_overrides* extra, int take_hooks, const char* out_dir, sim_summary* sum,
+               sim_result* res, mmc_err* e) {
+  return fly_adapt(c, extra, take_hooks, out_dir, sum, res, NULL, e);
 }
 
 /* ---- compare: {controller: NAME}: the same flight with a second built-in controller ---- */
@@ -68,7 +89,7 @@ const sim_block exp_compare_block =
 
 static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
   exp_flight_result* r = result;
-  if (fly(c, NULL, 1, c->out_dir, &r->sum, &r->res, e) != 0) return -1;
+  if (fly_adapt(c, NULL, 1, c->out_dir, &r->sum, &r->res, &r->adapt, e) != 0) return -1;
   int present = 0;
   const compare_cfg* cc = sim_scenario_block(c->sc, &exp_compare_block, &present);
   if (!cc || !present || sim_stop_requested()) return 0;
@@ -110,25 +131,59 @@ static void compare_print(FILE* f, const exp_flight_result* r) {
   const sim_summary* s[2] = {&r->sum, r->other};
   const char* name[2] = {r->sum.sc->controller->name, r->other_sc->controller->name};
   fprintf(f, "\ncompare: the same flight with controller %s (compare:), the run's last tenth (means):\n", name[1]);
-  fprintf(f, "%-10s %-8s %10s %10s %10s %10s %12s %12s %10s %10s %9s\n", "controller", "status", "roll_err", "pitch_err",
-          "mass_roll", "mass_pitch", "dO_roll", "dO_pitch", "mass_max", "at_stop_%", "tilt_max");
+  fprintf(f, "%-10s %-8s %10s %10s %10s %10s %12s %12s %9s %9s %10s %10s %9s\n", "controller", "status", "roll_err",
+          "pitch_err", "mass_roll", "mass_pitch", "dO_roll", "dO_pitch", "p_rms", "q_rms", "mass_max", "at_stop_%",
+          "tilt_max");
   for (int i = 0; i < 2; i++) {
     const sim_hold_metrics* h = &s[i]->hold;
-    fprintf(f, "%-10s %-8s %10.4f %10.4f %10.5f %10.5f %12.4f %12.4f %10.5f %10.2f %9.3f\n", name[i],
+    fprintf(f, "%-10s %-8s %10.4f %10.4f %10.5f %10.5f %12.4f %12.4f %9.4f %9.4f %10.5f %10.2f %9.3f\n", name[i],
             s[i]->diverged ? "diverged" : "ok", h->final_err_deg[0], h->final_err_deg[1], h->final_mass_m[0],
-            h->final_mass_m[1], h->final_domega_rad_s[0], h->final_domega_rad_s[1], h->mass_max_m,
-            100.0 * h->mass_stop_share, h->tilt_max_deg);
+            h->final_mass_m[1], h->final_domega_rad_s[0], h->final_domega_rad_s[1], h->final_rate_rms_deg_s[0],
+            h->final_rate_rms_deg_s[1], h->mass_max_m, 100.0 * h->mass_stop_share, h->tilt_max_deg);
   }
   fprintf(f, "columns: angle - ref (deg), the masses' mean displacement of the axis (m, the sign of u), the rotor "
-             "differential of the axis (rad/s, the sign of rotor mode), largest |mass| (m, stop at %g), share of "
+             "differential of the axis (rad/s, the sign of rotor mode), the body rates' RMS (deg/s), largest |mass| (m, stop at %g), share of "
              "the rows with a mass at its stop, largest tilt (deg)\n",
           r->sum.params.dl);
+}
+
+/* The adaptive controller's end against the last phase's plant: its estimates beside the plant's
+ * I and (1 - 4 m / M') z_m, the scheduled Kp_in and the gain margin kp_in_crit / Kp_in of the exact
+ * ZOH rate loop on that plant, beside the design margin (the first phase's, with Kp_in0). */
+int exp_flight_adapt_margins(const sim_summary* sum, const exp_flight_adapt* ad, int axis, double* gm_design,
+                             double* gm_end, double* I_true, double* z_true) {
+  exp_plant_lin first, last;
+  if (sum->n_phases < 1) return -1;
+  const sim_plant* p0 = &sum->phase[0].plant;
+  const sim_plant* p1 = &sum->phase[sum->n_phases - 1].plant;
+  if (exp_plant_analyse(&sum->params, p0, &first) || exp_plant_analyse(&sum->params, p1, &last)) return -1;
+  *gm_design = first.axis[axis].kp_in_crit / ad->Kp_in0[axis];
+  *gm_end = last.axis[axis].kp_in_crit / ad->Kp_in[axis];
+  *I_true = p1->inertia_kgm2[axis];
+  *z_true = (1.0 - 4.0 * sum->params.m / p1->mass_kg) * p1->z_m_m;
+  return 0;
+}
+
+static void adapt_print(FILE* f, const exp_flight_result* r) {
+  fprintf(f, "\nadaptive: %-6s %9s %9s %9s %9s %8s %8s %9s %9s %8s\n", "axis", "I_est", "I_plant", "z_est", "z_plant",
+          "Kp_in0", "Kp_in", "GM_design", "GM_end", "updates");
+  for (int ax = 0; ax < 2; ax++) {
+    double gd, ge, Ip, zp;
+    if (exp_flight_adapt_margins(&r->sum, &r->adapt, ax, &gd, &ge, &Ip, &zp) != 0) continue;
+    fprintf(f, "          %-6s %9.4f %9.4f %9.5f %9.5f %8.4f %8.4f %9.4f %9.4f %8ld\n", ax ? "pitch" : "roll",
+            r->adapt.I_kgm2[ax], Ip, r->adapt.z_m[ax], zp, r->adapt.Kp_in0[ax], r->adapt.Kp_in[ax], gd, ge,
+            r->adapt.n_updates[ax]);
+  }
+  fprintf(f, "columns: the RLS estimates at the end against the last phase's plant (I kg m^2, z = (1 - 4 m / M) z_m, m), "
+             "the design and the scheduled Kp_in, the rate loop's gain margin (exact ZOH critical gain / Kp_in) of "
+             "the first phase with Kp_in0 and of the last phase with the scheduled Kp_in, RLS updates\n");
 }
 
 static void flight_print(FILE* f, const void* result) {
   const exp_flight_result* r = result;
   sim_summary_print(f, &r->sum);
   exp_plant_print(f, &r->sum); /* the plant simulated, when it is not the parameters' own */
+  if (r->adapt.have) adapt_print(f, r);
   if (r->compared) compare_print(f, r);
 }
 
@@ -136,6 +191,23 @@ static cJSON* flight_json(const void* result) {
   const exp_flight_result* r = result;
   cJSON* doc = sim_summary_json(&r->sum);
   if (doc) exp_plant_json(doc, &r->sum);
+  cJSON* ad = doc && r->adapt.have ? cJSON_AddObjectToObject(doc, "adaptive") : NULL;
+  for (int ax = 0; ad && ax < 2; ax++) {
+    double gd, ge, Ip, zp;
+    cJSON* o = cJSON_AddObjectToObject(ad, ax ? "pitch" : "roll");
+    if (!o) break;
+    mmc_json_add(o, "I_est_kgm2", r->adapt.I_kgm2[ax]);
+    mmc_json_add(o, "z_est_m", r->adapt.z_m[ax]);
+    mmc_json_add(o, "Kp_in0", r->adapt.Kp_in0[ax]);
+    mmc_json_add(o, "Kp_in", r->adapt.Kp_in[ax]);
+    cJSON_AddNumberToObject(o, "updates", (double)r->adapt.n_updates[ax]);
+    if (exp_flight_adapt_margins(&r->sum, &r->adapt, ax, &gd, &ge, &Ip, &zp) == 0) {
+      mmc_json_add(o, "I_plant_kgm2", Ip);
+      mmc_json_add(o, "z_plant_m", zp);
+      mmc_json_add(o, "gain_margin_design", gd);
+      mmc_json_add(o, "gain_margin_end", ge);
+    }
+  }
   if (doc && r->compared) {
     cJSON* o = sim_summary_json(r->other);
     if (o) {

@@ -32,6 +32,14 @@
 #include "exp.h"
 #include "sim_summary.h"
 
+/* The adaptive controller's state at the end of a flight (controller: adaptive; have 0 otherwise). */
+typedef struct exp_flight_adapt {
+  int have;
+  double I_kgm2[2], z_m[2];   /* the RLS estimates, roll then pitch */
+  double Kp_in[2], Kp_in0[2]; /* the scheduled and the design gain */
+  long n_updates[2];
+} exp_flight_adapt;
+
 typedef struct exp_flight_result {
   sim_summary sum;     /* the run's summary */
   sim_result res;      /* its result: status, counts, metrics (no rows: the log streams to its file) */
@@ -40,7 +48,15 @@ typedef struct exp_flight_result {
   sim_summary* other;  /* that run's summary (owned) */
   sim_scenario* other_sc; /* flight: the scenario with the compare: controller (owned, a shallow copy) */
   char note[1100];     /* why the comparison is missing, "" otherwise */
+  exp_flight_adapt adapt; /* flight: the adaptive controller's end */
 } exp_flight_result;
+
+/* For an adaptive flight's summary: the rate loop's gain margin kp_in_crit / Kp_in (exact ZOH, the
+ * phase's plant, exp_plant.h) of the first phase with the design gain (*gm_design) and of the last
+ * phase with the scheduled gain (*gm_end), and the last phase's I and z = (1 - 4 m / M') z_m for the
+ * axis.  0, or -1. */
+int exp_flight_adapt_margins(const sim_summary* sum, const exp_flight_adapt* ad, int axis, double* gm_design,
+                             double* gm_end, double* I_true, double* z_true);
 
 /* P-only static error (deg) of an attitude step to r_deg on the testbed, and its friction band (deg). */
 void exp_gimbal_static_error(const mmc_params* p, int axis, double r_deg, double* e_deg, double* band_deg);

@@ -253,10 +253,11 @@ static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
   }
   a->n_at_stop += at_stop;
   if (r->t_s >= a->t_tail_s - 1e-9) {
-    double v[6] = {r->roll_deg - r->roll_ref_deg,   r->pitch_deg - r->pitch_ref_deg,
+    double v[8] = {r->roll_deg - r->roll_ref_deg,   r->pitch_deg - r->pitch_ref_deg,
                    -0.5 * (r->mass2_m + r->mass4_m), 0.5 * (r->mass1_m + r->mass3_m),
-                   0.5 * (r->omega2_rad_s - r->omega4_rad_s), 0.5 * (r->omega3_rad_s - r->omega1_rad_s)};
-    for (int k = 0; k < 6; k++) a->tail_sum[k] += v[k];
+                   0.5 * (r->omega2_rad_s - r->omega4_rad_s), 0.5 * (r->omega3_rad_s - r->omega1_rad_s),
+                   r->p_deg_s * r->p_deg_s, r->q_deg_s * r->q_deg_s};
+    for (int k = 0; k < 8; k++) a->tail_sum[k] += v[k];
     a->n_tail++;
   }
 }
@@ -299,6 +300,7 @@ int sim_metrics_end(sim_metrics_acc* a, sim_hold_metrics* hold) {
     h->final_err_deg[k] = a->n_tail ? a->tail_sum[k] / n : NAN;
     h->final_mass_m[k] = a->n_tail ? a->tail_sum[2 + k] / n : NAN;
     h->final_domega_rad_s[k] = a->n_tail ? a->tail_sum[4 + k] / n : NAN;
+    h->final_rate_rms_deg_s[k] = a->n_tail ? sqrt(a->tail_sum[6 + k] / n) : NAN;
   }
   /* settled from the row after the last one outside the band; NaN when the last row is outside */
   h->settle_01_s = !a->n_rows || a->t_out_s >= a->t_last_row_s ? NAN : a->t_out_s == -INFINITY ? a->t_first_s : a->t_out_s;

@@ -92,6 +92,7 @@ typedef struct sim_hold_metrics {
   double final_err_deg[2];
   double final_mass_m[2];
   double final_domega_rad_s[2];
+  double final_rate_rms_deg_s[2]; /* the body rate's RMS there (a settled axis ~ its noise; a limit cycle not) */
 } sim_hold_metrics;
 
 /* The band of the mission's settling time, m. */
@@ -157,7 +158,7 @@ typedef struct sim_metrics_acc {
   long n_at_stop;        /* rows with a mass at its stop */
   double t_tail_s;       /* the last tenth's start: 0.9 duration_s (sim_metrics_hold: of the rows' last time) */
   long n_tail;           /* rows in the run's last tenth, and their sums for hold.final_* */
-  double tail_sum[6];
+  double tail_sum[8];
   double t_out_s;        /* the last row's time with e outside the band (-inf: none) */
   int side[4];           /* the stop each mass was last at: -1, +1, 0 none yet */
   long n_swings[4];

@@ -154,6 +154,7 @@ cJSON* sim_summary_json(const sim_summary* s) {
       mmc_json_add(ax, "err_deg", s->hold.final_err_deg[k]);
       mmc_json_add(ax, "mass_m", s->hold.final_mass_m[k]);
       mmc_json_add(ax, "domega_rad_s", s->hold.final_domega_rad_s[k]);
+      mmc_json_add(ax, "rate_rms_deg_s", s->hold.final_rate_rms_deg_s[k]);
     }
   }
   cJSON* mi = s->sc->position ? cJSON_AddObjectToObject(o, "mission") : NULL;
