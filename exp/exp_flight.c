@@ -314,7 +314,9 @@ const exp_kind exp_kind_flight = {
     .ended = flight_ended,
     .free = flight_free,
     .cost = flight_cost,
-    .report = {{"flight_steps", "chase", "free flight, scenarios/flight_steps.yaml, chase camera", 1}},
+    .report = {{"flight_steps", "chase", "free flight, scenarios/flight_steps.yaml, chase camera", 1},
+               {"hybrid_offset_payload", NULL, NULL, 1},
+               {"adaptive_pickup", NULL, NULL, 1}},
 };
 
 /* ---- gimbal_steps: the testbed, and the integrator the other way ---- */

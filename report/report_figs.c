@@ -254,6 +254,29 @@ static const report_fig k_figs[] = {
      "plot a using 'w_rad_s':'mmc_deg' w l lw 2 lc 1 t 'analytical (38)', "
      "f using 'w_rad_s':'phase_sim_deg' w p pt 7 ps 1.5 lc 2 t 'simulated'\n"
      "unset multiplot\n"},
+    {"hybrid", "Hybrid control",
+     "Hybrid attitude control (controller: hybrid), scenarios/hybrid_offset_payload.yaml: a 5 kg payload 0.12 m "
+     "forward of the CoG picked up at 10 s, a moment beyond the masses' reach; pitch, the pitch masses' mean and "
+     "the rotor differential (Omega_3 - Omega_1) / 2 that takes the moment over (the masses alone: the compare "
+     "table of the run, and the quantity table)",
+     "mmcsim run scenarios/hybrid_offset_payload.yaml", "data/hybrid_offset_payload/log.csv", 900, 600,
+     "set title 'hybrid: masses for the fast part, rotors for the steady part'\n"
+     "set xlabel 'time [s]'\nset ylabel 'pitch [deg], rotor differential [rad/s]'\nset y2label 'mass position [cm]'\n"
+     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "plot f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
+     "f using 't_s':((column('omega3_rad_s') - column('omega1_rad_s')) / 2) w l lw 2 lc 3 t 'rotor differential', "
+     "f using 't_s':(50*(column('mass1_m') + column('mass3_m'))) axes x1y2 w l lw 2 lc 2 t 'pitch masses (right axis)'\n"},
+    {"adaptive", "Adaptive gains",
+     "Adaptive gains (controller: adaptive), scenarios/adaptive_pickup.yaml: 10 kg picked up 0.6 m below the CoG at "
+     "5 s, beyond the fixed rate loop's critical gain; pitch and its reference, the pitch masses (the fixed gains: "
+     "the compare table of the run, and the quantity table)",
+     "mmcsim run scenarios/adaptive_pickup.yaml", "data/adaptive_pickup/log.csv", 900, 600,
+     "set title 'adaptive Kp_{in} after a payload pickup'\n"
+     "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
+     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
+     "f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
+     "f using 't_s':(100*column('mass1_m')) axes x1y2 w l lw 1 lc 2 t 'mass x_1 (right axis)'\n"},
 };
 
 const report_fig* report_figs(int* count) {
