@@ -16,9 +16,9 @@
 /* The testbed: a bare simulation (sim.h) on the gimbal model; its own stepping below. */
 typedef sim testbed;
 
-static int tb_open(testbed* t, const sim_model* mdl, const mmc_params* p, double timestep_s, const char* what,
-                   mmc_err* e) {
-  return sim_open_bare(t, mdl, p, timestep_s, SIM_MODEL_GIMBAL, what, e);
+static int tb_open(testbed* t, const sim_model* mdl, const mmc_params* p, double timestep_s, int integrator,
+                   const char* what, mmc_err* e) {
+  return sim_open_bare(t, mdl, p, timestep_s, integrator, SIM_MODEL_GIMBAL, what, e);
 }
 
 static void tb_close(testbed* t) { sim_close(t); }
@@ -82,7 +82,7 @@ int exp_ident_inertia(const sim_model* mdl, const mmc_params* p, const exp_ident
     return mmc_err_set(e, MMC_ERR_INPUT, "identify_inertia: runs must be in [1, %d], window_s > 0, hold_s >= 0",
                        EXP_IDENT_RUNS_MAX);
   testbed t;
-  if (tb_open(&t, mdl, p, cfg->timestep_s, "identify_inertia", e) != 0) return -1;
+  if (tb_open(&t, mdl, p, cfg->timestep_s, cfg->integrator, "identify_inertia", e) != 0) return -1;
   int n = (int)floor(cfg->window_s / p->T_s + 1e-9) + 1; /* samples, t = 0 included */
   double* ts = malloc(sizeof(double) * (size_t)n * 3);
   if (!ts) {
@@ -196,7 +196,7 @@ int exp_ident_servo(const sim_model* mdl, const mmc_params* p, const exp_ident_s
     return mmc_err_set(e, MMC_ERR_INPUT, "identify_servo: step_m must satisfy 0 < |step_m| < dl = %g, window_s > 0",
                        p->dl);
   testbed t;
-  if (tb_open(&t, mdl, p, cfg->timestep_s, "identify_servo", e) != 0) return -1;
+  if (tb_open(&t, mdl, p, cfg->timestep_s, cfg->integrator, "identify_servo", e) != 0) return -1;
   int n = (int)floor(cfg->window_s / cfg->timestep_s + 1e-9) + 1;
   double* ts = malloc(sizeof(double) * (size_t)n * 2);
   if (!ts) {

@@ -33,6 +33,7 @@ typedef struct exp_ident_inertia_cfg {
   double hold_s;          /* masses driven while held, s */
   double window_s;        /* fit window after the release, s */
   double timestep_s;      /* physics step, s (T_s a multiple of it) */
+  int integrator;         /* SIM_INTEGRATOR_* (sim_scenario.h) */
   sim_sensors_cfg sensors; /* attitude noise etc.; T_s taken from p; run i uses seed + i */
   FILE* series;           /* NULL, or CSV rows of every run's measured and fitted angle (Figs. 20-21),
                              the header EXP_IDENT_INERTIA_CSV_HEADER first, rows as each run ends */
@@ -74,6 +75,7 @@ typedef struct exp_ident_servo_cfg {
   double hold_s;      /* settling before the step, s */
   double window_s;    /* fit window, s */
   double timestep_s;  /* physics step, s */
+  int integrator;     /* SIM_INTEGRATOR_* (sim_scenario.h) */
   FILE* series;       /* NULL, or CSV rows of each mass' measured and fitted step (Fig. 21), header
                          EXP_IDENT_SERVO_CSV_HEADER first */
 } exp_ident_servo_cfg;

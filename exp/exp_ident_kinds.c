@@ -123,6 +123,7 @@ static int inertia_run(const exp_ctx* c, void* result, mmc_err* e) {
   cfg->hold_s = id->hold_s;
   cfg->window_s = isnan(id->window_s) ? 0.8 : id->window_s;
   cfg->timestep_s = sc->timestep_s;
+  cfg->integrator = sc->integrator;
   cfg->sensors = *(const sim_sensors_cfg*)exp_block(c, &sim_sensors_block);
   cfg->sensors.seed = sc->seed;
   return ident_fit(c, &cfg->series, inertia_fit, x, e);
@@ -209,7 +210,7 @@ static int servo_run(const exp_ctx* c, void* result, mmc_err* e) {
   x->sc = sc;
   if (ident_params(c, &x->p, e) != 0) return -1;
   x->cfg = (exp_ident_servo_cfg){.step_m = id->step_m, .hold_s = id->hold_s,
-                                 .window_s = isnan(id->window_s) ? 1.0 : id->window_s, .timestep_s = sc->timestep_s};
+                                 .window_s = isnan(id->window_s) ? 1.0 : id->window_s, .timestep_s = sc->timestep_s, .integrator = sc->integrator};
   return ident_fit(c, &x->cfg.series, servo_fit, x, e);
 }
 

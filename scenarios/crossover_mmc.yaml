@@ -9,6 +9,10 @@ kind: frequency_response
 model: ../models/mmc_quad.xml
 duration_s: 60          # not used: each run lasts settle_s + periods whole periods
 timestep_s: 0.001
+# RK4: MuJoCo's Euler step is first order (its semi-implicit position update and the explicit servo
+# damping put the crossover 0.10-0.30 % low at 1 ms); RK4 is within 0.14 % of the free-flight plant
+# at Table 1, z_m = -0.1, I_yy = 4 and m = 2, and the same to 1e-5 up to timestep_s = T_s
+integrator: rk4
 controller: mmc
 initial: {height_m: 5}
 frequency_response:

@@ -24,36 +24,71 @@ static void euler_to_quat(double roll, double pitch, double yaw, double q[4]) {
   q[3] = sy * cp * cr - cy * sp * sr;
 }
 
-/* The mass servo (the plugin's PD force, explicit) under MuJoCo's Euler step (velocity, then position
- * with the new velocity) on x'' = -w^2 x - 2 zeta w x' with h = w dt: the step matrix has det
+/* |R(z)| of the classic Runge-Kutta step on x' = lambda x, z = lambda dt = zr + i zi:
+ * R = 1 + z (1 + z/2 (1 + z/3 (1 + z/4))), Horner in complex arithmetic. */
+static double rk4_gain(double zr, double zi) {
+  double ar = 1.0, ai = 0.0;
+  for (int k = 4; k >= 1; k--) { /* a <- 1 + (z / k) a */
+    double br = (zr * ar - zi * ai) / k, bi = (zr * ai + zi * ar) / k;
+    ar = 1.0 + br;
+    ai = bi;
+  }
+  return hypot(ar, ai);
+}
+
+/* The largest h = w dt at which RK4 is stable on x'' = -w^2 x - 2 zeta w x' (poles w (-zeta +- sqrt(zeta^2 - 1)),
+ * a conjugate pair or two real ones): bisection of |R(h p)| < 1 on (0, 3) (RK4's region reaches 2.785 on the
+ * real axis, 2.83 on the imaginary; it is a connected region around the origin's left). */
+static double rk4_servo_h_max(double zeta) {
+  double d = zeta * zeta - 1.0;
+  double p1r = d >= 0 ? -zeta + sqrt(d) : -zeta, p1i = d >= 0 ? 0.0 : sqrt(-d);
+  double p2r = d >= 0 ? -zeta - sqrt(d) : -zeta, p2i = d >= 0 ? 0.0 : -sqrt(-d);
+  double lo = 0.0, hi = 3.0;
+  for (int i = 0; i < 60; i++) {
+    double h = 0.5 * (lo + hi);
+    if (rk4_gain(h * p1r, h * p1i) < 1.0 && rk4_gain(h * p2r, h * p2i) < 1.0)
+      lo = h;
+    else
+      hi = h;
+  }
+  return lo;
+}
+
+/* The mass servo (the plugin's PD force, explicit) on x'' = -w^2 x - 2 zeta w x' with h = w dt.  Under
+ * MuJoCo's Euler step (velocity, then position with the new velocity) the step matrix has det
  * 1 - 2 zeta h and trace 2 - h^2 - 2 zeta h, stable (Jury) iff h < 2 (sqrt(zeta^2 + 1) - zeta) (0.925
- * at zeta 0.85).  Beyond it the masses chatter between their rails, bounded by the force limit, and
- * the run would end "ok" with a meaningless result: refuse it.  where: the scenario, or NULL. */
-static int check_servo_step(const char* where, double timestep_s, const mmc_params* p, mmc_err* e) {
+ * at zeta 0.85); under RK4 iff |R(h p)| < 1 at both poles p (h < 2.83 at zeta 0.85).  Beyond it the masses
+ * chatter between their rails, bounded by the force limit, and the run would end "ok" with a
+ * meaningless result: refuse it.  where: the scenario, or NULL. */
+static int check_servo_step(const char* where, double timestep_s, int integrator, const mmc_params* p, mmc_err* e) {
   double z = p->zeta_mm, h = p->omega_mm * timestep_s;
-  double h_max = 2.0 * (sqrt(z * z + 1.0) - z);
+  int rk4 = integrator == SIM_INTEGRATOR_RK4;
+  double h_max = rk4 ? rk4_servo_h_max(z) : 2.0 * (sqrt(z * z + 1.0) - z);
   /* The speed-torque curve is a drag of its own on a saturated mass, m v' = F (1 - v / v_max), F =
    * servo_torque_max / r, v_max = r servo_speed_max: rate F / (m v_max), the explicit step's factor
    * 1 - timestep_s F / (m v_max), which must not be negative (else one step overshoots the no-load
    * speed, the torque curve no longer bounds the mass's speed) */
   double f_n = p->servo_torque_max / p->r, v_max = p->r * p->servo_speed_max;
   double h_curve = timestep_s * f_n / (p->m * v_max);
-  if (h < h_max && h_curve <= 1.0) {
+  double h_curve_max = rk4 ? 2.785 : 1.0; /* RK4: R(-x) in (0, 1) for 0 < x < 2.785, never overshooting */
+  if (h < h_max && h_curve <= h_curve_max) {
     return 0;
   } else if (h < h_max) {
     return mmc_err_set(e, MMC_ERR_INPUT,
                        "%s%stimestep_s = %g s is too coarse for the servo's speed-torque curve: timestep_s "
-                       "servo_torque_max / (r^2 m servo_speed_max) = %.4g > 1 (one step would take the mass past "
+                       "servo_torque_max / (r^2 m servo_speed_max) = %.4g > %g (one %s step would take the mass past "
                        "its no-load speed r servo_speed_max = %g m/s); use timestep_s <= %.3g s, or a larger "
                        "servo_speed_max (>= %.4g rad/s) or smaller servo_torque_max (<= %.4g N m)",
-                       where ? where : "", where ? ": " : "", timestep_s, h_curve, v_max, timestep_s / h_curve,
-                       p->servo_speed_max * h_curve, p->servo_torque_max / h_curve);
+                       where ? where : "", where ? ": " : "", timestep_s, h_curve, h_curve_max, rk4 ? "RK4" : "Euler",
+                       v_max, h_curve_max * timestep_s / h_curve, p->servo_speed_max * h_curve / h_curve_max,
+                       p->servo_torque_max * h_curve_max / h_curve);
   }
   return mmc_err_set(e, MMC_ERR_INPUT,
                      "%s%stimestep_s = %g s is too coarse for the mass servo: omega_mm * timestep_s = %g >= %.4g, the "
-                     "stability limit of MuJoCo's Euler step on it (2 (sqrt(zeta_mm^2 + 1) - zeta_mm), zeta_mm = %g); "
-                     "use timestep_s < %.3g s",
-                     where ? where : "", where ? ": " : "", timestep_s, h, h_max, z, h_max / p->omega_mm);
+                     "stability limit of MuJoCo's %s step on it (zeta_mm = %g); use timestep_s < %.3g s%s",
+                     where ? where : "", where ? ": " : "", timestep_s, h, h_max,
+                     rk4 ? "RK4" : "Euler (2 (sqrt(zeta_mm^2 + 1) - zeta_mm))", z, h_max / p->omega_mm,
+                     rk4 ? "" : " or integrator: rk4");
 }
 
 /* The rotor lag T_r Omega' = Omega_ref - Omega is MuJoCo's filter actuator, integrated by the explicit
@@ -203,16 +238,19 @@ static double gear_tilt_rad(const mjModel* m, int body) {
 
 /* What every simulation needs: the working model edited to p with the step timestep_s, the vehicle
  * and its mounting, the plugin, the data. */
-static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const char* where, const char* kind,
-                        unsigned models, mjModel* m_work, mjData* d_work, mmc_err* e) {
+static int open_physics(sim* s, const sim_model* mdl, double timestep_s, int integrator, const char* where,
+                        const char* kind, unsigned models, mjModel* m_work, mjData* d_work, mmc_err* e) {
   char lerr[512] = "";
-  if (check_servo_step(where, timestep_s, &s->p, e) != 0 || check_rotor_step(where, timestep_s, &s->p, e) != 0)
+  if (integrator == SIM_INTEGRATOR_MODEL)
+    integrator = mdl->m->opt.integrator == mjINT_RK4 ? SIM_INTEGRATOR_RK4 : SIM_INTEGRATOR_EULER;
+  if (check_servo_step(where, timestep_s, integrator, &s->p, e) != 0 || check_rotor_step(where, timestep_s, &s->p, e) != 0)
     return -1;
   s->steps_per_tick = (int)floor(s->p.T_s / timestep_s + 0.5);
   s->m = m_work ? mj_copyModel(m_work, mdl->m) : mj_copyModel(NULL, mdl->m);
   s->own_m = m_work == NULL;
   if (!s->m) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for a copy of %s", mdl->path);
   s->m->opt.timestep = timestep_s;
+  s->m->opt.integrator = integrator == SIM_INTEGRATOR_RK4 ? mjINT_RK4 : mjINT_EULER;
   if (mmc_model_apply(s->m, &s->p, lerr, sizeof lerr) != 0 || mmc_vehicle_find(s->m, &s->v, lerr, sizeof lerr) != 0)
     return mmc_err_set(e, MMC_ERR_INPUT, "%s: %s", mdl->path, lerr);
   if (check_mounting(s, where, kind, models, mdl->path, e) != 0 || check_hover(s, where, e) != 0 ||
@@ -227,8 +265,8 @@ static int open_physics(sim* s, const sim_model* mdl, double timestep_s, const c
   return 0;
 }
 
-int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double timestep_s, unsigned models,
-                  const char* what, mmc_err* e) {
+int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double timestep_s, int integrator,
+                  unsigned models, const char* what, mmc_err* e) {
   memset(s, 0, sizeof *s);
   s->loads = &s->loads_rec;
   s->p = *p;
@@ -237,7 +275,7 @@ int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double time
     mmc_err_set(e, MMC_ERR_INPUT, "timestep_s = %g must be in (0, T_s = %g]", timestep_s, p->T_s);
   } else if (fabs(n - floor(n + 0.5)) > 1e-9 * n) {
     mmc_err_set(e, MMC_ERR_INPUT, "T_s = %g is not an integer multiple of timestep_s = %g", p->T_s, timestep_s);
-  } else if (open_physics(s, mdl, timestep_s, what, what, models, NULL, NULL, e) == 0) {
+  } else if (open_physics(s, mdl, timestep_s, integrator, what, what, models, NULL, NULL, e) == 0) {
     return 0;
   }
   sim_close(s);
@@ -252,7 +290,7 @@ int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_par
   s->p = *p;
   if (sim_scenario_check_timing(sc, s->p.T_s, e) != 0) goto fail;
   s->n_ticks = (long)floor(sc->duration_s / s->p.T_s + 1e-9);
-  if (open_physics(s, mdl, sc->timestep_s, sc->path, sc->kind_name, sc->models, m_work, d_work, e) != 0) goto fail;
+  if (open_physics(s, mdl, sc->timestep_s, sc->integrator, sc->path, sc->kind_name, sc->models, m_work, d_work, e) != 0) goto fail;
   s->law = sc->controller;
   s->ctl = calloc(1, s->law->state_size);
   if (!s->ctl) {
@@ -549,6 +587,7 @@ int sim_begin(sim* s, const char* out_dir, int keep_rows, long n_ticks, mmc_err*
                        s->d->qpos[s->free_qpos + 2] - dist);
   }
   snprintf(r->res.status, sizeof r->res.status, "ok");
+  r->res.integrator = s->m->opt.integrator == mjINT_RK4 ? SIM_INTEGRATOR_RK4 : SIM_INTEGRATOR_EULER;
   if (s->sc->n_waypoints > 0) {
     sim_wp_cfg wc = {.wp = s->sc->waypoints,
                      .n = s->sc->n_waypoints,
@@ -708,7 +747,7 @@ int sim_tick(sim* s, mmc_err* e) {
     memset(d->qfrc_applied, 0, sizeof(mjtNum) * (size_t)m->nv);
     for (int i = 0; i < s->n_hooks; i++)
       if (s->hooks[i].substep && s->hooks[i].substep(s->hooks[i].ctx, s, tj, e) != 0) return -1;
-    if (j == 0)
+    if (j == 0 && m->opt.integrator != mjINT_RK4) /* mj_step2 always ends with an Euler step */
       mj_step2(m, d);
     else
       mj_step(m, d);

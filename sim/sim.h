@@ -27,7 +27,8 @@
  *      deg/s (diverged), a stop request (a termination signal: sim_stop.h); either ends the run at
  *      this tick, the log keeping every row
  *   5. the physics sub-steps with the commands held (zero-order hold): before each of them
- *      -> substep hooks; then mj_step2 (the first), mj_step (T_s / timestep_s - 1 more); a MuJoCo
+ *      -> substep hooks; then mj_step2 (the first; mj_step under RK4: mj_step2 always takes an
+ *      Euler step), mj_step (T_s / timestep_s - 1 more); a MuJoCo
  *      warning after any of them ends the run there (diverged): MuJoCo has reset the state it found
  *      bad, so the log's last row and the metrics are the state before the reset
  * Nothing is allocated inside a tick (rows and the log's buffer are allocated by sim_begin).
@@ -174,6 +175,7 @@ typedef struct sim_result {
   int n_phases;              /* the plant's phases and what was measured in each */
   sim_phase phase[SIM_PHASES_MAX];
   long physics_steps;        /* mj_step equivalents done */
+  int integrator;            /* SIM_INTEGRATOR_EULER or _RK4: the integrator the run used */
   double wall_s;             /* wall-clock time of the loop */
 } sim_result;
 
@@ -228,11 +230,12 @@ typedef struct sim {
 int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_params* p, mjModel* m_work,
              mjData* d_work, mmc_err* e);
 /* A bare simulation for an experiment that drives the physics itself (the identifications on the
- * testbed): the working model edited to p with the step timestep_s, the vehicle on a model of the
+ * testbed): the working model edited to p with the step timestep_s and the integrator
+ * (SIM_INTEGRATOR_*, sim_scenario.h; SIM_INTEGRATOR_MODEL: the model's), the vehicle on a model of the
  * given kinds (SIM_MODEL_*), the plugin and the data; no scenario, controller or hooks (sim_tick
  * and sim_reset do not apply).  what names it in messages. */
-int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double timestep_s, unsigned models,
-                  const char* what, mmc_err* e);
+int sim_open_bare(sim* s, const sim_model* mdl, const mmc_params* p, double timestep_s, int integrator,
+                  unsigned models, const char* what, mmc_err* e);
 /* Frees what open made (and detaches the plugin). */
 void sim_close(sim* s);
 

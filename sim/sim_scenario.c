@@ -60,6 +60,7 @@ typedef struct yaml_scenario {
   char* model;
   char* duration_s;
   char* timestep_s;
+  char* integrator;
   char* seed;
   yaml_params* params;
   yaml_initial* initial;
@@ -114,6 +115,7 @@ static const cyaml_schema_field_t k_core_fields[] = {
     STR_REQ("model", yaml_scenario, model),
     STR_REQ("duration_s", yaml_scenario, duration_s),
     STR_REQ("timestep_s", yaml_scenario, timestep_s),
+    STR_OPT("integrator", yaml_scenario, integrator),
     CYAML_FIELD_IGNORE("controller", CYAML_FLAG_DEFAULT), /* a name or a mapping: read by parse_controller */
     STR_OPT("seed", yaml_scenario, seed),
     CYAML_FIELD_MAPPING_PTR("params", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, yaml_scenario, params,
@@ -133,6 +135,10 @@ const char sim_scenario_help[] =
     "  model: ../models/mmc_quad.xml MJCF, relative to the scenario file\n"
     "  duration_s: 40                simulated time, s\n"
     "  timestep_s: 0.001             physics step, s: <= T_s, T_s / timestep_s an integer\n"
+    "  integrator: rk4               optional: euler (MuJoCo's semi-implicit Euler, first order)\n"
+    "                                or rk4 (its Runge-Kutta, 4th order: the crossover and the\n"
+    "                                critical gain within 0.1 % of the analysis up to\n"
+    "                                timestep_s = T_s); default: the model's <option>\n"
     "  controller: mmc               the control law (below), or a user's controller from a shared\n"
     "                                object: {plugin: PATH.so, params: {NAME: VALUE, ...}} (PATH\n"
     "                                relative to the scenario file; mmcsim/controller.h)\n"
@@ -417,6 +423,17 @@ static int convert(load_ctx* c, const yaml_scenario* y, sim_scenario* sc, char* 
                 "timestep_s = %s is longer than duration_s = %s (allowed (0, duration_s] s)",
                 mmc_num_str(sc->timestep_s).s, mmc_num_str(sc->duration_s).s);
 
+  sc->integrator = SIM_INTEGRATOR_MODEL;
+  if (y->integrator) {
+    if (!strcmp(y->integrator, "euler"))
+      sc->integrator = SIM_INTEGRATOR_EULER;
+    else if (!strcmp(y->integrator, "rk4"))
+      sc->integrator = SIM_INTEGRATOR_RK4;
+    else
+      return fail(c, find_key_line(c->text, "integrator", 0, 1), err, errsz,
+                  "integrator: '%s' is not an integrator (allowed: euler, rk4)", y->integrator);
+  }
+
   sc->seed = 0;
   if (y->seed) {
     char* end = NULL;
@@ -533,6 +550,10 @@ static int load_failed(load_ctx* c, cyaml_err_t ce, char* err, size_t errsz) {
     return fail(c, log_line, err, errsz, "%s (required: %s)", what,
                 strncmp(what, "required", 8) ? "t_s in every schedule entry" : "kind model duration_s timestep_s controller");
   return fail(c, log_line, err, errsz, "%s", what);
+}
+
+const char* sim_integrator_name(int integrator) {
+  return integrator == SIM_INTEGRATOR_EULER ? "euler" : integrator == SIM_INTEGRATOR_RK4 ? "rk4" : "model";
 }
 
 /* ---- fields set from outside the file (sim_scenario_load_set) ---- */

@@ -8,6 +8,8 @@
  *   model: ../models/mmc_quad.xml # MJCF, relative to the scenario file
  *   duration_s: 40                # simulated time
  *   timestep_s: 0.001             # physics step; > 0, <= T_s, T_s an integer multiple of it
+ *   integrator: rk4               # optional: euler (MuJoCo's semi-implicit Euler) or rk4 (its
+ *                                 # 4th-order Runge-Kutta); default: the model file's <option>
  *   controller: mmc               # a control law of controllers/ctl_law.c: mmc | rotor, or a user's
  *                                 # {plugin: PATH.so, params: {NAME: VALUE}} (ctl_plugin.h)
  *   seed: 1                       # optional, for seeded noise (default 0)
@@ -141,6 +143,16 @@ typedef struct sim_block_slot {
   _Alignas(double) unsigned char cfg[SIM_BLOCK_CFG_MAX]; /* its typed configuration */
 } sim_block_slot;
 
+/* The physics integrator of a scenario (MuJoCo 2.2.2's mjtIntegrator values where they have one). */
+enum {
+  SIM_INTEGRATOR_MODEL = -1, /* the model file's <option integrator> */
+  SIM_INTEGRATOR_EULER = 0,  /* mjINT_EULER: semi-implicit Euler, joint damping implicit */
+  SIM_INTEGRATOR_RK4 = 1,    /* mjINT_RK4: 4th-order Runge-Kutta */
+};
+
+/* "euler", "rk4" ("model" for SIM_INTEGRATOR_MODEL). */
+const char* sim_integrator_name(int integrator);
+
 typedef struct sim_scenario {
   char path[SIM_PATH_MAX];       /* the scenario file as given */
   char name[SIM_NAME_MAX];       /* scenario name (default out dir out/<name>) */
@@ -153,6 +165,7 @@ typedef struct sim_scenario {
   double duration_s;             /* simulated time, s */
   double timestep_s;             /* physics step, s */
   int timestep_line;             /* its line in the file (for later timing errors), 0 if unknown */
+  int integrator;                /* SIM_INTEGRATOR_*: the file's integrator, or the model's */
   unsigned long long seed;       /* noise seed */
   int param_set[64];             /* 1 where params[] overrides parameter i (mmc_param_table order) */
   double param_value[64];        /* the override values */

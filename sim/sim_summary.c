@@ -100,6 +100,7 @@ cJSON* sim_summary_json(const sim_summary* s) {
   mmc_json_add(o, "t_end_s", s->t_end_s);
   mmc_json_add(o, "duration_s", s->sc->duration_s);
   mmc_json_add(o, "timestep_s", s->sc->timestep_s);
+  cJSON_AddStringToObject(o, "physics_integrator", sim_integrator_name(s->integrator));
   if (s->log_path[0])
     cJSON_AddStringToObject(o, "log", s->log_path);
   else
@@ -208,6 +209,7 @@ void sim_summary_from_result(sim_summary* sum, const sim_scenario* sc, const mmc
   sum->t_end_s = res->t_end_s;
   sum->wall_s = res->wall_s;
   sum->physics_steps = res->physics_steps;
+  sum->integrator = res->integrator;
   if (out_dir) snprintf(sum->log_path, sizeof sum->log_path, "%s/log.csv", out_dir);
   sum->hold = res->hold;
   sum->n_phases = res->n_phases;

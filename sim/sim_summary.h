@@ -23,6 +23,7 @@ typedef struct sim_summary {
   char log_path[1100];        /* "" when no log was written */
   double wall_s;              /* wall-clock time of the loop, s */
   long physics_steps;
+  int integrator;             /* SIM_INTEGRATOR_EULER or _RK4 */
   sim_hold_metrics hold;
   int n_phases;               /* the plant's phases (sim.h: a payload's), each with its plant and peaks */
   sim_phase phase[SIM_PHASES_MAX];

@@ -33,14 +33,20 @@ int main(void) {
   static exp_gain_result r;
   mmc_err err;
 
-  /* (b) bisection, at Table 1 and at z_m = -0.1 */
+  /* (b) bisection to 0.2 % (RK4 at the 1 ms step), at Table 1, z_m = -0.1, I_yy = 4 (I_zz = 10: a real
+   * body) and masses twice as heavy */
   if (test_source_scenario("scenarios/critical_gain.yaml", &sc) != 0) return 1;
-  const exp_gain_cfg* gc = sim_scenario_block(&sc, &exp_critical_gain_block, NULL);
+  exp_gain_cfg* gc = test_block(&sc, &exp_critical_gain_block);
   CHECK(!strcmp(sc.kind_name, "critical_gain") && exp_kind_of(&sc) == &exp_kind_critical_gain && gc &&
-        gc->rel_tol == 0.01);
-  const char* sets[2] = {NULL, "z_m=-0.1"};
-  for (int k = 0; k < 2; k++) {
-    int rc = run_gain(&sc, k ? &sets[k] : NULL, k, NULL, &r, &err);
+        gc->rel_tol == 0.002 && sc.timestep_s == 0.001 && sc.integrator == SIM_INTEGRATOR_RK4);
+  if (!gc) return TEST_SUMMARY();
+  const char* sets[4][2] = {{NULL}, {"z_m=-0.1"}, {"I_yy=4", "I_zz=10"}, {"m=2"}};
+  const int n_sets[4] = {0, 1, 2, 1};
+  for (int k = 0; k < 4; k++) {
+    /* the scenario's bracket [4, 16] at Table 1; [7.5, 9.5] for the others (their exact values are
+     * 7.95 to 8.94): two trials fewer each */
+    if (k == 1) gc->k_lo = 7.5, gc->k_hi = 9.5;
+    int rc = run_gain(&sc, (const char* const*)sets[k], n_sets[k], NULL, &r, &err);
     CHECK(rc == 0);
     if (rc != 0) {
       fprintf(stderr, "%s\n", err.msg);
@@ -49,13 +55,19 @@ int main(void) {
     exp_gain_print(stdout, &r);
     double kx = exact_critical(&r.p);
     CHECK_REL(r.analytical_exact, kx, 1e-9); /* the runner asked the analysis the same question */
-    /* 1 %: the bisection stops at a 1 % bracket (midpoint within 0.5 % of the simulation's own
-     * boundary), and what the free-flight plant still leaves out (the servo's first-order
-     * integration error at the 1 ms step, the rotation of the rails) is below 0.5 % (the exact cascade
-     * on the MuJoCo linearisation is 0.06 % from it).  Measured: +0.55 % (Table 1), +0.57 % (z_m = -0.1);
-     * against (38) as printed +1.0 %, +0.9 %. */
-    CHECK_REL(r.critical_gain, kx, 0.01);
-    CHECK((r.bracket_hi - r.bracket_lo) / r.bracket_lo < 0.01);
+    printf("%s: simulated %.5g, free-flight plant %.5g (%+.3f %%), (38) as printed %.5g (%+.3f %%)\n",
+           k ? sets[k][0] : "nominal", r.critical_gain, kx, 100.0 * (r.critical_gain / kx - 1.0),
+           r.analytical_printed, 100.0 * (r.critical_gain / r.analytical_printed - 1.0));
+    /* 0.3 %: the bisection stops at a 0.2 % bracket (midpoint within 0.1 % of the simulation's own
+     * boundary), and what the free-flight plant leaves out (the rails' rotation with the body, the
+     * masses' CoG motion: the exact cascade on the MuJoCo linearisation is 0.06 % from it at Table 1)
+     * with the finite windows' classification is below 0.2 %.  RK4's integration error is below
+     * 1e-5 here (the same bracket at 1 and 10 ms).  Measured (these brackets): +0.077 % (Table 1),
+     * -0.125 % (z_m = -0.1), +0.099 % (I_yy = 4), +0.196 % (m = 2); MuJoCo's Euler step at 1 ms (bracket
+     * [4, 16]): +0.61, +0.38, +0.60, +0.71 % (first order in the step); against (38) as printed +0.55,
+     * +0.24, +1.00, +2.55 %. */
+    CHECK_REL(r.critical_gain, kx, 0.003);
+    CHECK((r.bracket_hi - r.bracket_lo) / r.bracket_lo < 0.002);
     /* the bracket's ends were classified as such by the simulation */
     int lo_ok = 0, hi_ok = 0;
     for (int i = 0; i < r.n_trials; i++) {
@@ -63,12 +75,9 @@ int main(void) {
       if (r.trial[i].Kp_out == r.bracket_hi && !r.trial[i].stable) hi_ok = 1;
     }
     CHECK(lo_ok && hi_ok);
-    /* third column: the simulation is closer to its own linearisation than to
-     * (38): 1 % = the bracket's width (the midpoint may sit anywhere in it; the
-     * linearised value lies 0.2-0.4 % below the bracket's stable end, which is
-     * what finite windows of 10 s and the step's own transient leave).
-     * Measured: 0.49 %, 0.62 %, against 1.0 %, 0.9 % for (38). */
-    CHECK_REL(r.critical_gain, r.linearised_exact, 0.01);
+    /* third column: the exact cascade on the MuJoCo linearisation, the same physics as the
+     * simulation: 0.3 % as above (measured +0.02 %, ...; see the printout) */
+    CHECK_REL(r.critical_gain, r.linearised_exact, 0.003);
     /* the free-flight servo is what separates (38) as printed from the simulated vehicle: the
      * linearisation agrees with the free-flight plant far better than with (38) as printed */
     CHECK(fabs(r.linearised_exact - kx) < 0.25 * fabs(r.linearised_exact - r.analytical_printed));

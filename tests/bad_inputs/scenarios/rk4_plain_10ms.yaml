@@ -1,0 +1,6 @@
+kind: flight
+model: ../../../models/mmc_quad.xml
+duration_s: 0.5
+timestep_s: 0.01
+integrator: rk4
+controller: mmc
