@@ -8,6 +8,7 @@ add_library(mmc_exp STATIC
   exp_rate.c
   exp_lin.c
   exp_ident.c
-  exp_ident_kinds.c)
+  exp_ident_kinds.c
+  exp_conv.c)
 target_include_directories(mmc_exp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmc_exp PUBLIC mmc_sim mmc_analysis)

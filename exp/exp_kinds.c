@@ -14,6 +14,7 @@ extern const exp_kind exp_kind_linearize;         /* exp_lin.c */
 extern const exp_kind exp_kind_gimbal_steps;      /* exp_flight.c */
 extern const exp_kind exp_kind_identify_inertia;  /* exp_ident_kinds.c */
 extern const exp_kind exp_kind_identify_servo;    /* exp_ident_kinds.c */
+extern const exp_kind exp_kind_convergence;       /* exp_conv.c */
 
 /* The kinds, in the order --help and the report list them. */
 static const exp_kind* const k_kinds[] = {
@@ -26,6 +27,7 @@ static const exp_kind* const k_kinds[] = {
     &exp_kind_gimbal_steps,
     &exp_kind_identify_inertia,
     &exp_kind_identify_servo,
+    &exp_kind_convergence,
 };
 enum { k_n_kinds = sizeof k_kinds / sizeof k_kinds[0] };
 

@@ -277,6 +277,25 @@ static const report_fig k_figs[] = {
      "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
      "f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
      "f using 't_s':(100*column('mass1_m')) axes x1y2 w l lw 1 lc 2 t 'mass x_1 (right axis)'\n"},
+    {"convergence", "Convergence",
+     "Convergence of the simulation on the analysis: relative error of the simulated MMC crossover and critical "
+     "outer gain against RK4 at the smallest step, over the physics step, for MuJoCo's Euler and RK4 integrators; "
+     "slopes 1 and 4 for comparison",
+     "a convergence experiment, scenarios/convergence.yaml (kind convergence)", "data/convergence/convergence.csv",
+     900, 600,
+     "set title 'error against the physics step (reference: RK4 at the smallest step)'\n"
+     "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
+     "set xlabel 'physics step [s]'\nset ylabel '|relative error|'\nset key bottom right\n"
+     "e(x) = abs(x) > 0 ? abs(x) : NaN\n"
+     "plot f using (strcol('integrator') eq 'euler' ? column('timestep_s') : NaN):(e(column('err_crossover'))) "
+     "w lp pt 7 lw 2 lc 1 t 'crossover, Euler', "
+     "f using (strcol('integrator') eq 'euler' ? column('timestep_s') : NaN):(e(column('err_critical_gain'))) "
+     "w lp pt 5 lw 2 lc 2 t 'critical gain, Euler', "
+     "f using (strcol('integrator') eq 'rk4' ? column('timestep_s') : NaN):(e(column('err_crossover'))) "
+     "w lp pt 6 lw 2 lc 3 t 'crossover, RK4', "
+     "f using (strcol('integrator') eq 'rk4' ? column('timestep_s') : NaN):(e(column('err_critical_gain'))) "
+     "w lp pt 4 lw 2 lc 4 t 'critical gain, RK4', "
+     "0.4*x w l dt 2 lc rgb 'black' t 'slope 1', 50*x**4 w l dt 3 lc rgb 'black' t 'slope 4'\n"},
 };
 
 const report_fig* report_figs(int* count) {

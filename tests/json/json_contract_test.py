@@ -65,7 +65,8 @@ with tempfile.TemporaryDirectory(prefix="mmc_json_") as tmp:
     kinds = {}
     for f in ["tests/data/short_step.yaml", "tests/data/gimbal_static.yaml", "tests/data/gimbal_freq.yaml",
               "tests/data/exp_linearize.yaml", "scenarios/gain_ramp.yaml", "scenarios/critical_gain.yaml",
-              "scenarios/rate_steps_zm.yaml", "scenarios/identify_inertia.yaml", "scenarios/identify_servo.yaml"]:
+              "scenarios/rate_steps_zm.yaml", "scenarios/identify_inertia.yaml", "scenarios/identify_servo.yaml",
+              "tests/data/convergence_quick.yaml"]:
         out = os.path.join(tmp, os.path.basename(f))
         doc = one(["run", f, "--json", "--out", out], "run", out)
         if doc:

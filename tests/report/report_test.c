@@ -6,7 +6,7 @@
  *    above 200 grey levels^2, the threshold of tests/render: a one-colour image
  *    is 0, a plot with axes only is below 200);
  *  - every figure of the table (report_figs) is drawn and shown as fig/<id>.png, but for the ones
- *    --quick leaves out (k_quick_skips below, today none), which the page must list as "left out by
+ *    --quick leaves out (k_quick_skips below: the convergence figure), which the page must list as "left out by
  *    --quick"; the identification runs' fit.csv are whole (their header, no temporary left beside
  *    them);
  *  - the quantity table is the JSON it came from: every paper, analytical and simulated cell equals
@@ -82,7 +82,7 @@ static int check_links(const char* html, const char* dir, const char* attr) {
 
 /* The figures `report --quick` does not draw (their experiments are the full report's only), each
  * named: none today (the quick report runs every experiment a figure needs). */
-static const char* const k_quick_skips[] = {NULL};
+static const char* const k_quick_skips[] = {"convergence", NULL}; /* minutes of runs: the full report only */
 
 static int quick_skip(const char* id) {
   for (int i = 0; k_quick_skips[i]; i++)
