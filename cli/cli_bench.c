@@ -113,6 +113,8 @@ static mjModel* bench_model(const sim_scenario* sc, mmc_params* p, mmc_vehicle* 
     rc = -1;
   }
   m->opt.timestep = sc->timestep_s;
+  if (sc->integrator != SIM_INTEGRATOR_MODEL) /* the scenario's integrator, as sim_open sets it */
+    m->opt.integrator = sc->integrator == SIM_INTEGRATOR_RK4 ? mjINT_RK4 : mjINT_EULER;
   if (rc == 0) rc = mmc_model_apply(m, p, lerr, sizeof lerr);
   if (rc == 0) rc = mmc_vehicle_find(m, v, lerr, sizeof lerr);
   if (rc != 0) {

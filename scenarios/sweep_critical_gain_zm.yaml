@@ -1,9 +1,9 @@
-# The simulated critical outer gain (kind critical_gain: fixed-gain runs bisected to 1 %)
+# The simulated critical outer gain (kind critical_gain: fixed-gain runs bisected to 0.2 %, RK4 at 10 ms)
 # over the mass-plane height z_m, against the exact sampled cascade's for the same parameters
-# (analysis), and the MuJoCo linearisation's.  Each case is a whole bisection (~8 runs of 30 s).
+# (analysis), and the MuJoCo linearisation's.  Each case is a whole bisection (~12 runs of 30 s).
 #   mmcsim sweep scenarios/sweep_critical_gain_zm.yaml --jobs 2
 name: critical_gain_zm
-base: critical_gain.yaml
+base: sweep_base_critical_gain.yaml
 vary:
   - {param: z_m, values: [-0.1, -0.05, 0, 0.05, 0.1]}
 metrics:
