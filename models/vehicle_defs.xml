@@ -56,6 +56,14 @@
     <numeric name="servo_speed_max" data="300"/>
     <numeric name="c_d" data="2.0"/>
     <numeric name="g" data="9.81"/>
+    <!-- engine dynamics beyond the paper (ours, docs/MODEL.md section 2): all off; the ripple's corner
+         frequency is that of the authors' released simulator (about 18 Hz), used only with a std -->
+    <numeric name="T_r_down" data="0"/>
+    <numeric name="T_r_exp" data="0"/>
+    <numeric name="T_dead" data="0"/>
+    <numeric name="omega_ripple_std" data="0"/>
+    <numeric name="omega_ripple_bw" data="18"/>
+    <numeric name="omega_quant" data="0"/>
     <!-- controller (Table 1 and ours) -->
     <numeric name="T_s" data="0.01"/>
     <numeric name="Kp_in" data="0.7"/>

@@ -31,6 +31,13 @@ MMC_PARAM(servo_torque_max, "N m", 0.0, 1.0e4, MMC_LO_OPEN, "servo stall torque 
 MMC_PARAM(servo_speed_max,  "rad/s", 0.0, 1.0e5, MMC_LO_OPEN, "servo no-load speed: the torque falls linearly to zero there")
 MMC_PARAM(c_d,       "N s/m",  0.0, 1.0e4, 0,           "viscous drag of a mass on its rail (the servo loop compensates it)")
 MMC_PARAM(g,         "m/s^2",  0.0, 100.0, 0,           "gravity")
+/* --- engine dynamics beyond the paper (ours; every one off by default: the paper's first-order lag T_r) --- */
+MMC_PARAM(T_r_down,  "s",      0.0, 100.0, 0,           "engine: time constant while slowing down (0 = T_r, the paper's symmetric lag)")
+MMC_PARAM(T_r_exp,   "1",      0.0, 4.0,   0,           "engine: speed exponent n of the lag, T(Omega) = T_dir (omega_0 / Omega)^n (0 = constant)")
+MMC_PARAM(T_dead,    "s",      0.0, 1.0,   0,           "engine: dead time of the speed command, whole physics steps (0 = none)")
+MMC_PARAM(omega_ripple_std, "rad/s", 0.0, 1.0e3, 0,     "engine: standard deviation of the seeded speed ripple (0 = none)")
+MMC_PARAM(omega_ripple_bw,  "Hz",    0.0, 1.0e3, MMC_LO_OPEN, "engine: corner frequency of the ripple (first-order filtered white noise)")
+MMC_PARAM(omega_quant, "rad/s", 0.0, 1.0e3, 0,          "engine: speed quantisation step (0 = continuous)")
 /* --- controller (Table 1 and our choices for height, yaw, classic attitude) --- */
 MMC_PARAM(T_s,       "s",      0.0, 10.0,  MMC_LO_OPEN, "controller sample time")
 MMC_PARAM(Kp_in,     "m/(rad/s)", 0.0, 1.0e3, 0,        "MMC rate loop P gain: mass position per rate error")

@@ -1,4 +1,5 @@
-/* The only code that knows MuJoCo 2.2.2's global actuator callbacks (mjcb_act_gain, mjcb_act_bias).  They are installed once; a registry maps each attached const mjModel* to its own
+/* The only code that knows MuJoCo 2.2.2's global actuator callbacks (mjcb_act_gain, mjcb_act_bias,
+ * mjcb_act_dyn).  They are installed once; a registry maps each attached const mjModel* to its own
  * plugin data, guarded by a rwlock, so several models (and threads) never share state.  A port to the
  * engine-plugin API of later MuJoCo versions replaces this file only. */
 #include <math.h>
@@ -84,9 +85,19 @@ static mjtNum cb_bias(const mjModel* m, const mjData* d, int id) {
   return f;
 }
 
+/* Only the rotors of a model with the engine dynamics on have user dynamics (mmc_model_engine_hold):
+ * MuJoCo holds their speed, the engine law (mmc_rotor.h) writes it. */
+static mjtNum cb_dyn(const mjModel* m, const mjData* d, int id) {
+  (void)m;
+  (void)d;
+  (void)id;
+  return 0;
+}
+
 static void install_callbacks(void) {
   mjcb_act_gain = cb_gain;
   mjcb_act_bias = cb_bias;
+  mjcb_act_dyn = cb_dyn;
 }
 
 /* The parameters the callbacks use must be the ones mmc_model_apply wrote into the model. */

@@ -83,8 +83,8 @@ int mmc_vehicle_find(const mjModel* m, mmc_vehicle* v, char* err, size_t errsz) 
     else if (m->site_bodyid[v->site_rotor[j]] != v->body) why = "site 'rotor%d' must be on body 'vehicle'";
     else if (m->actuator_trntype[ar] != mjTRN_SITE || m->actuator_trnid[2 * ar] != v->site_rotor[j])
       why = "actuator 'rotor%d' must act on site 'rotor%d'";
-    else if (m->actuator_dyntype[ar] != mjDYN_FILTER || m->actuator_gaintype[ar] != mjGAIN_USER ||
-             m->actuator_biastype[ar] != mjBIAS_NONE)
+    else if ((m->actuator_dyntype[ar] != mjDYN_FILTER && m->actuator_dyntype[ar] != mjDYN_USER) ||
+             m->actuator_gaintype[ar] != mjGAIN_USER || m->actuator_biastype[ar] != mjBIAS_NONE)
       why = "actuator 'rotor%d' must have dyntype filter, gaintype user, biastype none";
     else if (m->actuator_trntype[as] != mjTRN_JOINT || m->actuator_trnid[2 * as] != jn)
       why = "actuator 'servo%d' must act on joint 'mass%d'";
@@ -271,6 +271,10 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
   mj_setConst(m, d);
   mj_deleteData(d);
   return 0;
+}
+
+void mmc_model_engine_hold(mjModel* m, const mmc_vehicle* v) {
+  for (int j = 0; j < 4; j++) m->actuator_dyntype[v->act_rotor[j]] = mjDYN_USER;
 }
 
 void mmc_state_read(const mjModel* m, const mjData* d, const mmc_vehicle* v, const mmc_params* p,

@@ -12,12 +12,15 @@
  *
  * Physics state lives in mjData: rotor speeds in d->act (filter dynamics,
  * tau = T_r), mass positions/velocities in qpos/qvel of the slide joints.
+ * With the engine dynamics on (mmc_engine_on, mmc_rotor.h) the rotors' dyntype
+ * is user (mmc_model_engine_hold): MuJoCo holds act (act_dot = 0, mjcb_act_dyn)
+ * and the simulation writes the engine's output speed there every physics step.
  *
  * Notes for users (MuJoCo 2.2.2 specifics):
  * - The actuator order is servos 1-4 (stateless, dyntype none), then rotors 1-4
  *   (MuJoCo 2.2.2 requires stateless actuators before stateful ones): na = 4,
  *   act[actadr_rotor[j]] is rotor j's speed.  Everything is found by name.
- * - The callbacks are MuJoCo's process-wide mjcb_act_gain / mjcb_act_bias,
+ * - The callbacks are MuJoCo's process-wide mjcb_act_gain / mjcb_act_bias / mjcb_act_dyn,
  *   installed once by the first attach; do not install others.
  *   Once installed, a model that is not attached gets 0 from them (no thrust,
  *   no servo force); before the first attach MuJoCo's defaults apply (gain 1:
@@ -77,6 +80,10 @@ int mmc_params_from_model(const mjModel* m, mmc_params* p, char* err, size_t err
  * breaking the triangle rule (e.g. I_yy = 4 with I_zz = 12 is refused; with
  * I_zz = 10 it is a real body).  On error the model is left unchanged. */
 int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz);
+
+/* The engine dynamics on (mmc_rotor.h): the rotors' dyntype set to user, so that MuJoCo holds
+ * their speeds (act_dot = 0) for the engine law, stepped outside MuJoCo, to write. */
+void mmc_model_engine_hold(mjModel* m, const mmc_vehicle* v);
 
 /* Attach: register model m with its plugin data so the global mjcb_* callbacks
  * dispatch to it.  Thread safe; several models may be attached at once.

@@ -7,6 +7,7 @@ add_library(mmc_sim STATIC
   sim_setup.c
   sim.c
   sim_sensors.c
+  sim_engine.c
   sim_wind.c
   sim_forces.c
   sim_waypoints.c

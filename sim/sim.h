@@ -46,7 +46,8 @@
  *   substep           may add to d->xfrc_applied, d->qfrc_applied (forces, disturbances: both are
  *                     cleared before the substep hooks of every physics step, so they add), d->mocap_*,
  *                     m->opt.wind and m->opt.density (the run's own working model), and the state
- *                     for discrete events (a payload attached or released); runs before the force
+ *                     for discrete events (a payload attached or released), the rotors' d->act (the
+ *                     engine dynamics, sim_engine.h, alone); runs before the force
  *                     computation of every physics step, t_s that step's time
  *   reset             restarts the hook's own state (seeded noise, a gust's clock) at sim_reset
  *   close             releases the hook's context at sim_close (a module's, sim_modules.h)

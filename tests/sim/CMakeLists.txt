@@ -4,7 +4,7 @@
 foreach(t sim_metrics sim_log sim_stop sim_check_model)
   mmc_test(${t} LIBS mmc_sim)
 endforeach()
-foreach(t sim_scenario sim_diverge sim_sensors sim_plausible sim_wind sim_mission sim_payload)
+foreach(t sim_scenario sim_diverge sim_sensors sim_plausible sim_wind sim_mission sim_payload sim_engine)
   mmc_test(${t} LIBS mmc_sim mmc_exp)
 endforeach()
 # Counting allocations interposes malloc on glibc's entry points: not with the sanitizers' own.
