@@ -92,6 +92,42 @@ static void json_paper(cJSON* pp) {
     mmc_json_add(pp, "gain_margin_mmc_pt1_continuous", gm_pt1);
 }
 
+static cJSON* jloop(const ana_margins* m) {
+  cJSON* o = cJSON_CreateObject();
+  mmc_json_add(o, "crossover_rad_s", m->gc_rad_s);
+  mmc_json_add(o, "phase_margin_deg", m->pm_deg);
+  mmc_json_add(o, "gain_margin", m->gm);
+  return o;
+}
+
+/* A cascade's two loops under the names of its inner and outer loop, and its critical gains. */
+static cJSON* jcascade(const ana_cascade_margins* m, const char* inner, const char* outer) {
+  cJSON* o = cJSON_CreateObject();
+  cJSON_AddItemToObject(o, inner, jloop(&m->inner));
+  cJSON_AddItemToObject(o, outer, jloop(&m->outer));
+  mmc_json_add(o, "critical_inner_gain", m->inner_crit_gain);
+  mmc_json_add(o, "critical_outer_gain", m->outer_crit_gain);
+  return o;
+}
+
+static void json_engine(cJSON* o, const ana_engine_study* st) {
+  cJSON_AddStringToObject(o, "model",
+                          "sampled loops (ZOH at T_s) on the near-hover plants K / (s (T_r s + 1)), dead time by Pade "
+                          "order 3 (analysis/ana_engine.h); mmc: (38) with the free-flight servo, no T_r");
+  mmc_json_add(o, "T_dead_s", st->T_dead_s);
+  cJSON_AddItemToObject(o, "mmc", jcascade(&st->mmc, "rate", "angle"));
+  cJSON* pts = cJSON_AddArrayToObject(o, "points");
+  for (int i = 0; i < st->n; i++) {
+    const ana_engine_point* pt = &st->pt[i];
+    cJSON* e = cJSON_CreateObject();
+    mmc_json_add(e, "T_r_s", pt->T_r_s);
+    cJSON_AddItemToObject(e, "rotor", jcascade(&pt->rotor, "rate", "angle"));
+    cJSON_AddItemToObject(e, "height", jcascade(&pt->height, "climb_rate", "height"));
+    cJSON_AddItemToObject(e, "yaw", jcascade(&pt->yaw, "rate", "angle"));
+    cJSON_AddItemToArray(pts, e);
+  }
+}
+
 cJSON* ana_results_json(const ana_results* r) {
   cJSON* o = cJSON_CreateObject();
   mmc_json_stamp(o, "mmcsim.analyze");
@@ -186,6 +222,7 @@ cJSON* ana_results_json(const ana_results* r) {
     mmc_json_add(e, "critical_gain", r->a8_critical_gain[i]);
     cJSON_AddItemToArray(a8, e);
   }
+  if (r->engine.n > 0) json_engine(cJSON_AddObjectToObject(o, "engine_lag"), &r->engine);
   json_paper(cJSON_AddObjectToObject(o, "paper"));
   return o;
 }

@@ -200,6 +200,9 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
       compute_z_m_studies(p, gimbal, r, err, errsz))
     return -1;
   r->has_hybrid = !gimbal && p->omega_h > 0.0 && ana_hybrid_compute(p, &r->hybrid) == 0;
+  /* the engine-lag study (ana_engine.h): free flight only, the testbed's rotors give no thrust; a
+   * parameter set whose loops it cannot take (a zero gain) goes without it (n = 0: not printed) */
+  if (gimbal || ana_engine_study_compute(p, &r->engine) != 0) r->engine.n = 0;
   return 0;
 }
 

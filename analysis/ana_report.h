@@ -7,6 +7,7 @@
 
 #include "ana_design.h"
 #include "ana_hybrid.h"
+#include "ana_engine.h"
 #include "ana_tf.h"
 #include "ana_vehicle.h"
 #include "mmc_paper.h"
@@ -76,6 +77,7 @@ typedef struct ana_results {
   /* the hybrid controller's loop (ana_hybrid.h), pitch; has_hybrid 0 on the gimbal or with omega_h = 0 */
   int has_hybrid;
   ana_hybrid hybrid;
+  ana_engine_study engine;                  /* the loops through the rotors vs T_r (n = 0 on the gimbal) */
 } ana_results;
 
 /* Compute everything.  p must be valid (mmc_params_validate). 0, or -1 with a message. */

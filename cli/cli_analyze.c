@@ -339,6 +339,29 @@ static void table_hybrid(const ana_results* r) {
   row("critical Kp_out (61) of the hybrid cascade", NAN, h->kp_out_crit, NULL);
 }
 
+/* E1: the loops through the rotors against the engine lag, the mass loop beside them. */
+static void table_engine(const ana_results* r) {
+  const ana_engine_study* st = &r->engine;
+  if (st->n == 0) return;
+  const ana_cascade_margins* m = &st->mmc;
+  printf("E1 engine lag (beyond the paper): phase margin deg / gain margin of each sampled loop, dead time %g s "
+         "(Pade 3)\n", st->T_dead_s);
+  printf("  mass loop (38), no T_r: rate %.1f / %.3g, angle %.1f / %.3g, critical Kp_out %.4g (nominal %g)\n",
+         m->inner.pm_deg, m->inner.gm, m->outer.pm_deg, m->outer.gm, m->outer_crit_gain, r->p.Kp_out);
+  printf("  %6s | %-13s %-13s %9s | %-13s %-13s | %-13s %-13s\n", "T_r s", "rotor rate", "rotor angle",
+         "Kp_out_cr", "climb rate", "height", "yaw rate", "yaw");
+  for (int i = 0; i < st->n; i++) {
+    const ana_engine_point* q = &st->pt[i];
+    printf("  %6.2f | %5.1f / %-5.3g %5.1f / %-5.3g %9.4g | %5.1f / %-5.3g %5.1f / %-5.3g | %5.1f / %-5.3g %5.1f / %-5.3g\n",
+           q->T_r_s, q->rotor.inner.pm_deg, q->rotor.inner.gm, q->rotor.outer.pm_deg, q->rotor.outer.gm,
+           q->rotor.outer_crit_gain, q->height.inner.pm_deg, q->height.inner.gm, q->height.outer.pm_deg,
+           q->height.outer.gm, q->yaw.inner.pm_deg, q->yaw.inner.gm, q->yaw.outer.pm_deg, q->yaw.outer.gm);
+  }
+  printf("  (gains held at Kp_in_rotor %g, Kp_out_rotor %g, Kp_vz %g, Ki_vz %g, Kp_z %g, Kp_yaw_rate %g, Kp_yaw %g; "
+         "scenarios/sweep_engine_lag.yaml flies the critical Kp_out)\n",
+         r->p.Kp_in_rotor, r->p.Kp_out_rotor, r->p.Kp_vz, r->p.Ki_vz, r->p.Kp_z, r->p.Kp_yaw_rate, r->p.Kp_yaw);
+}
+
 static void print_table(const ana_results* r, int changed) {
   printf("mmcsim analyze: the paper's linear analysis (Haus, Orsag, Bogdan 2017), %s\n",
          r->gimbal ? "gimbal testbed G_gb (47)" : "free flight G_mm (38)");
@@ -354,6 +377,7 @@ static void print_table(const ana_results* r, int changed) {
   table_a10_a11(r);
   table_position(r);
   table_hybrid(r);
+  table_engine(r);
   printf("%d quantities differ from the paper's printed value by more than 1%% (see the notes).\n", g_differs);
 }
 

@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "mmc_units.h"
+#include "ana_engine.h"
 #include "ana_report.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
@@ -156,6 +157,25 @@ static int analytical(const mmc_params* p, int axis, exp_gain_result* r, mmc_err
   r->paper_root_locus = mmc_paper(MMC_PAPER_OUTER_CRITICAL_GAIN);
   r->paper_sim = mmc_paper(MMC_PAPER_OUTER_CRITICAL_GAIN_SIMULATION);
   return rc;
+}
+
+/* The classic rotor cascade's critical Kp_out (Kp_in_rotor held): the sampled cascade on the flying
+ * vehicle's rotor plant 4 b_f w_h L / (I s (T_r s + 1)) with the dead time T_dead (analytical_exact),
+ * and on (48) as printed, nu I_yy and omega_0 (analytical_printed). */
+static int analytical_rotor(const mmc_params* p, int axis, exp_gain_result* r, mmc_err* e) {
+  mmc_params q = *p;
+  if (axis == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
+  ana_tf g;
+  ana_cascade_margins m;
+  if (ana_plant_rotor_pitch(&q, &g) ||
+      ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_in_rotor, 0.0, q.Kp_out_rotor, &m))
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "analysis: the rotor cascade's margins failed");
+  r->analytical_exact = m.outer_crit_gain;
+  if (ana_g_r(&q, &g) || ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_in_rotor, 0.0, q.Kp_out_rotor, &m))
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "analysis: the rotor cascade's margins on (48) failed");
+  r->analytical_printed = m.outer_crit_gain;
+  r->analytical_paper_conv = r->paper_root_locus = r->paper_sim = NAN;
+  return 0;
 }
 
 /* One fixed-gain trial: 1 stable, 0 unstable, -1 error. */
@@ -299,13 +319,14 @@ static int gain_run(const exp_ctx* ctx, int ramp, exp_gain_result* r, mmc_err* e
                        sc->path, sc->kind_name, sc->controller->name);
   }
   r->p = s.p;
-  if (analytical(&s.p, g->axis, r, e) != 0) {
+  r->rotor = sim_flight(&s)->mode == CTL_ATT_ROTOR;
+  if ((r->rotor ? analytical_rotor(&s.p, g->axis, r, e) : analytical(&s.p, g->axis, r, e)) != 0) {
     sim_close(&s);
     return -1;
   }
-  /* third column: the exact sampled-data cascade around the MuJoCo linearisation */
+  /* third column: the exact sampled-data cascade around the MuJoCo linearisation (of the mass input) */
   r->linearised_exact = NAN;
-  {
+  if (!r->rotor) {
     exp_lin_result* lin = malloc(sizeof *lin);
     if (lin && exp_linearize_sim(&s, g->axis, 1e-4, lin, NULL) == 0) {
       double k;
@@ -342,6 +363,13 @@ void exp_gain_print(FILE* f, const exp_gain_result* r) {
     fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e\n", "ramp onset, linear prediction", "", r->predicted_onset_gain,
             r->onset_gain, rel(r->onset_gain, r->predicted_onset_gain));
     fprintf(f, "  masses at their stops at or after the onset: %s\n", r->onset_mass_at_stop ? "yes" : "no");
+  } else if (r->rotor) {
+    fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   (Kp_out_rotor; near-hover rotor plant, T_r, T_dead)\n",
+            "critical gain, rotor cascade", "", r->analytical_exact, r->critical_gain, r->rel_diff);
+    fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   ((48) as printed: nu I_yy, omega_0)\n",
+            "critical gain, rotor, (48) printed", "", r->analytical_printed, r->critical_gain,
+            rel(r->critical_gain, r->analytical_printed));
+    return;
   } else {
     fprintf(f, "  %-34s %10.3g %12.5g %12.5g %+12.3e\n", "critical gain, exact, free flight", r->paper_root_locus,
             r->analytical_exact, r->critical_gain, r->rel_diff);
@@ -397,6 +425,7 @@ cJSON* exp_gain_json(const exp_gain_result* r) {
       cJSON_AddItemToArray(tr, q);
     }
   }
+  if (r->rotor) cJSON_AddStringToObject(o, "loop", "rotor");
   mmc_json_add(o, "analytical_critical_gain", r->analytical_exact);
   mmc_json_add(o, "printed_plant_critical_gain", r->analytical_printed);
   mmc_json_add(o, "linearised_critical_gain", r->linearised_exact);

@@ -55,6 +55,9 @@ typedef struct exp_gain_result {
   double predicted_onset_gain;    /* ramp: the linear prediction of the onset level (see exp_gain.c) */
   double critical_gain;           /* bisection: midpoint of the final bracket (NAN for the ramp) */
   double bracket_lo, bracket_hi;
+  int rotor;                      /* 1: the classic rotor cascade (controller rotor): the analytical columns are
+                                   * its sampled cascade on the near-hover rotor plant (analysis/ana_engine.h,
+                                   * with T_r and T_dead), the paper's and the linearisation's NAN */
   double analytical_exact;        /* exact sampled cascade on the free-flight plant (analyze's free_flight) */
   double analytical_printed;      /* the same on (38) as printed (analyze's outer_critical_gain_exact) */
   double analytical_paper_conv;   /* outer_critical_gain, (61) convention */
