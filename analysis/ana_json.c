@@ -110,6 +110,36 @@ static cJSON* jcascade(const ana_cascade_margins* m, const char* inner, const ch
   return o;
 }
 
+static cJSON* jtuned(const ana_tuned* t) {
+  cJSON* o = cJSON_CreateObject();
+  mmc_json_add(o, "Kp_in", t->Kp_in);
+  mmc_json_add(o, "Kp_out", t->Kp_out);
+  cJSON_AddItemToObject(o, "rate", jloop(&t->m.inner));
+  cJSON_AddItemToObject(o, "angle", jloop(&t->m.outer));
+  cJSON_AddStringToObject(o, "rate_bound", t->inner_pm_bound ? "phase_margin" : "gain_margin");
+  cJSON_AddStringToObject(o, "angle_bound", t->outer_pm_bound ? "phase_margin" : "gain_margin");
+  mmc_json_add(o, "bandwidth_rad_s", t->bandwidth_rad_s);
+  cJSON_AddItemToObject(o, "step", jstep(&t->step));
+  return o;
+}
+
+static void json_compare(cJSON* o, const ana_compare* c) {
+  cJSON_AddStringToObject(o, "rule",
+                          "each path's rate P gain the largest with the rate loop's PM >= 60 deg and GM >= 2, then its "
+                          "angle P gain the largest with the angle loop's the same (analysis/ana_compare.h)");
+  mmc_json_add(o, "phase_margin_deg", ANA_TUNE_PM_DEG);
+  mmc_json_add(o, "gain_margin", ANA_TUNE_GM);
+  cJSON_AddItemToObject(o, "mmc", jtuned(&c->mmc));
+  cJSON* pts = cJSON_AddArrayToObject(o, "rotor");
+  for (int i = 0; i < c->n; i++) {
+    cJSON* e = jtuned(&c->rotor[i]);
+    mmc_json_add(e, "T_r_s", c->T_r_s[i]);
+    cJSON_AddItemToArray(pts, e);
+  }
+  mmc_json_add(o, "cross_bandwidth_T_r_s", c->cross_bandwidth_T_r_s);
+  mmc_json_add(o, "cross_rise_T_r_s", c->cross_rise_T_r_s);
+}
+
 static void json_engine(cJSON* o, const ana_engine_study* st) {
   cJSON_AddStringToObject(o, "model",
                           "sampled loops (ZOH at T_s) on the near-hover plants K / (s (T_r s + 1)), dead time by Pade "
@@ -223,6 +253,7 @@ cJSON* ana_results_json(const ana_results* r) {
     cJSON_AddItemToArray(a8, e);
   }
   if (r->engine.n > 0) json_engine(cJSON_AddObjectToObject(o, "engine_lag"), &r->engine);
+  if (r->has_compare) json_compare(cJSON_AddObjectToObject(o, "comparison"), &r->compare);
   json_paper(cJSON_AddObjectToObject(o, "paper"));
   return o;
 }

@@ -206,6 +206,18 @@ int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* e
   return 0;
 }
 
+int ana_results_compare(ana_results* r, char* err, size_t errsz) {
+  r->has_compare = 0;
+  if (r->gimbal) return 0;
+  if (ana_compare_compute(&r->p, &r->compare) != 0) {
+    snprintf(err, errsz, "the actuators' comparison: a loop could not be tuned for PM %g deg, GM %g", ANA_TUNE_PM_DEG,
+             ANA_TUNE_GM);
+    return -1;
+  }
+  r->has_compare = 1;
+  return 0;
+}
+
 /* ---------------- plot data ---------------- */
 
 /* Each plot-data CSV is written through a temporary and renamed (util/mmc_fs.h):
@@ -413,6 +425,29 @@ static int write_steps(const ana_results* r, const char* dir, char* err, size_t 
   return close_csv(&a, err, errsz);
 }
 
+/* The comparison: per T_r the rotor path's tuned gains, bandwidth and step against the mass path's
+ * (constant), with the crossing T_r as columns of every row (NaN: none). */
+static int write_compare(const ana_results* r, const char* dir, char* err, size_t errsz) {
+  if (!r->has_compare) return 0;
+  const ana_compare* c = &r->compare;
+  mmc_fs_file a;
+  FILE* f = open_csv(&a, dir, "compare_actuators.csv",
+                     "T_r_s,rotor_Kp_in,rotor_Kp_out,rotor_bandwidth_rad_s,rotor_rise_s,rotor_overshoot_pct,"
+                     "rotor_settling_s,mmc_Kp_in,mmc_Kp_out,mmc_bandwidth_rad_s,mmc_rise_s,mmc_overshoot_pct,"
+                     "mmc_settling_s,cross_bandwidth_T_r_s,cross_rise_T_r_s\n",
+                     err, errsz);
+  if (!f) return -1;
+  const ana_tuned* m = &c->mmc;
+  for (int i = 0; i < c->n; i++) {
+    const ana_tuned* t = &c->rotor[i];
+    fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", c->T_r_s[i], t->Kp_in,
+            t->Kp_out, t->bandwidth_rad_s, t->step.rise_s, t->step.overshoot_pct, t->step.settling_s, m->Kp_in,
+            m->Kp_out, m->bandwidth_rad_s, m->step.rise_s, m->step.overshoot_pct, m->step.settling_s,
+            c->cross_bandwidth_T_r_s, c->cross_rise_T_r_s);
+  }
+  return close_csv(&a, err, errsz);
+}
+
 int ana_plot_data_write(const ana_results* r, const char* dir, char* err, size_t errsz) {
   if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
     snprintf(err, errsz, "--plot-data: cannot create directory %s: %s", dir, strerror(errno));
@@ -420,7 +455,7 @@ int ana_plot_data_write(const ana_results* r, const char* dir, char* err, size_t
   }
   int (*w[])(const ana_results*, const char*, char*, size_t) = {write_bode, write_surface, write_sweep,
                                                                  write_servo, write_sensitivity, write_loci,
-                                                                 write_steps};
+                                                                 write_steps, write_compare};
   for (size_t i = 0; i < sizeof(w) / sizeof(w[0]); i++) {
     err[0] = '\0';
     if (w[i](r, dir, err, errsz)) {

@@ -5,6 +5,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "ana_compare.h"
 #include "ana_design.h"
 #include "ana_hybrid.h"
 #include "ana_engine.h"
@@ -78,10 +79,16 @@ typedef struct ana_results {
   int has_hybrid;
   ana_hybrid hybrid;
   ana_engine_study engine;                  /* the loops through the rotors vs T_r (n = 0 on the gimbal) */
+  int has_compare;                          /* 1: compare filled (ana_results_compare) */
+  ana_compare compare;                      /* the two actuators tuned for the same margins vs T_r */
 } ana_results;
 
 /* Compute everything.  p must be valid (mmc_params_validate). 0, or -1 with a message. */
 int ana_results_compute(const mmc_params* p, int gimbal, ana_results* r, char* err, size_t errsz);
+/* The fair comparison of the actuators (ana_compare.h) into r->compare, after ana_results_compute: what
+ * `analyze` prints and writes (about 0.5 s of tuning; the kinds that take ana_results for one number go
+ * without it).  Nothing on the gimbal (no thrust); 0, or -1 with a message. */
+int ana_results_compare(ana_results* r, char* err, size_t errsz);
 
 /* The plot data of Figs. 4, 5, 7, 8, 9, 10-12, 13, 14 as CSV files in dir (created
  * if missing).  0, or -1 with a message naming the file. */

@@ -362,6 +362,29 @@ static void table_engine(const ana_results* r) {
          r->p.Kp_in_rotor, r->p.Kp_out_rotor, r->p.Kp_vz, r->p.Ki_vz, r->p.Kp_z, r->p.Kp_yaw_rate, r->p.Kp_yaw);
 }
 
+/* E2: the two actuator paths tuned for the same margins, as a function of T_r. */
+static void table_compare(const ana_results* r) {
+  if (!r->has_compare) return;
+  const ana_compare* c = &r->compare;
+  const ana_tuned* m = &c->mmc;
+  printf("E2 the actuators compared, each tuned for PM %g deg and GM %g (rate gain, then angle gain, the largest "
+         "that meet both)\n", ANA_TUNE_PM_DEG, ANA_TUNE_GM);
+  printf("  %-10s %9s %9s %8s %8s %8s %10s %8s %9s\n", "path", "Kp_in", "Kp_out", "rate PM", "angle PM", "angle GM",
+         "bw rad/s", "rise s", "overshoot");
+  printf("  %-10s %9.4g %9.4g %8.1f %8.1f %8.3g %10.4g %8.4g %8.2f%%\n", "mass", m->Kp_in, m->Kp_out, m->m.inner.pm_deg,
+         m->m.outer.pm_deg, m->m.outer.gm, m->bandwidth_rad_s, m->step.rise_s, m->step.overshoot_pct);
+  for (int i = 0; i < c->n; i++) {
+    const ana_tuned* t = &c->rotor[i];
+    char name[32];
+    snprintf(name, sizeof name, "rotor %.2f", c->T_r_s[i]);
+    printf("  %-10s %9.4g %9.4g %8.1f %8.1f %8.3g %10.4g %8.4g %8.2f%%\n", name, t->Kp_in, t->Kp_out,
+           t->m.inner.pm_deg, t->m.outer.pm_deg, t->m.outer.gm, t->bandwidth_rad_s, t->step.rise_s,
+           t->step.overshoot_pct);
+  }
+  printf("  the rotors are the faster below T_r = %.4g s (bandwidth) and %.4g s (rise time); dead time %g s\n",
+         c->cross_bandwidth_T_r_s, c->cross_rise_T_r_s, r->p.T_dead);
+}
+
 static void print_table(const ana_results* r, int changed) {
   printf("mmcsim analyze: the paper's linear analysis (Haus, Orsag, Bogdan 2017), %s\n",
          r->gimbal ? "gimbal testbed G_gb (47)" : "free flight G_mm (38)");
@@ -378,6 +401,7 @@ static void print_table(const ana_results* r, int changed) {
   table_position(r);
   table_hybrid(r);
   table_engine(r);
+  table_compare(r);
   printf("%d quantities differ from the paper's printed value by more than 1%% (see the notes).\n", g_differs);
 }
 
@@ -482,7 +506,7 @@ int cli_cmd_analyze(int argc, char** argv) {
   sim_model_free(&mdl);
   if (prc != 0) return cli_fail("analyze", &e);
   ana_results r;
-  if (ana_results_compute(&p, a.gimbal, &r, err, sizeof err)) {
+  if (ana_results_compute(&p, a.gimbal, &r, err, sizeof err) || ana_results_compare(&r, err, sizeof err)) {
     fprintf(stderr, "mmcsim analyze: %s\n", err);
     return CLI_EXIT_FAIL;
   }

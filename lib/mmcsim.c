@@ -268,7 +268,7 @@ char* mmcsim_analyze_json(const mmcsim_sim* x, const char* const* sets, int n_se
   ana_results* r = malloc(sizeof *r);
   if (!r) return snprintf(err, errsz, "out of memory"), NULL;
   char* text = NULL;
-  if (ana_results_compute(&p, x->s.gimbal, r, err, errsz) == 0) {
+  if (ana_results_compute(&p, x->s.gimbal, r, err, errsz) == 0 && ana_results_compare(r, err, errsz) == 0) {
     cJSON* o = ana_results_json(r);
     text = o ? cJSON_Print(o) : NULL;
     cJSON_Delete(o);

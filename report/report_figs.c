@@ -237,6 +237,25 @@ static const report_fig k_figs[] = {
      "f using 't_s':'pitch_deg' w l lw 1.5 lc 1 t 'pitch', "
      "f using 't_s':(100*column('mass1_m')) axes x1y2 w l lw 1 lc 2 t 'mass x_1 (right axis)'\n"
      "unset multiplot\n"},
+    {"compare_actuators", "Actuators compared",
+     "Beyond the paper: the mass path and the classic rotor path, each tuned for phase margin 60 deg and gain margin "
+     "2 (rate gain, then angle gain, the largest that meet both), against the engine lag T_r: closed-loop bandwidth "
+     "and the angle step's rise time; the rotors are the faster left of the crossing",
+     "mmcsim analyze --plot-data (E2)", AN "compare_actuators.csv", 900, 800,
+     "set multiplot layout 2,1 title 'each path tuned for PM 60 deg, GM 2'\n"
+     "set xlabel 'engine time constant T_r [s]'\nset key top right\n"
+     "stats f using 'cross_bandwidth_T_r_s' name 'CB' nooutput\n"
+     "stats f using 'cross_rise_T_r_s' name 'CR' nooutput\n"
+     "set ylabel 'closed-loop bandwidth [rad/s]'\n"
+     "set arrow 1 from CB_mean, graph 0 to CB_mean, graph 1 nohead dt 3 lc rgb 'black'\n"
+     "plot f using 'T_r_s':'rotor_bandwidth_rad_s' w lp lw 2 pt 7 lc 3 t 'rotor speeds', "
+     "f using 'T_r_s':'mmc_bandwidth_rad_s' w l lw 2 lc 1 t 'moving masses'\n"
+     "unset arrow 1\n"
+     "set ylabel 'rise time 10-90 % [s]'\nset key top left\n"
+     "set arrow 2 from CR_mean, graph 0 to CR_mean, graph 1 nohead dt 3 lc rgb 'black'\n"
+     "plot f using 'T_r_s':'rotor_rise_s' w lp lw 2 pt 7 lc 3 t 'rotor speeds', "
+     "f using 'T_r_s':'mmc_rise_s' w l lw 2 lc 1 t 'moving masses'\n"
+     "unset multiplot\n"},
     {"bode_sim", "Bode, simulated vs analytical",
      "Frequency response of the pitch plant measured on the nonlinear simulation (sinusoids of the mass reference "
      "in hover, DFT over whole periods) and from the MuJoCo linearisation, against the analytical (38)",

@@ -48,6 +48,23 @@ static inline int test_model_params(const sim_model* mdl, const char* const* set
   return sim_params_resolve(&mdl->params, NULL, &ov, p, e);
 }
 
+/* The parameters of the free-flight model models/mmc_quad.xml as a run without --set has them.  0, or -1
+ * after printing the error and failing a check. */
+static inline int test_quad_params(mmc_params* p) {
+  sim_model mdl;
+  mmc_err e;
+  char model[512];
+  snprintf(model, sizeof model, "%s/models/mmc_quad.xml", MMC_SOURCE_DIR);
+  if (test_model_load(&mdl, model) != 0) return -1;
+  int rc = test_model_params(&mdl, NULL, 0, p, &e);
+  sim_model_free(&mdl);
+  if (rc != 0) {
+    fprintf(stderr, "%s\n", e.msg);
+    CHECK(0);
+  }
+  return rc;
+}
+
 /* The configuration of block b in sc, writable (a test that edits a loaded block, as it edited the
  * scenario's own fields before blocks); NULL when b is not in sc's schema.  sc is the caller's own,
  * so its block storage is writable. */

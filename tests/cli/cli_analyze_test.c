@@ -200,7 +200,7 @@ static void test_plot_data(const char* dir) {
   free(out);
   const char* files[] = {"fig4_bode.csv", "fig5_surface.csv", "fig7_sweep.csv", "fig8_speed_torque.csv",
                          "fig9_sensitivity.csv", "fig10_12_root_loci.csv", "fig13_rate_steps.csv",
-                         "fig14_root_loci_design.csv"};
+                         "fig14_root_loci_design.csv", "compare_actuators.csv"};
   for (size_t i = 0; i < sizeof(files) / sizeof(files[0]); i++) {
     char p[4096], line[512];
     snprintf(p, sizeof p, "%s/%s", dir, files[i]);
@@ -210,7 +210,7 @@ static void test_plot_data(const char* dir) {
     int lines = 0;
     while (fgets(line, sizeof line, f)) lines++;
     fclose(f);
-    CHECK(lines > 10); /* a header and data rows */
+    CHECK(lines > 10); /* a header and data rows (compare_actuators.csv: one per T_r of the study, 10) */
   }
 }
 

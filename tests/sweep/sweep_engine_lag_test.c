@@ -36,13 +36,8 @@ int main(int argc, char** argv) {
   CHECK(csv != NULL);
   if (!csv) return TEST_SUMMARY();
   /* the nominal parameters, as the sweep's base scenario has them */
-  sim_model mdl;
   mmc_params p0;
-  mmc_err e;
-  char model[512];
-  snprintf(model, sizeof model, "%s/models/mmc_quad.xml", MMC_SOURCE_DIR);
-  if (test_model_load(&mdl, model) != 0 || test_model_params(&mdl, NULL, 0, &p0, &e) != 0) return TEST_SUMMARY();
-  sim_model_free(&mdl);
+  if (test_quad_params(&p0) != 0) return TEST_SUMMARY();
   /* the header names the columns; find them */
   char* line = strtok(csv, "\n");
   int col_ctl = -1, col_tr = -1, col_sim = -1, col_ana = -1, nc = 0;
