@@ -21,8 +21,9 @@ run() { # jobs -> "wall_s cpu_s cores_busy_with_others'_work"
 }
 # the children's CPU time is in /usr/bin/time's user and system (it counts waited-for children)
 r1=$(run 1); r2=$(run 2)
+# (the convergence table's last column is each case's CPU time: dropped)
 untimed() { grep -v -e ' wall' -e '<th>date (UTC)</th>' -e '<th>command</th>' -e 'wall_s' "$1" |
-  sed "s|$out/jobs[12]|OUT|g"; }
+  sed -E -e "s|$out/jobs[12]|OUT|g" -e 's/^(  (euler|rk4) .*[^ ]) +[0-9.]+$/\1/'; }
 same=no
 cmp -s <(untimed "$out/jobs1/index.html") <(untimed "$out/jobs2/index.html") && same=yes
 read -r w1 c1 b1 <<< "$r1"
