@@ -13,6 +13,7 @@ add_library(mmc_sim STATIC
   sim_waypoints.c
   sim_payload.c
   sim_plant.c
+  sim_step_check.c
   sim_modules.c
   sim_log.c
   sim_stop.c
