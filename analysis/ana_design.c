@@ -9,7 +9,8 @@
 double ana_rigid_inertia_yy(const mmc_params* p) { return p->nu * p->I_yy; }
 
 double ana_rigid_inertia_yy_points(const mmc_params* p) {
-  return p->I_yy - 2.0 * p->m * 0.25 * p->L * p->L - 4.0 * p->m * p->z_m * p->z_m;
+  double rest = mmc_params_mass_rest(p);
+  return p->I_yy - 2.0 * p->m * rest * rest - 4.0 * p->m * p->z_m * p->z_m;
 }
 
 double ana_a3_inertia_yy(const mmc_params* p, double I_b_yy, double m_kg, double L_m, double x_m) {

@@ -21,6 +21,7 @@
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
   <size nconmax="100" njmax="300"/>
 
+  <include file="vehicle_params.xml"/>
   <include file="vehicle_defs.xml"/>
 
   <!-- The testbed: the paper's PI-P cascade with the rate low-pass (Ki_out = 1, T_f = 0.02 s), an ideal

@@ -7,6 +7,7 @@
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
   <size nconmax="100" njmax="300"/>
 
+  <include file="vehicle_params.xml"/>
   <include file="vehicle_defs.xml"/>
 
   <!-- Free flight: the paper's P-P attitude cascade (no angle integral, no rate filter; the testbed

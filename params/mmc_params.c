@@ -144,14 +144,20 @@ int mmc_params_validate(const mmc_params* p, char* err, size_t errsz) {
       return -1;
     }
   }
-  if (!(p->dl < 0.5 * p->L)) {
-    snprintf(err, errsz, "parameter dl = %g is beyond the rail: allowed (0, L/2) = (0, %g) m", p->dl, 0.5 * p->L);
+  double rest = mmc_params_mass_rest(p);
+  if (!(p->dl < rest)) {
+    if (p->l_m > 0.0)
+      snprintf(err, errsz, "parameter dl = %g is beyond the rail: allowed (0, l_m) = (0, %g) m", p->dl, rest);
+    else
+      snprintf(err, errsz, "parameter dl = %g is beyond the rail: allowed (0, L/2) = (0, %g) m", p->dl, rest);
     return -1;
   }
   return 0;
 }
 
 double mmc_params_hover_omega(const mmc_params* p) { return sqrt(p->M * p->g / (4.0 * p->b_f)); }
+
+double mmc_params_mass_rest(const mmc_params* p) { return p->l_m > 0.0 ? p->l_m : 0.5 * p->L; }
 
 double mmc_params_mass_rotor_ratio(const mmc_params* p) {
   return 2.0 * p->m * p->g / (4.0 * p->b_f * mmc_params_hover_omega(p) * p->L);

@@ -63,6 +63,9 @@ int mmc_params_validate(const mmc_params* p, char* err, size_t errsz);
 
 /* Rotor speed at which the four rotors carry M g: sqrt(M g / (4 b_f)). */
 double mmc_params_hover_omega(const mmc_params* p);
+
+/* The masses' rest position from the centre along their arms, m: l_m, or L/2 (mid-arm) when l_m = 0. */
+double mmc_params_mass_rest(const mmc_params* p);
 /* The rotor differential that gives the moment of a metre of mass reference, (rad/s) per m:
  * k_m / k_r, k_m = 2 m g (N m per m: both masses of an axis), k_r = 4 b_f w_h L (N m per rad/s of
  * rotor differential at the hover speed w_h).  The hybrid controller's slow-path gain

@@ -135,7 +135,7 @@ static void rigid_inertia(const mmc_params* p, double i_rb[3]) {
   double m_rb = p->M - 4.0 * p->m;
   double zc = 4.0 * p->m * p->z_m / p->M;
   double i_cube = p->m * MMC_MASS_CUBE_EDGE_M * MMC_MASS_CUBE_EDGE_M / 6.0;
-  double half = 0.5 * p->L, dz = p->z_m - zc;
+  double half = mmc_params_mass_rest(p), dz = p->z_m - zc;
   /* about x: masses 2, 4 are at y = +-L/2; all four at dz; the rigid body at -zc */
   double common = m_rb * zc * zc + 4.0 * i_cube + 4.0 * p->m * dz * dz;
   i_rb[0] = p->I_xx - common - 2.0 * p->m * half * half;
@@ -200,7 +200,7 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
   double i_cube = p->m * MMC_MASS_CUBE_EDGE_M * MMC_MASS_CUBE_EDGE_M / 6.0;
   mmc_rotor_cfg rotor;
   mmc_rotor_cfg_from_params(p, &rotor);
-  double half = 0.5 * p->L;
+  double half = 0.5 * p->L, rest = mmc_params_mass_rest(p);
   char name[32];
   for (int j = 0; j < 4; j++) {
     double dx = k_arm_dir[j][0], dy = k_arm_dir[j][1];
@@ -210,8 +210,8 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
       m->body_inertia[3 * mb + k] = i_cube;
       m->body_ipos[3 * mb + k] = 0.0;
     }
-    m->body_pos[3 * mb] = dx * half;
-    m->body_pos[3 * mb + 1] = dy * half;
+    m->body_pos[3 * mb] = dx * rest;
+    m->body_pos[3 * mb + 1] = dy * rest;
     m->body_pos[3 * mb + 2] = p->z_m;
     int s = v.site_rotor[j];
     m->site_pos[3 * s] = dx * p->L;
@@ -239,14 +239,17 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
     snprintf(name, sizeof(name), "arm%d", j + 1);
     set_geom(m, name, dx * half, dy * half, 0.0, 1, half);
     snprintf(name, sizeof(name), "rail%d", j + 1);
-    set_geom(m, name, dx * half, dy * half, p->z_m - 0.046, j % 2 == 0 ? 0 : 1, p->dl + 0.04);
+    set_geom(m, name, dx * rest, dy * rest, p->z_m - 0.046, j % 2 == 0 ? 0 : 1, p->dl + 0.04);
     /* the rails' end stops (check-model): 5 mm beyond the mass cube at -+dl */
     snprintf(name, sizeof(name), "stop%d_in", j + 1);
-    set_geom(m, name, dx * (half - p->dl - 0.05), dy * (half - p->dl - 0.05), p->z_m, -1, 0.0);
+    set_geom(m, name, dx * (rest - p->dl - 0.05), dy * (rest - p->dl - 0.05), p->z_m, -1, 0.0);
     snprintf(name, sizeof(name), "stop%d_out", j + 1);
-    set_geom(m, name, dx * (half + p->dl + 0.05), dy * (half + p->dl + 0.05), p->z_m, -1, 0.0);
+    set_geom(m, name, dx * (rest + p->dl + 0.05), dy * (rest + p->dl + 0.05), p->z_m, -1, 0.0);
+    /* the engine (radius 0.06) narrowed where a mass at its outer stop would touch it: its face
+     * 5 mm beyond the mass cube at +dl (Table 1 leaves 0.125 m, the Gazebo set 0.05 m), at least 5 mm */
     snprintf(name, sizeof(name), "engine%d", j + 1);
-    set_geom(m, name, dx * p->L, dy * p->L, p->z_r - 0.09, -1, 0.0);
+    double r_eng = fmax(p->L - (rest + p->dl + 0.045), 0.005);
+    set_geom(m, name, dx * p->L, dy * p->L, p->z_r - 0.09, 0, r_eng < 0.06 ? r_eng : 0.06);
     snprintf(name, sizeof(name), "disc%d", j + 1);
     set_geom(m, name, dx * p->L, dy * p->L, p->z_r, -1, 0.0);
   }

@@ -23,7 +23,7 @@ sed -e "s#file=\"vehicle_#file=\"$rel/vehicle_#" -e '/<freejoint/d' "$src/models
 {
   echo '<mujoco model="mmc_no_mass3">'
   echo '  <custom>'
-  sed -n '/<custom>/,/<\/custom>/p' "$src/models/vehicle_defs.xml" "$src/models/mmc_quad.xml" | grep '<numeric'
+  sed -n '/<custom>/,/<\/custom>/p' "$src/models/vehicle_params.xml" "$src/models/mmc_quad.xml" | grep '<numeric'
   echo '  </custom>'
   cat "$here/models/no_mass3_body.xml.in"
 } > "$gen/no_mass3.xml"

@@ -5,6 +5,7 @@
 <mujoco model="check_hub">
   <compiler angle="radian"/>
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
+  <include file="../../models/vehicle_params.xml"/>
   <include file="../../models/vehicle_defs.xml"/>
   <custom>
     <numeric name="Ki_out" data="0"/>

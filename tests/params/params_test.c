@@ -17,6 +17,7 @@ static void fill_valid(mmc_params* p) {
   p->m = 1.0;
   p->L = 0.84;
   p->dl = 0.25;
+  p->l_m = 0.0; /* the masses at mid-arm, L/2 */
 }
 
 int main(void) {
@@ -24,6 +25,16 @@ int main(void) {
   char err[256];
   fill_valid(&p);
   CHECK(mmc_params_validate(&p, err, sizeof err) == 0);
+
+  /* the travel must stay below the masses' rest position: L/2, or l_m when given */
+  p.l_m = 0.2;
+  CHECK(mmc_params_validate(&p, err, sizeof err) == -1);
+  CHECK(strstr(err, "dl") && strstr(err, "l_m"));
+  p.l_m = 0.5;
+  CHECK(mmc_params_validate(&p, err, sizeof err) == 0);
+  CHECK(mmc_params_mass_rest(&p) == 0.5);
+  p.l_m = 0.0;
+  CHECK(mmc_params_mass_rest(&p) == 0.42);
 
   CHECK(mmc_param_find("z_m") >= 0);
   CHECK(mmc_param_find("nope") == -1);

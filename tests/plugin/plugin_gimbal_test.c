@@ -56,9 +56,9 @@ static mjModel* load_abs(const char* path) {
 static void test_shared_vehicle(void) {
   char dir[] = "/tmp/mmc_gimbal_test_XXXXXX";
   if (!mkdtemp(dir)) exit(2);
-  const char* files[4] = {"mmc_quad.xml", "mmc_gimbal.xml", "vehicle_defs.xml", "vehicle_body.xml"};
+  const char* files[5] = {"mmc_quad.xml", "mmc_gimbal.xml", "vehicle_params.xml", "vehicle_body.xml", "vehicle_defs.xml"};
   char from[1200], to[1200];
-  for (int i = 0; i < 4; i++) {
+  for (int i = 0; i < 5; i++) {
     snprintf(from, sizeof from, "%s/models/%s", MMC_SOURCE_DIR, files[i]);
     snprintf(to, sizeof to, "%s/%s", dir, files[i]);
     const char* find = NULL;
@@ -74,7 +74,7 @@ static void test_shared_vehicle(void) {
     mmc_params p;
     mmc_vehicle v;
     mmc_plugin* pl = pt_setup(m, &p, &v);
-    CHECK(p.m == 1.5); /* the edited numeric of the shared vehicle_defs.xml */
+    CHECK(p.m == 1.5); /* the edited numeric of the shared vehicle_params.xml */
     CHECK(m->body_mass[v.body_mass[0]] == 1.5);
     CHECK(m->body_mass[v.body] == p.M - 4 * 1.5);
     int hub = mj_name2id(m, mjOBJ_GEOM, "hub");
@@ -83,7 +83,7 @@ static void test_shared_vehicle(void) {
     mj_deleteModel(m);
     unlink(to);
   }
-  for (int i = 2; i < 4; i++) {
+  for (int i = 2; i < 5; i++) {
     snprintf(to, sizeof to, "%s/%s", dir, files[i]);
     unlink(to);
   }
