@@ -84,7 +84,7 @@ static void usage(FILE* f) {
           "the case document: of an experiment kind, its 'mmcsim run --json' (e.g. critical_gain,\n"
           "crossover_rad_s, analytical_critical_gain); of kind flight, the case's 'mmcsim run --json'\n"
           "(status, diverged, params.NAME, steps[i].rise_time_s / overshoot_pct / settling_time_s /\n"
-          "undershoot_pct / ..., hold.*) plus\n"
+          "undershoot_pct / ..., hold.* without the steps' transients, tracking.* the whole run) plus\n"
           "  response.stable, decay_ratio, err_mid, err_late   last reference step: peak |error| in\n"
           "      the 3rd and 4th quarter of its window; stable = not diverged and (ratio < 0.95 or\n"
           "      err_late < 0.1 %% of the step)\n"

@@ -113,6 +113,13 @@ static double field(const sim_log_row* r, size_t off) {
   return v;
 }
 
+/* |value - ref| of hold axis ax in row r (yaw wrapped to [-180, 180)). */
+static double hold_dev(const sim_log_row* r, int ax) {
+  double d = field(r, k_val_off[ax]) - field(r, k_ref_off[ax]);
+  if (ax == SIM_AXIS_YAW) d = fmod(d + 540.0, 360.0) - 180.0;
+  return fabs(d);
+}
+
 /* ---- the run, row by row ---- */
 
 void sim_metrics_begin(sim_metrics_acc* a, const sim_scenario* sc, double dl_m, sim_step_metrics* out, int max) {
@@ -161,15 +168,33 @@ static void window_open(sim_metrics_acc* a, int e) {
     m->cross_dev_deg = m->cross_axis >= 0 ? 0.0 : NAN;
     m->mass_stop_t_s = NAN;
     sim_step_acc_begin(&a->resp[a->n_open], pt->ref[ax]);
+    a->dev_settled[a->n_open] = a->dev_window[a->n_open] = 0.0;
     a->open_idx[a->n_open++] = a->count++;
   }
   for (int ax = 0; ax < SIM_AXIS_COUNT; ax++) a->prev_ref[ax] = pt->ref[ax];
+}
+
+static void hold_take(double* peak, double d) {
+  if (d > *peak) *peak = d;
+}
+
+/* The held deviation of hold axis ax (sim_hold_metrics.*_dev_*). */
+static double* held_peak(sim_hold_metrics* h, int ax) {
+  double* const p[SIM_HOLD_AXES] = {&h->roll_dev_deg, &h->pitch_dev_deg, &h->yaw_dev_deg, &h->altitude_dev_m};
+  return p[ax];
 }
 
 static void window_close(sim_metrics_acc* a) {
   for (int k = 0; k < a->n_open; k++) {
     sim_step_metrics* m = &a->out[a->open_idx[k]];
     if (sim_step_acc_end(&a->resp[k], &m->resp) != 0) m->resp.rise_time_s = m->resp.settling_time_s = NAN;
+    if (m->axis >= SIM_HOLD_AXES || a->resp[k].n == 0) continue; /* no rows: nothing to hold */
+    if (isnan(m->resp.settling_time_s)) { /* never settled: its transient counts, flagged */
+      hold_take(held_peak(&a->hold, m->axis), a->dev_window[k]);
+      a->hold.unsettled_steps++;
+    } else {
+      hold_take(held_peak(&a->hold, m->axis), a->dev_settled[k]);
+    }
   }
   a->n_open = 0;
 }
@@ -180,7 +205,17 @@ static void window_add(sim_metrics_acc* a, const sim_log_row* r) {
   double dz = fabs(r->pos_z_m - r->height_ref_m);
   for (int k = 0; k < a->n_open; k++) {
     sim_step_metrics* m = &a->out[a->open_idx[k]];
-    sim_step_acc_add(&a->resp[k], r->t_s, field(r, k_val_off[m->axis]));
+    double y = field(r, k_val_off[m->axis]);
+    sim_step_acc_add(&a->resp[k], r->t_s, y);
+    if (m->axis < SIM_HOLD_AXES) { /* the held part starts after the last row outside the band */
+      double d = hold_dev(r, m->axis);
+      hold_take(&a->dev_window[k], d);
+      if (fabs(y - a->resp[k].target) > a->resp[k].band)
+        a->dev_settled[k] = 0.0;
+      else
+        hold_take(&a->dev_settled[k], d);
+      a->row_stepping |= 1u << m->axis;
+    }
     if (m->cross_axis >= 0) {
       double d = fabs(field(r, k_val_off[m->cross_axis]) - field(r, k_ref_off[m->cross_axis]));
       if (d > m->cross_dev_deg) m->cross_dev_deg = d;
@@ -224,12 +259,14 @@ static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
     a->t_first_s = r->t_s;
   }
   a->t_last_row_s = r->t_s;
+  double* const err_max[SIM_HOLD_AXES] = {&h->roll_err_max_deg, &h->pitch_err_max_deg, &h->yaw_err_max_deg,
+                                          &h->altitude_err_max_m};
+  for (int ax = 0; ax < SIM_HOLD_AXES; ax++) {
+    double dev = hold_dev(r, ax);
+    hold_take(err_max[ax], dev);
+    if (!(a->row_stepping & (1u << ax))) hold_take(held_peak(h, ax), dev); /* held: no step of its own open */
+  }
   double d;
-  if ((d = fabs(r->pos_z_m - r->height_ref_m)) > h->altitude_dev_m) h->altitude_dev_m = d;
-  if ((d = fabs(r->roll_deg - r->roll_ref_deg)) > h->roll_dev_deg) h->roll_dev_deg = d;
-  if ((d = fabs(r->pitch_deg - r->pitch_ref_deg)) > h->pitch_dev_deg) h->pitch_dev_deg = d;
-  double dy = fmod(r->yaw_deg - r->yaw_ref_deg + 540.0, 360.0) - 180.0; /* wrap to [-180, 180) */
-  if ((d = fabs(dy)) > h->yaw_dev_deg) h->yaw_dev_deg = d;
   if ((d = hypot(r->pos_x_m - a->x0_m, r->pos_y_m - a->y0_m)) > h->horiz_drift_m) h->horiz_drift_m = d;
   double ex = r->pos_x_m - r->x_ref_m, ey = r->pos_y_m - r->y_ref_m, ez = r->pos_z_m - r->height_ref_m;
   double e = sqrt(ex * ex + ey * ey + ez * ez);
@@ -265,6 +302,7 @@ static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
 void sim_metrics_add(sim_metrics_acc* a, const sim_log_row* r) {
   const sim_scenario* sc = a->sc;
   double t = r->t_s;
+  a->row_stepping = 0;
   if (a->entry >= 0 && in_window(a, t)) window_add(a, r);
   while (a->entry + 1 < sc->n_schedule && t >= sc->schedule[a->entry + 1].t_s - 1e-9) {
     window_close(a);
@@ -319,14 +357,21 @@ int sim_metrics_steps(const sim_scenario* sc, const sim_log_row* rows, size_t n,
   return count;
 }
 
-void sim_metrics_hold(const sim_log_row* rows, size_t n, double dl_m, sim_hold_metrics* out) {
+void sim_metrics_hold(const sim_scenario* sc, const sim_log_row* rows, size_t n, double dl_m, sim_hold_metrics* out) {
   static const sim_scenario k_none; /* no schedule: the hold metrics only */
   sim_metrics_acc* a = malloc(sizeof *a);
+  int max = sc ? SIM_AXIS_COUNT * sc->n_schedule : 0;
+  sim_step_metrics* steps = max > 0 ? calloc((size_t)max, sizeof *steps) : NULL;
   memset(out, 0, sizeof *out);
-  if (!a) return;
-  sim_metrics_begin(a, &k_none, dl_m, NULL, 0);
+  if (!a || (max > 0 && !steps)) {
+    free(a);
+    free(steps);
+    return;
+  }
+  sim_metrics_begin(a, sc ? sc : &k_none, dl_m, steps, max);
   if (n > 0) a->t_tail_s = 0.9 * rows[n - 1].t_s;
   for (size_t i = 0; i < n; i++) sim_metrics_add(a, &rows[i]);
   sim_metrics_end(a, out);
   free(a);
+  free(steps);
 }

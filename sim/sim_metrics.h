@@ -60,12 +60,28 @@ typedef struct sim_step_metrics {
   long n_mid, n_late;
 } sim_step_metrics;
 
-/* Whole-run hold metrics (for hover): peak deviations from the references. */
+/* The hold axes: those of the hold and tracking metrics (roll, pitch, yaw, height: SIM_AXIS_ROLL ..
+ * SIM_AXIS_HEIGHT). */
+enum { SIM_HOLD_AXES = 4 };
+
+/* Whole-run metrics of a run.  hold.*_dev_*: how well each reference is held, its steps' transients
+ * left out; tracking.*: the same deviation over every row. */
 typedef struct sim_hold_metrics {
-  double altitude_dev_m;    /* peak |height - ref| */
-  double roll_dev_deg;      /* peak |roll - ref| */
+  /* peak |value - ref| of each axis over the rows in which its reference is held: a step of the axis
+   * (sim_step_metrics) leaves out its window's rows up to its settling time (the last row outside the
+   * 2 % band; the rows after it are held); a step that never settles into its band leaves out nothing
+   * (its whole window counts) and is counted in unsettled_steps.  The other axes' steps leave the axis
+   * held (their cross-coupling counts).  Yaw wrapped to [-180, 180). */
+  double altitude_dev_m;    /* height, m */
+  double roll_dev_deg;
   double pitch_dev_deg;
   double yaw_dev_deg;
+  int unsettled_steps;      /* the hold axes' steps that never settled (their transients counted) */
+  /* peak |value - ref| over the whole run, step transients included (the tracking error) */
+  double altitude_err_max_m;
+  double roll_err_max_deg;
+  double pitch_err_max_deg;
+  double yaw_err_max_deg;
   double horiz_drift_m;     /* peak horizontal distance from the start */
   double mass_max_m;        /* peak |mass displacement| */
   /* a bounded limit cycle: the largest number, over the four masses, of swings from one end stop to
@@ -111,8 +127,10 @@ typedef struct sim_hold_metrics {
 int sim_metrics_steps(const sim_scenario* sc, const sim_log_row* rows, size_t n, double dl_m,
                       sim_step_metrics* out, int max);
 
-/* The whole-run hold metrics of a run's rows (rail swings and limit cycle with the dl given). */
-void sim_metrics_hold(const sim_log_row* rows, size_t n, double dl_m, sim_hold_metrics* out);
+/* The whole-run hold metrics of a run's rows (rail swings and limit cycle with the dl given); the
+ * steps' transients of sc's schedule left out of the held deviations (sc NULL: no schedule, every row
+ * held). */
+void sim_metrics_hold(const sim_scenario* sc, const sim_log_row* rows, size_t n, double dl_m, sim_hold_metrics* out);
 
 /* ---- online: the same metrics a row at a time, so a run of any length needs fixed memory ---- */
 
@@ -150,6 +168,10 @@ typedef struct sim_metrics_acc {
   int n_open;
   int open_idx[SIM_AXIS_COUNT]; /* out[] of the open window's steps */
   sim_step_acc resp[SIM_AXIS_COUNT];
+  /* the held deviation of the open window's steps: peak |value - ref| since the last row outside the
+   * step's band (the held part, if it settles), and over the whole window (if it does not) */
+  double dev_settled[SIM_AXIS_COUNT], dev_window[SIM_AXIS_COUNT];
+  unsigned row_stepping;   /* the hold axes whose open step took this row (bit per SIM_AXIS_*) */
   int live;              /* out[live..count) may still take rows for err_mid / err_late */
   size_t n_rows;
   double x0_m, y0_m, t_first_s, t_last_row_s;

@@ -40,11 +40,19 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
             sim_axis_name(m->axis), ft, rise, os, st, ss, uw, uwp,
             m->cross_axis >= 0 ? sim_axis_name(m->cross_axis) : "-", cd, alt, stop);
   }
+  const sim_hold_metrics* h = &s->hold;
   fprintf(f,
-          "hold (whole run): altitude %.4f m, roll %.4f deg, pitch %.4f deg, yaw %.4f deg, horizontal drift %.4f m, "
-          "largest mass displacement %.4f m (stop at %g m)\n",
-          s->hold.altitude_dev_m, s->hold.roll_dev_deg, s->hold.pitch_dev_deg, s->hold.yaw_dev_deg,
-          s->hold.horiz_drift_m, s->hold.mass_max_m, s->params.dl);
+          "hold (references held, each step's transient up to its 2 %% settling left out): altitude %.4f m, roll "
+          "%.4f deg, pitch %.4f deg, yaw %.4f deg",
+          h->altitude_dev_m, h->roll_dev_deg, h->pitch_dev_deg, h->yaw_dev_deg);
+  if (h->unsettled_steps)
+    fprintf(f, " (%d step%s never settled: %s transient%s counted)", h->unsettled_steps,
+            h->unsettled_steps > 1 ? "s" : "", h->unsettled_steps > 1 ? "their" : "its",
+            h->unsettled_steps > 1 ? "s" : "");
+  fprintf(f, "; horizontal drift %.4f m, largest mass displacement %.4f m (stop at %g m)\n", h->horiz_drift_m,
+          h->mass_max_m, s->params.dl);
+  fprintf(f, "tracking (whole run, transients included): altitude %.4f m, roll %.4f deg, pitch %.4f deg, yaw %.4f deg\n",
+          h->altitude_err_max_m, h->roll_err_max_deg, h->pitch_err_max_deg, h->yaw_err_max_deg);
   char settle[32] = "-";
   if (!isnan(s->hold.settle_01_s)) snprintf(settle, sizeof settle, "%.2f", s->hold.settle_01_s);
   if (s->sc->position)
@@ -145,6 +153,7 @@ cJSON* sim_summary_json(const sim_summary* s) {
     mmc_json_add(h, "roll_dev_deg", s->hold.roll_dev_deg);
     mmc_json_add(h, "pitch_dev_deg", s->hold.pitch_dev_deg);
     mmc_json_add(h, "yaw_dev_deg", s->hold.yaw_dev_deg);
+    cJSON_AddNumberToObject(h, "unsettled_steps", s->hold.unsettled_steps);
     mmc_json_add(h, "horiz_drift_m", s->hold.horiz_drift_m);
     mmc_json_add(h, "mass_max_m", s->hold.mass_max_m);
     cJSON_AddNumberToObject(h, "rail_swings", s->hold.rail_swings);
@@ -157,6 +166,13 @@ cJSON* sim_summary_json(const sim_summary* s) {
       mmc_json_add(ax, "domega_rad_s", s->hold.final_domega_rad_s[k]);
       mmc_json_add(ax, "rate_rms_deg_s", s->hold.final_rate_rms_deg_s[k]);
     }
+  }
+  cJSON* tr = cJSON_AddObjectToObject(o, "tracking");
+  if (tr) {
+    mmc_json_add(tr, "altitude_err_max_m", s->hold.altitude_err_max_m);
+    mmc_json_add(tr, "roll_err_max_deg", s->hold.roll_err_max_deg);
+    mmc_json_add(tr, "pitch_err_max_deg", s->hold.pitch_err_max_deg);
+    mmc_json_add(tr, "yaw_err_max_deg", s->hold.yaw_err_max_deg);
   }
   cJSON* mi = s->sc->position ? cJSON_AddObjectToObject(o, "mission") : NULL;
   if (mi) {

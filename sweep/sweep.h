@@ -35,7 +35,7 @@
  *
  * The case document (what a metric path addresses) of kind flight is
  * sim_summary_json of the run (scenario, status, diverged, params.*, steps[i].*,
- * hold.*) plus two objects of ours:
+ * hold.* (the step transients left out), tracking.* (the whole run)) plus two objects of ours:
  *   response.*  of the last reference step (the stability verdict): err_mid, err_late
  *               = peak |y - ref| of the stepped axis in the third and fourth quarter
  *               of its window; decay_ratio = err_late / err_mid; stable = not diverged

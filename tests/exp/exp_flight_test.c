@@ -107,7 +107,24 @@ static void test_flight_steps(void) {
     CHECK_NEAR(m->resp.overshoot_pct, as->overshoot_pct, 1.5);
   }
   CHECK(n_roll >= 4 && n_pitch >= 4);
-  CHECK(sum.hold.altitude_dev_m <= 0.05); /* required: altitude within 5 cm, whole run */
+  CHECK(sum.hold.altitude_err_max_m <= 0.05); /* required: altitude within 5 cm, whole run */
+  /* the held attitude (the steps' transients left out): every step here settles, so what is left is
+   * the rows inside each step's 2 % band after it settles and the other axis's coupling (cross_dev,
+   * 0.007 deg); the largest step is 10 deg, its band 0.2 deg.  The tracking error includes each
+   * step's first row, where the error is the whole amplitude A = ref - y0. */
+  double band[2] = {0.0, 0.0}, amp[2] = {0.0, 0.0};
+  for (int i = 0; i < sum.n_steps; i++) {
+    const sim_step_metrics* m = &sum.steps[i];
+    if (m->axis > SIM_AXIS_PITCH) continue;
+    band[m->axis] = fmax(band[m->axis], 0.02 * fabs(m->resp.amplitude));
+    amp[m->axis] = fmax(amp[m->axis], fabs(m->resp.amplitude));
+  }
+  printf("held roll %.4f pitch %.4f deg (bands %.4f %.4f), tracking roll %.4f pitch %.4f deg, unsettled %d\n",
+         sum.hold.roll_dev_deg, sum.hold.pitch_dev_deg, band[0], band[1], sum.hold.roll_err_max_deg,
+         sum.hold.pitch_err_max_deg, sum.hold.unsettled_steps);
+  CHECK(sum.hold.unsettled_steps == 0);
+  CHECK(sum.hold.roll_dev_deg <= band[0] && sum.hold.pitch_dev_deg <= band[1]);
+  CHECK(sum.hold.roll_err_max_deg >= amp[0] && sum.hold.pitch_err_max_deg >= amp[1]);
 
   /* z_m = 0: no zeros in (38), so no wrong-way start; "none" is read as below
    * 5 % of the z_m = 0.05 prediction (what remains is the previous step's

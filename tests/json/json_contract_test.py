@@ -44,7 +44,7 @@ def one(args, name, out=None):
     except ValueError as e:
         check(False, "%s: stdout is not one JSON document (%s): %r" % (what, e, p.stdout[:200]))
         return None
-    check(doc.get("schema") == "mmcsim." + name and doc.get("schema_version") == 1, what + ": schema stamp")
+    check(doc.get("schema") == "mmcsim." + name and doc.get("schema_version") == schema(name).schema["properties"]["schema_version"]["const"], what + ": schema stamp")
     errs = sorted(schema(name).iter_errors(doc), key=lambda e: list(e.path))
     for e in errs[:5]:
         check(False, "%s: %s at %s" % (what, e.message, "/".join(map(str, e.path))))

@@ -163,10 +163,35 @@ static void test_log_steps(void) {
   CHECK(labs(m[0].n_mid - 75) <= 1 && labs(m[0].n_late - 76) <= 1);
 
   sim_hold_metrics h;
-  sim_metrics_hold(rows, NR, dl, &h);
+  sim_metrics_hold(&sc, rows, NR, dl, &h);
   CHECK_NEAR(h.altitude_dev_m, 0.02, 1e-9);
   CHECK_NEAR(h.mass_max_m, dl, 0);
   CHECK(h.rail_swings == 0 && !h.limit_cycle); /* mass 2 at one stop only */
+  /* held, the transients left out: the roll step settles into its 2 % band (0.1 deg) at 1 + tau ln 50 =
+   * 2.174 s; the first row after it (10 ms later at most) is the largest held roll error, in
+   * (0.1 e^{-Ts/tau}, 0.1]; during the pitch step the roll is held at 2.3e-4 deg.  The pitch is held
+   * through the roll step (its 0.3 deg bump, on a row) and its own step leaves at most its band (0.2). */
+  printf("held: roll %.6f pitch %.6f altitude %.6f; tracking: roll %.6f pitch %.6f\n", h.roll_dev_deg, h.pitch_dev_deg,
+         h.altitude_dev_m, h.roll_err_max_deg, h.pitch_err_max_deg);
+  CHECK(h.roll_dev_deg <= 0.1 && h.roll_dev_deg > 0.1 * exp(-Ts / tau));
+  CHECK_NEAR(h.pitch_dev_deg, 0.3, 1e-9);
+  CHECK(h.unsettled_steps == 0);
+  /* tracking: every row, the steps' first rows (roll 0 against 5 at 1 s, pitch 0 against -10 at 4 s) */
+  CHECK_NEAR(h.roll_err_max_deg, 5.0, 1e-12);
+  CHECK_NEAR(h.pitch_err_max_deg, 10.0, 1e-12);
+  CHECK_NEAR(h.altitude_err_max_m, 0.02, 1e-9);
+  /* without the schedule every row is held: the held deviations are the tracking ones */
+  sim_hold_metrics h0;
+  sim_metrics_hold(NULL, rows, NR, dl, &h0);
+  CHECK(h0.roll_dev_deg == h.roll_err_max_deg && h0.pitch_dev_deg == h.pitch_err_max_deg);
+  /* the run ends at 1.5 s, before the roll step settles (2.174 s): it leaves out nothing (its whole
+   * window counts, 5 deg at its first row) and is flagged; the pitch step, no row reached, is neither
+   * (the pitch held: its bump's flank at the last row, 0.3 e^{-(0.5 / 0.2)^2}) */
+  sim_hold_metrics h1;
+  sim_metrics_hold(&sc, rows, 151, dl, &h1);
+  CHECK(h1.unsettled_steps == 1);
+  CHECK_NEAR(h1.roll_dev_deg, 5.0, 1e-12);
+  CHECK_NEAR(h1.pitch_dev_deg, 0.3 * exp(-6.25), 1e-12);
 
   /* the online accumulator fed row by row gives what the rows' functions give, bit for bit */
   static sim_metrics_acc acc;
@@ -180,15 +205,15 @@ static void test_log_steps(void) {
   /* a limit cycle: mass 1 at +dl and -dl in turn, 0.2 s at each, over the whole 7 s: the last quarter
    * (5.25 to 7 s) holds 1.75 s / 0.2 s = 8.75 swings: 8 or 9 */
   for (int i = 0; i < NR; i++) rows[i].mass1_m = ((int)floor(rows[i].t_s / 0.2) % 2 ? -1.0 : 1.0) * dl;
-  sim_metrics_hold(rows, NR, dl, &h);
+  sim_metrics_hold(NULL, rows, NR, dl, &h);
   CHECK(h.rail_swings >= 8 && h.rail_swings <= 9 && h.limit_cycle);
   /* one swing (a big step saturating the mass once each way) is not a limit cycle */
   for (int i = 0; i < NR; i++) rows[i].mass1_m = rows[i].t_s < 6.0 ? dl : -dl;
-  sim_metrics_hold(rows, NR, dl, &h);
+  sim_metrics_hold(NULL, rows, NR, dl, &h);
   CHECK(h.rail_swings == 1 && !h.limit_cycle);
   /* a mass 2 mm short of its stops is at neither (SIM_STOP_MARGIN_M = 1 mm) */
   for (int i = 0; i < NR; i++) rows[i].mass1_m = ((int)floor(rows[i].t_s / 0.2) % 2 ? -1.0 : 1.0) * (dl - 2e-3);
-  sim_metrics_hold(rows, NR, dl, &h);
+  sim_metrics_hold(NULL, rows, NR, dl, &h);
   CHECK(h.rail_swings == 0 && !h.limit_cycle);
 }
 
