@@ -4,7 +4,6 @@
 #include <math.h>
 
 /* Bounds chosen for the nominal vehicle (see ctl_flight.h for the check). */
-static const double k_vz_max_m_s = 1.0;
 static const double k_domega_yaw_max_rad_s = 60.0;
 static const double k_domega_att_max_rad_s = 100.0;
 static const double k_tilt_cos_min = 0.5;
@@ -40,11 +39,14 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
   c.u_max_m = p->dl;
   c.domega_att_max_rad_s = k_domega_att_max_rad_s;
   c.Kp_z = p->Kp_z;
+  c.Ki_z = p->Ki_z;
+  c.Kd_z = p->Kd_z;
   c.Kp_vz = p->Kp_vz;
   c.Ki_vz = p->Ki_vz;
   c.Kd_vz = p->Kd_vz;
-  c.vz_max_m_s = k_vz_max_m_s;
+  c.vz_max_m_s = p->vz_max;
   c.Kp_yaw = p->Kp_yaw;
+  c.Kd_yaw = p->Kd_yaw;
   c.Kp_yaw_rate = p->Kp_yaw_rate;
   c.domega_yaw_max_rad_s = k_domega_yaw_max_rad_s;
   c.omega_hover_rad_s = mmc_params_hover_omega(p);
@@ -57,7 +59,7 @@ void ctl_flight_cfg_from_params(const mmc_params* p, ctl_att_mode mode, ctl_flig
   double up = c.omega_max_rad_s - c.omega_hover_rad_s - c.domega_yaw_max_rad_s - att;
   double down = c.omega_hover_rad_s - c.domega_yaw_max_rad_s - att;
   double d = up < down ? up : down;
-  c.domega_z_max_rad_s = d > 0.0 ? d : 0.0;
+  c.domega_z_max_rad_s = p->domega_z_max > 0.0 ? p->domega_z_max : d > 0.0 ? d : 0.0;
   c.T_d_vz_s = k_T_d_vz_in_T_s * p->T_s;
   c.tilt_cos_min = k_tilt_cos_min;
   c.position_enabled = 0;
@@ -107,6 +109,8 @@ void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg) {
   ctl_attitude_init(&c->att[0], &ac);
   ctl_attitude_init(&c->att[1], &ac);
   ctl_height_cfg hc = {.Kp_z = cfg->Kp_z,
+                       .Ki_z = cfg->Ki_z,
+                       .Kd_z = cfg->Kd_z,
                        .Kp_vz = cfg->Kp_vz,
                        .Ki_vz = cfg->Ki_vz,
                        .Kd_vz = cfg->Kd_vz,
@@ -118,6 +122,7 @@ void ctl_flight_init(ctl_flight* c, const ctl_flight_cfg* cfg) {
                        .T_s = cfg->T_s};
   ctl_height_init(&c->height, &hc);
   ctl_yaw_cfg yc = {.Kp_yaw = cfg->Kp_yaw,
+                    .Kd_yaw = cfg->Kd_yaw,
                     .Kp_yaw_rate = cfg->Kp_yaw_rate,
                     .domega_max_rad_s = cfg->domega_yaw_max_rad_s};
   ctl_yaw_init(&c->yaw, &yc);

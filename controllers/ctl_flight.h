@@ -10,10 +10,10 @@
  * and rate low-pass (T_f), for the testbed.  Mixer (MODEL.md sections 1, 5):
  *   pitch: x1_ref = x3_ref = u_theta   (positive u_theta -> positive pitch moment)
  *   roll:  y2_ref = y4_ref = -u_phi    (positive roll moment needs the CoG at -y)
- * Height: cascade P (height, Kp_z) -> PID (climb rate: Kp_vz, Ki_vz, Kd_vz)
+ * Height: cascade PID (height: Kp_z, and Ki_z, Kd_z, 0 in our design) -> PID (climb rate: Kp_vz, Ki_vz, Kd_vz)
  *   -> collective rotor speed around hover sqrt(M g / (4 b_f)), tilt-compensated
  *   (speed times 1/sqrt(cos(phi) cos(theta)), so the vertical thrust is kept).
- * Yaw: P (angle, Kp_yaw, error wrapped to [-pi, pi]) -> P (rate, Kp_yaw_rate)
+ * Yaw: PD (angle, Kp_yaw, error wrapped to [-pi, pi]; Kd_yaw, 0 in our design) -> P (rate, Kp_yaw_rate)
  *   -> +dOmega on rotors 1, 3, -dOmega on rotors 2, 4 (rotors 1, 3 have drag sign +1).
  * Classic attitude (mode CTL_ATT_ROTOR): the same cascade with Kp_out_rotor,
  *   Kp_in_rotor commanding differential rotor speeds:
@@ -34,8 +34,9 @@
  *
  * Bounds chosen here (ctl_flight_cfg_from_params), hover w_h = 427.62 rad/s,
  * omega_max = 655.9 rad/s (20 kg per rotor):
- *   vz_max = 1 m/s; yaw differential +-60 rad/s; classic attitude differential
- *   +-100 rad/s; collective correction +-(omega_max - w_h - 60 - [100 in rotor mode]),
+ *   vz_max = 1 m/s (parameter vz_max); yaw differential +-60 rad/s; classic attitude differential
+ *   +-100 rad/s; collective correction (parameter domega_z_max; 0, the default: derived)
+ *   +-(omega_max - w_h - 60 - [100 in rotor mode]),
  *   i.e. +-168.3 rad/s (MMC) or +-68.3 rad/s (rotor mode): near level, every rotor
  *   reference then stays inside [0, omega_max] before the mixer's clamp
  *   (rotor mode: 427.6 +- (68.3 + 100 + 60) = [199.3, 655.9]).
@@ -91,9 +92,9 @@ typedef struct ctl_flight_cfg {
   double T_f;                  /* rate low-pass time constant, s (0 = off) */
   double u_max_m;              /* mass reference saturation (dl), m */
   double domega_att_max_rad_s; /* differential rotor speed bound, classic mode */
-  double Kp_z, Kp_vz, Ki_vz, Kd_vz;
+  double Kp_z, Ki_z, Kd_z, Kp_vz, Ki_vz, Kd_vz;
   double vz_max_m_s;           /* climb-rate reference bound */
-  double Kp_yaw, Kp_yaw_rate;
+  double Kp_yaw, Kd_yaw, Kp_yaw_rate;
   double domega_yaw_max_rad_s; /* yaw differential bound */
   double omega_hover_rad_s;    /* sqrt(M g / (4 b_f)) */
   double omega_max_rad_s;      /* rotor speed references clamped to [0, this] */
@@ -190,9 +191,9 @@ void ctl_flight_step(ctl_flight* c, const ctl_flight_input* in, ctl_flight_outpu
  *   Kp_out              att[axis].outer.cfg.Kp   (mirror att[axis].cfg.Kp_out)
  *   Ki_out              att[axis].outer.cfg.Ki   (mirror att[axis].cfg.Ki_out)
  *   Kp_in               att[axis].cfg.Kp_in
- *   Kp_z                height.cfg.Kp_z
+ *   Kp_z, Ki_z, Kd_z    height.z_pid.cfg.Kp, .Ki, .Kd  (mirrors height.cfg.*_z; Ki_z, Kd_z fixed at init)
  *   Kp_vz, Ki_vz, Kd_vz height.vz_pid.cfg.Kp, .Ki, .Kd  (mirrors height.cfg.*_vz)
- *   Kp_yaw, Kp_yaw_rate yaw.cfg.Kp_yaw, .Kp_yaw_rate
+ *   Kp_yaw, Kd_yaw, Kp_yaw_rate yaw.cfg.Kp_yaw, .Kd_yaw, .Kp_yaw_rate (Kd_yaw fixed at init)
  *   angle loop open     att[axis].outer_open
  *   height / yaw loop   height_enabled / yaw_enabled
  * The height and yaw gains are set with ctl_height_set_* (&c->height, ...) and

@@ -1,6 +1,7 @@
 /* ctl_height: height by collective rotor speed.
  *
- *   vz_ref = sat( Kp_z (h_ref - h), +-vz_max )
+ *   vz_ref = PID_z(h_ref, h)         (Kp_z, Ki_z, Kd_z on measurement; +-vz_max; Ki_z = Kd_z = 0:
+ *                                     sat( Kp_z (h_ref - h), +-vz_max ), the P of our design)
  *   dO_z   = PID_vz(vz_ref, vz)      (Kp_vz, Ki_vz, Kd_vz on measurement; +-domega_max)
  *   w      = (omega_hover + dO_z) / sqrt( max(cos(phi) cos(theta), c_min) )
  *
@@ -10,8 +11,8 @@
  * compensation (c_min = 0.5: at most a factor sqrt(2) on the speed).
  *
  * Who owns which gain (the field the tick reads):
- *   Kp_z  cfg.Kp_z     Kp_vz, Ki_vz, Kd_vz  vz_pid.cfg.Kp, .Ki, .Kd
- * cfg.Kp_vz, cfg.Ki_vz and cfg.Kd_vz are mirrors, kept equal by the setters below.
+ *   Kp_z, Ki_z, Kd_z  z_pid.cfg.Kp, .Ki, .Kd     Kp_vz, Ki_vz, Kd_vz  vz_pid.cfg.Kp, .Ki, .Kd
+ * cfg's copies of them are mirrors, kept equal by the setters below.
  * Change gains only through the setters.
  */
 #ifndef CTL_HEIGHT_H
@@ -21,6 +22,8 @@
 
 typedef struct ctl_height_cfg {
   double Kp_z;               /* height P gain, 1/s */
+  double Ki_z;               /* height I gain, 1/s^2 (0 = off) */
+  double Kd_z;               /* height D gain (on measurement, filtered by T_d_s), 1 (0 = off) */
   double Kp_vz;              /* climb-rate P gain, (rad/s)/(m/s) */
   double Ki_vz;              /* climb-rate I gain, (rad/s)/m */
   double Kd_vz;              /* climb-rate D gain (on measurement), (rad/s)/(m/s^2) */
@@ -34,6 +37,7 @@ typedef struct ctl_height_cfg {
 
 typedef struct ctl_height {
   ctl_height_cfg cfg;
+  ctl_pid z_pid;          /* height PID (its output: the climb-rate reference) */
   ctl_pid vz_pid;         /* climb-rate PID */
   double vz_ref_m_s;      /* last climb-rate reference */
   double domega_rad_s;    /* last PID correction dO_z */

@@ -24,7 +24,7 @@ double ctl_wrap_pi(double a_rad) {
 double ctl_yaw_step(ctl_yaw* y, double ref_rad, double yaw_rad, double yaw_rate_rad_s) {
   const ctl_yaw_cfg* k = &y->cfg;
   y->err_rad = ctl_wrap_pi(ref_rad - yaw_rad);
-  y->rate_ref_rad_s = k->Kp_yaw * y->err_rad;
+  y->rate_ref_rad_s = k->Kp_yaw * y->err_rad - k->Kd_yaw * yaw_rate_rad_s;
   y->domega_rad_s = mmc_clamp(k->Kp_yaw_rate * (y->rate_ref_rad_s - yaw_rate_rad_s),
                               -k->domega_max_rad_s, k->domega_max_rad_s);
   return y->domega_rad_s;

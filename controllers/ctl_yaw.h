@@ -1,12 +1,13 @@
 /* ctl_yaw: yaw by rotor-speed differential (drag moments).
  *
  *   e        = wrap_pi(psi_ref - psi)            (shortest way round, [-pi, pi])
- *   r_ref    = Kp_yaw e
+ *   r_ref    = Kp_yaw e - Kd_yaw r               (Kd_yaw: D on the measured rate, the error's
+ *                                                derivative for a held reference; 0 = P)
  *   dO_psi   = sat( Kp_yaw_rate (r_ref - r), +-domega_max )
  *
  * dO_psi > 0 speeds rotors 1, 3 (drag sign +1) and slows 2, 4: positive yaw moment.
- * Both loops are P, so the controller has no state beyond its last outputs.
- * Gains: cfg.Kp_yaw and cfg.Kp_yaw_rate are the only copies (the tick reads them);
+ * The controller has no state beyond its last outputs.
+ * Gains: cfg.Kp_yaw, cfg.Kd_yaw and cfg.Kp_yaw_rate are the only copies (the tick reads them);
  * change them only through the setters below.
  */
 #ifndef CTL_YAW_H
@@ -14,6 +15,7 @@
 
 typedef struct ctl_yaw_cfg {
   double Kp_yaw;            /* yaw angle P gain, 1/s */
+  double Kd_yaw;            /* yaw angle D gain (on the measured rate), 1 */
   double Kp_yaw_rate;       /* yaw rate P gain, (rad/s)/(rad/s) */
   double domega_max_rad_s;  /* differential bound, +-, rad/s */
 } ctl_yaw_cfg;

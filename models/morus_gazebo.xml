@@ -29,7 +29,7 @@
 <mujoco model="morus_gazebo">
   <compiler angle="radian" inertiafromgeom="auto" autolimits="false"/>
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
-  <size nconmax="100" njmax="300"/>
+  <size nconmax="100" njmax="300" nuserdata="4"/>
 
   <!-- the Gazebo set: every canonical parameter (in place of vehicle_params.xml) -->
   <custom>
@@ -55,6 +55,11 @@
     <numeric name="servo_torque_max" data="4.0"/>
     <numeric name="servo_speed_max" data="300"/>
     <numeric name="c_d" data="10"/>
+    <numeric name="servo_law" data="1"/>
+    <numeric name="servo_Kp" data="80"/>
+    <numeric name="servo_Ki" data="100"/>
+    <numeric name="servo_Kd" data="8"/>
+    <numeric name="servo_i_max" data="100"/>
     <numeric name="g" data="9.81"/>
     <numeric name="T_r_down" data="0"/>
     <numeric name="T_r_exp" data="0"/>
@@ -69,10 +74,15 @@
     <numeric name="Kp_out_rotor" data="0.8"/>
     <numeric name="omega_h" data="0.2"/>
     <numeric name="Kp_z" data="0.5"/>
+    <numeric name="Ki_z" data="0.01"/>
+    <numeric name="Kd_z" data="0.75"/>
+    <numeric name="vz_max" data="5"/>
+    <numeric name="domega_z_max" data="350"/>
     <numeric name="Kp_vz" data="20"/>
     <numeric name="Ki_vz" data="0.1"/>
     <numeric name="Kd_vz" data="10"/>
     <numeric name="Kp_yaw" data="1"/>
+    <numeric name="Kd_yaw" data="0.1"/>
     <numeric name="Kp_yaw_rate" data="75"/>
     <numeric name="Kp_xy" data="0.2"/>
     <numeric name="Kp_vxy" data="0.7"/>

@@ -58,6 +58,13 @@
     <numeric name="servo_torque_max" data="4.0"/>
     <numeric name="servo_speed_max" data="300"/>
     <numeric name="c_d" data="2.0"/>
+    <!-- the mass servo's law: 0 the paper's PT2S; 1 the PID on effort of the authors' Gazebo simulator,
+         whose gains these are (models/morus_gazebo.xml; docs/MODEL.md section 7.1) -->
+    <numeric name="servo_law" data="0"/>
+    <numeric name="servo_Kp" data="80"/>
+    <numeric name="servo_Ki" data="100"/>
+    <numeric name="servo_Kd" data="8"/>
+    <numeric name="servo_i_max" data="100"/>
     <numeric name="g" data="9.81"/>
     <!-- engine dynamics beyond the paper (ours, docs/MODEL.md section 2): all off; the ripple's corner
          frequency is that of the authors' released simulator (about 18 Hz), used only with a std -->
@@ -75,10 +82,16 @@
     <numeric name="Kp_out_rotor" data="0.8"/>
     <numeric name="omega_h" data="0.2"/>
     <numeric name="Kp_z" data="1.0"/>
+    <numeric name="Ki_z" data="0"/>
+    <numeric name="Kd_z" data="0"/>
+    <numeric name="vz_max" data="1.0"/>
+    <!-- the collective correction's bound: 0 = what the rotor speed range leaves around hover -->
+    <numeric name="domega_z_max" data="0"/>
     <numeric name="Kp_vz" data="40"/>
     <numeric name="Ki_vz" data="10"/>
     <numeric name="Kd_vz" data="0"/>
     <numeric name="Kp_yaw" data="0.2"/>
+    <numeric name="Kd_yaw" data="0"/>
     <numeric name="Kp_yaw_rate" data="400"/>
     <numeric name="Kp_xy" data="0.2"/>
     <numeric name="Kp_vxy" data="0.7"/>

@@ -125,6 +125,10 @@ int mmc_params_validate(const mmc_params* p, char* err, size_t errsz) {
       return -1;
     }
   }
+  if (p->servo_law != 0.0 && p->servo_law != 1.0) {
+    snprintf(err, errsz, "parameter servo_law = %s: allowed 0 (PT2S) or 1 (PID on effort)", mmc_num_str(p->servo_law).s);
+    return -1;
+  }
   if (!(p->M > 4.0 * p->m)) {
     snprintf(err, errsz, "parameters M = %g and m = %g: the vehicle must weigh more than its four masses (M > 4 m)",
              p->M, p->m);

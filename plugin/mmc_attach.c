@@ -13,6 +13,7 @@
 #include "mmc_rotor.h"
 #include "mmc_servo.h"
 
+/* KIND_SERVO + j for servo j (0-based): the PID law's integral of servo j is d->userdata[j] */
 enum { KIND_OTHER = 0, KIND_ROTOR = 1, KIND_SERVO = 2 };
 
 struct mmc_plugin {
@@ -77,10 +78,14 @@ static mjtNum cb_gain(const mjModel* m, const mjData* d, int id) {
 static mjtNum cb_bias(const mjModel* m, const mjData* d, int id) {
   mjtNum f = 0;
   const mmc_plugin* p = find(m);
-  if (p && p->kind[id] == KIND_SERVO) {
+  if (p && p->kind[id] >= KIND_SERVO) {
     /* joint transmission with gear 1: length = slide displacement, velocity = its rate;
      * d->ctrl is the raw reference (the law clamps it to +-dl itself) */
-    f = mmc_servo_force(&p->servo, d->ctrl[id], d->actuator_length[id], d->actuator_velocity[id]);
+    if (p->servo.pid)
+      f = mmc_servo_force_law(&p->servo, d->ctrl[id], d->actuator_length[id], d->actuator_velocity[id],
+                              d->userdata[p->kind[id] - KIND_SERVO]);
+    else
+      f = mmc_servo_force(&p->servo, d->ctrl[id], d->actuator_length[id], d->actuator_velocity[id]);
   }
   return f;
 }
@@ -103,7 +108,8 @@ static void install_callbacks(void) {
 /* The parameters the callbacks use must be the ones mmc_model_apply wrote into the model. */
 static int check_applied(const mjModel* m, const mmc_params* p, char* err, size_t errsz) {
   static const char* used[] = {"b_f", "b_m", "T_r", "omega_max", "omega_mm", "zeta_mm", "m",
-                               "c_d", "r", "servo_torque_max", "servo_speed_max", "dl", "thrust_scale"};
+                               "c_d", "r", "servo_torque_max", "servo_speed_max", "dl", "thrust_scale",
+                               "servo_law", "servo_Kp", "servo_Ki", "servo_Kd", "servo_i_max"};
   for (size_t i = 0; i < sizeof(used) / sizeof(used[0]); i++) {
     int id = mj_name2id(m, mjOBJ_NUMERIC, used[i]);
     int k = mmc_param_find(used[i]);
@@ -145,7 +151,7 @@ mmc_plugin* mmc_plugin_attach(const mjModel* m, const mmc_params* p, char* err, 
   pl->thrust_scale = p->thrust_scale;
   for (int j = 0; j < 4; j++) {
     kind[v.act_rotor[j]] = KIND_ROTOR;
-    kind[v.act_servo[j]] = KIND_SERVO;
+    kind[v.act_servo[j]] = (unsigned char)(KIND_SERVO + j);
   }
 
   pthread_rwlock_wrlock(&g_lock);

@@ -136,7 +136,8 @@ static void rigid_inertia(const mmc_params* p, double i_rb[3]) {
   double zc = 4.0 * p->m * p->z_m / p->M;
   double i_cube = p->m * MMC_MASS_CUBE_EDGE_M * MMC_MASS_CUBE_EDGE_M / 6.0;
   double half = mmc_params_mass_rest(p), dz = p->z_m - zc;
-  /* about x: masses 2, 4 are at y = +-L/2; all four at dz; the rigid body at -zc */
+  /* about x: masses 2, 4 are at y = +-l_m (the rest position, L/2 by default); all four at dz; the rigid
+   * body at -zc */
   double common = m_rb * zc * zc + 4.0 * i_cube + 4.0 * p->m * dz * dz;
   i_rb[0] = p->I_xx - common - 2.0 * p->m * half * half;
   i_rb[1] = p->I_yy - common - 2.0 * p->m * half * half;
@@ -183,6 +184,14 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
                p->I_xx, p->I_yy, p->I_zz, i_rb[0], i_rb[1], i_rb[2], axis[k]);
       return -1;
     }
+  }
+  /* the PID servo's integrals are the first four of d->userdata (the simulation steps them) */
+  if (p->servo_law == 1.0 && m->nuserdata < 4) {
+    snprintf(err, errsz,
+             "parameter servo_law = 1 (the PID servo) needs a model with <size nuserdata=\"4\"/> (its integrals; "
+             "this model has %d)",
+             m->nuserdata);
+    return -1;
   }
   /* Every numeric must exist before anything is edited, so a failure leaves the model untouched. */
   mmc_params probe;

@@ -7,7 +7,15 @@
  * - 2 zeta_mm omega_mm m x': exactly the PT2S (29) x/x_ref = 1 / (s^2/w^2 + 2 zeta s/w + 1).
  * The force is bounded by the stepper's linear speed-torque curve, force = torque / r:
  *   |f| <= F_max(v) = (tau_max / r) max(0, 1 - |v| / (r speed_max)),
- * and the reference is clamped to the travel +-dl (the joint limits are the hard stops). */
+ * and the reference is clamped to the travel +-dl (the joint limits are the hard stops).
+ *
+ * The second law (servo_law 1), the authors' Gazebo simulator's: a position PID on effort,
+ *   f = Kp e + I - Kd v,   e = x_ref - x,   I_{k+1} = sat( I_k + Ki h e_k, +-i_max )  (every physics step h),
+ * under the same force bound, the rail's damping c_d acting besides (MuJoCo's joint damping).  D acts
+ * on the measured speed (ros_control's position controller: no derivative kick); the integral is
+ * updated once per physics step before the step (mmc_servo_integrate) and held through it: a state of
+ * the simulation (d->userdata), not of this law.  Relative to a body held still its closed loop is
+ *   x / x_ref = (Kp s + Ki) / (m s^3 + (c_d + Kd) s^2 + Kp s + Ki)   (docs/MODEL.md section 7.1). */
 #ifndef MMC_SERVO_H
 #define MMC_SERVO_H
 
@@ -19,6 +27,8 @@ typedef struct mmc_servo_cfg {
   double f_stall_n; /* force bound at rest, tau_max / r, N */
   double v_max_m_s; /* speed where the bound reaches 0, r speed_max, m/s */
   double x_max_m;   /* reference clamp, dl, m */
+  int pid;          /* 1: the PID law below (servo_law 1), 0: PT2S */
+  double pid_kp_n_m, pid_ki_n_m_s, pid_kd_n_s_m, pid_i_max_n; /* servo_Kp, servo_Ki, servo_Kd, servo_i_max */
 } mmc_servo_cfg;
 
 /* Derive the law's constants from the physical parameters (see above). */
@@ -30,7 +40,16 @@ void mmc_servo_cfg_from_params(const mmc_params* p, mmc_servo_cfg* cfg);
 /* Force bound at mass speed v, N (>= 0). */
 double mmc_servo_force_max(const mmc_servo_cfg* cfg, double v_m_s);
 
-/* Servo force on the mass for reference x_ref (clamped to +-dl), position x and speed v. */
+/* Servo force on the mass for reference x_ref (clamped to +-dl), position x and speed v: the PT2S law.
+ * With cfg->pid, the PID law with the integral term i_n (ignored by PT2S). */
 double mmc_servo_force(const mmc_servo_cfg* cfg, double x_ref_m, double x_m, double v_m_s);
+double mmc_servo_force_law(const mmc_servo_cfg* cfg, double x_ref_m, double x_m, double v_m_s, double i_n);
+
+/* The PID law's integral after a physics step of h_s from i_n (sat(i + Ki h e, +-i_max)). */
+double mmc_servo_integrate(const mmc_servo_cfg* cfg, double i_n, double x_ref_m, double x_m, double h_s);
+
+/* The PT2S that the law's position-and-speed part amounts to on a body held still, for the step checks:
+ * PT2S: omega_mm, zeta_mm; PID: sqrt(Kp / m), (Kd + c_d) / (2 sqrt(Kp m)) (its integral is slower). */
+void mmc_servo_equivalent(const mmc_params* p, double* omega_rad_s, double* zeta);
 
 #endif

@@ -8,6 +8,7 @@ add_library(mmc_sim STATIC
   sim.c
   sim_sensors.c
   sim_engine.c
+  sim_servo.c
   sim_wind.c
   sim_forces.c
   sim_waypoints.c

@@ -10,6 +10,7 @@
 #include "mmc_time.h"
 #include "mmc_units.h"
 #include "sim_engine.h"
+#include "sim_servo.h"
 #include "sim_modules.h"
 #include "sim_step_check.h"
 #include "sim_stop.h"
@@ -236,6 +237,7 @@ int sim_open(sim* s, const sim_scenario* sc, const sim_model* mdl, const mmc_par
   }
   s->law->init(s->ctl, &s->p, &env);
   if (sim_engine_attach(s, e) != 0) goto fail; /* the first substep hook: the rotors' speeds of the step */
+  if (sim_servo_attach(s, e) != 0) goto fail; /* the PID servo's integrals (servo_law 1) */
   for (int i = 0; i < sim_module_count(); i++) { /* what the scenario's blocks add (sensors, ...) */
     const sim_module* mod = sim_module_at(i);
     int present = 0;

@@ -1,6 +1,8 @@
 /* The physics step against the fast dynamics it integrates (sim_step_check.h). */
 #include "sim_step_check.h"
 
+#include "mmc_servo.h"
+
 #include <math.h>
 
 #include "mmc_parse.h"
@@ -43,7 +45,9 @@ static double rk4_servo_h_max(double zeta) {
  * chatter between their rails, bounded by the force limit, and the run would end "ok" with a
  * meaningless result: refuse it.  where: the scenario, or NULL. */
 static int check_servo_step(const char* where, double timestep_s, int integrator, const mmc_params* p, mmc_err* e) {
-  double z = p->zeta_mm, h = p->omega_mm * timestep_s;
+  double w, z; /* the PID servo (servo_law 1): the PT2S of its position-and-speed part */
+  mmc_servo_equivalent(p, &w, &z);
+  double h = w * timestep_s;
   int rk4 = integrator == SIM_INTEGRATOR_RK4;
   double h_max = rk4 ? rk4_servo_h_max(z) : 2.0 * (sqrt(z * z + 1.0) - z);
   /* The speed-torque curve is a drag of its own on a saturated mass, m v' = F (1 - v / v_max), F =
@@ -69,7 +73,7 @@ static int check_servo_step(const char* where, double timestep_s, int integrator
                      "%s%stimestep_s = %g s is too coarse for the mass servo: omega_mm * timestep_s = %g >= %.4g, the "
                      "stability limit of MuJoCo's %s step on it (zeta_mm = %g); use timestep_s < %.3g s%s",
                      where ? where : "", where ? ": " : "", timestep_s, h, h_max,
-                     rk4 ? "RK4" : "Euler (2 (sqrt(zeta_mm^2 + 1) - zeta_mm))", z, h_max / p->omega_mm,
+                     rk4 ? "RK4" : "Euler (2 (sqrt(zeta_mm^2 + 1) - zeta_mm))", z, h_max / w,
                      rk4 ? "" : " or integrator: rk4");
 }
 

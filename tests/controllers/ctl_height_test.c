@@ -330,5 +330,20 @@ int main(void) {
     CHECK_NEAR(vz_mid, nom.vz_max_m_s, 1e-3);
     CHECK_NEAR(s.z, 40.0, 1e-9);
   }
+  /* the height PID (the Gazebo set's Kp_z 0.5, Ki_z 0.01, Kd_z 0.75): a held error e integrates by
+   * Ki_z T_s e per tick (ctl_pid's forward Euler: tick k gives Kp_z e + k Ki_z T_s e), the D term acts on
+   * the measured height's change (none while it is held), the bound vz_max */
+  {
+    ctl_height_cfg c = nom;
+    c.Kp_z = 0.5, c.Ki_z = 0.01, c.Kd_z = 0.75, c.vz_max_m_s = 5.0;
+    ctl_height_init(&h, &c);
+    for (int k = 0; k < 50; k++) {
+      ctl_height_step(&h, 3.0, 2.0, 0.0, 0.0, 0.0);
+      CHECK_NEAR(h.vz_ref_m_s, 0.5 * 1.0 + k * 0.01 * c.T_s * 1.0, 1e-12);
+    }
+    ctl_height_init(&h, &c);
+    ctl_height_step(&h, 30.0, 2.0, 0.0, 0.0, 0.0);
+    CHECK(h.vz_ref_m_s == 5.0); /* 0.5 * 28 = 14 beyond the bound */
+  }
   return TEST_SUMMARY();
 }

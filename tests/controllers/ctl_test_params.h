@@ -21,6 +21,7 @@ static inline void ctl_test_params(mmc_params* p) {
   p->Kd_vz = 0.0;
   p->Kp_yaw = 0.2;
   p->Kp_yaw_rate = 400.0;
+  p->vz_max = 1.0; /* models/vehicle_params.xml */
 }
 
 #endif

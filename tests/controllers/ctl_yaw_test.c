@@ -212,5 +212,14 @@ int main(void) {
     CHECK(s.acc_max >= 0.99 * acc_lim);
     CHECK_NEAR(acc_lim, 0.078, 0.0005); /* the number in ctl_flight.h, to its 2 digits */
   }
+  /* Kd_yaw (the Gazebo set's 0.1): r_ref = Kp_yaw e - Kd_yaw r, D on the measured rate */
+  {
+    ctl_yaw_cfg yc = {.Kp_yaw = 1.0, .Kd_yaw = 0.1, .Kp_yaw_rate = 75.0, .domega_max_rad_s = 1e3};
+    ctl_yaw yy;
+    ctl_yaw_init(&yy, &yc);
+    ctl_yaw_step(&yy, 0.2, 0.0, 0.5);
+    CHECK_NEAR(yy.rate_ref_rad_s, 1.0 * 0.2 - 0.1 * 0.5, 1e-15);
+    CHECK_NEAR(yy.domega_rad_s, 75.0 * (0.15 - 0.5), 1e-12);
+  }
   return TEST_SUMMARY();
 }

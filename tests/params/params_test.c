@@ -18,6 +18,7 @@ static void fill_valid(mmc_params* p) {
   p->L = 0.84;
   p->dl = 0.25;
   p->l_m = 0.0; /* the masses at mid-arm, L/2 */
+  p->servo_law = 0.0; /* PT2S */
 }
 
 int main(void) {

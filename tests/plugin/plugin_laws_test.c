@@ -2,6 +2,7 @@
  * Expected values come from the formulas of MODEL.md section 2 and from integrating the laws'
  * differential equations and comparing with their closed-form solutions. */
 #include <math.h>
+#include <string.h>
 
 #include "mmc_rotor.h"
 #include "mmc_servo.h"
@@ -130,7 +131,45 @@ static void test_quarter_metre_step_not_limited(void) {
   CHECK_NEAR(worst_ratio, MASS * W_MM * W_MM * step / (TAU_MAX / R_M), 0.01); /* peak is at t = 0 */
 }
 
+/* The Gazebo servo (servo_law 1): the PID's integral takes a constant load on the mass (a force a
+ * tilted rail or an acceleration puts on it) and holds the reference without error, I -> F_load; past
+ * the integral's clamp i_max the rest stands as a position error (F_load - i_max) / K_p.  Mass on a rail
+ * with the joint damping, semi-implicit Euler at h = 1e-4 s, the integral stepped as the simulation does. */
+static double pid_hold(double f_load, double* i_end) {
+  mmc_params p;
+  memset(&p, 0, sizeof p);
+  p.m = MASS, p.c_d = 10.0, p.r = R_M, p.servo_torque_max = 1e3, p.servo_speed_max = 1e4, p.dl = DL;
+  p.omega_mm = W_MM, p.zeta_mm = Z_MM;
+  p.servo_law = 1.0, p.servo_Kp = 80.0, p.servo_Ki = 100.0, p.servo_Kd = 8.0, p.servo_i_max = 100.0;
+  mmc_servo_cfg s;
+  mmc_servo_cfg_from_params(&p, &s);
+  const double xr = 0.1, h = 1e-4;
+  double x = 0.0, v = 0.0, in = 0.0;
+  for (int i = 0; i < 600000; i++) { /* 60 s: the slowest pole (m = 1: -2.23 1/s) has decayed e^-130 */
+    in = mmc_servo_integrate(&s, in, xr, x, h);
+    double a = (mmc_servo_force_law(&s, xr, x, v, in) - p.c_d * v - f_load) / p.m;
+    v += h * a;
+    x += h * v;
+  }
+  *i_end = in;
+  return x - xr;
+}
+
+static void test_servo_pid(void) {
+  double in, err = pid_hold(30.0, &in);
+  CHECK_NEAR(err, 0.0, 1e-9);   /* no steady error under a load inside the clamp */
+  CHECK_NEAR(in, 30.0, 1e-6);   /* the integral carries the load */
+  err = pid_hold(150.0, &in);
+  CHECK_NEAR(in, 100.0, 0.0);   /* clamped */
+  CHECK_NEAR(err, -(150.0 - 100.0) / 80.0, 1e-9);
+  /* the PT2S law ignores the integral argument */
+  mmc_servo_cfg s;
+  mmc_servo_cfg_init(&s, W_MM, Z_MM, MASS, C_D, R_M, TAU_MAX, SPEED_MAX, DL);
+  CHECK(mmc_servo_force_law(&s, 0.1, 0.0, 0.0, 55.0) == mmc_servo_force(&s, 0.1, 0.0, 0.0));
+}
+
 int main(void) {
+  test_servo_pid();
   test_rotor();
   test_servo_gains_and_bound();
   test_servo_closed_loop_is_pt2s();
