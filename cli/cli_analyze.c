@@ -19,6 +19,8 @@
 #include "mmc_paper.h"
 #include "mmc_params.h"
 #include "cli.h"
+#include "exp_presets.h"
+#include "mmc_json.h"
 #include "sim_setup.h"
 
 #ifndef MMC_SOURCE_DIR
@@ -38,30 +40,38 @@ static void usage(FILE* f) {
           "                    (default %s/models/mmc_quad.xml, else models/ beside the executable)\n"
           "  --set NAME=VALUE  override a canonical parameter (see 'mmcsim params'); repeatable\n"
           "  --gimbal          the testbed model G_gb (47) (mu = 0) in place of G_mm (38)\n"
+          "  --gazebo          add block G1: Table 1 against the authors' released Gazebo\n"
+          "                    simulator's set (models/morus_gazebo.xml) side by side: check-model's\n"
+          "                    mass properties, each set's loops (its servo law, its angle PI),\n"
+          "                    the 2 deg pitch step analysed and flown (scenarios/pitch_step_table1.yaml,\n"
+          "                    pitch_step_gazebo.yaml, and the Gazebo vehicle under Table 1's gains,\n"
+          "                    pitch_step_gazebo_t1gains.yaml; --set applies to all); --json: presets\n"
           "  --json            one JSON object on stdout (gain margin null when infinite)\n"
-          "  --plot-data DIR   CSV data of Figs. 4, 5, 7, 8, 9, 10-12, 13, 14 into DIR\n",
+          "  --plot-data DIR   CSV data of Figs. 4, 5, 7, 8, 9, 10-12, 13, 14 into DIR (with --gazebo\n"
+          "                    also gazebo_steps.csv: G1's steps, flown and analysed)\n",
           MMC_SOURCE_DIR);
 }
 
-/* The default model: the source tree's (the build tree's binary knows it), else
- * next to the executable (../models, ../../models, ../share/mmcsim/models). */
-static const char* default_model(char* buf, size_t bufsz) {
-  const char* src = MMC_SOURCE_DIR "/models/mmc_quad.xml";
-  FILE* f = fopen(src, "r");
+/* A file of the tree (rel: "models/mmc_quad.xml"): the source tree's (the build tree's binary knows
+ * it), else next to the executable (../, ../../, ../share/mmcsim/).  Into buf. */
+static const char* tree_file(const char* rel_path, char* buf, size_t bufsz) {
+  snprintf(buf, bufsz, "%s/%s", MMC_SOURCE_DIR, rel_path);
+  FILE* f = fopen(buf, "r");
   if (f) {
     fclose(f);
-    return src;
+    return buf;
   }
+  char src[1024];
+  snprintf(src, sizeof src, "%s", buf);
   char exe[1024];
   ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
   if (n > 0) {
     exe[n] = '\0';
     char* slash = strrchr(exe, '/');
     if (slash) *slash = '\0';
-    const char* rel[] = {"/../models/mmc_quad.xml", "/../../models/mmc_quad.xml",
-                         "/../share/mmcsim/models/mmc_quad.xml"};
+    const char* rel[] = {"/../", "/../../", "/../share/mmcsim/"};
     for (size_t i = 0; i < sizeof(rel) / sizeof(rel[0]); i++) {
-      snprintf(buf, bufsz, "%s%s", exe, rel[i]);
+      snprintf(buf, bufsz, "%s%s%s", exe, rel[i], rel_path);
       f = fopen(buf, "r");
       if (f) {
         fclose(f);
@@ -69,8 +79,12 @@ static const char* default_model(char* buf, size_t bufsz) {
       }
     }
   }
-  return src; /* the error message then names the source-tree path */
+  snprintf(buf, bufsz, "%s", src); /* the error message then names the source-tree path */
+  return buf;
 }
+
+/* The default model: models/mmc_quad.xml of the tree. */
+static const char* default_model(char* buf, size_t bufsz) { return tree_file("models/mmc_quad.xml", buf, bufsz); }
 
 /* The paper's printed values come from params/mmc_paper.h only; this file copies none of them. */
 static double paper(mmc_paper_id id) { return mmc_paper(id); }
@@ -408,7 +422,7 @@ static void print_table(const ana_results* r, int changed) {
 typedef struct analyze_args {
   const char* model;    /* NULL: the default model */
   const char* plot_dir; /* NULL: no plot data */
-  int json, gimbal, nset;
+  int json, gimbal, gazebo, nset;
   const char* sets[256];
 } analyze_args;
 
@@ -446,6 +460,8 @@ static int analyze_parse(int argc, char** argv, analyze_args* a, int* code) {
       a->json = 1;
     } else if (!strcmp(o, "--gimbal")) {
       a->gimbal = 1;
+    } else if (!strcmp(o, "--gazebo")) {
+      a->gazebo = 1;
     } else if (!strcmp(o, "--set") || !strcmp(o, "--model") || !strcmp(o, "--plot-data")) {
       if (i + 1 >= argc) {
         fprintf(stderr, "mmcsim analyze: %s needs a value\n", o);
@@ -467,9 +483,21 @@ static int analyze_parse(int argc, char** argv, analyze_args* a, int* code) {
   return 1;
 }
 
+/* --gazebo: block G1 (exp/exp_presets.h) into r.  0, or -1 with e. */
+static int gazebo(const analyze_args* a, exp_presets* r, mmc_err* e) {
+  char b0[1024], b1[1024], b2[1024];
+  const char* sc[EXP_PRESETS_N] = {tree_file("scenarios/pitch_step_table1.yaml", b0, sizeof b0),
+                                   tree_file("scenarios/pitch_step_gazebo.yaml", b1, sizeof b1),
+                                   tree_file("scenarios/pitch_step_gazebo_t1gains.yaml", b2, sizeof b2)};
+  sim_overrides ov;
+  sim_overrides_clear(&ov);
+  if (sim_overrides_parse(&ov, a->sets, a->nset, e) != 0) return -1;
+  return exp_presets_run(sc, &ov, r, e);
+}
+
 /* --plot-data DIR: not too long, created, claimed (one process at a time; the previous command's
  * files there that this one does not write again removed), written.  The exit code. */
-static int plot_data(const ana_results* r, const char* dir, int argc, char** argv) {
+static int plot_data(const ana_results* r, const exp_presets* pr, const char* dir, int argc, char** argv) {
   char err[4096], cmd[2048];
   mmc_err e;
   mmc_err_clear(&e);
@@ -484,6 +512,12 @@ static int plot_data(const ana_results* r, const char* dir, int argc, char** arg
   cli_command_line(cmd, sizeof cmd, argc, argv);
   if (mmc_outdir_claim(dir, NULL, cmd, &e) != 0) return cli_outputs_end(cli_fail("analyze", &e), 0);
   int rc = ana_plot_data_write(r, dir, err, sizeof err);
+  char path[4096];
+  if (rc == 0 && pr) { /* --gazebo: G1's steps */
+    rc = mmc_fs_path(path, sizeof path, "%s/gazebo_steps.csv", dir);
+    if (rc != 0) snprintf(err, sizeof err, "--plot-data %s: path too long", dir);
+    else rc = exp_presets_write_steps(pr, path, err, sizeof err);
+  }
   if (rc) fprintf(stderr, "mmcsim analyze: %s\n", err);
   return cli_outputs_end(rc ? CLI_EXIT_FAIL : CLI_EXIT_OK, rc == 0);
 }
@@ -511,9 +545,12 @@ int cli_cmd_analyze(int argc, char** argv) {
     return CLI_EXIT_FAIL;
   }
 
-  if (a.plot_dir && (code = plot_data(&r, a.plot_dir, argc, argv)) != CLI_EXIT_OK) return code;
+  static exp_presets pr;
+  if (a.gazebo && gazebo(&a, &pr, &e) != 0) return cli_fail("analyze", &e);
+  if (a.plot_dir && (code = plot_data(&r, a.gazebo ? &pr : NULL, a.plot_dir, argc, argv)) != CLI_EXIT_OK) return code;
   if (a.json) {
     cJSON* o = ana_results_json(&r);
+    if (a.gazebo) cJSON_AddItemToObject(o, "presets", exp_presets_json(&pr));
     char* s = cJSON_Print(o);
     if (!s) {
       cJSON_Delete(o);
@@ -525,6 +562,10 @@ int cli_cmd_analyze(int argc, char** argv) {
     cJSON_Delete(o);
   } else {
     print_table(&r, a.nset > 0 || a.gimbal);
+    if (a.gazebo) {
+      printf("\n");
+      exp_presets_print(stdout, &pr);
+    }
   }
   return CLI_EXIT_OK;
 }

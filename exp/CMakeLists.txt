@@ -3,6 +3,7 @@ add_library(mmc_exp STATIC
   exp_kinds.c
   exp_flight.c
   exp_plant.c
+  exp_presets.c
   exp_freq.c
   exp_gain.c
   exp_rate.c

@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "mmc_units.h"
+#include "ana_loops.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
 #include "exp_freq.h"
@@ -67,15 +68,14 @@ static int freq_after(void* vctx, sim* s, const sim_tick_info* tk, const ctl_fli
 /* The analytical plant matching the simulated vehicle (see note). */
 static int matching_model(const mmc_params* p, int rotor, int gimbal, ana_tf* g, ana_tf* printed) {
   if (!rotor) { /* (47) on the gimbal testbed; in flight (38) with the free-flight servo, which the
-                  * flying vehicle's masses have (analysis/ana_vehicle.h); printed: (38) as printed */
+                  * flying vehicle's masses have, of the set's servo law (analysis/ana_loops.h: the PT2S
+                  * or the Gazebo PID); printed: (38) as printed */
     if (ana_g_mm(p, gimbal, printed) != 0) return -1;
     if (gimbal) {
       *g = *printed;
       return 0;
     }
-    mmc_params q;
-    ana_free_flight_servo(p, &q);
-    return ana_g_mm(&q, 0, g);
+    return ana_g_flight(p, g);
   }
   /* (48) describes a vehicle of inertia nu I_yy (no moving masses) at the
    * paper's omega_0.  We simulate the whole vehicle (masses held at mid-arm by

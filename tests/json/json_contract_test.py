@@ -58,6 +58,9 @@ def one(args, name, out=None):
 with tempfile.TemporaryDirectory(prefix="mmc_json_") as tmp:
     one(["analyze", "--json"], "analyze")
     one(["analyze", "--gimbal", "--json"], "analyze")
+    g = one(["analyze", "--gazebo", "--json"], "analyze")
+    check(g is not None and [x["name"] for x in g.get("presets", {}).get("sets", [])] == ["table1", "gazebo", "gazebo_t1gains"],
+          "analyze --gazebo --json: the presets block, three sets")
     one(["check-model", "models/mmc_quad.xml", "--json"], "check-model")
     one(["check-model", "models/mmc_gimbal.xml", "--json"], "check-model")
     one(["bench", "tests/data/short_step.yaml", "--repeat", "1", "--no-sweep", "--no-commands", "--json"], "bench")
