@@ -240,8 +240,9 @@ static void analyze_paths(report_state* st, an_paths* a) {
 /* analyze --plot-data (i = 0) or analyze --json (i = 1) started into c. */
 static int analyze_start(report_state* st, const an_paths* a, int i, report_child* c) {
   if (!a->ok) return -1;
-  char* a1[] = {"analyze", "--plot-data", st->p_an, NULL};
-  char* a2[] = {"analyze", "--json", NULL};
+  /* --gazebo: the side by side G1 (its table, JSON presets and gazebo_steps.csv) */
+  char* a1[] = {"analyze", "--gazebo", "--plot-data", st->p_an, NULL};
+  char* a2[] = {"analyze", "--gazebo", "--json", NULL};
   char* argv[k_child_args_max];
   child_argv(st, i == 0 ? a1 : a2, argv);
   if (i == 0) say(st, "analyze ...");

@@ -363,6 +363,83 @@ static void write_quantities_section(FILE* f, const report_doc* doc) {
   }
 }
 
+/* G1: Table 1 against the Gazebo set, every number from analyze --gazebo --json's presets.  A row of the
+ * number at path (dotted) of each set; "-" where it is null. */
+static void gazebo_row(FILE* f, const cJSON* sets, const char* label, const char* path, int digits) {
+  fputs("<tr><td>", f);
+  report_html_escape(f, label);
+  fputs("</td>", f);
+  const cJSON* s;
+  cJSON_ArrayForEach(s, sets) {
+    double v = json_num(s, path);
+    if (isfinite(v)) fprintf(f, "<td>%.*f</td>", digits, v);
+    else fputs("<td>-</td>", f);
+  }
+  fputs("</tr>\n", f);
+}
+
+/* A row of the boolean obj.key of each set (obj NULL: the set itself). */
+static void gazebo_bool_row(FILE* f, const cJSON* sets, const char* label, const char* obj, const char* key) {
+  fputs("<tr><td>", f);
+  report_html_escape(f, label);
+  fputs("</td>", f);
+  const cJSON* s;
+  cJSON_ArrayForEach(s, sets) {
+    const cJSON* b = cJSON_GetObjectItemCaseSensitive(obj ? cJSON_GetObjectItemCaseSensitive(s, obj) : s, key);
+    fprintf(f, "<td>%s</td>", cJSON_IsTrue(b) ? "yes" : cJSON_IsFalse(b) ? "no" : "-");
+  }
+  fputs("</tr>\n", f);
+}
+
+static void write_gazebo_section(FILE* f, const report_doc* doc) {
+  const cJSON* pr = doc->analyze ? cJSON_GetObjectItemCaseSensitive(doc->analyze, "presets") : NULL;
+  const cJSON* sets = pr ? cJSON_GetObjectItemCaseSensitive(pr, "sets") : NULL;
+  fputs("<h2 id=gazebo>Table 1 against the authors' released Gazebo simulator's set</h2>\n", f);
+  if (!cJSON_IsArray(sets)) {
+    fputs("<p>Missing: <code>mmcsim analyze --gazebo --json</code> gave no presets block.</p>\n", f);
+    return;
+  }
+  fputs("<p><code>mmcsim analyze --gazebo</code> (block G1, docs/MODEL.md section 7.1): check-model's mass "
+        "properties of each model, each set's loops as it flies (its servo law, its angle PI; sampled exactly at "
+        "T_s), and a 2 deg pitch step analysed and flown. The released attitude gains are unstable on the released "
+        "PID servo, in the analysis and in the simulation; the third column flies the Gazebo vehicle under Table 1's "
+        "gains.</p>\n<table><tr><th>quantity</th>",
+        f);
+  const cJSON* s;
+  cJSON_ArrayForEach(s, sets) {
+    fputs("<th>", f);
+    report_html_escape(f, cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(s, "name")));
+    fputs("</th>", f);
+  }
+  fputs("</tr>\n", f);
+  gazebo_row(f, sets, "vehicle mass M [kg] (check-model)", "mass_properties.M_kg", 4);
+  gazebo_row(f, sets, "I_xx about the CoG [kg m^2] (check-model)", "mass_properties.I_xx_kgm2", 4);
+  gazebo_row(f, sets, "I_yy about the CoG [kg m^2] (check-model)", "mass_properties.I_yy_kgm2", 4);
+  gazebo_row(f, sets, "I_zz about the CoG [kg m^2] (check-model)", "mass_properties.I_zz_kgm2", 4);
+  gazebo_row(f, sets, "mass servo law (0 PT2S, 1 PID on effort)", "servo_law", 0);
+  gazebo_row(f, sets, "plant crossover |G| = 1 [rad/s]", "plant_crossover_rad_s", 4);
+  gazebo_row(f, sets, "rate loop crossover [rad/s]", "rate_loop.crossover_rad_s", 4);
+  gazebo_row(f, sets, "rate loop phase margin [deg]", "rate_loop.phase_margin_deg", 2);
+  gazebo_row(f, sets, "rate loop gain margin", "rate_loop.gain_margin", 3);
+  gazebo_row(f, sets, "rate loop critical Kp_in", "rate_loop.critical_Kp_in", 4);
+  gazebo_row(f, sets, "angle loop crossover [rad/s]", "angle_loop.crossover_rad_s", 4);
+  gazebo_row(f, sets, "angle loop phase margin [deg]", "angle_loop.phase_margin_deg", 2);
+  gazebo_row(f, sets, "angle loop gain margin", "angle_loop.gain_margin", 3);
+  gazebo_row(f, sets, "angle loop critical Kp_out (Ki_out held)", "angle_loop.critical_Kp_out", 4);
+  gazebo_bool_row(f, sets, "cascade stable at its gains", NULL, "stable");
+  gazebo_row(f, sets, "step, analysis: rise [s]", "step_analysis.rise_s", 3);
+  gazebo_row(f, sets, "step, analysis: overshoot [%]", "step_analysis.overshoot_pct", 2);
+  gazebo_row(f, sets, "step, analysis: settling 2 % [s]", "step_analysis.settling_s", 3);
+  gazebo_row(f, sets, "step flown: rise [s]", "step_simulation.rise_s", 3);
+  gazebo_row(f, sets, "step flown: overshoot [%]", "step_simulation.overshoot_pct", 2);
+  gazebo_row(f, sets, "step flown: settling 2 % [s]", "step_simulation.settling_s", 3);
+  gazebo_row(f, sets, "step flown: masses' peak [m]", "step_simulation.mass_max_m", 4);
+  gazebo_bool_row(f, sets, "step flown: limit cycle, masses stop to stop", "step_simulation", "limit_cycle");
+  fputs("</table>\n<p>- : none (an unstable loop has no step metrics). The figure <a href=\"#gazebo_steps\">Table 1 "
+        "and the Gazebo set</a> shows the steps.</p>\n",
+        f);
+}
+
 static void write_figure(FILE* f, const report_fig* fig) {
   fprintf(f, "<figure id=\"%s\"><img src=\"fig/%s.png\" alt=\"", fig->id, fig->id);
   report_html_escape(f, fig->label);
@@ -480,6 +557,7 @@ int report_html_write(const char* path, const report_doc* doc, mmc_err* e) {
   write_made(f, doc);
   write_params_section(f, doc);
   write_quantities_section(f, doc);
+  write_gazebo_section(f, doc);
   write_figures(f, doc);
   write_strips(f, doc);
   write_own(f, doc);
