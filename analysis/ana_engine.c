@@ -71,29 +71,36 @@ int ana_plant_yaw(const mmc_params* p, ana_tf* g) {
   return lag_integrator(8.0 * p->b_m * p->b_f * mmc_params_hover_omega(p) / p->I_zz, p->T_r, g);
 }
 
-int ana_engine_study_compute(const mmc_params* p, ana_engine_study* st) {
-  st->T_dead_s = p->T_dead;
+int ana_engine_point_compute(const mmc_params* p, double T_r_s, ana_engine_point* pt) {
+  mmc_params q = *p;
+  ana_tf g;
+  q.T_r = T_r_s;
+  pt->T_r_s = T_r_s;
+  if (ana_plant_rotor_pitch(&q, &g) ||
+      ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_in_rotor, 0.0, q.Kp_out_rotor, &pt->rotor))
+    return -1;
+  if (ana_plant_climb(&q, &g) || ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_vz, q.Ki_vz, q.Kp_z, &pt->height))
+    return -1;
+  if (ana_plant_yaw(&q, &g) ||
+      ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_yaw_rate, 0.0, q.Kp_yaw, &pt->yaw))
+    return -1;
+  return 0;
+}
+
+int ana_engine_mmc_compute(const mmc_params* p, ana_cascade_margins* m) {
   mmc_params ff;
   ana_tf g;
   ana_free_flight_servo(p, &ff);
   /* the masses: no rotor in the loop, so neither T_r nor the engine's dead time */
-  if (ana_g_mm(&ff, 0, &g) || ana_cascade_margins_compute(&g, p->T_s, 0.0, p->Kp_in, 0.0, p->Kp_out, &st->mmc))
-    return -1;
+  if (ana_g_mm(&ff, 0, &g) || ana_cascade_margins_compute(&g, p->T_s, 0.0, p->Kp_in, 0.0, p->Kp_out, m)) return -1;
+  return 0;
+}
+
+int ana_engine_study_compute(const mmc_params* p, ana_engine_study* st) {
+  st->T_dead_s = p->T_dead;
+  if (ana_engine_mmc_compute(p, &st->mmc)) return -1;
   st->n = ANA_ENGINE_NT;
-  for (int i = 0; i < st->n; i++) {
-    mmc_params q = *p;
-    q.T_r = ANA_ENGINE_T_R_LO_S + i * ANA_ENGINE_T_R_STEP_S;
-    ana_engine_point* pt = &st->pt[i];
-    pt->T_r_s = q.T_r;
-    if (ana_plant_rotor_pitch(&q, &g) ||
-        ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_in_rotor, 0.0, q.Kp_out_rotor, &pt->rotor))
-      return -1;
-    if (ana_plant_climb(&q, &g) ||
-        ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_vz, q.Ki_vz, q.Kp_z, &pt->height))
-      return -1;
-    if (ana_plant_yaw(&q, &g) ||
-        ana_cascade_margins_compute(&g, q.T_s, q.T_dead, q.Kp_yaw_rate, 0.0, q.Kp_yaw, &pt->yaw))
-      return -1;
-  }
+  for (int i = 0; i < st->n; i++)
+    if (ana_engine_point_compute(p, ANA_ENGINE_T_R_LO_S + i * ANA_ENGINE_T_R_STEP_S, &st->pt[i])) return -1;
   return 0;
 }

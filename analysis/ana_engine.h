@@ -66,6 +66,11 @@ typedef struct ana_engine_study {
   ana_engine_point pt[ANA_ENGINE_NT];
 } ana_engine_study;
 
+/* The rotor loops of p at the engine lag T_r_s (p's other values, its gains and T_dead held).  0, or -1. */
+int ana_engine_point_compute(const mmc_params* p, double T_r_s, ana_engine_point* pt);
+/* The mass cascade of p (Kp_in, Kp_out on (38), free-flight servo): no T_r, no dead time.  0, or -1. */
+int ana_engine_mmc_compute(const mmc_params* p, ana_cascade_margins* m);
+
 /* The study for p over T_r = 0.05 .. 0.5 s (p's other values, its gains and T_dead held). */
 int ana_engine_study_compute(const mmc_params* p, ana_engine_study* st);
 

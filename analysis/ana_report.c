@@ -448,6 +448,51 @@ static int write_compare(const ana_results* r, const char* dir, char* err, size_
   return close_csv(&a, err, errsz);
 }
 
+/* The engine-lag study (E1) on a finer grid for its curves, T_r = 0.05, 0.06, ... 0.5 s: per row the
+ * phase margin (deg) and gain margin of each loop through the rotors (classic pitch rate and angle,
+ * climb rate and height, yaw rate and yaw), the classic critical Kp_out_rotor, and the mass loop's
+ * (the same on every row: (38) has no T_r), with the gains they are computed at. */
+enum { ENGINE_PLOT_N = 46 };
+#define ENGINE_PLOT_STEP_S 0.01
+
+static void engine_cols(FILE* f, const ana_cascade_margins* m) {
+  const ana_margins* l[2] = {&m->inner, &m->outer};
+  for (int k = 0; k < 2; k++) {
+    fprintf(f, isfinite(l[k]->pm_deg) ? ",%.9g" : ",NaN", l[k]->pm_deg);
+    fprintf(f, isfinite(l[k]->gm) ? ",%.9g" : ",NaN", l[k]->gm);
+  }
+}
+
+static int write_engine(const ana_results* r, const char* dir, char* err, size_t errsz) {
+  if (r->engine.n == 0) return 0; /* the testbed: its rotors give no thrust */
+  ana_cascade_margins mmc;
+  if (ana_engine_mmc_compute(&r->p, &mmc)) return -1;
+  mmc_fs_file a;
+  FILE* f = open_csv(&a, dir, "engine_lag.csv",
+                     "T_r_s,rotor_rate_pm_deg,rotor_rate_gm,rotor_angle_pm_deg,rotor_angle_gm,climb_rate_pm_deg,"
+                     "climb_rate_gm,height_pm_deg,height_gm,yaw_rate_pm_deg,yaw_rate_gm,yaw_pm_deg,yaw_gm,"
+                     "mmc_rate_pm_deg,mmc_rate_gm,mmc_angle_pm_deg,mmc_angle_gm,rotor_kp_out_crit,mmc_kp_out_crit,"
+                     "Kp_out_rotor,Kp_out,T_dead_s\n",
+                     err, errsz);
+  if (!f) return -1;
+  for (int i = 0; i < ENGINE_PLOT_N; i++) {
+    ana_engine_point pt;
+    if (ana_engine_point_compute(&r->p, ANA_ENGINE_T_R_LO_S + i * ENGINE_PLOT_STEP_S, &pt)) {
+      mmc_fs_abort(&a);
+      snprintf(err, errsz, "--plot-data: engine_lag.csv: the loops at T_r = %g s could not be computed", pt.T_r_s);
+      return -1;
+    }
+    fprintf(f, "%.9g", pt.T_r_s);
+    engine_cols(f, &pt.rotor);
+    engine_cols(f, &pt.height);
+    engine_cols(f, &pt.yaw);
+    engine_cols(f, &mmc);
+    fprintf(f, ",%.9g,%.9g,%.9g,%.9g,%.9g\n", pt.rotor.outer_crit_gain, mmc.outer_crit_gain, r->p.Kp_out_rotor,
+            r->p.Kp_out, r->p.T_dead);
+  }
+  return close_csv(&a, err, errsz);
+}
+
 int ana_plot_data_write(const ana_results* r, const char* dir, char* err, size_t errsz) {
   if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
     snprintf(err, errsz, "--plot-data: cannot create directory %s: %s", dir, strerror(errno));
@@ -455,7 +500,7 @@ int ana_plot_data_write(const ana_results* r, const char* dir, char* err, size_t
   }
   int (*w[])(const ana_results*, const char*, char*, size_t) = {write_bode, write_surface, write_sweep,
                                                                  write_servo, write_sensitivity, write_loci,
-                                                                 write_steps, write_compare};
+                                                                 write_steps, write_compare, write_engine};
   for (size_t i = 0; i < sizeof(w) / sizeof(w[0]); i++) {
     err[0] = '\0';
     if (w[i](r, dir, err, errsz)) {

@@ -47,8 +47,9 @@ static void usage(FILE* f) {
           "                    pitch_step_gazebo.yaml, and the Gazebo vehicle under Table 1's gains,\n"
           "                    pitch_step_gazebo_t1gains.yaml; --set applies to all); --json: presets\n"
           "  --json            one JSON object on stdout (gain margin null when infinite)\n"
-          "  --plot-data DIR   CSV data of Figs. 4, 5, 7, 8, 9, 10-12, 13, 14 into DIR (with --gazebo\n"
-          "                    also gazebo_steps.csv: G1's steps, flown and analysed)\n",
+          "  --plot-data DIR   CSV data of Figs. 4, 5, 7, 8, 9, 10-12, 13, 14, of E2 (compare_actuators.csv)\n"
+          "                    and E1 (engine_lag.csv) into DIR (with --gazebo also gazebo_steps.csv: G1's\n"
+          "                    steps, flown and analysed)\n",
           MMC_SOURCE_DIR);
 }
 

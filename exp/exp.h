@@ -47,7 +47,7 @@ typedef struct exp_report_run {
   int in_quick;            /* also run by `report --quick` */
 } exp_report_run;
 
-enum { EXP_REPORT_RUNS_MAX = 4 };
+enum { EXP_REPORT_RUNS_MAX = 8 };
 
 typedef struct exp_kind {
   sim_kind_decl decl;     /* name, models (SIM_MODEL_*), block */

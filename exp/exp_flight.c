@@ -7,6 +7,7 @@
 
 #include "ana_vehicle.h"
 #include "exp_plant.h"
+#include "mmc_fs.h"
 #include "mmc_units.h"
 #include "sim_stop.h"
 
@@ -85,7 +86,7 @@ static int compare_convert(const mmc_yaml_doc* d, const void* raw, void* cfg, co
 const sim_block exp_compare_block =
     SIM_BLOCK("compare", k_compare_fields, yaml_compare, compare_cfg, compare_defaults, compare_convert,
               "    compare: {controller: mmc}   # flight: the same scenario flown again with this controller,\n"
-              "                                 # its summary beside the run's (no log)\n");
+              "                                 # its summary beside the run's, its log OUT/compare/log.csv\n");
 
 static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
   exp_flight_result* r = result;
@@ -101,8 +102,12 @@ static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
   r->other_sc->controller = cc->law;
   exp_ctx c2 = *c;
   c2.sc = r->other_sc;
+  /* its log beside the run's: OUT/compare/log.csv */
+  char other_dir[MMC_FS_PATH_MAX];
+  if (c->out_dir && mmc_fs_path(other_dir, sizeof other_dir, "%s/compare", c->out_dir) != 0)
+    return mmc_err_set(e, MMC_ERR_INPUT, "compare: '%.64s...': path too long", c->out_dir);
   sim_result res;
-  if (fly(&c2, NULL, 0, NULL, r->other, &res, e) != 0) return -1;
+  if (fly(&c2, NULL, 0, c->out_dir ? other_dir : NULL, r->other, &res, e) != 0) return -1;
   sim_result_free(&res);
   r->other->sc = c->sc; /* the run's own scenario (the copy is freed with the result) */
   r->compared = 1;
@@ -212,6 +217,7 @@ static cJSON* flight_json(const void* result) {
     cJSON* o = sim_summary_json(r->other);
     if (o) {
       cJSON_DeleteItemFromObjectCaseSensitive(o, "performance");
+      cJSON_DeleteItemFromObjectCaseSensitive(o, "controller"); /* the run's, from the shallow copy's name */
       cJSON_AddStringToObject(o, "controller", r->other_sc->controller->name);
       cJSON_AddItemToObject(doc, "compare", o);
     }
@@ -316,7 +322,10 @@ const exp_kind exp_kind_flight = {
     .cost = flight_cost,
     .report = {{"flight_steps", "chase", "free flight, scenarios/flight_steps.yaml, chase camera", 1},
                {"hybrid_offset_payload", NULL, NULL, 1},
-               {"adaptive_pickup", NULL, NULL, 1}},
+               {"adaptive_pickup", NULL, NULL, 1},
+               {"engine_step", NULL, NULL, 1},
+               {"engine_step_lag", NULL, NULL, 1},
+               {"engine_step_combustion", NULL, NULL, 1}},
 };
 
 /* ---- gimbal_steps: the testbed, and the integrator the other way ---- */

@@ -427,16 +427,133 @@ static void run_finish(report_state* st, run_job* j) {
   }
 }
 
-/* The experiments' queue: analyze's two children, then the runs to do. */
+/* The sweeps the report runs beside the kinds' runs (its section "Engine dynamics"):
+ * scenarios/<name>.yaml as `mmcsim sweep --jobs 1 --quiet --no-progress --out data/<name>` (one
+ * thread: the report's --jobs runs the children at once), its rows (data/<name>/cases.csv) a figure's
+ * data and a table of the page (report_doc.sweep). */
+static const char* const k_report_sweeps[REPORT_SWEEPS_MAX] = {"sweep_engine_lag_report"};
+
+typedef struct sweep_job {
+  const char* name;
+  char scen[PATH_MAX + 64], out[PATH_MAX + 64], log[PATH_MAX + 64], csv[PATH_MAX + 80];
+  int rc;
+} sweep_job;
+
+/* The paths of sweep k; 1 when its file is there and it is to be run. */
+static int sweep_prepare(report_state* st, int k, sweep_job* j) {
+  memset(j, 0, sizeof *j);
+  j->name = k_report_sweeps[k];
+  j->rc = -1;
+  report_sweep* w = &st->doc.sweep[st->doc.n_sweeps++];
+  w->name = j->name;
+  if (pth(st, j->scen, sizeof j->scen, "%s/%s.yaml", st->o->scenarios_dir, j->name) |
+      pth(st, j->out, sizeof j->out, "%s/%s", st->p_data, j->name) |
+      pth(st, j->log, sizeof j->log, "%s/%s.stderr.txt", st->p_data, j->name) |
+      pth(st, j->csv, sizeof j->csv, "%s/%s/cases.csv", st->p_data, j->name))
+    return 0;
+  if (!mmc_fs_exists(j->scen)) {
+    spf(w->note, sizeof w->note, "needs scenarios/%s.yaml", j->name);
+    say(st, "no %s: left out", j->scen);
+    return 0;
+  }
+  struct stat lst;
+  if (lstat(j->out, &lst) == 0 && !S_ISDIR(lst.st_mode)) {
+    say(st, "%s: %s is not a folder (a link is never followed): left out", j->name, j->out);
+    st->out->failures++;
+    return 0;
+  }
+  mmc_outdir_record_dir(j->out);
+  return 1;
+}
+
+static int sweep_start(report_state* st, const sweep_job* j, report_child* c) {
+  char* args[] = {"sweep", (char*)j->scen, "--jobs", "1", "--quiet", "--no-progress", "--out", (char*)j->out, NULL};
+  char* argv[k_child_args_max];
+  child_argv(st, args, argv);
+  say(st, "sweep %s ...", j->scen);
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (report_spawn(c, argv, NULL, "/dev/null", j->log, &e) == 0) return 0;
+  say(st, "%s", e.msg);
+  return -1;
+}
+
+/* The index of column name in the header line h (comma-separated), or -1. */
+static int csv_col(const char* h, const char* name) {
+  size_t n = strlen(name);
+  for (int k = 0; h && *h; k++) {
+    size_t m = strcspn(h, ",\r\n");
+    if (m == n && !strncmp(h, name, n)) return k;
+    h += m;
+    if (*h != ',') break;
+    h++;
+  }
+  return -1;
+}
+
+/* Field k of the CSV line (no quotes before it) into out. */
+static void csv_field(const char* line, int k, char* out, size_t n) {
+  out[0] = '\0';
+  for (int i = 0; i < k && line; i++) line = strchr(line, ',') ? strchr(line, ',') + 1 : NULL;
+  if (!line || k < 0) return;
+  size_t m = strcspn(line, ",\r\n");
+  spf(out, n, "%.*s", (int)(m < n ? m : n - 1), line);
+}
+
+static double csv_num(const char* line, int k) {
+  char f[64], *end;
+  csv_field(line, k, f, sizeof f);
+  double v = strtod(f, &end);
+  return f[0] && !*end ? v : NAN;
+}
+
+/* Its rows into the page's table: controller, T_r, status, the simulated and the analytical critical
+ * gain, their relative difference. */
+static void sweep_finish(report_state* st, sweep_job* j, report_sweep* w) {
+  if (j->rc != 0) {
+    say(st, "%s failed (exit %d, see %s)", j->name, j->rc, j->log);
+    st->out->failures++;
+    spf(w->note, sizeof w->note, "the sweep failed (see data/%s.stderr.txt)", j->name);
+    return;
+  }
+  FILE* f = fopen(j->csv, "r");
+  char line[2048], h[2048];
+  if (!f || !fgets(h, sizeof h, f)) {
+    if (f) fclose(f);
+    spf(w->note, sizeof w->note, "no rows in data/%s/cases.csv", j->name);
+    st->out->failures++;
+    return;
+  }
+  int c_ctl = csv_col(h, "controller"), c_tr = csv_col(h, "T_r"), c_st = csv_col(h, "status"),
+      c_sim = csv_col(h, "kp_crit_sim"), c_ana = csv_col(h, "kp_crit_analytical"), c_rel = csv_col(h, "rel_diff");
+  while (w->n < REPORT_SWEEP_ROWS_MAX && fgets(line, sizeof line, f)) {
+    if (line[0] == '#') continue;
+    report_sweep_row* r = &w->row[w->n++];
+    csv_field(line, c_ctl, r->controller, sizeof r->controller);
+    csv_field(line, c_st, r->status, sizeof r->status);
+    r->T_r_s = csv_num(line, c_tr);
+    r->kp_sim = csv_num(line, c_sim);
+    r->kp_ana = csv_num(line, c_ana);
+    r->rel_diff = csv_num(line, c_rel);
+  }
+  fclose(f);
+  w->ran = 1;
+}
+
+/* The experiments' queue: analyze's two children, the sweeps, then the runs to do. */
 typedef struct exp_queue {
   an_paths an;
+  sweep_job sweeps[REPORT_SWEEPS_MAX];
+  int sweep_todo[REPORT_SWEEPS_MAX], n_sweep_todo;
   run_job* jobs;
   int todo[k_runs_max], n_todo;
 } exp_queue;
 
 static int exp_start(report_state* st, void* ctx, int i, report_child* c) {
   exp_queue* q = ctx;
-  return i < 2 ? analyze_start(st, &q->an, i, c) : run_start(st, &q->jobs[q->todo[i - 2]], c);
+  if (i < 2) return analyze_start(st, &q->an, i, c);
+  if (i < 2 + q->n_sweep_todo) return sweep_start(st, &q->sweeps[q->sweep_todo[i - 2]], c);
+  return run_start(st, &q->jobs[q->todo[i - 2 - q->n_sweep_todo]], c);
 }
 
 /* 1 and 2. the linear analysis and the experiments on the simulation: the kinds' report runs
@@ -454,11 +571,18 @@ static void step_experiments(report_state* st) {
       if (run_prepare(st, &exp_kind_at(i)->report[j], n, -1, &jobs[n])) q.todo[q.n_todo++] = n;
   for (int i = 0; i < st->doc.n_own && n < k_runs_max; i++, n++)
     if (run_prepare(st, &st->own_run[i], n, i, &jobs[n])) q.todo[q.n_todo++] = n;
-  int rc[2 + k_runs_max];
-  pool_run(st, 2 + q.n_todo, st->o->jobs, exp_start, &q, rc);
+  for (int k = 0; k < REPORT_SWEEPS_MAX && k_report_sweeps[k]; k++)
+    if (sweep_prepare(st, k, &q.sweeps[k])) q.sweep_todo[q.n_sweep_todo++] = k;
+  int rc[2 + REPORT_SWEEPS_MAX + k_runs_max];
+  int ns = q.n_sweep_todo;
+  pool_run(st, 2 + ns + q.n_todo, st->o->jobs, exp_start, &q, rc);
   analyze_result(st, &q.an, rc);
+  for (int k = 0; k < ns; k++) {
+    q.sweeps[q.sweep_todo[k]].rc = rc[2 + k];
+    sweep_finish(st, &q.sweeps[q.sweep_todo[k]], &st->doc.sweep[q.sweep_todo[k]]);
+  }
   for (int k = 0; k < q.n_todo; k++) {
-    jobs[q.todo[k]].rc = rc[2 + k];
+    jobs[q.todo[k]].rc = rc[2 + ns + k];
     run_finish(st, &jobs[q.todo[k]]);
   }
 }

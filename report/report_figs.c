@@ -330,11 +330,108 @@ static const report_fig k_figs[] = {
      "f using 't_s':'gazebo_t1gains_ana_deg' w l lw 2 dt 2 lc 3 t 'Gazebo vehicle, Table 1 gains, analysis', "
      "f using 't_s':'gazebo_sim_deg' w l lw 1.5 lc 2 t 'Gazebo set as released, flown (unstable)', "
      "2 w l lc rgb 'black' dt 3 notitle\n"},
+    /* the section "Engine dynamics" (report_html.c: write_engine) */
+    {"engine_margins", "Engine dynamics: margins",
+     "The loops through the rotors against the engine time constant T_r (mmcsim analyze, E1: sampled at T_s, the "
+     "near-hover plants with T_r and the dead time T_dead): phase and gain margins of the classic pitch rate and angle "
+     "loops, the climb-rate and height loops, the yaw-rate and yaw loops, at the nominal gains; the mass loop (38) "
+     "beside them, the same at every T_r",
+     "mmcsim analyze --plot-data (E1)", AN "engine_lag.csv", 900, 900,
+     "set multiplot layout 2,1 title 'margins against the engine lag (nominal gains)'\n"
+     "set xlabel 'engine time constant T_r [s]'\nset key outside right top\nset lmargin 10\n"
+     "set ylabel 'phase margin [deg]'\n"
+     "plot f using 'T_r_s':'rotor_rate_pm_deg' w l lw 2 lc 3 t 'pitch rate, rotors', "
+     "f using 'T_r_s':'rotor_angle_pm_deg' w l lw 2 dt 2 lc 3 t 'pitch angle, rotors', "
+     "f using 'T_r_s':'climb_rate_pm_deg' w l lw 2 lc 4 t 'climb rate', "
+     "f using 'T_r_s':'height_pm_deg' w l lw 2 dt 2 lc 4 t 'height', "
+     "f using 'T_r_s':'yaw_rate_pm_deg' w l lw 2 lc 7 t 'yaw rate', "
+     "f using 'T_r_s':'yaw_pm_deg' w l lw 2 dt 2 lc 7 t 'yaw', "
+     "f using 'T_r_s':'mmc_rate_pm_deg' w l lw 3 lc 1 t 'pitch rate, masses', "
+     "f using 'T_r_s':'mmc_angle_pm_deg' w l lw 3 dt 2 lc 1 t 'pitch angle, masses'\n"
+     "set ylabel 'gain margin'\nset logscale y\n"
+     "plot f using 'T_r_s':'rotor_rate_gm' w l lw 2 lc 3 t 'pitch rate, rotors', "
+     "f using 'T_r_s':'rotor_angle_gm' w l lw 2 dt 2 lc 3 t 'pitch angle, rotors', "
+     "f using 'T_r_s':'climb_rate_gm' w l lw 2 lc 4 t 'climb rate', "
+     "f using 'T_r_s':'height_gm' w l lw 2 dt 2 lc 4 t 'height', "
+     "f using 'T_r_s':'yaw_rate_gm' w l lw 2 lc 7 t 'yaw rate', "
+     "f using 'T_r_s':'yaw_gm' w l lw 2 dt 2 lc 7 t 'yaw', "
+     "f using 'T_r_s':'mmc_rate_gm' w l lw 3 lc 1 t 'pitch rate, masses', "
+     "f using 'T_r_s':'mmc_angle_gm' w l lw 3 dt 2 lc 1 t 'pitch angle, masses', "
+     "1 w l lc rgb 'black' dt 3 t 'gain margin 1'\n"
+     "unset multiplot\n"},
+    {"engine_critical", "Engine dynamics: critical gains",
+     "The critical outer (angle) gain of the classic rotor cascade (Kp_out_rotor) and of the mass cascade (Kp_out) "
+     "against the engine time constant T_r: the analysis E1 (lines) and the simulation (points: "
+     "scenarios/sweep_engine_lag_report.yaml, a bisection of fixed-gain flights per point, at three of the five T_r "
+     "of scenarios/sweep_engine_lag.yaml to keep the report short), with the nominal gains (dashed); a gain margin is "
+     "the critical gain over the nominal one",
+     "a sweep, scenarios/sweep_engine_lag_report.yaml", "data/sweep_engine_lag_report/cases.csv", 900, 600,
+     "a = '" AN "engine_lag.csv'\n"
+     "set title 'critical outer gain: analysis (lines), simulation (points)'\n"
+     "set xlabel 'engine time constant T_r [s]'\nset ylabel 'critical outer gain [1/s]'\nset logscale y\n"
+     "set yrange [0.5:40]\n"
+     "set key top right\n"
+     "plot a using 'T_r_s':'rotor_kp_out_crit' w l lw 2 lc 3 t 'rotors, Kp_{out,rotor}: analysis', "
+     "f using (strcol('controller') eq 'rotor' ? column('T_r') : NaN):'kp_crit_sim' w p pt 7 ps 1.8 lc 3 "
+     "t 'rotors: simulated', "
+     "a using 'T_r_s':'mmc_kp_out_crit' w l lw 2 lc 1 t 'masses, Kp_{out}: analysis', "
+     "f using (strcol('controller') eq 'mmc' ? column('T_r') : NaN):'kp_crit_sim' w p pt 5 ps 1.8 lc 1 "
+     "t 'masses: simulated', "
+     "a using 'T_r_s':'Kp_out_rotor' w l lw 1 dt 2 lc 3 t 'nominal Kp_{out,rotor}', "
+     "a using 'T_r_s':'Kp_out' w l lw 1 dt 2 lc 1 t 'nominal Kp_{out}'\n"},
+    {"engine_steps", "Engine dynamics: steps",
+     "A 10 deg pitch step and back in hover (scenarios/engine_step.yaml, engine_step_lag.yaml, "
+     "engine_step_combustion.yaml), each flown with the masses (controller mmc) and with the rotors (controller rotor, "
+     "the compare: run): the paper's engine (first-order lag T_r), a combustion engine's lags (slower down than up, "
+     "the lag inversely proportional to the speed, a dead time), and those with the speed ripple and quantisation of "
+     "the authors' released simulator; bottom: the pitch rotors' speeds and commands of the rotor runs at the step, "
+     "as changes from their start (the rippled speed of rotor 1 behind them, clipped)",
+     "the flights scenarios/engine_step*.yaml", "data/engine_step_combustion/compare/log.csv", 900, 1100,
+     "p0 = 'data/engine_step/log.csv'; r0 = 'data/engine_step/compare/log.csv'\n"
+     "p1 = 'data/engine_step_lag/log.csv'; r1 = 'data/engine_step_lag/compare/log.csv'\n"
+     "p2 = 'data/engine_step_combustion/log.csv'; r2 = f\n"
+     "stats r1 using 'omega1_rad_s' every ::0::0 name 'W1' nooutput\n"
+     "stats r1 using 'omega3_rad_s' every ::0::0 name 'W3' nooutput\n"
+     "stats r2 using 'omega1_rad_s' every ::0::0 name 'V1' nooutput\n"
+     "stats r1 using (column('omega1_ref_rad_s') - W1_min) name 'D1' nooutput\n"
+     "stats r1 using (column('omega3_ref_rad_s') - W3_min) name 'D3' nooutput\n"
+     "set multiplot layout 3,1 title 'the engine seen by the two attitude paths'\n"
+     "set xlabel 'time [s]'\nset ylabel 'pitch [deg]'\nset key top right\n"
+     "set title 'moving masses (controller mmc)'\n"
+     "plot p0 using 't_s':'pitch_ref_deg' w l lw 1 dt 2 lc rgb 'black' t 'reference', "
+     "p0 using 't_s':'pitch_deg' w l lw 5 lc rgb '#a0c8f0' t 'paper engine', "
+     "p1 using 't_s':'pitch_deg' w l lw 2 dt 2 lc 2 t 'combustion lags', "
+     "p2 using 't_s':'pitch_deg' w l lw 1 lc 7 t 'lags, ripple, quantisation'\n"
+     "set title 'rotor speeds (controller rotor)'\n"
+     "plot r0 using 't_s':'pitch_ref_deg' w l lw 1 dt 2 lc rgb 'black' t 'reference', "
+     "r0 using 't_s':'pitch_deg' w l lw 5 lc rgb '#a0c8f0' t 'paper engine', "
+     "r1 using 't_s':'pitch_deg' w l lw 2 dt 2 lc 2 t 'combustion lags', "
+     "r2 using 't_s':'pitch_deg' w l lw 1 lc 7 t 'lags, ripple, quantisation'\n"
+     "set title 'pitch rotors at the step, combustion lags (controller rotor)'\nset xrange [1.9:4]\n"
+     "lo = D1_min < D3_min ? D1_min : D3_min; hi = D1_max > D3_max ? D1_max : D3_max\n"
+     "set yrange [lo - 0.3 * (hi - lo) : hi + 0.3 * (hi - lo)]\n"
+     "set ylabel 'rotor speed change [rad/s]'\nset key outside right top\n"
+     "plot r2 using 't_s':(column('omega1_rad_s') - V1_min) w l lw 1 lc rgb '#e0b0b0' t 'rotor 1, with ripple', "
+     "r1 using 't_s':(column('omega1_ref_rad_s') - W1_min) w l lw 1 dt 2 lc 3 t 'command 1', "
+     "r1 using 't_s':(column('omega1_rad_s') - W1_min) w l lw 2 lc 3 t 'rotor 1', "
+     "r1 using 't_s':(column('omega3_ref_rad_s') - W3_min) w l lw 1 dt 2 lc 4 t 'command 3', "
+     "r1 using 't_s':(column('omega3_rad_s') - W3_min) w l lw 2 lc 4 t 'rotor 3'\n"
+     "unset multiplot\n"},
 };
 
 const report_fig* report_figs(int* count) {
   *count = (int)(sizeof k_figs / sizeof k_figs[0]);
   return k_figs;
+}
+
+/* The figures shown in a section of their own, by id. */
+static const char* const k_fig_sections[][2] = {
+    {"engine_margins", "engine"}, {"engine_critical", "engine"}, {"engine_steps", "engine"}};
+
+const char* report_fig_section(const report_fig* f) {
+  for (size_t i = 0; f && i < sizeof k_fig_sections / sizeof k_fig_sections[0]; i++)
+    if (!strcmp(f->id, k_fig_sections[i][0])) return k_fig_sections[i][1];
+  return NULL;
 }
 
 int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, mmc_err* e) {

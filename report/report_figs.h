@@ -34,6 +34,9 @@ typedef struct report_fig {
 /* The table (every figure the report knows, present or not). */
 const report_fig* report_figs(int* count);
 
+/* The id of the page's section that shows figure f ("engine": Engine dynamics), NULL: the figures'. */
+const char* report_fig_section(const report_fig* f);
+
 /* Write DIR/gp/<id>.gp for figure f with parameters p.  0, or -1 and e (MMC_ERR_IO). */
 int report_fig_script(const char* dir, const report_fig* f, const mmc_params* p, mmc_err* e);
 

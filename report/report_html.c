@@ -328,6 +328,7 @@ static void write_made(FILE* f, const report_doc* doc) {
           doc->quick ? "--quick (fewer, smaller frames)" : "full");
   fputs("<h2 id=contents>Contents</h2><ul><li><a href=\"#params\">parameters</a></li>"
         "<li><a href=\"#quantities\">analysed quantities</a></li><li><a href=\"#figures\">figures</a></li>"
+        "<li><a href=\"#engine\">engine dynamics</a></li>"
         "<li><a href=\"#frames\">rendered frames</a></li>",
         f);
   if (doc->n_own) fputs("<li><a href=\"#own\">your scenarios</a></li>", f);
@@ -472,18 +473,152 @@ static void write_missing_figure(FILE* f, const report_item* it) {
   fputs("</li>\n", f);
 }
 
-static void write_figures(FILE* f, const report_doc* doc) {
-  fputs("<h2 id=figures>Figures</h2>\n", f);
+/* The figures of the page's section sec (NULL: the figures' own), drawn ones first, then the list of
+ * those not in this report under heading (NULL: none). */
+static void write_figure_list(FILE* f, const report_doc* doc, const char* sec, const char* heading) {
   int missing = 0;
   for (int i = 0; i < doc->n_figs; i++) {
+    const char* fs = report_fig_section(doc->figs[i].fig);
+    if (sec ? !fs || strcmp(fs, sec) : fs != NULL) continue;
     if (doc->figs[i].status == REPORT_FIG_DRAWN) write_figure(f, doc->figs[i].fig);
     else missing++;
   }
   if (!missing) return;
-  fputs("<h3>Figures not in this report</h3>\n<ul>\n", f);
-  for (int i = 0; i < doc->n_figs; i++)
+  if (heading) fprintf(f, "<h3>%s</h3>\n", heading);
+  fputs("<ul>\n", f);
+  for (int i = 0; i < doc->n_figs; i++) {
+    const char* fs = report_fig_section(doc->figs[i].fig);
+    if (sec ? !fs || strcmp(fs, sec) : fs != NULL) continue;
     if (doc->figs[i].status != REPORT_FIG_DRAWN) write_missing_figure(f, &doc->figs[i]);
+  }
   fputs("</ul>\n", f);
+}
+
+static void write_figures(FILE* f, const report_doc* doc) {
+  fputs("<h2 id=figures>Figures</h2>\n", f);
+  write_figure_list(f, doc, NULL, "Figures not in this report");
+}
+
+/* ---- the section "Engine dynamics": the E1 analysis against T_r, the simulated critical gains, the
+ * steps flown with three engines ---- */
+
+static const report_sweep* sweep_of(const report_doc* doc, const char* name) {
+  for (int i = 0; i < doc->n_sweeps; i++)
+    if (doc->sweep[i].name && !strcmp(doc->sweep[i].name, name)) return &doc->sweep[i];
+  return NULL;
+}
+
+/* The E1 numbers the text quotes: the first and the last T_r of the study, the classic critical gain
+ * and angle gain margin there, the mass loop's; all from the analyze JSON. */
+static void write_engine_intro(FILE* f, const report_doc* doc) {
+  const cJSON* e = doc->analyze ? cJSON_GetObjectItemCaseSensitive(doc->analyze, "engine_lag") : NULL;
+  const cJSON* pts = e ? cJSON_GetObjectItemCaseSensitive(e, "points") : NULL;
+  int n = cJSON_GetArraySize(pts);
+  fputs("<p>Beyond the paper: the engines of the MORUS vehicle are slow and not a constant first-order lag. "
+        "The loops that act through the rotor speeds (classic roll/pitch by differential speed, height, yaw) lose "
+        "margin as the engine lag grows; the mass loop does not contain it. The analysis is <code>mmcsim analyze"
+        "</code> block E1 (docs/MODEL.md section 6.4), the engine model docs/MODEL.md section 2.",
+        f);
+  if (n >= 2) {
+    const cJSON* a = cJSON_GetArrayItem(pts, 0);
+    const cJSON* b = cJSON_GetArrayItem(pts, n - 1);
+    double ta = json_num(a, "T_r_s"), tb = json_num(b, "T_r_s");
+    fprintf(f,
+            " From T_r = %.3g s to %.3g s the classic cascade's critical outer gain falls from %.4g to %.4g (its "
+            "angle-loop gain margin from %.3g to %.3g at the nominal gain), the height loop's gain margin from "
+            "%.3g to %.3g, the yaw loop's from %.3g to %.3g; the mass cascade keeps a critical outer gain of %.4g "
+            "(angle-loop gain margin %.3g, phase margin %.3g deg) at every T_r.",
+            ta, tb, json_num(a, "rotor.critical_outer_gain"), json_num(b, "rotor.critical_outer_gain"),
+            json_num(a, "rotor.angle.gain_margin"), json_num(b, "rotor.angle.gain_margin"),
+            json_num(a, "height.height.gain_margin"), json_num(b, "height.height.gain_margin"),
+            json_num(a, "yaw.angle.gain_margin"), json_num(b, "yaw.angle.gain_margin"),
+            json_num(e, "mmc.critical_outer_gain"), json_num(e, "mmc.angle.gain_margin"),
+            json_num(e, "mmc.angle.phase_margin_deg"));
+  }
+  fputs("</p>\n", f);
+}
+
+/* The simulated critical gains of the sweep against the analysis. */
+static void write_engine_sweep(FILE* f, const report_doc* doc) {
+  const report_sweep* w = sweep_of(doc, "sweep_engine_lag_report");
+  fputs("<h3>Critical outer gain, simulated against the analysis</h3>\n", f);
+  if (!w || !w->ran) {
+    fputs("<p class=na>not yet available: ", f);
+    report_html_escape(f, w && w->note[0] ? w->note : "needs scenarios/sweep_engine_lag_report.yaml");
+    fputs("</p>\n", f);
+    return;
+  }
+  fputs("<p><code>mmcsim sweep scenarios/sweep_engine_lag_report.yaml</code> (rows: <a "
+        "href=\"data/sweep_engine_lag_report/cases.csv\">data/sweep_engine_lag_report/cases.csv</a>): each point a "
+        "bisection of fixed-gain flights (kind critical_gain) of the outer gain of the controller's cascade; "
+        "analytical: the sampled cascade of E1.</p>\n<table><tr><th>controller</th><th>T_r [s]</th><th>status</th>"
+        "<th>critical outer gain, simulated [1/s]</th><th>analytical [1/s]</th><th>simulated vs analytical</th>"
+        "</tr>\n",
+        f);
+  for (int i = 0; i < w->n; i++) {
+    const report_sweep_row* r = &w->row[i];
+    fputs("<tr><td>", f);
+    report_html_escape(f, r->controller);
+    fputs("</td>", f);
+    num_cell(f, r->T_r_s);
+    fputs("<td>", f);
+    report_html_escape(f, r->status);
+    fputs("</td>", f);
+    num_cell(f, r->kp_sim);
+    num_cell(f, r->kp_ana);
+    if (isfinite(r->rel_diff)) fprintf(f, "<td class=n>%+.2f %%</td>", 100.0 * r->rel_diff);
+    else na_cell(f, "-");
+    fputs("</tr>\n", f);
+  }
+  fputs("</table>\n", f);
+}
+
+/* The steps of the three engine runs, each with the masses and with the rotors (its compare: run). */
+static const char* const k_engine_runs[][2] = {{"engine_step", "the paper's engine (lag T_r)"},
+                                               {"engine_step_lag", "combustion lags (up/down, speed law, dead time)"},
+                                               {"engine_step_combustion", "combustion lags, ripple, quantisation"}};
+
+static void write_engine_steps(FILE* f, const report_doc* doc) {
+  fputs("<h3>Step metrics</h3>\n<table><tr><th>engine</th><th>controller</th><th>step [deg]</th><th>rise 10-90 % "
+        "[s]</th><th>overshoot [%]</th><th>settling 2 % [s]</th><th>steady error [deg]</th><th>wrong-way start [% of "
+        "step]</th></tr>\n",
+        f);
+  for (size_t k = 0; k < sizeof k_engine_runs / sizeof k_engine_runs[0]; k++) {
+    const cJSON* run = exp_doc(doc, k_engine_runs[k][0]);
+    if (!run) {
+      fprintf(f, "<tr><td>%s</td><td class=na colspan=7>not yet available: needs scenarios/%s.yaml</td></tr>\n",
+              k_engine_runs[k][1], k_engine_runs[k][0]);
+      continue;
+    }
+    for (int c = 0; c < 2; c++) {
+      const cJSON* x = c ? cJSON_GetObjectItemCaseSensitive(run, "compare") : run;
+      const cJSON* ctl = x ? cJSON_GetObjectItemCaseSensitive(x, "controller") : NULL;
+      const cJSON* steps = x ? cJSON_GetObjectItemCaseSensitive(x, "steps") : NULL;
+      const cJSON* stp;
+      cJSON_ArrayForEach(stp, steps) {
+        fprintf(f, "<tr><td>%s</td><td>", k_engine_runs[k][1]);
+        report_html_escape(f, cJSON_IsString(ctl) ? ctl->valuestring : "-");
+        fprintf(f, "</td><td class=n>%g -&gt; %g</td>", json_num(stp, "from"), json_num(stp, "to"));
+        num_cell(f, json_num(stp, "rise_time_s"));
+        num_cell(f, json_num(stp, "overshoot_pct"));
+        num_cell(f, json_num(stp, "settling_time_s"));
+        num_cell(f, json_num(stp, "ss_error"));
+        num_cell(f, json_num(stp, "undershoot_pct"));
+        fputs("</tr>\n", f);
+      }
+    }
+  }
+  fputs("</table>\n<p>Settling &ndash;: the angle did not stay within 2 % of the step before the next one. JSON: "
+        "data/engine_step*.json (the rotor runs: their <code>compare</code>).</p>\n",
+        f);
+}
+
+static void write_engine(FILE* f, const report_doc* doc) {
+  fputs("<h2 id=engine>Engine dynamics</h2>\n", f);
+  write_engine_intro(f, doc);
+  write_figure_list(f, doc, "engine", NULL);
+  write_engine_sweep(f, doc);
+  write_engine_steps(f, doc);
 }
 
 static void write_strip(FILE* f, const report_strip* st) {
@@ -559,6 +694,7 @@ int report_html_write(const char* path, const report_doc* doc, mmc_err* e) {
   write_quantities_section(f, doc);
   write_gazebo_section(f, doc);
   write_figures(f, doc);
+  write_engine(f, doc);
   write_strips(f, doc);
   write_own(f, doc);
   write_footer(f);

@@ -20,7 +20,7 @@
 #include "report.h"
 #include "report_figs.h"
 
-enum { REPORT_STRIP_MAX = 12, REPORT_STRIPS_MAX = 4 + REPORT_OWN_MAX, REPORT_EXPS_MAX = 16 };
+enum { REPORT_STRIP_MAX = 12, REPORT_STRIPS_MAX = 4 + REPORT_OWN_MAX, REPORT_EXPS_MAX = 24 };
 
 typedef enum { REPORT_FIG_DRAWN = 1, REPORT_FIG_NO_DATA = 0, REPORT_FIG_FAILED = -1 } report_fig_status;
 
@@ -52,6 +52,20 @@ typedef struct report_own {
   char note[256];       /* why there is no result */
 } report_own;
 
+/* A sweep the report runs (report.c: k_report_sweeps): its rows, as its cases.csv has them. */
+enum { REPORT_SWEEPS_MAX = 2, REPORT_SWEEP_ROWS_MAX = 16 };
+typedef struct report_sweep_row {
+  char controller[16], status[16];
+  double T_r_s, kp_sim, kp_ana, rel_diff; /* critical outer gain: simulated, analytical; (sim - ana) / ana */
+} report_sweep_row;
+typedef struct report_sweep {
+  const char* name; /* scenarios/<name>.yaml, data/<name>/cases.csv */
+  int ran;          /* 1: its rows are here */
+  int n;
+  report_sweep_row row[REPORT_SWEEP_ROWS_MAX];
+  char note[256];   /* why not */
+} report_sweep;
+
 typedef struct report_doc {
   const char* command;     /* the command line that made the report */
   const char* version;     /* mmcsim's */
@@ -74,6 +88,8 @@ typedef struct report_doc {
   int n_exps;
   report_own own[REPORT_OWN_MAX]; /* one's own scenarios, in the order given */
   int n_own;
+  report_sweep sweep[REPORT_SWEEPS_MAX]; /* the sweeps the report runs */
+  int n_sweeps;
 } report_doc;
 
 /* Write the page to `path` (temporary file renamed into place).  0, or -1 and e (MMC_ERR_IO). */

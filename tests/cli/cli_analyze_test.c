@@ -191,6 +191,51 @@ static void test_bad_set(void) {
   expect_bad("--model /nonexistent/model.xml", "/nonexistent/model.xml");
 }
 
+/* engine_lag.csv (the report's curves of E1, T_r every 0.01 s) holds the very points of analyze --json's
+ * engine_lag at T_r = 0.05, 0.10, ... 0.5 s: the same computation, printed to 9 digits (so 1e-8). */
+static void test_engine_csv(const char* dir) {
+  int rc;
+  char* out = run("--json", 0, &rc);
+  cJSON* o = out ? cJSON_Parse(out) : NULL;
+  free(out);
+  cJSON* pts = path(path(o, "engine_lag", NULL), "points", NULL);
+  CHECK(cJSON_GetArraySize(pts) == 10);
+  char p[4096], line[2048];
+  snprintf(p, sizeof p, "%s/engine_lag.csv", dir);
+  FILE* f = fopen(p, "r");
+  CHECK(f && fgets(line, sizeof line, f));
+  CHECK(f && !strncmp(line, "T_r_s,rotor_rate_pm_deg,", 24) && strstr(line, ",rotor_kp_out_crit,mmc_kp_out_crit,"));
+  int rows = 0, matched = 0;
+  double mmc_first = NAN;
+  while (f && fgets(line, sizeof line, f)) {
+    double v[22];
+    int n = 0;
+    for (char *q = line, *end; n < 22; q = end + 1, n++) {
+      v[n] = strtod(q, &end);
+      if (*end != ',') { n++; break; }
+    }
+    CHECK(n == 22);
+    if (n != 22) continue;
+    rows++;
+    if (isnan(mmc_first)) mmc_first = v[18];
+    CHECK(v[18] == mmc_first); /* the mass loop: (38) has no T_r */
+    cJSON* pt;
+    cJSON_ArrayForEach(pt, pts) {
+      if (fabs(path(pt, "T_r_s", NULL)->valuedouble - v[0]) > 1e-12) continue;
+      matched++;
+      CHECK_REL(v[17], path(path(pt, "rotor", NULL), "critical_outer_gain", NULL)->valuedouble, 1e-8);
+      CHECK_REL(v[4], path(path(path(pt, "rotor", NULL), "angle", NULL), "gain_margin", NULL)->valuedouble, 1e-8);
+      CHECK_REL(v[7], path(path(path(pt, "height", NULL), "height", NULL), "phase_margin_deg", NULL)->valuedouble, 1e-8);
+      CHECK_REL(v[12], path(path(path(pt, "yaw", NULL), "angle", NULL), "gain_margin", NULL)->valuedouble, 1e-8);
+    }
+  }
+  if (f) fclose(f);
+  CHECK(rows == 46 && matched == 10); /* 0.05 .. 0.5 s every 0.01 s, the study's ten among them */
+  CHECK_REL(mmc_first, path(path(path(o, "engine_lag", NULL), "mmc", NULL), "critical_outer_gain", NULL)->valuedouble,
+            1e-8);
+  cJSON_Delete(o);
+}
+
 static void test_plot_data(const char* dir) {
   char args[2048];
   snprintf(args, sizeof args, "--plot-data '%s'", dir);
@@ -200,7 +245,7 @@ static void test_plot_data(const char* dir) {
   free(out);
   const char* files[] = {"fig4_bode.csv", "fig5_surface.csv", "fig7_sweep.csv", "fig8_speed_torque.csv",
                          "fig9_sensitivity.csv", "fig10_12_root_loci.csv", "fig13_rate_steps.csv",
-                         "fig14_root_loci_design.csv", "compare_actuators.csv"};
+                         "fig14_root_loci_design.csv", "compare_actuators.csv", "engine_lag.csv"};
   for (size_t i = 0; i < sizeof(files) / sizeof(files[0]); i++) {
     char p[4096], line[512];
     snprintf(p, sizeof p, "%s/%s", dir, files[i]);
@@ -212,6 +257,7 @@ static void test_plot_data(const char* dir) {
     fclose(f);
     CHECK(lines > 10); /* a header and data rows (compare_actuators.csv: one per T_r of the study, 10) */
   }
+  test_engine_csv(dir);
 }
 
 int main(int argc, char** argv) {

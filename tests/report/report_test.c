@@ -17,6 +17,7 @@
  *  - every figure also as SVG and PDF, its number not in the picture (the caption has it); the
  *    twin axes of Figs. 15, 16, 22-23 with their zeros at one height;
  *  - --jobs 2 and --jobs 1 give the same page but for the command and the timings.
+ *  - the section "Engine dynamics" (check_engine): its figures in it, its tables as their data have them.
  *  - in headless chromium (tests/report/browser_check.sh) every image of the page loads and the
  *    console stays empty; the screenshot is kept (SCREENSHOT.png, in the build folder).
  * usage: run_report_test MMCSIM SCREENSHOT.png */
@@ -240,6 +241,97 @@ static void check_own(const char* html, const char* dir) {
   free(gp);
 }
 
+/* The section "Engine dynamics": its three figures inside it (between its heading and the frames'), the
+ * sweep's table as its cases.csv has it (%.5g), the simulated critical gains within the bisection's
+ * bracket of the analysis, the step table as the runs' JSON has it, and what the physics says of it. */
+static void check_engine(const char* html, const char* dir) {
+  const char* sec = strstr(html, "<h2 id=engine>Engine dynamics</h2>");
+  const char* end = strstr(html, "<h2 id=frames>");
+  CHECK(sec && end && sec < end && strstr(html, "<a href=\"#engine\">"));
+  if (!sec || !end) return;
+  const char* ids[] = {"engine_margins", "engine_critical", "engine_steps"};
+  for (int i = 0; i < 3; i++) {
+    char src[96];
+    snprintf(src, sizeof src, "<img src=\"fig/%s.png\"", ids[i]);
+    const char* at = strstr(html, src);
+    CHECK(at && at > sec && at < end); /* in its section, not among the other figures */
+  }
+  /* the sweep's rows: controller, T_r, simulated, analytical */
+  char p[800], line[1024];
+  snprintf(p, sizeof p, "%s/data/sweep_engine_lag_report/cases.csv", dir);
+  FILE* f = fopen(p, "r");
+  CHECK(f && fgets(line, sizeof line, f) && !strncmp(line, "case,controller,T_r,status,kp_crit_sim,", 39));
+  const char* row = strstr(sec, "<th>simulated vs analytical</th>");
+  CHECK(row != NULL);
+  int n = 0;
+  double mmc_lo = INFINITY, mmc_hi = -INFINITY;
+  while (f && row && fgets(line, sizeof line, f)) {
+    char ctl[16], status[16];
+    double T_r, sim, ana, rel;
+    int k;
+    CHECK(sscanf(line, "%d,%15[^,],%lf,%15[^,],%lf,%lf,%lf", &k, ctl, &T_r, status, &sim, &ana, &rel) == 7);
+    row = strstr(row + 1, "<tr><td>");
+    CHECK(row && row < end);
+    if (!row) break;
+    char cell[64];
+    cell_text(row, 0, cell, sizeof cell);
+    CHECK(!strcmp(cell, ctl));
+    expect_cell(row, 1, "%.5g", T_r, "engine sweep: T_r");
+    expect_cell(row, 3, "%.5g", sim, "engine sweep: simulated");
+    expect_cell(row, 4, "%.5g", ana, "engine sweep: analytical");
+    CHECK(!strcmp(status, "ok"));
+    /* bisected to rel_tol 1 % (the case's bracket), plus 0.5 % for the integration step and the
+     * near-hover linearisation of the analysis (measured: within 0.3 %): within 1.5 % of it */
+    CHECK(fabs(sim - ana) < 0.015 * ana && fabs(rel - (sim - ana) / ana) < 1e-6);
+    if (!strcmp(ctl, "mmc")) mmc_lo = fmin(mmc_lo, sim), mmc_hi = fmax(mmc_hi, sim);
+    n++;
+  }
+  if (f) fclose(f);
+  CHECK(n == 6);
+  CHECK(mmc_hi - mmc_lo <= 0.01 * mmc_lo); /* the mass loop (38) contains no T_r: one bracket at every T_r */
+  /* the steps: each run's (mmc) and its compare's (rotor) rows, as the JSON has them */
+  const char* runs[] = {"engine_step", "engine_step_lag", "engine_step_combustion"};
+  double rise[3][2], settle[3][2];
+  row = strstr(sec, "<th>wrong-way start [% of step]</th>");
+  CHECK(row != NULL);
+  for (int r = 0; r < 3 && row; r++) {
+    cJSON* doc = read_json(dir, runs[r]);
+    CHECK(doc != NULL);
+    for (int c = 0; c < 2 && doc; c++) {
+      cJSON* x = c ? cJSON_GetObjectItemCaseSensitive(doc, "compare") : doc;
+      cJSON* ctl = cJSON_GetObjectItemCaseSensitive(x, "controller");
+      CHECK(cJSON_IsString(ctl) && !strcmp(ctl->valuestring, c ? "rotor" : "mmc"));
+      cJSON* steps = cJSON_GetObjectItemCaseSensitive(x, "steps");
+      CHECK(cJSON_GetArraySize(steps) == 2);
+      cJSON* st;
+      int i = 0;
+      cJSON_ArrayForEach(st, steps) {
+        row = strstr(row + 1, "<tr><td>");
+        CHECK(row && row < end);
+        if (!row) break;
+        char cell[64];
+        cell_text(row, 1, cell, sizeof cell);
+        CHECK(!strcmp(cell, c ? "rotor" : "mmc"));
+        expect_cell(row, 3, "%.5g", report_json_num(st, "rise_time_s"), "engine steps: rise");
+        expect_cell(row, 4, "%.5g", report_json_num(st, "overshoot_pct"), "engine steps: overshoot");
+        expect_cell(row, 5, "%.5g", report_json_num(st, "settling_time_s"), "engine steps: settling");
+        expect_cell(row, 6, "%.5g", report_json_num(st, "ss_error"), "engine steps: steady error");
+        if (i++ == 0) {
+          rise[r][c] = report_json_num(st, "rise_time_s");
+          settle[r][c] = report_json_num(st, "settling_time_s");
+        }
+      }
+    }
+    cJSON_Delete(doc);
+  }
+  /* the masses do not see the engine's lags (their loop has no rotor): the same rise within 0.1 % (the
+   * height loop's coupling through the rotors moved it by 8e-5, measured); the rotors' settling is longer with them */
+  CHECK(fabs(rise[1][0] - rise[0][0]) < 1e-3 * rise[0][0]);
+  CHECK(settle[1][1] > settle[0][1]);
+  printf("engine steps: masses rise %.4f / %.4f s, rotors settle %.3f / %.3f s (paper engine / lags)\n", rise[0][0],
+         rise[1][0], settle[0][1], settle[1][1]);
+}
+
 /* Bad --scenario files: refused before anything is made (exit 2, no report folder). */
 static void check_own_refused(const char* mmcsim, const char* dir) {
   const char* bad[] = {"--scenario /nonexistent/none.yaml", "--scenario '" OWN "' --scenario '" OWN "'",
@@ -356,6 +448,7 @@ int main(int argc, char** argv) {
   CHECK(strstr(html, "<th>MuJoCo</th><td>2.2.2</td>") != NULL);             /* the Debian package's version */
   CHECK(strstr(html, "mmcsim report --quick --jobs 2 --scenario") != NULL);
   check_own(html, out);
+  check_engine(html, out);
   check_own_refused(argv[1], dir);
   CHECK(strstr(html, "<th>paper</th><th>analytical</th><th>simulated</th><th>linearised</th>") != NULL);
 
