@@ -46,6 +46,11 @@ typedef struct cli_progress {
 struct sim_hooks;
 void cli_progress_hooks(cli_progress* p, const char* cmd, struct sim_hooks* h);
 
+/* A run's summary o (cJSON) stamped "mmcsim.run" with the --set options as given ("sets"), written
+ * whole to DIR/summary.json (temp file + rename) and, with json, on stdout.  0, or -1 with e. */
+struct cJSON;
+int cli_write_summary(struct cJSON* o, const char* const* sets, int n_sets, const char* out_dir, int json, mmc_err* e);
+
 /* The exit code of an error kind (signal: the signal of MMC_ERR_INTERRUPTED). */
 int cli_exit_code(mmc_status code, int signal);
 /* Print "mmcsim CMD: MESSAGE" on stderr and return the exit code of e. */

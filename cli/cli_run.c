@@ -201,24 +201,6 @@ static int frames_options(const run_args* a, sim_frames_cfg* fcfg) {
   return 0;
 }
 
-/* DIR/summary.json written whole, and on stdout with --json.  0, or -1 with e. */
-static int write_json(cJSON* o, const char* out_dir, int json, mmc_err* e) {
-  char* text = o ? cJSON_Print(o) : NULL;
-  if (!text) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the JSON summary");
-  char path[MMC_FS_PATH_MAX], err[1200];
-  if (mmc_fs_path(path, sizeof path, "%s/summary.json", out_dir) != 0) {
-    free(text);
-    return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
-  }
-  size_t tl = strlen(text);
-  text[tl] = '\n'; /* cJSON's text has no final newline; its buffer ends in the NUL replaced here */
-  int rc = mmc_fs_write_file(path, text, tl + 1, err, sizeof err);
-  text[tl] = '\0';
-  if (json) printf("%s\n", text);
-  free(text);
-  return rc == 0 ? 0 : mmc_err_set(e, MMC_ERR_IO, "%s", err);
-}
-
 /* What this run creates (the first missing part of each path), removed again when it fails on bad input. */
 typedef struct created {
   char out[SIM_PATH_MAX], frames[SIM_PATH_MAX];
@@ -315,12 +297,9 @@ static int finish_run(const exp_kind* kind, void* res, const char* out_dir, cons
   const char* status = NULL;
   mmc_status end = kind->ended ? kind->ended(res, &sig, &status) : MMC_OK;
   cJSON* o = rc == 0 ? kind->json(res) : NULL;
-  mmc_json_stamp(o, "mmcsim.run");
   int stop = end == MMC_ERR_INTERRUPTED ? sig : sim_stop_requested();
   if (o && stop) add_stopped(o, stop, end != MMC_ERR_INTERRUPTED);
-  cJSON* sets = o ? cJSON_AddArrayToObject(o, "sets") : NULL; /* the --set options, as given (a legend of plot) */
-  for (int i = 0; sets && i < a->n_sets; i++) cJSON_AddItemToArray(sets, cJSON_CreateString(a->sets[i]));
-  if (rc == 0) rc = write_json(o, out_dir, json, e);
+  if (rc == 0) rc = cli_write_summary(o, a->sets, a->n_sets, out_dir, json, e);
   cJSON_Delete(o);
   if (rc == 0 && end == MMC_ERR_INTERRUPTED)
     fprintf(stderr, "mmcsim run: %s; the log keeps every tick up to there\n", status);

@@ -3,6 +3,7 @@
  *
  * The scenario opened as `mmcsim run` opens it (exp_open), flown in a window (view/view.h); this
  * file only reads argv, prints and chooses the exit code. */
+#include <cjson/cJSON.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,6 +11,7 @@
 
 #include "cli.h"
 #include "exp.h"
+#include "exp_flight.h"
 #include "mmc_fs.h"
 #include "mmc_outdir.h"
 #include "mmc_parse.h"
@@ -45,7 +47,8 @@ static void usage(FILE* f) {
           "\n"
           "options:\n"
           "  --set NAME=VALUE    a canonical parameter for this run, as for mmcsim run (repeatable)\n"
-          "  --out DIR           write DIR/log.csv (as mmcsim run does; default: no files)\n"
+          "  --out DIR           write DIR/log.csv and DIR/summary.json, and print the step table, as\n"
+          "                      mmcsim run does for a flight (default: no files)\n"
           "  --size WxH          the window's size (default 1280x800)\n"
           "  --no-hud            start without the head-up display\n"
           "  --screenshot FILE   write the last frame as a PNG when the viewer quits\n"
@@ -153,6 +156,20 @@ static int prepare_out(const char* out_dir, const char* cmdline, mmc_err* e) {
   return mmc_outdir_claim(out_dir, NULL, cmdline, e);
 }
 
+/* With --out: the summary of the flight as `mmcsim run` gives a flight's (exp_flight.h: the step table
+ * on stdout, DIR/summary.json), from the viewer's run r (its status says where it was stopped).  0, or
+ * -1 with e. */
+static int write_outputs(const sim_scenario* sc, const mmc_params* p, const sim_result* r, const view_args* a,
+                         mmc_err* e) {
+  static sim_summary sum; /* large; one per process */
+  sim_summary_from_result(&sum, sc, p, r, a->out_dir);
+  exp_flight_summary_print(stdout, &sum);
+  cJSON* o = exp_flight_summary_json(&sum);
+  int rc = cli_write_summary(o, a->sets, a->n_sets, a->out_dir, 0, e);
+  cJSON_Delete(o);
+  return rc;
+}
+
 int cli_cmd_view(int argc, char** argv) {
   view_args a;
   int ex = parse_args(argc, argv, &a);
@@ -199,11 +216,12 @@ int cli_cmd_view(int argc, char** argv) {
   if (rc == 0) rc = prepare_out(a.out_dir, cmdline, &e);
   if (rc == 0) rc = view_run(&v, a.out_dir, &r, &e);
   view_close(&v);
+  if (rc == 0 && a.out_dir) rc = write_outputs(&sc, &s.p, &r, &a, &e);
   sim_close(&s);
   sim_model_free(&mdl);
   if (rc != 0) return cli_outputs_end(cli_fail("view", &e), 0);
   fprintf(stderr, "mmcsim view: %s%s\n", r.status, a.out_dir ? "" : " (no log: --out DIR writes one)");
-  if (a.out_dir) fprintf(stderr, "mmcsim view: log %s/log.csv\n", a.out_dir);
+  if (a.out_dir) fprintf(stderr, "mmcsim view: log %s/log.csv, summary %s/summary.json\n", a.out_dir, a.out_dir);
   if (a.screenshot) fprintf(stderr, "mmcsim view: screenshot %s\n", a.screenshot);
   mmc_status end = r.end;
   sim_result_free(&r);

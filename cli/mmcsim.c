@@ -1,8 +1,12 @@
 /* mmcsim: simulator and design toolkit for moving-mass-controlled multirotors. */
+#include <cjson/cJSON.h>
 #include <mujoco/mujoco.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "mmc_fs.h"
+#include "mmc_json.h"
 #include "mmc_outdir.h"
 #include "mmc_params.h"
 #include "cli.h"
@@ -30,6 +34,26 @@ void cli_command_line(char* buf, size_t n, int argc, char** argv) {
 int cli_outputs_end(int rc, int ok) {
   mmc_outdir_release_all(ok);
   return rc;
+}
+
+int cli_write_summary(cJSON* o, const char* const* sets, int n_sets, const char* out_dir, int json, mmc_err* e) {
+  mmc_json_stamp(o, "mmcsim.run");
+  cJSON* set = o ? cJSON_AddArrayToObject(o, "sets") : NULL; /* the --set options, as given (a legend of plot) */
+  for (int i = 0; set && i < n_sets; i++) cJSON_AddItemToArray(set, cJSON_CreateString(sets[i]));
+  char* text = o ? cJSON_Print(o) : NULL;
+  if (!text) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the JSON summary");
+  char path[MMC_FS_PATH_MAX], err[1200];
+  if (mmc_fs_path(path, sizeof path, "%s/summary.json", out_dir) != 0) {
+    free(text);
+    return mmc_err_set(e, MMC_ERR_INPUT, "output directory '%.64s...': path too long", out_dir);
+  }
+  size_t tl = strlen(text);
+  text[tl] = '\n'; /* cJSON's text has no final newline; its buffer ends in the NUL replaced here */
+  int rc = mmc_fs_write_file(path, text, tl + 1, err, sizeof err);
+  text[tl] = '\0';
+  if (json) printf("%s\n", text);
+  free(text);
+  return rc == 0 ? 0 : mmc_err_set(e, MMC_ERR_IO, "%s", err);
 }
 
 int cli_fail(const char* cmd, const mmc_err* e) {

@@ -184,18 +184,27 @@ static void adapt_print(FILE* f, const exp_flight_result* r) {
              "the first phase with Kp_in0 and of the last phase with the scheduled Kp_in, RLS updates\n");
 }
 
+void exp_flight_summary_print(FILE* f, const sim_summary* sum) {
+  sim_summary_print(f, sum);
+  exp_plant_print(f, sum); /* the plant simulated, when it is not the parameters' own */
+}
+
+cJSON* exp_flight_summary_json(const sim_summary* sum) {
+  cJSON* doc = sim_summary_json(sum);
+  if (doc) exp_plant_json(doc, sum);
+  return doc;
+}
+
 static void flight_print(FILE* f, const void* result) {
   const exp_flight_result* r = result;
-  sim_summary_print(f, &r->sum);
-  exp_plant_print(f, &r->sum); /* the plant simulated, when it is not the parameters' own */
+  exp_flight_summary_print(f, &r->sum);
   if (r->adapt.have) adapt_print(f, r);
   if (r->compared) compare_print(f, r);
 }
 
 static cJSON* flight_json(const void* result) {
   const exp_flight_result* r = result;
-  cJSON* doc = sim_summary_json(&r->sum);
-  if (doc) exp_plant_json(doc, &r->sum);
+  cJSON* doc = exp_flight_summary_json(&r->sum);
   cJSON* ad = doc && r->adapt.have ? cJSON_AddObjectToObject(doc, "adaptive") : NULL;
   for (int ax = 0; ad && ax < 2; ax++) {
     double gd, ge, Ip, zp;

@@ -58,6 +58,12 @@ typedef struct exp_flight_result {
 int exp_flight_adapt_margins(const sim_summary* sum, const exp_flight_adapt* ad, int axis, double* gm_design,
                              double* gm_end, double* I_true, double* z_true);
 
+/* One flight's summary as `mmcsim run` gives it for kind flight (without a compare: run and the
+ * adaptive controller's table, which are the kind's run's): its table (the steps, hold, the plants of
+ * its phases) into f, and its JSON document (sim_summary_json with the phases' plants). */
+void exp_flight_summary_print(FILE* f, const sim_summary* sum);
+cJSON* exp_flight_summary_json(const sim_summary* sum);
+
 /* P-only static error (deg) of an attitude step to r_deg on the testbed, and its friction band (deg). */
 void exp_gimbal_static_error(const mmc_params* p, int axis, double r_deg, double* e_deg, double* band_deg);
 

@@ -9,7 +9,8 @@
  *    within 1 % of its pixels (the same state, the camera placed on the vehicle every frame);
  *  - with the HUD, the picture differs from the one without (the text is drawn);
  *  - nobody touching the keys: the log of `view --out DIR --quit-after 100` (past the 5 s end) is
- *    byte for byte the log of `mmcsim run` (cmp);
+ *    byte for byte the log of `mmcsim run` (cmp), and its summary.json is run's but for the wall
+ *    times (`performance`) and the log's path (`log`): the same steps, hold, status, parameters;
  *  - a bad option (--quit-after -1) is refused with exit 2 before any window opens.
  * Under ASan the window's process runs without the leak check (XVFB below).
  * usage: view_window_test MMCSIM */
@@ -18,6 +19,8 @@
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cjson/cJSON.h>
 
 #include "mmc_png.h"
 #include "test_util.h"
@@ -129,6 +132,25 @@ int main(int argc, char** argv) {
   CHECK(rc == 0);
   snprintf(cmd, sizeof cmd, "grep -q 'mmcsim view: ok' '%s/view.err'", g_dir);
   CHECK(sh(cmd) == 0);
+  cJSON* js[2] = {NULL, NULL};
+  const char* sub[2] = {"view", "run"};
+  for (int i = 0; i < 2; i++) {
+    char p[700];
+    snprintf(p, sizeof p, "%s/%s/summary.json", g_dir, sub[i]);
+    char* t = test_slurp(p);
+    js[i] = t ? cJSON_Parse(t) : NULL;
+    free(t);
+    CHECK(js[i] != NULL);
+    cJSON_DeleteItemFromObjectCaseSensitive(js[i], "performance"); /* wall times */
+    cJSON_DeleteItemFromObjectCaseSensitive(js[i], "log");         /* DIR/view/log.csv, DIR/run/log.csv */
+  }
+  cJSON* steps = cJSON_GetObjectItemCaseSensitive(js[0], "steps");
+  CHECK(cJSON_GetArraySize(steps) == 1); /* the roll step of short_step.yaml */
+  int same = js[0] && js[1] && cJSON_Compare(js[0], js[1], 1);
+  if (!same) fprintf(stderr, "the summary.json of view and of run differ beyond performance and log\n");
+  CHECK(same);
+  cJSON_Delete(js[0]);
+  cJSON_Delete(js[1]);
 
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
   if (sh(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
