@@ -142,7 +142,7 @@ static void compare_print(FILE* f, const exp_flight_result* r) {
   for (int i = 0; i < 2; i++) {
     const sim_hold_metrics* h = &s[i]->hold;
     fprintf(f, "%-10s %-8s %10.4f %10.4f %10.5f %10.5f %12.4f %12.4f %9.4f %9.4f %10.5f %10.2f %9.3f\n", name[i],
-            s[i]->diverged ? "diverged" : "ok", h->final_err_deg[0], h->final_err_deg[1], h->final_mass_m[0],
+            s[i]->diverged ? "diverged" : h->limit_cycle ? "limit" : "ok", h->final_err_deg[0], h->final_err_deg[1], h->final_mass_m[0],
             h->final_mass_m[1], h->final_domega_rad_s[0], h->final_domega_rad_s[1], h->final_rate_rms_deg_s[0],
             h->final_rate_rms_deg_s[1], h->mass_max_m, 100.0 * h->mass_stop_share, h->tilt_max_deg);
   }

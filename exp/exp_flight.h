@@ -18,7 +18,8 @@
  *               of the stepped axis in the third and fourth quarter of its window; decay_ratio =
  *               err_late / err_mid; stable = not diverged and (decay_ratio < 0.95 or err_late <
  *               1e-3 |step|) and no limit cycle (hold.limit_cycle: a mass swinging stop to stop 4 or
- *               more times in the run's last quarter, also given as limit_cycle).  A stable loop's
+ *               more times in the run's last quarter, or swinging without decay short of the stops,
+ *               sim_metrics.h; also given as limit_cycle).  A stable loop's
  *               error envelope shrinks from one quarter to the next; a loop beyond its critical gain
  *               grows until the masses saturate and then holds a limit cycle (ratio ~1), so the 5 %
  *               margin separates the two, and the rail swings say it outright.

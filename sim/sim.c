@@ -688,6 +688,23 @@ int sim_tick(sim* s, mmc_err* e) {
 
 const sim_log_row* sim_last_row(const sim* s) { return &s->run.last; }
 
+/* A run that completed in a limit cycle (sim_metrics.h) does not end "ok": its status names it (it is
+ * no failure of the run: end stays MMC_OK, diverged 0, the outputs are whole). */
+static void limit_cycle_status(sim_result* res, double dl_m) {
+  const sim_hold_metrics* h = &res->hold;
+  if (res->end != MMC_OK || res->diverged || !h->limit_cycle) return;
+  if (h->rail_cycle)
+    snprintf(res->status, sizeof res->status,
+             "limit cycle: a mass swung from one end stop to the other (+-%g m) %d times in the last quarter of "
+             "the run",
+             dl_m, h->rail_swings);
+  else
+    snprintf(res->status, sizeof res->status,
+             "limit cycle: mass %d oscillates +-%.3f m with a period of %.3f s, without decay, through the last "
+             "quarter of the run (short of its stops at +-%g m)",
+             h->osc_mass, h->osc_amp_m, h->osc_period_s, dl_m);
+}
+
 int sim_end(sim* s, int aborted, sim_result* out, mmc_err* e) {
   struct sim_run_state* r = &s->run;
   memset(out, 0, sizeof *out);
@@ -714,6 +731,7 @@ int sim_end(sim* s, int aborted, sim_result* out, mmc_err* e) {
     return rc;
   }
   r->res.n_steps = sim_metrics_end(&r->metrics, &r->res.hold);
+  limit_cycle_status(&r->res, s->p.dl);
   r->res.n_phases = s->n_phases;
   memcpy(r->res.phase, s->phase, sizeof s->phase);
   *out = r->res;

@@ -130,6 +130,8 @@ void sim_metrics_begin(sim_metrics_acc* a, const sim_scenario* sc, double dl_m, 
   a->max = max;
   a->entry = -1;
   a->t_tail_s = 0.9 * sc->duration_s;
+  a->t_osc_s[0] = 0.75 * sc->duration_s;
+  a->t_osc_s[1] = 0.875 * sc->duration_s;
   a->prev_ref[0] = sc->init_euler_deg[0];
   a->prev_ref[1] = sc->init_euler_deg[1];
   a->prev_ref[2] = sc->init_euler_deg[2];
@@ -251,6 +253,78 @@ static void decay_add(sim_metrics_acc* a, const sim_log_row* r) {
   }
 }
 
+/* A turning point of a mass at (t, x): the swing from the last one, if it ends in the last quarter. */
+static void osc_turn(const sim_metrics_acc* a, sim_osc* o, double t, double x) {
+  if (o->have_p && t >= a->t_osc_s[0] - 1e-9) {
+    int k = t >= a->t_osc_s[1] - 1e-9;
+    double hp = t - o->t_p;
+    o->n[k]++;
+    o->amp_sum[k] += fabs(x - o->x_p);
+    o->hp_sum += hp;
+    o->hp2_sum += hp * hp;
+  }
+  o->have_p = 1;
+  o->t_p = t;
+  o->x_p = x;
+}
+
+/* The next row of a mass: its turning points, each once the mass has come back by h from it. */
+static void osc_add(const sim_metrics_acc* a, sim_osc* o, double t, double x, double h) {
+  if (!o->started) {
+    o->started = 1;
+    o->hi = o->lo = x;
+    o->t_hi = o->t_lo = t;
+  }
+  if (o->dir >= 0 && x > o->hi) o->hi = x, o->t_hi = t;
+  if (o->dir <= 0 && x < o->lo) o->lo = x, o->t_lo = t;
+  if (o->dir >= 0 && o->hi - x >= h) { /* back from a maximum: falling */
+    osc_turn(a, o, o->t_hi, o->hi);
+    o->dir = -1;
+    o->lo = x;
+    o->t_lo = t;
+  } else if (o->dir <= 0 && x - o->lo >= h) { /* back from a minimum: rising */
+    osc_turn(a, o, o->t_lo, o->lo);
+    o->dir = 1;
+    o->hi = x;
+    o->t_hi = t;
+  }
+}
+
+/* The oscillation verdict of the four masses (sim_hold_metrics.oscillating, osc_*). */
+static void osc_end(const sim_metrics_acc* a, sim_hold_metrics* h) {
+  h->oscillating = 0;
+  h->osc_mass = 0;
+  h->osc_swings = 0;
+  h->osc_amp_m = h->osc_period_s = h->osc_decay_ratio = h->osc_period_cv = NAN;
+  double best_amp = -1.0;
+  long best_n = 1; /* two half-periods at least to report a mass */
+  for (int k = 0; k < 4; k++) {
+    const sim_osc* o = &a->osc[k];
+    long n = o->n[0] + o->n[1];
+    if (n < 2) continue;
+    double mean = o->hp_sum / (double)n;
+    double var = fmax(0.0, o->hp2_sum / (double)n - mean * mean);
+    double cv = mean > 0.0 ? sqrt(var) / mean : NAN;
+    double amp0 = o->n[0] ? o->amp_sum[0] / (double)o->n[0] : 0.0;
+    double amp1 = o->n[1] ? o->amp_sum[1] / (double)o->n[1] : 0.0;
+    double ratio = amp0 > 0.0 ? amp1 / amp0 : NAN;
+    int osc = o->n[0] >= SIM_OSC_SWINGS_MIN && o->n[1] >= SIM_OSC_SWINGS_MIN && ratio >= SIM_OSC_DECAY_MIN &&
+              cv <= SIM_OSC_PERIOD_CV_MAX;
+    /* the flagged mass with the largest swing; while none is flagged, the one with the most swings */
+    int better = osc ? (!h->oscillating || amp1 > best_amp) : (!h->oscillating && n > best_n);
+    if (!better) continue;
+    h->oscillating |= osc;
+    best_amp = amp1;
+    best_n = n;
+    h->osc_mass = k + 1;
+    h->osc_swings = (int)n;
+    h->osc_amp_m = 0.5 * amp1;
+    h->osc_period_s = 2.0 * mean;
+    h->osc_decay_ratio = ratio;
+    h->osc_period_cv = cv;
+  }
+}
+
 static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
   sim_hold_metrics* h = &a->hold;
   if (a->n_rows == 0) {
@@ -281,6 +355,7 @@ static void hold_add(sim_metrics_acc* a, const sim_log_row* r) {
   double mp[4] = {r->mass1_m, r->mass2_m, r->mass3_m, r->mass4_m};
   int at_stop = 0;
   for (int k = 0; k < 4; k++) {
+    osc_add(a, &a->osc[k], r->t_s, mp[k], SIM_OSC_SWING_DL * a->dl_m);
     if ((d = fabs(mp[k])) > h->mass_max_m) h->mass_max_m = d;
     at_stop |= fabs(mp[k]) >= a->dl_m - SIM_STOP_MARGIN_M;
     int side = fabs(mp[k]) >= a->dl_m - SIM_STOP_MARGIN_M ? (mp[k] > 0.0 ? 1 : -1) : 0;
@@ -329,7 +404,9 @@ int sim_metrics_end(sim_metrics_acc* a, sim_hold_metrics* hold) {
       if (a->swing_t_s[k][i] >= t_q) late++;
     if (late > a->hold.rail_swings) a->hold.rail_swings = (int)late;
   }
-  a->hold.limit_cycle = a->hold.rail_swings >= SIM_LIMIT_CYCLE_SWINGS;
+  a->hold.rail_cycle = a->hold.rail_swings >= SIM_LIMIT_CYCLE_SWINGS;
+  osc_end(a, &a->hold);
+  a->hold.limit_cycle = a->hold.rail_cycle || a->hold.oscillating;
   sim_hold_metrics* h = &a->hold;
   h->pos_err_rms_m = a->n_rows ? sqrt(a->err2_sum_m2 / (double)a->n_rows) : NAN;
   h->mass_stop_share = a->n_rows ? (double)a->n_at_stop / (double)a->n_rows : NAN;
@@ -369,7 +446,11 @@ void sim_metrics_hold(const sim_scenario* sc, const sim_log_row* rows, size_t n,
     return;
   }
   sim_metrics_begin(a, sc ? sc : &k_none, dl_m, steps, max);
-  if (n > 0) a->t_tail_s = 0.9 * rows[n - 1].t_s;
+  if (n > 0) {
+    a->t_tail_s = 0.9 * rows[n - 1].t_s;
+    a->t_osc_s[0] = 0.75 * rows[n - 1].t_s;
+    a->t_osc_s[1] = 0.875 * rows[n - 1].t_s;
+  }
   for (size_t i = 0; i < n; i++) sim_metrics_add(a, &rows[i]);
   sim_metrics_end(a, out);
   free(a);

@@ -86,9 +86,20 @@ typedef struct sim_hold_metrics {
   double mass_max_m;        /* peak |mass displacement| */
   /* a bounded limit cycle: the largest number, over the four masses, of swings from one end stop to
    * the other (each within SIM_STOP_MARGIN_M of it) in the last quarter of the run's logged time;
-   * limit_cycle when it reaches SIM_LIMIT_CYCLE_SWINGS (two periods of chatter between the rails) */
+   * rail_cycle when it reaches SIM_LIMIT_CYCLE_SWINGS (two periods of chatter between the rails) */
   int rail_swings;
-  int limit_cycle;
+  int rail_cycle;
+  /* a sustained oscillation short of the stops (sim_osc below), of the mass osc_mass (1 to 4; 0 when
+   * no mass made two half-periods in the last quarter), the one flagged with the largest swing or else
+   * the one with the most swings: its swings in the run's last quarter, half its mean swing in the
+   * last eighth (the amplitude, m), twice its mean half-period (the period, s), the mean swing of the
+   * last eighth over that of the eighth before (decay ratio) and the half-periods' coefficient of
+   * variation */
+  int oscillating;
+  int osc_mass;
+  int osc_swings;
+  double osc_amp_m, osc_period_s, osc_decay_ratio, osc_period_cv;
+  int limit_cycle;          /* rail_cycle or oscillating: no settled response */
   /* mission metrics: the position error e = |(x, y, height) - (x_ref, y_ref, height_ref)| (3-D, to
    * the reference in force: a waypoint mission's moving reference, a hold's fixed point) */
   double pos_err_rms_m;     /* root mean square of e over the rows */
@@ -116,6 +127,39 @@ typedef struct sim_hold_metrics {
 
 /* Swings stop to stop in the last quarter of a run that make it a limit cycle: two full periods. */
 #define SIM_LIMIT_CYCLE_SWINGS 4
+
+/* A sustained oscillation of a mass short of its stops (a limit cycle the rails do not bound: the
+ * rate loop beyond its critical gain saturates the servo's speed first).  A mass's swings are the
+ * moves between its turning points, a turning point counted once the mass has come back from it by
+ * SIM_OSC_SWING_DL * dl: 2 % of the travel 2 dl, the 2 % band of the step metrics applied to the
+ * actuator's range (1 cm at dl = 0.25 m; the sensor noise of scenarios/hover_hold.yaml moves the
+ * masses by 4 mm at most, wind_gust's turbulence by irregular swings).  A mass oscillates when, in
+ * the run's last quarter split into two eighths,
+ *   - it swings SIM_OSC_SWINGS_MIN times or more in each eighth (three periods: sustained),
+ *   - its mean swing in the last eighth is at least SIM_OSC_DECAY_MIN of the one before (no decay:
+ *     a mode of damping zeta omega decays by exp(-zeta omega T / 8) over an eighth of a run of T s;
+ *     0.8 over the 8.5 s of flight_steps' eighth is zeta omega < 0.026 1/s, zeta < 0.002 at its
+ *     2.3 Hz oscillation), and
+ *   - it is periodic: the coefficient of variation of its half-periods over the quarter is at most
+ *     SIM_OSC_PERIOD_CV_MAX (a limit cycle repeats its period: 0.07 to 0.13 measured at Kp_in = 5
+ *     with flight_steps' reference steps in the quarter; a random response, turbulence or noise,
+ *     swings irregularly: 0.30 and more at wind_gust). */
+#define SIM_OSC_SWING_DL 0.04
+#define SIM_OSC_SWINGS_MIN 6
+#define SIM_OSC_DECAY_MIN 0.8
+#define SIM_OSC_PERIOD_CV_MAX 0.2
+
+/* One mass's swings (the turning points with the hysteresis above), in the run's last quarter. */
+typedef struct sim_osc {
+  int started;            /* a row seen */
+  int dir;                /* +1 rising, -1 falling, 0 before the first turning point */
+  double hi, t_hi, lo, t_lo; /* the extreme since the last turning point (both before the first) */
+  int have_p;
+  double t_p, x_p;        /* the last turning point */
+  long n[2];              /* swings ending in the quarter's first and second eighth */
+  double amp_sum[2];      /* their sizes |x - x_p|, m */
+  double hp_sum, hp2_sum; /* their durations (half-periods), s, and squares */
+} sim_osc;
 
 /* A mass "at its stop": within this of +-dl (MuJoCo's joint limit is soft, the
  * servo may settle a fraction of a mm short; a commanded but unsaturated mass
@@ -182,6 +226,9 @@ typedef struct sim_metrics_acc {
   long n_tail;           /* rows in the run's last tenth, and their sums for hold.final_* */
   double tail_sum[8];
   double t_out_s;        /* the last row's time with e outside the band (-inf: none) */
+  double t_osc_s[2];     /* the last quarter's and the last eighth's start: 0.75, 0.875 duration_s
+                            (sim_metrics_hold: of the rows' last time) */
+  sim_osc osc[4];
   int side[4];           /* the stop each mass was last at: -1, +1, 0 none yet */
   long n_swings[4];
   double swing_t_s[4][SIM_SWING_RING];

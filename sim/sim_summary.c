@@ -62,11 +62,18 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
             s->hold.pos_err_rms_m, s->hold.pos_err_max_m, s->hold.pos_err_final_m, s->hold.horiz_err_final_m,
             SIM_SETTLE_BAND_M, settle,
             s->hold.tilt_max_deg, 100.0 * s->hold.mass_stop_share);
-  if (s->hold.limit_cycle)
+  if (s->hold.rail_cycle)
     fprintf(f,
             "limit cycle: a mass swung from one end stop to the other %d times in the last quarter of the run "
             "(bounded chatter between the rails, not a settled response)\n",
             s->hold.rail_swings);
+  if (s->hold.oscillating)
+    fprintf(f,
+            "limit cycle: mass %d oscillates +-%.4f m (period %.4f s, %d swings, decay ratio %.3f, period variation "
+            "%.3f) through the last quarter of the run, short of its stops (a sustained oscillation, not a settled "
+            "response)\n",
+            s->hold.osc_mass, s->hold.osc_amp_m, s->hold.osc_period_s, s->hold.osc_swings, s->hold.osc_decay_ratio,
+            s->hold.osc_period_cv);
   if (sim_summary_plant_changed(s)) {
     fprintf(f, "%-14s %7s %8s %21s %8s %8s %8s %8s %8s %8s %8s %8s\n", "phase", "from_s", "M_kg", "CoG_m (x, y, z)",
             "I_xx", "I_yy", "I_zz", "z_m", "alt_dip", "tilt", "att_dev", "horiz");
@@ -149,14 +156,27 @@ cJSON* sim_summary_json(const sim_summary* s) {
 
   cJSON* h = cJSON_AddObjectToObject(o, "hold");
   if (h) {
-    mmc_json_add(h, "altitude_dev_m", s->hold.altitude_dev_m);
-    mmc_json_add(h, "roll_dev_deg", s->hold.roll_dev_deg);
-    mmc_json_add(h, "pitch_dev_deg", s->hold.pitch_dev_deg);
-    mmc_json_add(h, "yaw_dev_deg", s->hold.yaw_dev_deg);
+    static const char* const held[4] = {"altitude_dev_m", "roll_dev_deg", "pitch_dev_deg", "yaw_dev_deg"};
+    const double v[4] = {s->hold.altitude_dev_m, s->hold.roll_dev_deg, s->hold.pitch_dev_deg, s->hold.yaw_dev_deg};
+    for (int k = 0; k < 4; k++) mmc_json_add(h, held[k], v[k]);
     cJSON_AddNumberToObject(h, "unsettled_steps", s->hold.unsettled_steps);
     mmc_json_add(h, "horiz_drift_m", s->hold.horiz_drift_m);
     mmc_json_add(h, "mass_max_m", s->hold.mass_max_m);
     cJSON_AddNumberToObject(h, "rail_swings", s->hold.rail_swings);
+    cJSON_AddBoolToObject(h, "rail_cycle", s->hold.rail_cycle);
+    cJSON* osc = cJSON_AddObjectToObject(h, "oscillation");
+    if (osc) {
+      cJSON_AddBoolToObject(osc, "sustained", s->hold.oscillating);
+      if (s->hold.osc_mass)
+        cJSON_AddNumberToObject(osc, "mass", s->hold.osc_mass);
+      else
+        cJSON_AddNullToObject(osc, "mass");
+      cJSON_AddNumberToObject(osc, "swings", s->hold.osc_swings);
+      mmc_json_add(osc, "amplitude_m", s->hold.osc_amp_m);
+      mmc_json_add(osc, "period_s", s->hold.osc_period_s);
+      mmc_json_add(osc, "decay_ratio", s->hold.osc_decay_ratio);
+      mmc_json_add(osc, "period_cv", s->hold.osc_period_cv);
+    }
     cJSON_AddBoolToObject(h, "limit_cycle", s->hold.limit_cycle);
     cJSON* fin = cJSON_AddObjectToObject(h, "final");
     for (int k = 0; fin && k < 2; k++) {
@@ -168,12 +188,11 @@ cJSON* sim_summary_json(const sim_summary* s) {
     }
   }
   cJSON* tr = cJSON_AddObjectToObject(o, "tracking");
-  if (tr) {
-    mmc_json_add(tr, "altitude_err_max_m", s->hold.altitude_err_max_m);
-    mmc_json_add(tr, "roll_err_max_deg", s->hold.roll_err_max_deg);
-    mmc_json_add(tr, "pitch_err_max_deg", s->hold.pitch_err_max_deg);
-    mmc_json_add(tr, "yaw_err_max_deg", s->hold.yaw_err_max_deg);
-  }
+  static const char* const err_max[4] = {"altitude_err_max_m", "roll_err_max_deg", "pitch_err_max_deg",
+                                         "yaw_err_max_deg"};
+  const double v[4] = {s->hold.altitude_err_max_m, s->hold.roll_err_max_deg, s->hold.pitch_err_max_deg,
+                       s->hold.yaw_err_max_deg};
+  for (int k = 0; tr && k < 4; k++) mmc_json_add(tr, err_max[k], v[k]);
   cJSON* mi = s->sc->position ? cJSON_AddObjectToObject(o, "mission") : NULL;
   if (mi) {
     mmc_json_add(mi, "pos_err_rms_m", s->hold.pos_err_rms_m);

@@ -12,7 +12,7 @@ void mmc_json_add(cJSON* o, const char* key, double v);
 
 /* The version of the documents' layouts (docs/JSON.md and docs/schema/): raised when a field is
  * removed, renamed or changes its meaning or unit; new fields do not raise it. */
-#define MMC_JSON_SCHEMA_VERSION 2
+#define MMC_JSON_SCHEMA_VERSION 3
 /* Put "schema": name and "schema_version" first in the document o (name: "mmcsim.run",
  * "mmcsim.analyze", ... as docs/JSON.md lists them). */
 void mmc_json_stamp(cJSON* o, const char* name);

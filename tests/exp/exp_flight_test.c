@@ -8,6 +8,8 @@
 
 #include "ana_report.h"
 #include "exp_flight.h"
+#include "exp_plant.h"
+#include "mmc_units.h"
 #include "sim.h"
 #include "sim_summary.h"
 #include "test_exp.h"
@@ -246,7 +248,48 @@ static void test_limit_cycle(void) {
   }
 }
 
+/* A limit cycle short of the stops.  scenarios/flight_steps.yaml at Kp_in = 5, above the rate loop's
+ * critical gain (A7's exact ZOH loop on the free-flight plant, ~4.0 for pitch at Table 1, taken from
+ * the analysis here): the loop grows until the servo's speed-torque bound limits it, and the masses
+ * keep swinging about +-0.2 m, short of their stops at +-0.25 m; the run ends with a status that says
+ * so.  At Kp_in = 3.5 (13 % below the critical gain) and at the paper's 0.7 the swings die out. */
+static void test_oscillation(void) {
+  if (test_source_scenario("scenarios/flight_steps.yaml", &sc)) {
+    CHECK(0);
+    return;
+  }
+  const char* sets[3][1] = {{"Kp_in=5"}, {"Kp_in=3.5"}, {"Kp_in=0.7"}};
+  for (int i = 0; i < 3; i++) {
+    CHECK(fly(sets[i], 1) == 0);
+    exp_plant_lin lin;
+    CHECK(sum.n_phases >= 1 && exp_plant_analyse(&sum.params, &sum.phase[0].plant, &lin) == 0);
+    const sim_hold_metrics* h = &sum.hold;
+    printf("%s (critical Kp_in roll %.4f, pitch %.4f; phase crossover %.3f rad/s): oscillating %d mass %d "
+           "+-%.4f m, period %.4f s (%.3f rad/s), decay %.3f, cv %.3f, rail swings %d; %s\n",
+           sets[i][0], lin.axis[0].kp_in_crit, lin.axis[1].kp_in_crit, lin.axis[1].rate.pc_rad_s, h->oscillating,
+           h->osc_mass, h->osc_amp_m, h->osc_period_s, 2.0 * MMC_PI / h->osc_period_s, h->osc_decay_ratio,
+           h->osc_period_cv, h->rail_swings, sum.status);
+    if (i == 0) {
+      CHECK(sum.params.Kp_in > lin.axis[1].kp_in_crit);
+      CHECK(h->oscillating && h->limit_cycle && !h->rail_cycle && !sum.diverged);
+      CHECK(strstr(sum.status, "limit cycle: mass") == sum.status);
+      /* short of the stops: the amplitude below dl by more than the stop margin */
+      CHECK(h->osc_amp_m > SIM_OSC_SWING_DL * sum.params.dl && h->osc_amp_m < sum.params.dl - SIM_STOP_MARGIN_M);
+      /* the rate loop's cycle: near the frequency where its linear phase is -180 deg, below it (the
+       * servo's speed bound, a saturation, adds phase lag: the describing function's balance lies
+       * lower); within 15 % (measured 14.57 against 16.28 rad/s, 10.5 % below) */
+      int ax = h->osc_mass % 2 ? 1 : 0; /* masses 1, 3 on the pitch arm, 2, 4 on the roll arm */
+      double w_osc = 2.0 * MMC_PI / h->osc_period_s, w_pc = lin.axis[ax].rate.pc_rad_s;
+      CHECK(w_osc < w_pc && w_osc > 0.85 * w_pc);
+    } else {
+      CHECK(sum.params.Kp_in < lin.axis[1].kp_in_crit && sum.params.Kp_in < lin.axis[0].kp_in_crit);
+      CHECK(!h->oscillating && !h->limit_cycle && !strcmp(sum.status, "ok"));
+    }
+  }
+}
+
 int main(void) {
+  test_oscillation();
   test_limit_cycle();
   test_set_inertia();
   test_hover();

@@ -206,15 +206,66 @@ static void test_log_steps(void) {
    * (5.25 to 7 s) holds 1.75 s / 0.2 s = 8.75 swings: 8 or 9 */
   for (int i = 0; i < NR; i++) rows[i].mass1_m = ((int)floor(rows[i].t_s / 0.2) % 2 ? -1.0 : 1.0) * dl;
   sim_metrics_hold(NULL, rows, NR, dl, &h);
-  CHECK(h.rail_swings >= 8 && h.rail_swings <= 9 && h.limit_cycle);
+  CHECK(h.rail_swings >= 8 && h.rail_swings <= 9 && h.rail_cycle && h.limit_cycle);
   /* one swing (a big step saturating the mass once each way) is not a limit cycle */
   for (int i = 0; i < NR; i++) rows[i].mass1_m = rows[i].t_s < 6.0 ? dl : -dl;
   sim_metrics_hold(NULL, rows, NR, dl, &h);
-  CHECK(h.rail_swings == 1 && !h.limit_cycle);
-  /* a mass 2 mm short of its stops is at neither (SIM_STOP_MARGIN_M = 1 mm) */
-  for (int i = 0; i < NR; i++) rows[i].mass1_m = ((int)floor(rows[i].t_s / 0.2) % 2 ? -1.0 : 1.0) * (dl - 2e-3);
+  CHECK(h.rail_swings == 1 && !h.rail_cycle && !h.oscillating && !h.limit_cycle);
+  /* a mass 2 mm short of its stops is at neither (SIM_STOP_MARGIN_M = 1 mm): no rail swing, but the
+   * chatter is a sustained oscillation (swings of 2 (dl - 2 mm) every 0.1 s: 8 or 9 in each eighth of the run) */
+  for (int i = 0; i < NR; i++) rows[i].mass1_m = ((int)floor(rows[i].t_s / 0.1) % 2 ? -1.0 : 1.0) * (dl - 2e-3);
   sim_metrics_hold(NULL, rows, NR, dl, &h);
-  CHECK(h.rail_swings == 0 && !h.limit_cycle);
+  CHECK(h.rail_swings == 0 && !h.rail_cycle && h.oscillating && h.limit_cycle && h.osc_mass == 1);
+  CHECK_NEAR(h.osc_amp_m, dl - 2e-3, 1e-12);
+  CHECK_NEAR(h.osc_period_s, 0.2, 1e-9); /* the turning points lie on rows 0.1 s apart */
+}
+
+/* Sustained oscillations short of the stops (sim_metrics.h, SIM_OSC_*): a mass on a sine, sampled at
+ * 10 ms over 7 s (the last quarter 5.25 to 7 s, its eighths 0.875 s: 4.4 periods of 0.2 s, 8 or 9
+ * swings each). */
+static void test_oscillation(void) {
+  enum { NR = 701 };
+  static sim_log_row rows[NR];
+  const double Ts = 0.01, dl = 0.25, P = 0.2, w = 2.0 * MMC_PI / P;
+  sim_hold_metrics h;
+  memset(rows, 0, sizeof rows);
+  for (int i = 0; i < NR; i++) rows[i].t_s = i * Ts;
+  /* +-0.1 m, no decay: flagged; the sampled peaks fall within Ts / 2 of the sine's, |x| >= 0.1
+   * cos(w Ts / 2) = 0.1 (1 - 0.0123), hence 1.3 %; turning points on rows, each within Ts / 2 of the
+   * sine's: the mean half-period (the span of n of them over n) within Ts / n, the period 2 ms */
+  for (int i = 0; i < NR; i++) rows[i].mass2_m = 0.1 * sin(w * rows[i].t_s + 0.3);
+  sim_metrics_hold(NULL, rows, NR, dl, &h);
+  printf("sine 0.1 m, 0.2 s: oscillating %d mass %d swings %d amp %.5f period %.5f decay %.4f cv %.4f\n",
+         h.oscillating, h.osc_mass, h.osc_swings, h.osc_amp_m, h.osc_period_s, h.osc_decay_ratio, h.osc_period_cv);
+  CHECK(h.oscillating && h.limit_cycle && !h.rail_cycle && h.osc_mass == 2);
+  CHECK_REL(h.osc_amp_m, 0.1, 0.013);
+  CHECK_NEAR(h.osc_period_s, P, 2e-3);
+  CHECK(h.osc_swings >= 2 * SIM_OSC_SWINGS_MIN);
+  /* the same decaying from 5 s on, 0.2 e^{-(t - 5 s) / 2 s} (swings of 0.07 m and more to the end): over
+   * an eighth (0.875 s) the swings shrink to e^{-0.4375} = 0.65 < SIM_OSC_DECAY_MIN: no limit cycle,
+   * but its numbers are reported */
+  for (int i = 0; i < NR; i++)
+    rows[i].mass2_m = 0.2 * exp(-fmax(0.0, rows[i].t_s - 5.0) / 2.0) * sin(w * rows[i].t_s + 0.3);
+  sim_metrics_hold(NULL, rows, NR, dl, &h);
+  printf("decaying: oscillating %d decay %.4f (e^-0.4375 = %.4f)\n", h.oscillating, h.osc_decay_ratio, exp(-0.4375));
+  CHECK(!h.oscillating && !h.limit_cycle && h.osc_mass == 2);
+  /* the eighths' ends cut a swing: the means of 8 or 9 swings of a geometric run, within 0.02 */
+  CHECK_NEAR(h.osc_decay_ratio, exp(-0.875 / 2.0), 0.02);
+  /* +-4 mm (below the swing threshold SIM_OSC_SWING_DL dl = 1 cm of turning back): no swing at all */
+  for (int i = 0; i < NR; i++) rows[i].mass2_m = 0.004 * sin(w * rows[i].t_s);
+  sim_metrics_hold(NULL, rows, NR, dl, &h);
+  CHECK(!h.oscillating && h.osc_mass == 0 && h.osc_swings == 0 && isnan(h.osc_amp_m));
+  /* irregular swings, +-0.1 m, whole sines of 0.1 and 0.3 s in turn: half-periods 0.05, 0.1, 0.15,
+   * 0.1 s (from the first sine's maximum), coefficient of variation sqrt(0.005 / 4) / 0.1 = 0.354 >
+   * SIM_OSC_PERIOD_CV_MAX: no limit cycle */
+  for (int i = 0; i < NR; i++) {
+    double ph = fmod(rows[i].t_s, 0.4);
+    rows[i].mass2_m = ph < 0.1 ? 0.1 * sin(2.0 * MMC_PI * ph / 0.1) : 0.1 * sin(2.0 * MMC_PI * (ph - 0.1) / 0.3);
+  }
+  sim_metrics_hold(NULL, rows, NR, dl, &h);
+  printf("irregular: oscillating %d cv %.4f swings %d\n", h.oscillating, h.osc_period_cv, h.osc_swings);
+  CHECK(!h.oscillating && h.osc_mass == 2);
+  CHECK_NEAR(h.osc_period_cv, sqrt(0.005 / 4.0) / 0.1, 0.05); /* turning points on rows: 5 ms of 50 to 150 ms */
 }
 
 int main(void) {
@@ -222,5 +273,6 @@ int main(void) {
   test_pt2();
   test_wrong_way();
   test_log_steps();
+  test_oscillation();
   return TEST_SUMMARY();
 }
