@@ -156,7 +156,7 @@ void exp_presets_print(FILE* f, const exp_presets* r) {
   ROW("  settling 2 % [s]", "%.3f", s->sim_limit_cycle ? NAN : s->sim.settling_time_s);
   ROW("  wrong-way start [% of the step]", "%.2f", s->sim_limit_cycle ? NAN : s->sim.undershoot_pct);
   ROW("  masses' peak displacement [m]", "%.4f", s->sim_mass_max_m);
-  ROW("  limit cycle, masses stop to stop (1 yes)", "%.0f", (double)s->sim_limit_cycle);
+  ROW("  limit cycle, stop to stop or sustained (1 yes)", "%.0f", (double)s->sim_limit_cycle);
   fprintf(f, "  (- : none; an unstable loop has no step metrics, its flight a limit cycle between the stops)\n");
 }
 

@@ -31,7 +31,8 @@ typedef struct exp_preset {
   double step_deg;                   /* the flown pitch step */
   sim_step_response sim;             /* its response in the simulation */
   double sim_mass_max_m;             /* the masses' peak displacement there */
-  int sim_limit_cycle;               /* the masses swung stop to stop (sim_hold_metrics.limit_cycle) */
+  int sim_limit_cycle;               /* a limit cycle: masses swinging stop to stop, or without decay short of
+                                        the stops (sim_hold_metrics.limit_cycle) */
   double t_step_s;                   /* when the step came */
   int n_traj;                        /* the flight's pitch at every tick: t (from the run's start), deg */
   double traj_t_s[EXP_PRESETS_TRAJ_MAX], traj_pitch_deg[EXP_PRESETS_TRAJ_MAX];

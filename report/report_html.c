@@ -435,7 +435,7 @@ static void write_gazebo_section(FILE* f, const report_doc* doc) {
   gazebo_row(f, sets, "step flown: overshoot [%]", "step_simulation.overshoot_pct", 2);
   gazebo_row(f, sets, "step flown: settling 2 % [s]", "step_simulation.settling_s", 3);
   gazebo_row(f, sets, "step flown: masses' peak [m]", "step_simulation.mass_max_m", 4);
-  gazebo_bool_row(f, sets, "step flown: limit cycle, masses stop to stop", "step_simulation", "limit_cycle");
+  gazebo_bool_row(f, sets, "step flown: limit cycle (stop to stop, or sustained short of the stops)", "step_simulation", "limit_cycle");
   fputs("</table>\n<p>- : none (an unstable loop has no step metrics). The figure <a href=\"#gazebo_steps\">Table 1 "
         "and the Gazebo set</a> shows the steps.</p>\n",
         f);
