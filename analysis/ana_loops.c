@@ -10,11 +10,11 @@
 /* PID servo on the reduced mass (ana_loops.h) times (2 m g - 2 m (1 - 4 mu) z_m s^2) / (I_yy s). */
 static int g_pid(const mmc_params* p, ana_tf* g) {
   double mu = ana_mu(p, 0), m_e = p->m * (1.0 - 2.0 * mu);
-  double sn[2] = {p->servo_Kp, p->servo_Ki};
+  double sn[3] = {p->servo_Kd, p->servo_Kp, p->servo_Ki}; /* D on the error */
   double sd[4] = {m_e, p->c_d + p->servo_Kd, p->servo_Kp, p->servo_Ki};
   double bn[3] = {-2.0 * p->m * (1.0 - 4.0 * mu) * p->z_m, 0.0, 2.0 * p->m * p->g}, bd[2] = {p->I_yy, 0.0};
   ana_tf servo, body;
-  if (ana_tf_set(&servo, 2, sn, 4, sd, 0.0) || ana_tf_set(&body, 3, bn, 2, bd, 0.0)) return -1;
+  if (ana_tf_set(&servo, 3, sn, 4, sd, 0.0) || ana_tf_set(&body, 3, bn, 2, bd, 0.0)) return -1;
   return ana_tf_mul(&servo, &body, g);
 }
 
@@ -71,7 +71,10 @@ int ana_loops_compute(const mmc_params* p, ana_loops* r, char* err, size_t errsz
   }
   r->plant_gc_rad_s = pm.gc_rad_s;
   crit_ctx c = {.p = p};
-  if (ana_stability_limit(angle_stable, &c, 1e-4, 1e4, &r->kp_out_crit) != 0) {
+  /* with Ki_out the stable Kp_out form an interval above 0: its upper end from the set's gain when the
+   * set is stable there (else from 1e-4, 0 if unstable there too) */
+  int s0 = p->Kp_out > 0.0 ? angle_stable(&c, p->Kp_out) : 0;
+  if (s0 < 0 || ana_stability_limit(angle_stable, &c, s0 ? p->Kp_out : 1e-4, 1e4, &r->kp_out_crit) != 0) {
     snprintf(err, errsz, "the angle loop's critical gain could not be computed (numerical failure)");
     return -1;
   }

@@ -8,8 +8,9 @@
  * with S the servo's x / x_ref acting on the mass's coordinate relative to the recoiling body, on the
  * reduced mass m_e = m (1 - 2 mu) (ana_free_flight_servo):
  *   PT2S  S = 1 / (s^2 / w'^2 + 2 z' s / w' + 1),  w' = omega_mm / sqrt(1 - 2 mu), z' = zeta_mm / sqrt(1 - 2 mu)
- *   PID   S = (K_p s + K_i) / (m_e s^3 + (c_d + K_d) s^2 + K_p s + K_i)
- * (the PID's force f = K_p e + K_i int e - K_d v and the rail's damping c_d on m_e x'' = f - c_d x').
+ *   PID   S = (K_d s^2 + K_p s + K_i) / (m_e s^3 + (c_d + K_d) s^2 + K_p s + K_i)
+ * (the PID's force f = K_p e + K_i int e + K_d e', D on the error as ros_controllers has it, and the
+ * rail's damping c_d on m_e x'' = f - c_d x').
  * The loops, sampled exactly at T_s (ZOH of G for the rate, of G / s for the angle):
  *   rate   L_in(z)  = Kp_in G(z)
  *   angle  L_out(z) = (Kp_out + Ki_out T_s / (z - 1)) Kp_in G_int(z) / (1 + Kp_in G(z))
@@ -28,7 +29,8 @@ typedef struct ana_loops {
   ana_margins rate;      /* Kp_in G(z) */
   double kp_in_crit;     /* critical Kp_in of the rate loop */
   ana_margins angle;     /* L_out(z) */
-  double kp_out_crit;    /* critical Kp_out of the angle loop, Ki_out held */
+  double kp_out_crit;    /* critical Kp_out of the angle loop, Ki_out held: the upper end of the stable
+                            interval that holds the set's Kp_out */
   int stable;            /* the cascade at the set's gains: Kp_in < kp_in_crit and Kp_out < kp_out_crit */
   ana_step_info step;    /* the angle's unit step, exact at the samples (30 s); NAN when unstable */
 } ana_loops;

@@ -1,8 +1,8 @@
 /* exp_presets: two parameter sets side by side (`mmcsim analyze --gazebo`, block G1; --json `presets`):
  * Table 1 (scenarios/pitch_step_table1.yaml, models/mmc_quad.xml) against the authors' released Gazebo
  * simulator's set (scenarios/pitch_step_gazebo.yaml, models/morus_gazebo.xml) and against the Gazebo
- * vehicle and servo under Table 1's cascade gains (pitch_step_gazebo_t1gains.yaml: the released gains
- * are unstable on that servo, docs/MODEL.md 7.1), each
+ * vehicle and servo under Table 1's cascade gains (pitch_step_gazebo_t1gains.yaml: the servo's effect
+ * alone, docs/MODEL.md 7.1), each
  *   - the mass properties check-model measures on its model (M, I_xx, I_yy, I_zz about the CoG),
  *   - its loops as it flies (analysis/ana_loops.h: its servo law, its angle PI): the plant's unit-gain
  *     crossover, the rate and angle loops' crossover, margins and critical gains, the angle's step,

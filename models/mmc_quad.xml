@@ -5,7 +5,7 @@
 <mujoco model="mmc_quad">
   <compiler angle="radian" inertiafromgeom="auto" autolimits="false"/>
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
-  <size nconmax="100" njmax="300" nuserdata="4"/>  <!-- userdata: the PID servo's integrals (servo_law 1) -->
+  <size nconmax="100" njmax="300" nuserdata="12"/>  <!-- userdata: the PID servo's integrals, D kicks, previous references (servo_law 1) -->
 
   <include file="vehicle_params.xml"/>
   <include file="vehicle_defs.xml"/>

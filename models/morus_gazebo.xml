@@ -21,15 +21,17 @@
        controller at 100 Hz: angle PID Kp 3, Ki 1 -> rate Kp 2.5 -> mass position (+-0.3 m)
          -> T_s 0.01, Kp_out 3, Ki_out 1, Kp_in 2.5, T_f 0; height z PID 0.5 -> vz PID 20/0.1/10;
          yaw angle Kp 1 -> rate Kp 75
-     Not from Gazebo (ours, as in vehicle_params.xml): the servo's speed-torque bound (4 N m stall, 300
-     rad/s no-load: a 0.3 m step asks at most about 40 N of the 88.9 available), the horizontal position
-     loop's gains, the hybrid and classic-rotor gains, the engine extras (off). tests/sim/
+     mass joints: effort limit 10000 N, velocity 20 m/s (gazebo_ros_control saturates the effort there)
+         -> servo_torque_max 450 N m, servo_speed_max 444.444 rad/s at r 0.045 (10000 N, 20 m/s): the
+         PID's D on the error kicks Kd (x_ref,k - x_ref,k-1) / h after each 100 Hz reference change (2 kN
+         for a 0.26 m change at h 1 ms), which a stepper's 88.9 N would clip
+     Not from Gazebo (ours, as in vehicle_params.xml): the horizontal position loop's gains, the hybrid and classic-rotor gains, the engine extras (off). tests/sim/
      sim_check_model_test.c derives the overall mass properties again from the Gazebo numbers above and
      checks them against what check-model measures on this model. -->
 <mujoco model="morus_gazebo">
   <compiler angle="radian" inertiafromgeom="auto" autolimits="false"/>
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
-  <size nconmax="100" njmax="300" nuserdata="4"/>
+  <size nconmax="100" njmax="300" nuserdata="12"/>  <!-- userdata: the PID servo's integrals, D kicks, previous references -->
 
   <!-- the Gazebo set: every canonical parameter (in place of vehicle_params.xml) -->
   <custom>
@@ -52,8 +54,8 @@
     <numeric name="l_m" data="0.5"/>
     <numeric name="z_m" data="0.0461038961039"/>
     <numeric name="r" data="0.045"/>
-    <numeric name="servo_torque_max" data="4.0"/>
-    <numeric name="servo_speed_max" data="300"/>
+    <numeric name="servo_torque_max" data="450"/>
+    <numeric name="servo_speed_max" data="444.444444444"/>
     <numeric name="c_d" data="10"/>
     <numeric name="servo_law" data="1"/>
     <numeric name="servo_Kp" data="80"/>

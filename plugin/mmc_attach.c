@@ -13,7 +13,8 @@
 #include "mmc_rotor.h"
 #include "mmc_servo.h"
 
-/* KIND_SERVO + j for servo j (0-based): the PID law's integral of servo j is d->userdata[j] */
+/* KIND_SERVO + j for servo j (0-based): the PID law's held force of servo j is its integral d->userdata[j]
+ * plus its D's reference kick d->userdata[4 + j] (sim/sim_servo.h) */
 enum { KIND_OTHER = 0, KIND_ROTOR = 1, KIND_SERVO = 2 };
 
 struct mmc_plugin {
@@ -83,7 +84,7 @@ static mjtNum cb_bias(const mjModel* m, const mjData* d, int id) {
      * d->ctrl is the raw reference (the law clamps it to +-dl itself) */
     if (p->servo.pid)
       f = mmc_servo_force_law(&p->servo, d->ctrl[id], d->actuator_length[id], d->actuator_velocity[id],
-                              d->userdata[p->kind[id] - KIND_SERVO]);
+                              d->userdata[p->kind[id] - KIND_SERVO] + d->userdata[4 + p->kind[id] - KIND_SERVO]);
     else
       f = mmc_servo_force(&p->servo, d->ctrl[id], d->actuator_length[id], d->actuator_velocity[id]);
   }

@@ -185,10 +185,12 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
       return -1;
     }
   }
-  /* the PID servo's integrals are the first four of d->userdata (the simulation steps them) */
-  if (p->servo_law == 1.0 && m->nuserdata < 4) {
+  /* the PID servo's integrals, D kicks and previous references are the first twelve of d->userdata
+   * (the simulation steps them, sim/sim_servo.h) */
+  if (p->servo_law == 1.0 && m->nuserdata < 12) {
     snprintf(err, errsz,
-             "parameter servo_law = 1 (the PID servo) needs a model with <size nuserdata=\"4\"/> (its integrals; "
+             "parameter servo_law = 1 (the PID servo) needs a model with <size nuserdata=\"12\"/> (its integrals, "
+             "D kicks and previous references; "
              "this model has %d)",
              m->nuserdata);
     return -1;

@@ -10,6 +10,8 @@ void mmc_servo_cfg_init(mmc_servo_cfg* cfg, double omega_mm_rad_s, double zeta_m
   cfg->f_stall_n = torque_max_nm / r_m;
   cfg->v_max_m_s = r_m * speed_max_rad_s;
   cfg->x_max_m = dl_m;
+  cfg->pid = 0; /* the PT2S; mmc_servo_cfg_from_params sets the PID law's fields */
+  cfg->pid_kp_n_m = cfg->pid_ki_n_m_s = cfg->pid_kd_n_s_m = cfg->pid_i_max_n = 0.0;
 }
 
 void mmc_servo_cfg_from_params(const mmc_params* p, mmc_servo_cfg* cfg) {
@@ -64,6 +66,11 @@ double mmc_servo_integrate(const mmc_servo_cfg* cfg, double i_n, double x_ref_m,
   if (i > cfg->pid_i_max_n) i = cfg->pid_i_max_n;
   if (i < -cfg->pid_i_max_n) i = -cfg->pid_i_max_n;
   return i;
+}
+
+double mmc_servo_d_kick(const mmc_servo_cfg* cfg, double x_ref_m, double x_ref_prev_m, double h_s) {
+  if (isnan(x_ref_m) || isnan(x_ref_prev_m)) return 0.0;
+  return cfg->pid_kd_n_s_m * (ref_clamped(cfg, x_ref_m, 0.0) - ref_clamped(cfg, x_ref_prev_m, 0.0)) / h_s;
 }
 
 double mmc_servo_force(const mmc_servo_cfg* cfg, double x_ref_m, double x_m, double v_m_s) {

@@ -11,11 +11,15 @@
  *
  * The second law (servo_law 1), the authors' Gazebo simulator's: a position PID on effort,
  *   f = Kp e + I - Kd v,   e = x_ref - x,   I_{k+1} = sat( I_k + Ki h e_k, +-i_max )  (every physics step h),
- * under the same force bound, the rail's damping c_d acting besides (MuJoCo's joint damping).  D acts
- * on the measured speed (ros_control's position controller: no derivative kick); the integral is
- * updated once per physics step before the step (mmc_servo_integrate) and held through it: a state of
- * the simulation (d->userdata), not of this law.  Relative to a body held still its closed loop is
- *   x / x_ref = (Kp s + Ki) / (m s^3 + (c_d + Kd) s^2 + Kp s + Ki)   (docs/MODEL.md section 7.1). */
+ * plus the D's reference part below, under the same force bound, the rail's damping c_d acting besides
+ * (MuJoCo's joint damping).  D acts on the error as ros_controllers' effort position controller has it
+ * for a position-only command (control_toolbox differences the error at the physics step):
+ * Kd de/dt = -Kd v + Kd (x_ref,k - x_ref,k-1) / h, the speed part continuous (the plugin's bias), the
+ * reference part a kick held through the physics step after each reference change (mmc_servo_d_kick).
+ * The integral and the kick are updated once per physics step before the step and held through it:
+ * states of the simulation (d->userdata), not of this law.  Relative to a body held still its closed
+ * loop is
+ *   x / x_ref = (Kd s^2 + Kp s + Ki) / (m s^3 + (c_d + Kd) s^2 + Kp s + Ki)   (docs/MODEL.md section 7.1). */
 #ifndef MMC_SERVO_H
 #define MMC_SERVO_H
 
@@ -47,6 +51,9 @@ double mmc_servo_force_law(const mmc_servo_cfg* cfg, double x_ref_m, double x_m,
 
 /* The PID law's integral after a physics step of h_s from i_n (sat(i + Ki h e, +-i_max)). */
 double mmc_servo_integrate(const mmc_servo_cfg* cfg, double i_n, double x_ref_m, double x_m, double h_s);
+/* The PID's derivative of the reference over a physics step of h_s, Kd (x_ref - x_ref_prev) / h (both
+ * clamped to +-dl), N: held through the step that follows the change; 0 if either is NaN. */
+double mmc_servo_d_kick(const mmc_servo_cfg* cfg, double x_ref_m, double x_ref_prev_m, double h_s);
 
 /* The PT2S that the law's position-and-speed part amounts to on a body held still, for the step checks:
  * PT2S: omega_mm, zeta_mm; PID: sqrt(Kp / m), (Kd + c_d) / (2 sqrt(Kp m)) (its integral is slower). */

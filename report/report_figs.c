@@ -317,7 +317,7 @@ static const report_fig k_figs[] = {
      "0.4*x w l dt 2 lc rgb 'black' t 'slope 1', 50*x**4 w l dt 3 lc rgb 'black' t 'slope 4'\n"},
     {"gazebo_steps", "Table 1 and the Gazebo set",
      "A 2 deg pitch step of Table 1 (scenarios/pitch_step_table1.yaml), of the authors' released Gazebo simulator's "
-     "set (pitch_step_gazebo.yaml: its gains are unstable on its servo, the masses swing between their stops) and of "
+     "set (pitch_step_gazebo.yaml, its own gains on its servo) and of "
      "the Gazebo vehicle and servo under Table 1's gains (pitch_step_gazebo_t1gains.yaml): flown (solid) and the exact "
      "sampled-data analysis of the same loops (dashed); the pitch change from the step",
      "mmcsim analyze --gazebo --plot-data (G1)", AN "gazebo_steps.csv", 900, 600,
@@ -328,7 +328,8 @@ static const report_fig k_figs[] = {
      "f using 't_s':'table1_ana_deg' w l lw 2 dt 2 lc 1 t 'Table 1, analysis', "
      "f using 't_s':'gazebo_t1gains_sim_deg' w l lw 2 lc 3 t 'Gazebo vehicle, Table 1 gains, flown', "
      "f using 't_s':'gazebo_t1gains_ana_deg' w l lw 2 dt 2 lc 3 t 'Gazebo vehicle, Table 1 gains, analysis', "
-     "f using 't_s':'gazebo_sim_deg' w l lw 1.5 lc 2 t 'Gazebo set as released, flown (unstable)', "
+     "f using 't_s':'gazebo_sim_deg' w l lw 2 lc 2 t 'Gazebo set as released, flown', "
+     "f using 't_s':'gazebo_ana_deg' w l lw 2 dt 2 lc 2 t 'Gazebo set as released, analysis', "
      "2 w l lc rgb 'black' dt 3 notitle\n"},
     /* the section "Engine dynamics" (report_html.c: write_engine) */
     {"engine_margins", "Engine dynamics: margins",

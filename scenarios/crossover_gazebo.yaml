@@ -1,8 +1,7 @@
 # Frequency response of the pitch plant of the authors' released Gazebo simulator's set
 # (models/morus_gazebo.xml: the PID servo on effort, joint damping 10, 34.8 kg) on the nonlinear
 # simulation, as crossover_mmc.yaml does for Table 1: in hover a cascade keeps the vehicle in place (Table
-# 1's gains: the released ones are unstable on this servo, docs/MODEL.md 7.1; the plant G does not depend
-# on them), a 5 mm sinusoid on the mass reference excites it, G = omega_y / u by DFT.  The analytical column is the set's free-flight plant with the PID servo
+# 1's gains, the slower loop; the plant G does not depend on them), a 5 mm sinusoid on the mass reference excites it, G = omega_y / u by DFT.  The analytical column is the set's free-flight plant with the PID servo
 # (analysis/ana_loops.h: G = S_pid (2 m g - 2 m (1 - 4 mu) z_m s^2) / (I_yy s), docs/MODEL.md 7.1),
 # which tests/exp/exp_presets_test.c checks the simulated crossover against.
 kind: frequency_response

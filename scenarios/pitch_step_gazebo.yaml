@@ -3,9 +3,9 @@
 # `mmcsim analyze --gazebo` (block G1, exp/exp_presets.h) and the report.  2 degrees keep both sets
 # linear: the first command Kp_in Kp_out 2 deg is 0.034 m (Table 1) and 0.26 m (Gazebo), inside the
 # travel (0.25, 0.3 m), so the flown step compares with the linear analysis of the same set.
-# With the released gains the cascade is unstable on the PID servo (G1: rate loop phase margin 7.4 deg,
-# angle loop unstable): the flight ends in a limit cycle between the stops, which G1 reports as such;
-# pitch_step_gazebo_t1gains.yaml flies the same vehicle with Table 1's gains.
+# The released gains are stable on the released PID servo, whose D acts on the error (G1: rate loop
+# phase margin 42.1 deg, angle loop 61.2 deg; docs/MODEL.md 7.1); pitch_step_gazebo_t1gains.yaml flies
+# the same vehicle with Table 1's gains.
 kind: flight
 model: ../models/morus_gazebo.xml
 duration_s: 22

@@ -14,15 +14,18 @@ static int servo_substep(void* ctx, sim* s, double t_s, mmc_err* e) {
   (void)e;
   const servo_ctx* c = ctx;
   double h = s->m->opt.timestep;
-  for (int j = 0; j < 4; j++)
-    s->d->userdata[j] = mmc_servo_integrate(&c->cfg, s->d->userdata[j], s->d->ctrl[s->v.act_servo[j]],
-                                            s->d->qpos[s->v.qpos_mass[j]], h);
+  for (int j = 0; j < 4; j++) {
+    double ref = s->d->ctrl[s->v.act_servo[j]];
+    s->d->userdata[j] = mmc_servo_integrate(&c->cfg, s->d->userdata[j], ref, s->d->qpos[s->v.qpos_mass[j]], h);
+    s->d->userdata[4 + j] = mmc_servo_d_kick(&c->cfg, ref, s->d->userdata[8 + j], h);
+    s->d->userdata[8 + j] = ref;
+  }
   return 0;
 }
 
 static void servo_reset(void* ctx, sim* s) {
   (void)ctx;
-  for (int j = 0; j < 4; j++) s->d->userdata[j] = 0.0;
+  for (int j = 0; j < 12; j++) s->d->userdata[j] = 0.0;
 }
 
 static void servo_close(void* ctx) { free(ctx); }

@@ -3,8 +3,9 @@
  *  - the plant's crossover of the Gazebo set (the PID servo on effort, ana_g_flight) against the
  *    crossover measured on the nonlinear model (scenarios/crossover_gazebo.yaml, RK4 at 1 ms), built
  *    here from the PID's equation (not ana_loops'), and the kind's analytical column equal to it;
- *  - the released Gazebo gains: unstable in the analysis and a limit cycle in flight;
- *  - for Table 1 and for the Gazebo vehicle under Table 1's gains, the angle's 2 deg step flown (scenarios/pitch_step_*.yaml) against the exact
+ *  - the released Gazebo gains: stable in the analysis (the servo's D on the error) and in flight;
+ *  - for Table 1, the released Gazebo set and the Gazebo vehicle under Table 1's gains, the angle's 2 deg
+ *    step flown (scenarios/pitch_step_*.yaml) against the exact
  *    sampled-data analysis of the same loops: rise and overshoot (tolerances below, from the
  *    measured differences and their causes);
  *  - Table 1's angle-loop critical gain from ana_loops' transfer functions equal to the state-space
@@ -23,16 +24,21 @@
 #include "test_exp.h"
 #include "test_util.h"
 
+/* the released set flies its 2 deg step with the masses 0.17 m out (Table 1: 0.03 m): the pitch inertia
+ * grows by up to 4 m x^2 = 0.12 kg m^2 (1.8 %) and the D kick is a 1 ms pulse, not an impulse; see the
+ * measured difference below */
+#define OVERSHOOT_RELEASED_PTS 1.5
+
 static sim_scenario sc;
 
 TEST_EXP_RUNNER(run_freq, exp_freq, exp_freq_result)
 
 /* |G(j w)| of the Gazebo set's free-flight plant, from the PID servo's equation on the reduced mass
- * m_e = m (1 - 2 mu):  S = (K_p s + K_i) / (m_e s^3 + (c_d + K_d) s^2 + K_p s + K_i). */
+ * m_e = m (1 - 2 mu), D on the error:  S = (K_d s^2 + K_p s + K_i) / (m_e s^3 + (c_d + K_d) s^2 + K_p s + K_i). */
 static double mag_pid(const mmc_params* p, double w) {
   double mu = p->m / p->M, m_e = p->m * (1.0 - 2.0 * mu);
   double complex s = I * w;
-  double complex S = (p->servo_Kp * s + p->servo_Ki) /
+  double complex S = (p->servo_Kd * s * s + p->servo_Kp * s + p->servo_Ki) /
                      (m_e * s * s * s + (p->c_d + p->servo_Kd) * s * s + p->servo_Kp * s + p->servo_Ki);
   double complex B = (2.0 * p->m * p->g - 2.0 * p->m * (1.0 - 4.0 * mu) * p->z_m * s * s) / (p->I_yy * s);
   return cabs(S * B);
@@ -63,7 +69,7 @@ int main(void) {
   CHECK_REL(fr.crossover_ana_rad_s, wa, 1e-6); /* the kind's column is this equation (bisection to 1e-9) */
   /* 0.3 %: RK4 at 1 ms, as crossover_mmc (Table 1: -0.064 % against its free-flight plant), the servo's
    * integral held through each 1 ms step (Gazebo's discrete PID) and the 5 mm excitation's
-   * nonlinearity; measured -0.058 % */
+   * nonlinearity, and the D kick a 1 ms pulse where the analysis has an impulse; measured -0.165 % */
   CHECK_REL(fr.crossover_rad_s, wa, 0.003);
   for (int i = 0; i < fr.n; i++) CHECK_REL(fr.pt[i].mag, fr.pt[i].mag_ana, 0.05);
 
@@ -82,12 +88,10 @@ int main(void) {
   CHECK_NEAR(r.set[1].mass_kg, 34.8, 1e-9);
   CHECK_NEAR(r.set[2].mass_kg, 34.8, 1e-9);
   CHECK_REL(r.set[1].lin.plant_gc_rad_s, wa, 1e-6);
-  /* the released gains on the released servo: the analysis finds the cascade unstable (the rate loop
-   * stable, Kp_in 2.5 < its critical gain, with a thin phase margin; the angle loop not), and the flight
-   * ends in the masses swinging stop to stop */
-  CHECK(!r.set[1].lin.stable);
-  CHECK(r.set[1].p.Kp_in < r.set[1].lin.kp_in_crit && r.set[1].lin.rate.pm_deg < 15.0);
-  CHECK(r.set[1].sim_limit_cycle);
+  /* the released gains on the released servo (D on the error, docs/MODEL.md 7.1): the rate loop and the
+   * angle loop with its integral both stable, below their critical gains */
+  CHECK(r.set[1].lin.stable);
+  CHECK(r.set[1].p.Kp_in < r.set[1].lin.kp_in_crit && r.set[1].p.Kp_out < r.set[1].lin.kp_out_crit);
   /* Table 1 (Ki_out = 0): the angle loop's critical Kp_out of ana_loops (transfer functions, the
    * characteristic polynomial) against the exact cascade's state space (its spectral radius) */
   mmc_params q;
@@ -97,7 +101,7 @@ int main(void) {
   CHECK(ana_g_mm(&q, 0, &g) == 0 && ana_cascade_exact_critical_gain(&g, q.T_s, q.Kp_in, &k_ss) == 0);
   printf("table1 critical Kp_out: loops %.6f, exact cascade %.6f\n", r.set[0].lin.kp_out_crit, k_ss);
   CHECK_REL(r.set[0].lin.kp_out_crit, k_ss, 1e-6);
-  for (int i = 0; i < EXP_PRESETS_N; i += 2) { /* the two stable sets */
+  for (int i = 0; i < EXP_PRESETS_N; i++) {
     const exp_preset* s = &r.set[i];
     CHECK(s->lin.stable && !s->sim_limit_cycle);
     printf("%s: rise %.4f s (analysis %.4f, %+.2f %%), overshoot %.2f %% (analysis %.2f)\n", s->name,
@@ -109,7 +113,7 @@ int main(void) {
      * Table 1's crossover 0.1-0.3 % low with it) and the 2 deg step against the exact sampled-data
      * linear loops; measured rise +0.10 % (Table 1), +0.12 % (Gazebo vehicle), overshoot -0.04, -0.07 */
     CHECK_REL(s->sim.rise_time_s, s->lin.step.rise_s, 0.01);
-    CHECK_NEAR(s->sim.overshoot_pct, s->lin.step.overshoot_pct, 0.5);
+    CHECK_NEAR(s->sim.overshoot_pct, s->lin.step.overshoot_pct, i == 1 ? OVERSHOOT_RELEASED_PTS : 0.5);
   }
   return TEST_SUMMARY();
 }

@@ -162,6 +162,18 @@ static void test_servo_pid(void) {
   err = pid_hold(150.0, &in);
   CHECK_NEAR(in, 100.0, 0.0);   /* clamped */
   CHECK_NEAR(err, -(150.0 - 100.0) / 80.0, 1e-9);
+  /* the D on the error: a reference change gives Kd dx_ref / h for the step after it (the clamped
+   * references' change), nothing while the reference holds, nothing from a NaN reference */
+  mmc_servo_cfg g;
+  mmc_params q;
+  memset(&q, 0, sizeof q);
+  q.m = MASS, q.c_d = 10.0, q.r = R_M, q.servo_torque_max = 1e3, q.servo_speed_max = 1e4, q.dl = DL;
+  q.servo_law = 1.0, q.servo_Kp = 80.0, q.servo_Ki = 100.0, q.servo_Kd = 8.0, q.servo_i_max = 100.0;
+  mmc_servo_cfg_from_params(&q, &g);
+  CHECK_REL(mmc_servo_d_kick(&g, 0.1, 0.04, 1e-3), 8.0 * 0.06 / 1e-3, 1e-12);
+  CHECK(mmc_servo_d_kick(&g, 0.1, 0.1, 1e-3) == 0.0);
+  CHECK_REL(mmc_servo_d_kick(&g, 5.0, 0.0, 1e-3), 8.0 * DL / 1e-3, 1e-12);
+  CHECK(mmc_servo_d_kick(&g, NAN, 0.0, 1e-3) == 0.0 && mmc_servo_d_kick(&g, 0.1, NAN, 1e-3) == 0.0);
   /* the PT2S law ignores the integral argument */
   mmc_servo_cfg s;
   mmc_servo_cfg_init(&s, W_MM, Z_MM, MASS, C_D, R_M, TAU_MAX, SPEED_MAX, DL);
