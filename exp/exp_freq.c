@@ -242,7 +242,9 @@ int exp_freq(const exp_ctx* c, exp_freq_result* r, mmc_err* e) {
   /* third column: the linearised MuJoCo model at the same frequencies and its crossover */
   r->crossover_lin_rad_s = NAN;
   r->rel_diff_lin = NAN;
-  if (rc == 0) {
+  /* not with the PID servo (servo_law 1): its integral and D kick (d->userdata) are states that MuJoCo's
+   * linearisation (qpos, qvel, act) does not see; the column stays NaN */
+  if (rc == 0 && s.p.servo_law != 1.0) {
     double w[EXP_POINTS_MAX], mag[EXP_POINTS_MAX], ph[EXP_POINTS_MAX];
     for (int i = 0; i < r->n; i++) w[i] = r->pt[i].w_rad_s;
     if (exp_lin_freq(&s, f->axis, rotor, 1e-4, r->n, w, mag, ph, NULL) == 0) {

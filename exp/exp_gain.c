@@ -26,6 +26,7 @@
 
 #include "mmc_units.h"
 #include "ana_engine.h"
+#include "ana_loops.h"
 #include "ana_report.h"
 #include "ana_vehicle.h"
 #include "mmc_fs.h"
@@ -125,6 +126,7 @@ static double p2p(const float* x, long a, long b) {
 
 /* Linear prediction of the ramp onset (see the header comment). */
 static double predicted_onset(const mmc_params* p, const exp_gain_cfg* g, int axis, int n_levels) {
+  if (p->servo_law == 1.0) return NAN; /* built on the PT2S cascade (ana_cascade_exact) */
   mmc_params q = *p;
   if (axis == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
   ana_tf gc;
@@ -140,9 +142,22 @@ static double predicted_onset(const mmc_params* p, const exp_gain_cfg* g, int ax
   return NAN;
 }
 
+/* The PID servo (servo_law 1): the critical Kp_out of ana_loops' sampled angle loop on the free-flight
+ * plant with that servo, Ki_out held (analytical_exact); (38) as printed, the paper's values and the
+ * linear prediction of a ramp's onset are of the PT2S: NAN. */
+static int analytical_pid(const mmc_params* q, exp_gain_result* r, mmc_err* e) {
+  ana_loops l;
+  char err[512];
+  if (ana_loops_compute(q, &l, err, sizeof err) != 0) return mmc_err_set(e, MMC_ERR_INTERNAL, "analysis: %s", err);
+  r->analytical_exact = l.kp_out_crit;
+  r->analytical_printed = r->analytical_paper_conv = r->paper_root_locus = r->paper_sim = NAN;
+  return 0;
+}
+
 static int analytical(const mmc_params* p, int axis, exp_gain_result* r, mmc_err* e) {
   mmc_params q = *p;
   if (axis == SIM_AXIS_ROLL) q.I_yy = q.I_xx;
+  if (q.servo_law == 1.0) return analytical_pid(&q, r, e);
   ana_results* a = malloc(sizeof *a);
   if (!a) return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory");
   char err[512];
@@ -326,7 +341,7 @@ static int gain_run(const exp_ctx* ctx, int ramp, exp_gain_result* r, mmc_err* e
   }
   /* third column: the exact sampled-data cascade around the MuJoCo linearisation (of the mass input) */
   r->linearised_exact = NAN;
-  if (!r->rotor) {
+  if (!r->rotor && s.p.servo_law != 1.0) { /* the PID servo's integral and kick are outside MuJoCo's state */
     exp_lin_result* lin = malloc(sizeof *lin);
     if (lin && exp_linearize_sim(&s, g->axis, 1e-4, lin, NULL) == 0) {
       double k;
@@ -363,12 +378,23 @@ void exp_gain_print(FILE* f, const exp_gain_result* r) {
     fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e\n", "ramp onset, linear prediction", "", r->predicted_onset_gain,
             r->onset_gain, rel(r->onset_gain, r->predicted_onset_gain));
     fprintf(f, "  masses at their stops at or after the onset: %s\n", r->onset_mass_at_stop ? "yes" : "no");
+    if (r->p.servo_law == 1.0) {
+      fprintf(f, "  (servo_law 1: the analytical column is ana_loops' critical Kp_out with the PID servo, Ki_out %g held; "
+                 "no linear onset prediction, paper or (61) column: they are of the PT2S)\n", r->p.Ki_out);
+      return;
+    }
   } else if (r->rotor) {
     fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   (Kp_out_rotor; near-hover rotor plant, T_r, T_dead)\n",
             "critical gain, rotor cascade", "", r->analytical_exact, r->critical_gain, r->rel_diff);
     fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   ((48) as printed: nu I_yy, omega_0)\n",
             "critical gain, rotor, (48) printed", "", r->analytical_printed, r->critical_gain,
             rel(r->critical_gain, r->analytical_printed));
+    return;
+  } else if (r->p.servo_law == 1.0) {
+    fprintf(f, "  %-34s %10s %12.5g %12.5g %+12.3e   (Ki_out %g held; ana_loops, free flight)\n",
+            "critical gain, PID servo", "", r->analytical_exact, r->critical_gain, r->rel_diff, r->p.Ki_out);
+    fprintf(f, "  (servo_law 1: no (38)-as-printed, paper or linearised column: they are of the PT2S, and MuJoCo's "
+               "linearisation does not see the PID's integral and kick)\n");
     return;
   } else {
     fprintf(f, "  %-34s %10.3g %12.5g %12.5g %+12.3e\n", "critical gain, exact, free flight", r->paper_root_locus,

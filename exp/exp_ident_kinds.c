@@ -209,6 +209,11 @@ static int servo_run(const exp_ctx* c, void* result, mmc_err* e) {
   const exp_ident_block_cfg* id = exp_block(c, &exp_ident_block);
   x->sc = sc;
   if (ident_params(c, &x->p, e) != 0) return -1;
+  if (x->p.servo_law == 1.0)
+    return mmc_err_set(e, MMC_ERR_INPUT,
+                       "%s: kind identify_servo fits the PT2S (29): parameter servo_law = 1 (the PID servo, a "
+                       "third-order law with an integral) has no PT2S to identify: allowed servo_law 0",
+                       sc->path);
   x->cfg = (exp_ident_servo_cfg){.step_m = id->step_m, .hold_s = id->hold_s,
                                  .window_s = isnan(id->window_s) ? 1.0 : id->window_s, .timestep_s = sc->timestep_s, .integrator = sc->integrator};
   return ident_fit(c, &x->cfg.series, servo_fit, x, e);

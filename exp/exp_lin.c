@@ -374,6 +374,14 @@ int exp_lin(const exp_ctx* c, exp_lin_result* r, mmc_err* e) {
   memset(r, 0, sizeof *r);
   sim s;
   if (exp_open(&s, c, NULL, 0, e) != 0) return -1;
+  if (s.p.servo_law == 1.0) {
+    sim_close(&s);
+    return mmc_err_set(e, MMC_ERR_INPUT,
+                       "%s: kind linearize: parameter servo_law = 1 (the PID servo) has states MuJoCo's linearisation "
+                       "cannot see (its integral and D kick, outside qpos, qvel, act): allowed servo_law 0; the "
+                       "frequency_response kind measures the PID servo's plant",
+                       c->sc->path);
+  }
   r->p = s.p;
   r->axis = ((const exp_freq_cfg*)exp_block(c, &exp_freq_block))->axis;
   int rc = exp_linearize_sim(&s, r->axis, 1e-4, r, e);

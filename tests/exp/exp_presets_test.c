@@ -20,6 +20,7 @@
 #include "ana_vehicle.h"
 #include "exp.h"
 #include "exp_freq.h"
+#include "exp_gain.h"
 #include "exp_presets.h"
 #include "test_exp.h"
 #include "test_util.h"
@@ -32,6 +33,7 @@
 static sim_scenario sc;
 
 TEST_EXP_RUNNER(run_freq, exp_freq, exp_freq_result)
+TEST_EXP_RUNNER(run_gain, exp_gain, exp_gain_result)
 
 /* |G(j w)| of the Gazebo set's free-flight plant, from the PID servo's equation on the reduced mass
  * m_e = m (1 - 2 mu), D on the error:  S = (K_d s^2 + K_p s + K_i) / (m_e s^3 + (c_d + K_d) s^2 + K_p s + K_i). */
@@ -115,5 +117,25 @@ int main(void) {
     CHECK_REL(s->sim.rise_time_s, s->lin.step.rise_s, 0.01);
     CHECK_NEAR(s->sim.overshoot_pct, s->lin.step.overshoot_pct, i == 1 ? OVERSHOOT_RELEASED_PTS : 0.5);
   }
+
+  /* the critical_gain kind on the released Gazebo set without its angle integral
+   * (scenarios/critical_gain_gazebo.yaml, Ki_out 0): its analytical column is ana_loops' critical Kp_out
+   * with the PID servo, and the bisected flight finds it */
+  static exp_gain_result gr;
+  if (test_source_scenario("scenarios/critical_gain_gazebo.yaml", &sc) != 0) return 1;
+  rc = run_gain(&sc, NULL, 0, NULL, &gr, &err);
+  CHECK(rc == 0);
+  if (rc != 0) fprintf(stderr, "%s\n", err.msg);
+  printf("gazebo critical Kp_out: simulated %.5f, analysis %.5f (%+.3f %%)\n", gr.critical_gain, gr.analytical_exact,
+         100.0 * gr.rel_diff);
+  ana_loops gl;
+  char gerr[256];
+  CHECK(gr.p.servo_law == 1.0 && gr.p.Kp_in == 2.5 && gr.p.Ki_out == 0.0);
+  CHECK(ana_loops_compute(&gr.p, &gl, gerr, sizeof gerr) == 0);
+  CHECK_REL(gr.analytical_exact, gl.kp_out_crit, 1e-9); /* the same loops, the same parameters */
+  CHECK(isnan(gr.analytical_printed) && isnan(gr.linearised_exact)); /* no PT2S or linearised column */
+  /* 0.5 %: the bisection's 0.2 % bracket, RK4 at 1 ms (Table 1's critical_gain.yaml: +0.08 % against its
+   * exact value) and the D kick as a 1 ms pulse (the crossover above: -0.165 %); measured +0.009 % */
+  CHECK_REL(gr.critical_gain, gr.analytical_exact, 0.005);
   return TEST_SUMMARY();
 }
