@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The full report with one experiment at a time and with --jobs 2: wall and CPU time of each (and
 # how idle the machine's cores were meanwhile, from /proc/stat), and whether the two pages are the
-# same but for the command and the timings.  usage: bench/report_jobs.sh [BUILD] [OUT]
+# same but for the command and the timings; from the serial run's log, each child's CPU time and the
+# best 2-job makespan of them (longest first; what the 2-job wall can reach on an idle machine).
+# usage: bench/report_jobs.sh [BUILD] [OUT]
 set -euo pipefail
 build=${1:-build}
 out=${2:-$(mktemp -d /tmp/mmc_report_jobs_XXXXXX)}
@@ -32,3 +34,23 @@ echo "report --jobs 1: wall $w1 s, CPU $c1 s, other processes $b1 cores"
 echo "report --jobs 2: wall $w2 s, CPU $c2 s, other processes $b2 cores"
 awk -v a="$w2" -v b="$w1" 'BEGIN { printf "ratio jobs 2 / jobs 1: %.2f\n", a / b }'
 echo "same page but for the command and the timings: $same"
+
+# each child's CPU time from the serial run's log ("done LABEL: exit N, W s wall, C s CPU"): the
+# experiments, the merges of parts, the figures (the three phases, one after the other), each scheduled
+# longest first on 2 cores by CPU time (a child's CPU, not its wall: the rendering and ffmpeg use more
+# than one core when alone, at most one beside another child), plus the report's own work (the serial
+# wall less its children's walls): the 2-job wall an idle machine can reach
+children() { sed -n -E 's/^mmcsim report: done (.*): exit [0-9-]+, ([0-9.]+) s wall, ([0-9.]+) s CPU$/\3\t\2\t\1/p' "$1"; }
+echo "children of report --jobs 1, the 6 costliest (CPU s, wall s, what):"
+children "$out/jobs1.log" | sort -t$'\t' -k1,1 -rn | head -6 | sed 's/^/  /'
+children "$out/jobs1.log" | sort -t$'\t' -k1,1 -rn | awk -F'\t' -v w1="$w1" '
+  { ph = ($3 ~ /^gnuplot /) ? 3 : ($3 ~ /parts merged$/) ? 2 : 1
+    if (a[ph] <= b[ph]) a[ph] += $1; else b[ph] += $1
+    cpu[ph] += $1; n[ph]++; walls += $2 }
+  END { split("experiments merges figures", name, " ")
+    for (p = 1; p <= 3; p++) {
+      m[p] = a[p] > b[p] ? a[p] : b[p]; tot += m[p]
+      printf "%-12s %3d children, CPU %.1f s, longest first on 2 cores %.1f s\n", name[p] ":", n[p], cpu[p], m[p] }
+    own = w1 - walls; if (own < 0) own = 0
+    printf "the report itself (serial wall %.1f s - its children'"'"'s walls %.1f s): %.1f s\n", w1, walls, own
+    printf "best 2-job wall from these: %.1f s, %.2f of the serial wall\n", tot + own, (tot + own) / w1 }'

@@ -1,4 +1,5 @@
-/* mmcsim run SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--json] [--frames DIR ...]
+/* mmcsim run SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--json] [--frames DIR ...] [--jobs N]
+ *            [--part K | --parts-from DIR]
  *
  * The scenario's kind (exp/exp_kinds.c) runs it; this file only reads argv, prints and chooses the
  * exit code from the kind of error. */
@@ -6,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "exp.h"
@@ -23,6 +25,7 @@ static void usage(FILE* f) {
   fprintf(f,
           "usage: mmcsim run SCENARIO.yaml [--set NAME=VALUE]... [--out DIR] [--json]\n"
           "                  [--frames DIR] [--video FILE.mp4] [--fps N] [--size WxH] [--camera NAME] [--hud]\n"
+          "                  [--jobs N] [--part K | --parts-from DIR]\n"
           "\n"
           "Simulates a scenario headless (MuJoCo physics, the plugin's rotors and mass servos, the\n"
           "flight controllers every T_s with zero-order hold) as its kind says: writes DIR/log.csv (the\n"
@@ -45,6 +48,15 @@ static void usage(FILE* f) {
           "                    are rendered (with or without --frames; needs ffmpeg, Debian: ffmpeg)\n"
           "  --hud             draw the head-up display on the frames: time, angles and their\n"
           "                    references, height, mass positions and stops, rotor speeds\n"
+          "  --jobs N          a kind whose run is independent parts (kind convergence: one per\n"
+          "                    integrator, step and quantity) runs N of them at once in threads, the\n"
+          "                    costliest first (default, and at most: the online CPUs); the same\n"
+          "                    results as one at a time; the other kinds are one simulation\n"
+          "  --part K          only part K (0 ..) of such a kind: its values as JSON on stdout, no\n"
+          "                    files (what the report runs as separate processes)\n"
+          "  --parts-from DIR  such a kind's result from the parts DIR/part_<K>.json (--part's\n"
+          "                    outputs, every K) instead of running them: table, CSV, summary.json\n"
+          "                    as a run makes them\n"
           "  -h, --help        this text\n"
           "\n"
           "scenario file (YAML):\n%s",
@@ -104,6 +116,8 @@ typedef struct run_args {
   int n_sets, json, help;
   const char *frames_dir, *fps, *size, *camera, *video;
   int hud;
+  long jobs, part;         /* part: -1 when not given */
+  const char* parts_from;
 } run_args;
 
 static int usage_error(const char* fmt, const char* a, const char* b) {
@@ -114,8 +128,19 @@ static int usage_error(const char* fmt, const char* a, const char* b) {
 }
 
 /* 0, or an exit code after a message. */
+static int parse_long(const char* s, long lo, long hi, long* out) {
+  char* end;
+  long v = strtol(s, &end, 10);
+  if (end == s || *end || v < lo || v > hi) return -1;
+  *out = v;
+  return 0;
+}
+
 static int parse_args(int argc, char** argv, run_args* a) {
   memset(a, 0, sizeof *a);
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  a->jobs = cpus >= 1 ? cpus : 1;
+  a->part = -1;
   for (int i = 1; i < argc; i++) {
     const char* x = argv[i];
     const char* v = NULL;
@@ -131,7 +156,8 @@ static int parse_args(int argc, char** argv, run_args* a) {
     } else if (!strncmp(x, "--set=", 6) || !strncmp(x, "--out=", 6)) {
       v = x + 6;
     } else if (!strcmp(x, "--set") || !strcmp(x, "--out") || !strcmp(x, "--frames") || !strcmp(x, "--fps") ||
-               !strcmp(x, "--size") || !strcmp(x, "--camera") || !strcmp(x, "--video")) {
+               !strcmp(x, "--size") || !strcmp(x, "--camera") || !strcmp(x, "--video") || !strcmp(x, "--jobs") ||
+               !strcmp(x, "--part") || !strcmp(x, "--parts-from")) {
       if (i + 1 >= argc) return usage_error("%s needs a value (see mmcsim run --help)%s", x, "");
       v = argv[++i];
     } else if (x[0] == '-' && x[1] != '\0') {
@@ -159,10 +185,29 @@ static int parse_args(int argc, char** argv, run_args* a) {
       a->size = v;
     } else if (!strcmp(x, "--camera")) {
       a->camera = v;
+    } else if (!strcmp(x, "--jobs")) {
+      if (parse_long(v, 1, 1024, &a->jobs) != 0) return usage_error("--jobs expects 1..1024, got '%s'%s", v, "");
+      if (cpus >= 1 && a->jobs > cpus) {
+        fprintf(stderr, "mmcsim run: --jobs %ld is more than the %ld online CPUs: running %ld at once\n", a->jobs, cpus,
+                cpus);
+        a->jobs = cpus;
+      }
+    } else if (!strcmp(x, "--part")) {
+      char top[16];
+      snprintf(top, sizeof top, "%d", EXP_PARTS_MAX - 1);
+      if (parse_long(v, 0, EXP_PARTS_MAX - 1, &a->part) != 0)
+        return usage_error("--part expects a part's index 0..%s, got '%s'", top, v);
+    } else if (!strcmp(x, "--parts-from")) {
+      a->parts_from = v;
     } else {
       a->video = v;
     }
   }
+  if (a->part >= 0 && (a->parts_from || a->frames_dir || a->video || a->out_dir || a->json))
+    return usage_error("--part K prints the part's JSON and writes no files: not with --parts-from, --frames, "
+                       "--video, --out or --json%s%s", "", "");
+  if (a->parts_from && (a->frames_dir || a->video))
+    return usage_error("--parts-from DIR runs no simulation: not with --frames or --video%s%s", "", "");
   if (!a->scenario) {
     fprintf(stderr, "mmcsim run: no scenario given\n\n");
     usage(stderr);
@@ -255,8 +300,9 @@ static void* run_kind(const exp_kind* kind, const sim_scenario* sc, const sim_ov
     hooks[n_hooks++] = sim_frames_hooks(&frames);
   }
   cli_progress_hooks(&prog, "run", &hooks[n_hooks++]);
-  exp_ctx c = {.sc = sc, .model = &mdl, .ov = ov, .out_dir = out_dir, .hooks = hooks, .n_hooks = n_hooks};
-  void* res = exp_result_run(kind, &c, e);
+  exp_ctx c = {.sc = sc, .model = &mdl, .ov = ov, .out_dir = out_dir, .hooks = hooks, .n_hooks = n_hooks,
+               .jobs = (int)a->jobs};
+  void* res = a->parts_from ? exp_parts_merge_dir(kind, &c, a->parts_from, e) : exp_result_run(kind, &c, e);
   if (res && framed) {
     char note[512];
     if (sim_frames_finish(&frames, note, sizeof note, e) != 0) {
@@ -312,6 +358,45 @@ static int finish_run(const exp_kind* kind, void* res, const char* out_dir, cons
   return cli_outputs_end(stop ? sim_signal_exit_code(stop) : cli_exit_code(end, sig), 1);
 }
 
+/* --part K: the part's JSON document on stdout, no files.  The exit code. */
+static int run_part(const exp_kind* kind, const sim_scenario* sc, const sim_overrides* ov, const run_args* a) {
+  mmc_err e;
+  mmc_err_clear(&e);
+  sim_model mdl;
+  if (sim_model_load(&mdl, sc->model_path, sc->path, &e) != 0) return cli_fail("run", &e);
+  exp_ctx c = {.sc = sc, .model = &mdl, .ov = ov, .jobs = 1};
+  exp_part pt;
+  int n = 0;
+  int rc = exp_part_run(kind->parts, &c, (int)a->part, &n, &pt, &e);
+  sim_model_free(&mdl);
+  if (rc != 0) return cli_fail("run", &e);
+  cJSON* o = exp_part_json(kind->decl.name, (int)a->part, n, &pt);
+  char* text = o ? cJSON_Print(o) : NULL;
+  cJSON_Delete(o);
+  if (!text) {
+    mmc_err_set(&e, MMC_ERR_NOMEM, "out of memory for the part's JSON");
+    return cli_fail("run", &e);
+  }
+  printf("%s\n", text);
+  free(text);
+  fprintf(stderr, "mmcsim run: %s part %ld of %d done in %.2f s\n", sc->path, a->part, n, pt.wall_s);
+  return sim_stop_requested() ? sim_signal_exit_code(sim_stop_requested()) : CLI_EXIT_OK;
+}
+
+/* --part and --parts-from are for a kind with parts: 0, or the usage exit code after a message
+ * naming those kinds. */
+static int parts_check(const exp_kind* kind, const run_args* a, const sim_scenario* sc) {
+  if ((a->part < 0 && !a->parts_from) || kind->parts) return 0;
+  char names[256] = "";
+  for (int i = 0; i < exp_kind_count(); i++)
+    if (exp_kind_at(i)->parts)
+      snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", names[0] ? ", " : "",
+               exp_kind_at(i)->decl.name);
+  fprintf(stderr, "mmcsim run: %s: %s: kind %s is one run, not parts (kinds with parts: %s)\n",
+          a->part >= 0 ? "--part" : "--parts-from", sc->path, kind->decl.name, names);
+  return CLI_EXIT_USAGE;
+}
+
 int cli_cmd_run(int argc, char** argv) {
   sim_stop_on_signals(); /* first: a signal from here on is a stop request, never a half-written file */
   run_args a;
@@ -337,7 +422,9 @@ int cli_cmd_run(int argc, char** argv) {
     out_dir = def_out;
   }
   const exp_kind* kind = exp_kind_of(&sc);
+  if ((ex = parts_check(kind, &a, &sc)) != 0) return ex;
   if (!kind->ended) sim_stop_default(); /* a kind that cannot stop early ends at once on a signal */
+  if (a.part >= 0) return run_part(kind, &sc, &ov, &a);
   char cmdline[2048];
   cli_command_line(cmdline, sizeof cmdline, argc, argv);
   created cr;

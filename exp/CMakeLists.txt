@@ -10,6 +10,7 @@ add_library(mmc_exp STATIC
   exp_lin.c
   exp_ident.c
   exp_ident_kinds.c
-  exp_conv.c)
+  exp_conv.c
+  exp_parts.c)
 target_include_directories(mmc_exp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mmc_exp PUBLIC mmc_sim mmc_analysis)
+target_link_libraries(mmc_exp PUBLIC mmc_sim mmc_analysis Threads::Threads)

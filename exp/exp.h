@@ -37,6 +37,7 @@ typedef struct exp_ctx {
   mjData* d_work;               /* NULL, or data made from such a model */
   const sim_hooks* hooks;       /* added to the kind's simulations when it takes them (frames) */
   int n_hooks;
+  int jobs;                     /* a kind with parts: parts run at once, in threads (< 2: one after the other) */
 } exp_ctx;
 
 /* A scenario the report runs for a kind: scenarios/<name>.yaml. */
@@ -45,9 +46,34 @@ typedef struct exp_report_run {
   const char* camera;      /* frames from this camera (NULL: none) */
   const char* strip_title; /* the title of its frame strip */
   int in_quick;            /* also run by `report --quick` */
+  double cost_s;           /* its CPU time in the full report, s (measured; the report starts the costliest
+                            * first, so that no long one is left for the end; 0: unknown) */
 } exp_report_run;
 
 enum { EXP_REPORT_RUNS_MAX = 8 };
+
+/* A kind whose run is independent parts (kind convergence: one study per integrator, step and
+ * quantity) runs them one after the other, at once in threads (exp_ctx.jobs, exp_parts_run) or in
+ * processes of their own (`mmcsim run --part K`, the report's queue), and makes its result from them
+ * in their order: the same result whichever way (exp_parts.c). */
+enum { EXP_PART_VALUES = 6, EXP_PARTS_MAX = 128 };
+
+typedef struct exp_part {
+  double v[EXP_PART_VALUES]; /* what the part measured (its kind's meaning; NAN: not measured) */
+  double wall_s;             /* its wall time (not a result) */
+} exp_part;
+
+typedef struct exp_parts {
+  /* How many parts c's scenario makes (1 .. EXP_PARTS_MAX), its input checked before any runs;
+   * -1 with e (MMC_ERR_INPUT naming the file and field). */
+  int (*count)(const exp_ctx* c, mmc_err* e);
+  /* Part k's expected CPU time, s (an estimate: the costliest are started first). */
+  double (*cost_s)(const exp_ctx* c, int k);
+  /* Part k (0 .. count - 1) into *out (its values; wall_s is the caller's).  0, or -1 with e. */
+  int (*run)(const exp_ctx* c, int k, exp_part* out, mmc_err* e);
+  /* The kind's result (zeroed, result_size) from parts[0 .. n), in order.  0, or -1 with e. */
+  int (*merge)(const exp_ctx* c, const exp_part* parts, int n, void* result, mmc_err* e);
+} exp_parts;
 
 typedef struct exp_kind {
   sim_kind_decl decl;     /* name, models (SIM_MODEL_*), block */
@@ -68,6 +94,7 @@ typedef struct exp_kind {
    * run counts as loop and the steps are not known. */
   void (*cost)(const void* result, double* loop_s, double* physics_steps);
   exp_report_run report[EXP_REPORT_RUNS_MAX]; /* ends at the first .scenario == NULL */
+  const exp_parts* parts; /* NULL: a run is one piece; else run is exp_parts_run's count, parts, merge */
 } exp_kind;
 
 /* The fields of a row every kind fills: its decl (name, SIM_MODEL_* models, block), its result's type, run,
@@ -108,6 +135,24 @@ int exp_open(sim* s, const exp_ctx* c, const sim_overrides* extra, int take_hook
 /* Run kind k: a zeroed result of k->result_size (free with exp_result_free); NULL with e on failure. */
 void* exp_result_run(const exp_kind* k, const exp_ctx* c, mmc_err* e);
 void exp_result_free(const exp_kind* k, void* result);
+
+/* The parts of kind k's run on c (k->parts): counted and checked, run c->jobs at once (threads, the
+ * costliest first; one after the other in their order with jobs < 2), merged into result.  0, or -1
+ * with e: the error of the first part in their order that failed (no part starts after a failure). */
+int exp_parts_run(const exp_parts* ps, const exp_ctx* c, void* result, mmc_err* e);
+/* Part k of c as its own run (`mmcsim run --part K`): *n_parts, and its values with its wall time.  0,
+ * or -1 with e (k out of range: MMC_ERR_INPUT). */
+int exp_part_run(const exp_parts* ps, const exp_ctx* c, int k, int* n_parts, exp_part* out, mmc_err* e);
+/* A part as a JSON document {"kind", "part", "parts", "values", "wall_s"} (values exact: cJSON prints
+ * 17 digits where 15 do not read back; NAN as null), and read back from one (what exp_part_json
+ * wrote: kind, part and parts must match; -1 with e naming what, MMC_ERR_INPUT). */
+cJSON* exp_part_json(const char* kind, int k, int n_parts, const exp_part* pt);
+int exp_part_from_json(const cJSON* o, const char* kind, int k, int n_parts, exp_part* pt, const char* file, mmc_err* e);
+/* Kind k's result on c from the parts dir/part_<K>.json (exp_part_json's documents, K = 0 .. count - 1)
+ * instead of running them (free with exp_result_free); NULL with e (a part missing, unreadable or not
+ * the expected one: MMC_ERR_INPUT naming the file). */
+#define EXP_PART_FILE "part_%d.json"
+void* exp_parts_merge_dir(const exp_kind* k, const exp_ctx* c, const char* dir, mmc_err* e);
 
 /* The scenario's configuration of a block, filled with its defaults when the file has none. */
 const void* exp_block(const exp_ctx* c, const sim_block* b);

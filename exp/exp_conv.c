@@ -10,7 +10,7 @@
 #include "exp_freq.h"
 #include "exp_gain.h"
 #include "mmc_fs.h"
-#include "mmc_time.h"
+#include "mmc_units.h"
 
 static double expected_order(int integrator) { return integrator == SIM_INTEGRATOR_RK4 ? 4.0 : 1.0; }
 
@@ -45,65 +45,125 @@ static double observed_order(const exp_conv_result* r, int integrator, int criti
   return den > 0 ? (n * sxy - sx * sy) / den : NAN;
 }
 
-int exp_conv(const exp_ctx* c, exp_conv_result* r, mmc_err* e) {
-  memset(r, 0, sizeof *r);
-  const sim_scenario* sc = c->sc;
+/* The parts: (integrator a, step i, quantity q) as k = (a n_steps + i) n_q + q, the crossover before
+ * the critical gain when both are measured. */
+static int n_quantities(const exp_conv_cfg* cfg) { return cfg->crossover + cfg->critical_gain; }
+static void part_of(const exp_conv_cfg* cfg, int k, int* a, int* i, int* critical) {
+  int nq = n_quantities(cfg);
+  *a = k / nq / cfg->n_steps;
+  *i = (k / nq) % cfg->n_steps;
+  *critical = !cfg->crossover || k % nq == 1;
+}
+
+/* Every step a divisor of T_s, named before any run; the number of parts. */
+static int conv_count(const exp_ctx* c, mmc_err* e) {
   const exp_conv_cfg* cfg = exp_block(c, &exp_conv_block);
-  if (exp_params(c, NULL, &r->p, e) != 0) return -1;
-  for (int i = 0; i < cfg->n_steps; i++) { /* every step a divisor of T_s, named before any run */
-    double h = cfg->steps_s[i], n = r->p.T_s / h;
-    if (h > r->p.T_s || fabs(n - floor(n + 0.5)) > 1e-9 * n)
+  mmc_params p;
+  if (exp_params(c, NULL, &p, e) != 0) return -1;
+  for (int i = 0; i < cfg->n_steps; i++) {
+    double h = cfg->steps_s[i], n = p.T_s / h;
+    if (h > p.T_s || fabs(n - floor(n + 0.5)) > 1e-9 * n)
       return mmc_err_set(e, MMC_ERR_INPUT,
                          "%s: convergence.steps_s[%d] = %g s: T_s = %g s must be an integer multiple of it "
                          "(allowed: T_s / N for a whole N >= 1)",
-                         sc->path, i, h, r->p.T_s);
+                         c->sc->path, i, h, p.T_s);
   }
-  r->n_integrators = cfg->n_integrators;
-  memcpy(r->integrators, cfg->integrators, sizeof r->integrators);
-  r->ana_crossover_rad_s = r->ana_critical_gain = NAN;
+  return cfg->n_integrators * cfg->n_steps * n_quantities(cfg);
+}
+
+/* A part's CPU time: its simulated seconds (the crossover: each frequency's settling and periods, the
+ * secant runs at the grid's middle frequency; the critical gain: the bisection's trials of window_s) over
+ * its step, times what a physics step costs (measured on scenarios/convergence.yaml: Euler about 5 us,
+ * RK4 4.3 times that; only the order of the parts depends on it). */
+static double conv_cost_s(const exp_ctx* c, int k) {
+  const exp_conv_cfg* cfg = exp_block(c, &exp_conv_block);
+  int a, i, critical;
+  part_of(cfg, k, &a, &i, &critical);
+  double sim_s = 0.0;
+  if (critical) {
+    const exp_gain_cfg* g = exp_block(c, &exp_critical_gain_block);
+    double halvings = g->k_hi > g->k_lo && g->rel_tol > 0 ? ceil(log2((g->k_hi - g->k_lo) / (g->rel_tol * g->k_lo))) : 1;
+    sim_s = (2.0 + (halvings > 0 ? halvings : 0)) * g->window_s;
+  } else {
+    const exp_freq_cfg* f = exp_block(c, &exp_freq_block);
+    for (int j = 0; j < f->n_w; j++) sim_s += f->settle_s + f->periods * 2.0 * MMC_PI / f->w_rad_s[j];
+    double w_mid = f->n_w > 0 ? sqrt(f->w_rad_s[0] * f->w_rad_s[f->n_w - 1]) : 1.0;
+    sim_s += f->refine * (f->settle_s + f->periods * 2.0 * MMC_PI / w_mid);
+  }
+  double step_s = cfg->integrators[a] == SIM_INTEGRATOR_RK4 ? 4.3 * 5e-6 : 5e-6;
+  return sim_s / cfg->steps_s[i] * step_s;
+}
+
+/* Part k: the frequency_response or the critical_gain kind's run on the scenario with its step and
+ * integrator (no files, no hooks).  Values: crossover, its analytical value; or the interpolated
+ * critical gain, the bisection's midpoint, the analytical exact one. */
+static int conv_part(const exp_ctx* c, int k, exp_part* out, mmc_err* e) {
+  const exp_conv_cfg* cfg = exp_block(c, &exp_conv_block);
+  int a, i, critical;
+  part_of(cfg, k, &a, &i, &critical);
+  for (int j = 0; j < EXP_PART_VALUES; j++) out->v[j] = NAN;
   sim_scenario* sc2 = malloc(sizeof *sc2);
-  exp_freq_result* fr = malloc(sizeof *fr);
-  exp_gain_result* gr = malloc(sizeof *gr);
+  exp_freq_result* fr = critical ? NULL : malloc(sizeof *fr);
+  exp_gain_result* gr = critical ? malloc(sizeof *gr) : NULL;
   int rc = 0;
-  if (!sc2 || !fr || !gr) rc = mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the convergence runs");
-  for (int a = 0; rc == 0 && a < cfg->n_integrators; a++) {
-    for (int i = 0; rc == 0 && i < cfg->n_steps; i++) {
-      *sc2 = *sc;
-      sc2->timestep_s = cfg->steps_s[i];
-      sc2->integrator = cfg->integrators[a];
-      exp_ctx c2 = *c;
-      c2.sc = sc2;
-      c2.out_dir = NULL; /* the runs' own files are not written */
-      c2.hooks = NULL;
-      c2.n_hooks = 0;
-      exp_conv_run* u = &r->run[r->n_runs];
-      u->integrator = cfg->integrators[a];
-      u->timestep_s = cfg->steps_s[i];
-      u->crossover_rad_s = u->critical_gain = u->critical_mid = NAN;
-      double t0 = mmc_now_s();
-      if (cfg->crossover) {
-        rc = exp_freq(&c2, fr, e);
-        if (rc == 0) {
-          u->crossover_rad_s = fr->crossover_rad_s;
-          r->ana_crossover_rad_s = fr->crossover_ana_rad_s;
-        }
-      }
-      if (rc == 0 && cfg->critical_gain) {
-        rc = exp_kind_critical_gain.run(&c2, gr, e);
-        if (rc == 0) {
-          u->critical_gain = interpolated_critical(gr);
-          u->critical_mid = gr->critical_gain;
-          r->ana_critical_gain = gr->analytical_exact;
-        }
-      }
-      u->wall_s = mmc_now_s() - t0;
-      if (rc == 0) r->n_runs++;
+  if (!sc2 || (!fr && !gr)) rc = mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the convergence runs");
+  if (rc == 0) {
+    *sc2 = *c->sc;
+    sc2->timestep_s = cfg->steps_s[i];
+    sc2->integrator = cfg->integrators[a];
+    exp_ctx c2 = *c;
+    c2.sc = sc2;
+    c2.out_dir = NULL; /* the runs' own files are not written */
+    c2.hooks = NULL;
+    c2.n_hooks = 0;
+    if (!critical && (rc = exp_freq(&c2, fr, e)) == 0) {
+      out->v[0] = fr->crossover_rad_s;
+      out->v[1] = fr->crossover_ana_rad_s;
+    } else if (critical && (rc = exp_kind_critical_gain.run(&c2, gr, e)) == 0) {
+      out->v[0] = interpolated_critical(gr);
+      out->v[1] = gr->critical_gain;
+      out->v[2] = gr->analytical_exact;
     }
   }
   free(sc2);
   free(fr);
   free(gr);
-  if (rc != 0) return -1;
+  return rc == 0 ? 0 : -1;
+}
+
+/* The result from the parts: the runs (integrator-major, then step), the reference, the errors, the
+ * observed orders. */
+static int conv_merge(const exp_ctx* c, const exp_part* parts, int n, void* result, mmc_err* e) {
+  exp_conv_result* r = result;
+  memset(r, 0, sizeof *r);
+  const exp_conv_cfg* cfg = exp_block(c, &exp_conv_block);
+  if (exp_params(c, NULL, &r->p, e) != 0) return -1;
+  int nq = n_quantities(cfg);
+  if (n != cfg->n_integrators * cfg->n_steps * nq)
+    return mmc_err_set(e, MMC_ERR_INTERNAL, "convergence: %d parts for %d runs", n, cfg->n_integrators * cfg->n_steps);
+  r->n_integrators = cfg->n_integrators;
+  memcpy(r->integrators, cfg->integrators, sizeof r->integrators);
+  r->ana_crossover_rad_s = r->ana_critical_gain = NAN;
+  for (int a = 0; a < cfg->n_integrators; a++)
+    for (int i = 0; i < cfg->n_steps; i++) {
+      const exp_part* pt = &parts[(a * cfg->n_steps + i) * nq];
+      exp_conv_run* u = &r->run[r->n_runs++];
+      u->integrator = cfg->integrators[a];
+      u->timestep_s = cfg->steps_s[i];
+      u->crossover_rad_s = u->critical_gain = u->critical_mid = NAN;
+      if (cfg->crossover) {
+        u->crossover_rad_s = pt->v[0];
+        r->ana_crossover_rad_s = pt->v[1];
+        u->wall_s += pt->wall_s;
+        pt++;
+      }
+      if (cfg->critical_gain) {
+        u->critical_gain = pt->v[0];
+        u->critical_mid = pt->v[1];
+        r->ana_critical_gain = pt->v[2];
+        u->wall_s += pt->wall_s;
+      }
+    }
 
   /* the reference: RK4 at its smallest step, else the first integrator's smallest step */
   r->ref_run = -1;
@@ -132,6 +192,11 @@ int exp_conv(const exp_ctx* c, exp_conv_result* r, mmc_err* e) {
   }
   return 0;
 }
+
+static const exp_parts k_conv_parts = {
+    .count = conv_count, .cost_s = conv_cost_s, .run = conv_part, .merge = conv_merge};
+
+int exp_conv(const exp_ctx* c, exp_conv_result* r, mmc_err* e) { return exp_parts_run(&k_conv_parts, c, r, e); }
 
 static double pct(double a, double b) { return 100.0 * (a - b) / b; }
 
@@ -304,4 +369,5 @@ const exp_kind exp_kind_convergence = {
              exp_conv_json_any, "crossover and critical gain against the physics step and the integrator, orders"),
     .write = kind_write,
     .report = {{"convergence", NULL, NULL, 0}}, /* minutes of runs: the full report only */
+    .parts = &k_conv_parts,
 };

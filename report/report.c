@@ -182,6 +182,8 @@ static void pool_run(report_state* st, int n, int width, pool_start_fn start, vo
     n_running--;
     rc[idx[which]] = r;
     if (r < 0) say(st, "%s", e.msg);
+    const report_child* c = &cs[idx[which]];
+    if (c->label[0]) say(st, "done %s: exit %d, %.2f s wall, %.2f s CPU", c->label, r, c->wall_s, c->cpu_s);
   }
   free(cs);
   free(running);
@@ -248,7 +250,10 @@ static int analyze_start(report_state* st, const an_paths* a, int i, report_chil
   if (i == 0) say(st, "analyze ...");
   mmc_err e;
   mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, i == 0 ? st->an_txt : a->json, i == 0 ? a->log : a->log_json, &e) == 0) return 0;
+  if (report_spawn(c, argv, NULL, i == 0 ? st->an_txt : a->json, i == 0 ? a->log : a->log_json, &e) == 0) {
+    spf(c->label, sizeof c->label, "analyze %s", i == 0 ? "--plot-data" : "--json");
+    return 0;
+  }
   say(st, "%s", e.msg);
   return -1;
 }
@@ -356,6 +361,8 @@ typedef struct run_job {
   run_paths p;
   report_strip* strip;  /* its frame strip (NULL: none) */
   int rc;               /* its exit code, -1 when it could not be run */
+  int n_parts;          /* > 0: its kind runs in parts (exp.h), each a child, then one that merges them */
+  char parts_dir[PATH_MAX + 80]; /* data/<name>.parts: the parts' JSON (part_<K>.json) and stderr */
 } run_job;
 
 /* scenarios/<name>.yaml (own >= 0: the file o->own[own]) as `mmcsim run` into data/<name>/ with its
@@ -402,7 +409,52 @@ static int run_start(report_state* st, const run_job* j, report_child* c) {
   say(st, "run %s%s ...", p.scen, j->x->camera ? " with frames" : "");
   mmc_err e;
   mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, p.json, p.log, &e) == 0) return 0;
+  if (report_spawn(c, argv, NULL, p.json, p.log, &e) == 0) {
+    spf(c->label, sizeof c->label, "%s", j->x->scenario);
+    return 0;
+  }
+  say(st, "%s", e.msg);
+  return -1;
+}
+
+/* The paths of part k of j: its JSON (the child's stdout) and its stderr; 0, or -1 (too long). */
+static int part_paths(report_state* st, const run_job* j, int k, char* json, size_t nj, char* log, size_t nl) {
+  return pth(st, json, nj, "%s/" EXP_PART_FILE, j->parts_dir, k) |
+         pth(st, log, nl, "%s/part_%d.stderr.txt", j->parts_dir, k);
+}
+
+/* Part k of j's run started into c (`mmcsim run SCEN --part K`): 0, or -1 (said). */
+static int part_start(report_state* st, const run_job* j, int k, report_child* c) {
+  char json[PATH_MAX + 128], log[PATH_MAX + 128], kt[16];
+  if (part_paths(st, j, k, json, sizeof json, log, sizeof log) != 0) return -1;
+  spf(kt, sizeof kt, "%d", k);
+  char* args[] = {"run", (char*)j->p.scen, "--part", kt, NULL};
+  char* argv[k_child_args_max];
+  child_argv(st, args, argv);
+  say(st, "run %s part %d of %d ...", j->p.scen, k, j->n_parts);
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (report_spawn(c, argv, NULL, json, log, &e) == 0) {
+    spf(c->label, sizeof c->label, "%s part %d of %d", j->x->scenario, k, j->n_parts);
+    return 0;
+  }
+  say(st, "%s", e.msg);
+  return -1;
+}
+
+/* The child that merges j's parts (`mmcsim run SCEN --out DIR --json --parts-from DIR.parts`): the
+ * run's JSON, table, CSV and summary as one run makes them.  0, or -1 (said). */
+static int merge_start(report_state* st, void* ctx, int i, report_child* c) {
+  run_job* j = ((run_job**)ctx)[i];
+  char* args[] = {"run", j->p.scen, "--out", j->p.out, "--json", "--parts-from", j->parts_dir, NULL};
+  char* argv[k_child_args_max];
+  child_argv(st, args, argv);
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (report_spawn(c, argv, NULL, j->p.json, j->p.log, &e) == 0) {
+    spf(c->label, sizeof c->label, "%s: its %d parts merged", j->x->scenario, j->n_parts);
+    return 0;
+  }
   say(st, "%s", e.msg);
   return -1;
 }
@@ -473,7 +525,10 @@ static int sweep_start(report_state* st, const sweep_job* j, report_child* c) {
   say(st, "sweep %s ...", j->scen);
   mmc_err e;
   mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, "/dev/null", j->log, &e) == 0) return 0;
+  if (report_spawn(c, argv, NULL, "/dev/null", j->log, &e) == 0) {
+    spf(c->label, sizeof c->label, "sweep %s", j->name);
+    return 0;
+  }
   say(st, "%s", e.msg);
   return -1;
 }
@@ -540,25 +595,103 @@ static void sweep_finish(report_state* st, sweep_job* j, report_sweep* w) {
   w->ran = 1;
 }
 
-/* The experiments' queue: analyze's two children, the sweeps, then the runs to do. */
+/* A child of the experiments' queue: one of analyze's (job -1; part 0: --plot-data, 1: --json), a
+ * sweep (job -2, part: its index), a run (part -1) or part `part` of a run; cost_s orders the runs
+ * and parts, the costliest first. */
+typedef struct exp_item {
+  int job, part;
+  double cost_s;
+} exp_item;
+
+/* The experiments' queue: analyze's two children, the sweeps, then the runs and parts to do. */
 typedef struct exp_queue {
   an_paths an;
   sweep_job sweeps[REPORT_SWEEPS_MAX];
   int sweep_todo[REPORT_SWEEPS_MAX], n_sweep_todo;
   run_job* jobs;
   int todo[k_runs_max], n_todo;
+  exp_item* items;
+  int n_items;
 } exp_queue;
 
 static int exp_start(report_state* st, void* ctx, int i, report_child* c) {
   exp_queue* q = ctx;
-  if (i < 2) return analyze_start(st, &q->an, i, c);
-  if (i < 2 + q->n_sweep_todo) return sweep_start(st, &q->sweeps[q->sweep_todo[i - 2]], c);
-  return run_start(st, &q->jobs[q->todo[i - 2 - q->n_sweep_todo]], c);
+  const exp_item* it = &q->items[i];
+  if (it->job == -1) return analyze_start(st, &q->an, it->part, c);
+  if (it->job == -2) return sweep_start(st, &q->sweeps[it->part], c);
+  const run_job* j = &q->jobs[it->job];
+  return it->part < 0 ? run_start(st, j, c) : part_start(st, j, it->part, c);
+}
+
+/* Whether j's kind runs in parts (exp.h): its scenario and model loaded here, the parts counted (a
+ * scenario that does not load, or a count that fails, is run whole: the child says why), their costs
+ * into the queue, data/<name>.parts made (a real folder, the report's).  The items added. */
+static int add_parts(report_state* st, exp_queue* q, int job) {
+  run_job* j = &q->jobs[job];
+  sim_scenario* sc = malloc(sizeof *sc); /* large */
+  mmc_err e;
+  mmc_err_clear(&e);
+  int n = 0;
+  if (sc && exp_scenario_load(j->p.scen, sc, &e) == 0 && exp_kind_of(sc)->parts) {
+    const exp_parts* ps = exp_kind_of(sc)->parts;
+    sim_model mdl;
+    if (sim_model_load(&mdl, sc->model_path, sc->path, &e) == 0) {
+      exp_ctx c = {.sc = sc, .model = &mdl, .jobs = 1};
+      n = ps->count(&c, &e);
+      struct stat lst;
+      if (n > 0 && (pth(st, j->parts_dir, sizeof j->parts_dir, "%s/%s.parts", st->p_data, j->x->scenario) != 0 ||
+                    (lstat(j->parts_dir, &lst) == 0 && !S_ISDIR(lst.st_mode)) || mmc_fs_mkdir_p(j->parts_dir) != 0)) {
+        say(st, "%s: %s cannot be a folder of parts: run whole", j->x->scenario, j->parts_dir);
+        n = 0;
+      }
+      for (int k = 0; k < n; k++) q->items[q->n_items++] = (exp_item){job, k, ps->cost_s ? ps->cost_s(&c, k) : 0.0};
+      sim_model_free(&mdl);
+    }
+  }
+  free(sc);
+  j->n_parts = n > 0 ? n : 0;
+  if (j->n_parts) mmc_outdir_record_dir(j->parts_dir);
+  return j->n_parts;
+}
+
+/* The queue's runs and parts (after analyze's two and the sweeps, items[0 .. head)) in the order they
+ * start: the costliest first (ties: the table's order), so that no long one is left for the end. */
+static void order_items(exp_queue* q, int head) {
+  for (int k = head + 1; k < q->n_items; k++) {
+    exp_item x = q->items[k];
+    int i = k;
+    for (; i > head && q->items[i - 1].cost_s < x.cost_s; i--) q->items[i] = q->items[i - 1];
+    q->items[i] = x;
+  }
+}
+
+/* The runs with parts whose parts all ended 0: merged by a child each (o->jobs at once); the others
+ * fail with their first failed part.  Each job's rc. */
+static void merge_parts(report_state* st, exp_queue* q, const int* rc) {
+  run_job* todo[k_runs_max];
+  int n = 0;
+  for (int t = 0; t < q->n_todo; t++) {
+    run_job* j = &q->jobs[q->todo[t]];
+    if (!j->n_parts) continue;
+    j->rc = 0;
+    for (int i = 0; i < q->n_items && j->rc == 0; i++) {
+      const exp_item* it = &q->items[i];
+      if (it->job < 0 || &q->jobs[it->job] != j || rc[i] == 0) continue;
+      j->rc = rc[i] != 0 ? rc[i] : -1;
+      char json[PATH_MAX + 128];
+      if (part_paths(st, j, it->part, json, sizeof json, j->p.log, sizeof j->p.log) != 0) j->p.log[0] = '\0';
+      say(st, "%s: part %d of %d failed (exit %d, see %s)", j->x->scenario, it->part, j->n_parts, rc[i], j->p.log);
+    }
+    if (j->rc == 0) todo[n++] = j;
+  }
+  int mrc[k_runs_max];
+  pool_run(st, n, st->o->jobs, merge_start, todo, mrc);
+  for (int k = 0; k < n; k++) todo[k]->rc = mrc[k];
 }
 
 /* 1 and 2. the linear analysis and the experiments on the simulation: the kinds' report runs
- * (exp/exp_kinds.c), then one's own scenarios, o->jobs children at a time; their results in the
- * table's order. */
+ * (exp/exp_kinds.c), then one's own scenarios, o->jobs children at a time, a run of a kind with
+ * parts as a child per part and one that merges them; their results in the table's order. */
 static void step_experiments(report_state* st) {
   static run_job jobs[k_runs_max];
   static exp_queue q;
@@ -573,18 +706,37 @@ static void step_experiments(report_state* st) {
     if (run_prepare(st, &st->own_run[i], n, i, &jobs[n])) q.todo[q.n_todo++] = n;
   for (int k = 0; k < REPORT_SWEEPS_MAX && k_report_sweeps[k]; k++)
     if (sweep_prepare(st, k, &q.sweeps[k])) q.sweep_todo[q.n_sweep_todo++] = k;
-  int rc[2 + REPORT_SWEEPS_MAX + k_runs_max];
   int ns = q.n_sweep_todo;
-  pool_run(st, 2 + ns + q.n_todo, st->o->jobs, exp_start, &q, rc);
-  analyze_result(st, &q.an, rc);
-  for (int k = 0; k < ns; k++) {
-    q.sweeps[q.sweep_todo[k]].rc = rc[2 + k];
-    sweep_finish(st, &q.sweeps[q.sweep_todo[k]], &st->doc.sweep[q.sweep_todo[k]]);
+  size_t cap = 2 + (size_t)ns + (size_t)q.n_todo * EXP_PARTS_MAX;
+  q.items = malloc(cap * sizeof *q.items);
+  int* rc = malloc(cap * sizeof *rc);
+  if (!q.items || !rc) {
+    say(st, "out of memory for the experiments' queue");
+    st->out->failures++;
+    q.n_todo = 0;
+  } else {
+    q.items[q.n_items++] = (exp_item){-1, 0, 0.0};
+    q.items[q.n_items++] = (exp_item){-1, 1, 0.0};
+    for (int k = 0; k < ns; k++) q.items[q.n_items++] = (exp_item){-2, q.sweep_todo[k], 0.0};
+    for (int k = 0; k < q.n_todo; k++)
+      if (!add_parts(st, &q, q.todo[k])) q.items[q.n_items++] = (exp_item){q.todo[k], -1, jobs[q.todo[k]].x->cost_s};
+    order_items(&q, 2 + ns);
+    pool_run(st, q.n_items, st->o->jobs, exp_start, &q, rc);
+    analyze_result(st, &q.an, rc);
+    for (int i = 2; i < q.n_items; i++) {
+      const exp_item* it = &q.items[i];
+      if (it->job == -2) {
+        q.sweeps[it->part].rc = rc[i];
+        sweep_finish(st, &q.sweeps[it->part], &st->doc.sweep[it->part]);
+      } else if (it->job >= 0 && it->part < 0) {
+        jobs[it->job].rc = rc[i];
+      }
+    }
+    merge_parts(st, &q, rc);
   }
-  for (int k = 0; k < q.n_todo; k++) {
-    jobs[q.todo[k]].rc = rc[2 + ns + k];
-    run_finish(st, &jobs[q.todo[k]]);
-  }
+  for (int k = 0; k < q.n_todo; k++) run_finish(st, &jobs[q.todo[k]]);
+  free(q.items);
+  free(rc);
 }
 
 /* `gnuplot --version` into data/gnuplot_version.txt and the document. */
@@ -644,7 +796,10 @@ static int fig_start(report_state* st, void* ctx, int i, report_child* c) {
   char* ga[] = {"gnuplot", "-e", def, gp, NULL};
   mmc_err e;
   mmc_err_clear(&e);
-  if (report_spawn(c, ga, st->o->out_dir, NULL, gplog, &e) == 0) return 0;
+  if (report_spawn(c, ga, st->o->out_dir, NULL, gplog, &e) == 0) {
+    spf(c->label, sizeof c->label, "gnuplot fig/%s.%s", fig->id, fmt);
+    return 0;
+  }
   say(st, "%s", e.msg);
   return -1;
 }

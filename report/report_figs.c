@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -13,6 +14,7 @@
 #include "mmc_fs.h"
 #include "mmc_outdir.h"
 #include "mmc_png.h"
+#include "mmc_time.h"
 
 /* Data files, relative to the report folder (report.c writes them there). */
 #define AN "data/analyze/"
@@ -524,11 +526,22 @@ int report_spawn(report_child* c, char* const argv[], const char* cwd, const cha
     _exit(127);
   }
   c->pid = (int)pid;
+  c->t_start_s = mmc_now_s();
   return 0;
 }
 
-/* c has ended with status: its outputs committed, its result. */
-static int reaped(report_child* c, int status, mmc_err* e) {
+/* The CPU time (user + system) of this process's waited-for children so far, s. */
+static double children_cpu_s(void) {
+  struct rusage ru;
+  if (getrusage(RUSAGE_CHILDREN, &ru) != 0) return 0.0;
+  return (double)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * (double)(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+/* c has ended with status (cpu0_s: children_cpu_s before it was waited for): its times, its outputs
+ * committed, its result. */
+static int reaped(report_child* c, int status, double cpu0_s, mmc_err* e) {
+  c->wall_s = mmc_now_s() - c->t_start_s;
+  c->cpu_s = children_cpu_s() - cpu0_s;
   if (out_close(&c->out, &c->err, 0, e) != 0) return -1;
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return mmc_err_set(e, MMC_ERR_TOOL, "'%s' was killed by signal %d", c->name,
@@ -537,19 +550,21 @@ static int reaped(report_child* c, int status, mmc_err* e) {
 
 int report_wait(report_child* c, mmc_err* e) {
   int status = 0;
+  double cpu0 = children_cpu_s();
   while (waitpid((pid_t)c->pid, &status, 0) < 0) {
     if (errno != EINTR) {
       out_close(&c->out, &c->err, 1, NULL);
       return mmc_err_set(e, MMC_ERR_TOOL, "waiting for '%s': %s", c->name, strerror(errno));
     }
   }
-  return reaped(c, status, e);
+  return reaped(c, status, cpu0, e);
 }
 
 int report_wait_any(report_child* const* cs, int n, int* which, mmc_err* e) {
   *which = -1;
   for (;;) {
     int status = 0;
+    double cpu0 = children_cpu_s(); /* one child is reaped per call: the difference is its own */
     pid_t pid = waitpid(-1, &status, 0);
     if (pid < 0 && errno == EINTR) continue;
     if (pid < 0) {
@@ -559,7 +574,7 @@ int report_wait_any(report_child* const* cs, int n, int* which, mmc_err* e) {
     for (int i = 0; i < n; i++)
       if (cs[i]->pid == (int)pid) {
         *which = i;
-        return reaped(cs[i], status, e);
+        return reaped(cs[i], status, cpu0, e);
       }
     /* another child of this process (none is expected): not one of these */
   }

@@ -84,6 +84,10 @@ typedef struct report_child {
   int pid;
   const char* name;      /* argv[0], for messages */
   mmc_fs_file out, err;  /* its stdout and stderr files, through their temporaries */
+  double t_start_s;      /* when it was started (mmc_now_s) */
+  double wall_s, cpu_s;  /* once waited for: its wall time, its CPU time (user + system, with the
+                          * children it waited for: ffmpeg) */
+  char label[128];       /* what it is, for the report's progress lines (the caller's; "" none) */
 } report_child;
 int report_spawn(report_child* c, char* const argv[], const char* cwd, const char* stdout_path,
                  const char* stderr_path, mmc_err* e);

@@ -18,11 +18,15 @@
  *    twin axes of Figs. 15, 16, 22-23 with their zeros at one height;
  *  - --jobs 2 and --jobs 1 give the same page but for the command and the timings.
  *  - the section "Engine dynamics" (check_engine): its figures in it, its tables as their data have them.
+ *  - a kind with parts (--scenario OWN_PARTS, kind convergence: 8 parts) runs as a child per part and
+ *    one that merges them: its convergence.csv byte for byte that of `mmcsim run` on its own, the
+ *    parts' JSON in data/<name>.parts/, each child's wall and CPU time in the report's log.
  *  - in headless chromium (tests/report/browser_check.sh) every image of the page loads and the
  *    console stays empty; the screenshot is kept (SCREENSHOT.png, in the build folder).
  * usage: run_report_test MMCSIM SCREENSHOT.png */
 #define _GNU_SOURCE /* memmem */
 #define OWN MMC_SOURCE_DIR "/tests/data/short_step.yaml"
+#define OWN_PARTS MMC_SOURCE_DIR "/tests/data/convergence_quick.yaml" /* a kind with parts: 8 */
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -332,6 +336,26 @@ static void check_engine(const char* html, const char* dir) {
          rise[1][0], settle[0][1], settle[1][1]);
 }
 
+/* The kind with parts: its 8 parts' files, their lines in the log (stderr.txt of the report, in the
+ * folder above dir), its CSV the same as one `mmcsim run` of the file writes. */
+static void check_parts(const char* mmcsim, const char* dir) {
+  char p[900], cmd[2400];
+  for (int k = 0; k < 8; k++) {
+    snprintf(p, sizeof p, "%s/data/own_convergence_quick.parts/part_%d.json", dir, k);
+    char* t = test_slurp(p);
+    CHECK(t && strstr(t, "\"kind\":\t\"convergence\""));
+    free(t);
+  }
+  snprintf(p, sizeof p, "%s/../stderr.txt", dir);
+  char* log = test_slurp(p);
+  CHECK(log && strstr(log, "done own_convergence_quick part 0 of 8: exit 0, ") &&
+        strstr(log, " s CPU\n") && strstr(log, "done own_convergence_quick: its 8 parts merged: exit 0"));
+  free(log);
+  snprintf(cmd, sizeof cmd, "'%s' run '%s' --jobs 1 --out '%s/../whole' > /dev/null 2>&1 && cmp '%s/../whole/convergence.csv' "
+           "'%s/data/own_convergence_quick/convergence.csv'", mmcsim, OWN_PARTS, dir, dir, dir);
+  CHECK(system(cmd) == 0);
+}
+
 /* Bad --scenario files: refused before anything is made (exit 2, no report folder). */
 static void check_own_refused(const char* mmcsim, const char* dir) {
   const char* bad[] = {"--scenario /nonexistent/none.yaml", "--scenario '" OWN "' --scenario '" OWN "'",
@@ -352,7 +376,8 @@ static void check_own_refused(const char* mmcsim, const char* dir) {
 }
 
 /* text without what differs from one run to the next: the lines with a wall time (the
- * experiments' tables and their progress lines), the date and the command of the page, in place. */
+ * experiments' tables and their progress lines), the date and the command of the page, the last
+ * column of a convergence table's rows (each run's wall time), in place. */
 static void untimed(char* text) {
   char* w = text;
   for (char* r = text; *r;) {
@@ -362,7 +387,17 @@ static void untimed(char* text) {
                  memmem(r, n, "<th>command</th>", 16) || memmem(r, n, "wall_s", 6));
     if (!timed) {
       memmove(w, r, n);
-      w += n;
+      /* a convergence table's row ends with its run's wall time: cut */
+      size_t k = n;
+      if (!strncmp(w, "  euler ", 8) || !strncmp(w, "  rk4 ", 6)) {
+        size_t e = k > 0 && w[k - 1] == '\n' ? k - 1 : k, b = e;
+        while (b > 0 && (w[b - 1] == '.' || (w[b - 1] >= '0' && w[b - 1] <= '9'))) b--;
+        if (b < e && b > 0 && w[b - 1] == ' ') {
+          memmove(w + b, w + e, k - e);
+          k = b + (k - e);
+        }
+      }
+      w += k;
     }
     r += n;
   }
@@ -381,8 +416,8 @@ int main(int argc, char** argv) {
   /* a relative --out, as a user types it: the children (gnuplot runs inside the
    * report folder) must resolve it from the caller's directory */
   snprintf(cmd, sizeof cmd,
-           "cd '%s' && '%s' report --quick --jobs 2 --scenario '%s' --out report > stdout.txt 2> stderr.txt", dir,
-           argv[1], OWN);
+           "cd '%s' && '%s' report --quick --jobs 2 --scenario '%s' --scenario '%s' --out report > stdout.txt 2> stderr.txt",
+           dir, argv[1], OWN, OWN_PARTS);
   int rc = system(cmd);
   if (rc != 0) {
     snprintf(cmd, sizeof cmd, "cat '%s/stderr.txt' >&2", dir);
@@ -449,6 +484,7 @@ int main(int argc, char** argv) {
   CHECK(strstr(html, "mmcsim report --quick --jobs 2 --scenario") != NULL);
   check_own(html, out);
   check_engine(html, out);
+  check_parts(argv[1], out);
   check_own_refused(argv[1], dir);
   CHECK(strstr(html, "<th>paper</th><th>analytical</th><th>simulated</th><th>linearised</th>") != NULL);
 
@@ -465,9 +501,9 @@ int main(int argc, char** argv) {
 
   /* one experiment at a time: the same page, but for the command and the timings */
   snprintf(cmd, sizeof cmd,
-           "mkdir '%s/serial' && cd '%s/serial' && '%s' report --quick --jobs 1 --scenario '%s' --out report > stdout.txt "
-           "2> stderr.txt",
-           dir, dir, argv[1], OWN);
+           "mkdir '%s/serial' && cd '%s/serial' && '%s' report --quick --jobs 1 --scenario '%s' --scenario '%s' --out report "
+           "> stdout.txt 2> stderr.txt",
+           dir, dir, argv[1], OWN, OWN_PARTS);
   CHECK(system(cmd) == 0);
   snprintf(index, sizeof index, "%s/serial/report/index.html", dir);
   char* html1 = test_slurp(index);
