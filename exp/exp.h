@@ -46,8 +46,10 @@ typedef struct exp_report_run {
   const char* camera;      /* frames from this camera (NULL: none) */
   const char* strip_title; /* the title of its frame strip */
   int in_quick;            /* also run by `report --quick` */
-  double cost_s;           /* its CPU time in the full report, s (measured; the report starts the costliest
-                            * first, so that no long one is left for the end; 0: unknown) */
+  double cost_s;           /* its CPU time in the full report, s (measured 2026-12-20, the report's log
+                            * lines "done NAME: ... s CPU"; only the order the report starts its children
+                            * in depends on it: the costliest first, so that no long one is left for
+                            * the end; 0: unknown) */
 } exp_report_run;
 
 enum { EXP_REPORT_RUNS_MAX = 8 };

@@ -73,8 +73,10 @@ static int conv_count(const exp_ctx* c, mmc_err* e) {
 
 /* A part's CPU time: its simulated seconds (the crossover: each frequency's settling and periods, the
  * secant runs at the grid's middle frequency; the critical gain: the bisection's trials of window_s) over
- * its step, times what a physics step costs (measured on scenarios/convergence.yaml: Euler about 5 us,
- * RK4 4.3 times that; only the order of the parts depends on it). */
+ * its step, times what a physics step costs (measured in the full report's 24 parts of
+ * scenarios/convergence.yaml, 2026-12-20 under load, as the report runs' exp_report_run.cost_s: an
+ * Euler step 8 us with its share of the controller's tick, RK4 3.7 (crossover) to 4.1 (critical gain)
+ * times that; only the order the parts start in depends on it). */
 static double conv_cost_s(const exp_ctx* c, int k) {
   const exp_conv_cfg* cfg = exp_block(c, &exp_conv_block);
   int a, i, critical;
@@ -90,7 +92,7 @@ static double conv_cost_s(const exp_ctx* c, int k) {
     double w_mid = f->n_w > 0 ? sqrt(f->w_rad_s[0] * f->w_rad_s[f->n_w - 1]) : 1.0;
     sim_s += f->refine * (f->settle_s + f->periods * 2.0 * MMC_PI / w_mid);
   }
-  double step_s = cfg->integrators[a] == SIM_INTEGRATOR_RK4 ? 4.3 * 5e-6 : 5e-6;
+  double step_s = cfg->integrators[a] == SIM_INTEGRATOR_RK4 ? 4.0 * 8e-6 : 8e-6;
   return sim_s / cfg->steps_s[i] * step_s;
 }
 
@@ -368,6 +370,6 @@ const exp_kind exp_kind_convergence = {
     EXP_KIND("convergence", SIM_MODEL_FREE, &exp_conv_block, exp_conv_result, exp_conv_run_any, exp_conv_print_any,
              exp_conv_json_any, "crossover and critical gain against the physics step and the integrator, orders"),
     .write = kind_write,
-    .report = {{"convergence", NULL, NULL, 0}}, /* minutes of runs: the full report only */
+    .report = {{"convergence", NULL, NULL, 0, 159.0}}, /* the full report only; run in its 24 parts */
     .parts = &k_conv_parts,
 };

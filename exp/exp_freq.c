@@ -425,5 +425,5 @@ const exp_kind exp_kind_frequency_response = {
              exp_freq_run_any, exp_freq_print_any, exp_freq_json_any,
              "sinusoids of u in hover, G = Y/U by DFT, crossover |G| = 1"),
     .write = kind_write,
-    .report = {{"crossover_mmc", NULL, NULL, 1}, {"crossover_rotor", NULL, NULL, 1}},
+    .report = {{"crossover_mmc", NULL, NULL, 1, 2.6}, {"crossover_rotor", NULL, NULL, 1, 1.6}},
 };

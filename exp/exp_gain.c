@@ -550,12 +550,12 @@ const exp_kind exp_kind_gain_ramp = {
     EXP_KIND("gain_ramp", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, &exp_gain_ramp_block, exp_gain_result, run_ramp,
              exp_gain_print_any, exp_gain_json_any,
              "Kp_out from k_start, +k_step every period_s (Figs. 17, 18)"),
-    .report = {{"gain_ramp", NULL, NULL, 1}}, /* ~1 s */
+    .report = {{"gain_ramp", NULL, NULL, 1, 1.3}},
 };
 
 const exp_kind exp_kind_critical_gain = {
     EXP_KIND("critical_gain", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, &exp_critical_gain_block, exp_gain_result,
              run_critical, exp_gain_print_any, exp_gain_json_any,
              "fixed-gain runs, stable/unstable, bisected to rel_tol"),
-    .report = {{"critical_gain", NULL, NULL, 0}}, /* ~3.5 s of bisection runs: the full report only */
+    .report = {{"critical_gain", NULL, NULL, 0, 12.0}}, /* the full report only */
 };

@@ -186,7 +186,7 @@ const exp_kind exp_kind_identify_inertia = {
     EXP_KIND("identify_inertia", SIM_MODEL_GIMBAL, &exp_ident_block, inertia_result, inertia_run, inertia_print,
              inertia_json,
              "A12: masses to +-dl, release, fit (62): I_xx, I_yy with spread"),
-    .report = {{"identify_inertia", NULL, NULL, 1}},
+    .report = {{"identify_inertia", NULL, NULL, 1, 0.3}},
 };
 
 /* ---- identify_servo ---- */
@@ -270,5 +270,5 @@ static cJSON* servo_json(const void* result) {
 const exp_kind exp_kind_identify_servo = {
     EXP_KIND("identify_servo", SIM_MODEL_GIMBAL, &exp_ident_block, servo_result, servo_run, servo_print, servo_json,
              "A13: a step on each mass reference, fit PT2S (omega, zeta)"),
-    .report = {{"identify_servo", NULL, NULL, 1}},
+    .report = {{"identify_servo", NULL, NULL, 1, 0.5}},
 };

@@ -279,5 +279,5 @@ const exp_kind exp_kind_rate_steps = {
     EXP_KIND("rate_steps", SIM_MODEL_FREE | SIM_MODEL_GIMBAL, &exp_rate_block, exp_rate_result, exp_rate_run_any,
              exp_rate_print_any, exp_rate_json_any,
              "rate-loop P steps over z_m, angle loop open (Fig. 13)"),
-    .report = {{"rate_steps_zm", NULL, NULL, 1}},
+    .report = {{"rate_steps_zm", NULL, NULL, 1, 0.3}},
 };
