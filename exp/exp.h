@@ -145,9 +145,10 @@ int exp_parts_run(const exp_parts* ps, const exp_ctx* c, void* result, mmc_err* 
 /* Part k of c as its own run (`mmcsim run --part K`): *n_parts, and its values with its wall time.  0,
  * or -1 with e (k out of range: MMC_ERR_INPUT). */
 int exp_part_run(const exp_parts* ps, const exp_ctx* c, int k, int* n_parts, exp_part* out, mmc_err* e);
-/* A part as a JSON document {"kind", "part", "parts", "values", "wall_s"} (values exact: cJSON prints
- * 17 digits where 15 do not read back; NAN as null), and read back from one (what exp_part_json
- * wrote: kind, part and parts must match; -1 with e naming what, MMC_ERR_INPUT). */
+/* A part as a JSON document {"kind", "part", "parts", "values", "wall_s"} (values as text of 17
+ * significant digits, "nan" when not measured, so that they read back exactly: cJSON's own numbers do
+ * not always), and read back from one (what exp_part_json wrote: kind, part and parts must match;
+ * -1 with e naming what, MMC_ERR_INPUT). */
 cJSON* exp_part_json(const char* kind, int k, int n_parts, const exp_part* pt);
 int exp_part_from_json(const cJSON* o, const char* kind, int k, int n_parts, exp_part* pt, const char* file, mmc_err* e);
 /* Kind k's result on c from the parts dir/part_<K>.json (exp_part_json's documents, K = 0 .. count - 1)
