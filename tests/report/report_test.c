@@ -393,6 +393,7 @@ static void untimed(char* text) {
         size_t e = k > 0 && w[k - 1] == '\n' ? k - 1 : k, b = e;
         while (b > 0 && (w[b - 1] == '.' || (w[b - 1] >= '0' && w[b - 1] <= '9'))) b--;
         if (b < e && b > 0 && w[b - 1] == ' ') {
+          while (b > 0 && w[b - 1] == ' ') b--; /* and its padding (%8.2f: the number's width varies) */
           memmove(w + b, w + e, k - e);
           k = b + (k - e);
         }
@@ -514,7 +515,13 @@ int main(int argc, char** argv) {
     untimed(html);
     untimed(html1);
     int same = !strcmp(html, html1);
-    if (!same) fprintf(stderr, "index.html with --jobs 1 and --jobs 2 differ beyond the timings\n");
+    if (!same) {
+      size_t k = 0;
+      while (html[k] && html[k] == html1[k]) k++;
+      while (k > 0 && html[k - 1] != '\n') k--;
+      fprintf(stderr, "index.html with --jobs 1 and --jobs 2 differ beyond the timings, from:\n%.300s\n-- and --\n%.300s\n",
+              html + k, html1 + k);
+    }
     CHECK(same);
   }
   free(html1);
