@@ -102,6 +102,40 @@ void sim_summary_print(FILE* f, const sim_summary* s) {
   if (s->log_path[0]) fprintf(f, "log: %s\n", s->log_path);
 }
 
+/* summary.json's "hold": the held deviations, the rails, the oscillation and the run's end. */
+static void hold_json(cJSON* h, const sim_hold_metrics* hm) {
+  static const char* const held[4] = {"altitude_dev_m", "roll_dev_deg", "pitch_dev_deg", "yaw_dev_deg"};
+  const double v[4] = {hm->altitude_dev_m, hm->roll_dev_deg, hm->pitch_dev_deg, hm->yaw_dev_deg};
+  for (int k = 0; k < 4; k++) mmc_json_add(h, held[k], v[k]);
+  cJSON_AddNumberToObject(h, "unsettled_steps", hm->unsettled_steps);
+  mmc_json_add(h, "horiz_drift_m", hm->horiz_drift_m);
+  mmc_json_add(h, "mass_max_m", hm->mass_max_m);
+  cJSON_AddNumberToObject(h, "rail_swings", hm->rail_swings);
+  cJSON_AddBoolToObject(h, "rail_cycle", hm->rail_cycle);
+  cJSON* osc = cJSON_AddObjectToObject(h, "oscillation");
+  if (osc) {
+    cJSON_AddBoolToObject(osc, "sustained", hm->oscillating);
+    if (hm->osc_mass)
+      cJSON_AddNumberToObject(osc, "mass", hm->osc_mass);
+    else
+      cJSON_AddNullToObject(osc, "mass");
+    cJSON_AddNumberToObject(osc, "swings", hm->osc_swings);
+    mmc_json_add(osc, "amplitude_m", hm->osc_amp_m);
+    mmc_json_add(osc, "period_s", hm->osc_period_s);
+    mmc_json_add(osc, "decay_ratio", hm->osc_decay_ratio);
+    mmc_json_add(osc, "period_cv", hm->osc_period_cv);
+  }
+  cJSON_AddBoolToObject(h, "limit_cycle", hm->limit_cycle);
+  cJSON* fin = cJSON_AddObjectToObject(h, "final");
+  for (int k = 0; fin && k < 2; k++) {
+    cJSON* ax = cJSON_AddObjectToObject(fin, k ? "pitch" : "roll");
+    mmc_json_add(ax, "err_deg", hm->final_err_deg[k]);
+    mmc_json_add(ax, "mass_m", hm->final_mass_m[k]);
+    mmc_json_add(ax, "domega_rad_s", hm->final_domega_rad_s[k]);
+    mmc_json_add(ax, "rate_rms_deg_s", hm->final_rate_rms_deg_s[k]);
+  }
+}
+
 cJSON* sim_summary_json(const sim_summary* s) {
   cJSON* o = cJSON_CreateObject();
   if (!o) return NULL;
@@ -155,38 +189,7 @@ cJSON* sim_summary_json(const sim_summary* s) {
   }
 
   cJSON* h = cJSON_AddObjectToObject(o, "hold");
-  if (h) {
-    static const char* const held[4] = {"altitude_dev_m", "roll_dev_deg", "pitch_dev_deg", "yaw_dev_deg"};
-    const double v[4] = {s->hold.altitude_dev_m, s->hold.roll_dev_deg, s->hold.pitch_dev_deg, s->hold.yaw_dev_deg};
-    for (int k = 0; k < 4; k++) mmc_json_add(h, held[k], v[k]);
-    cJSON_AddNumberToObject(h, "unsettled_steps", s->hold.unsettled_steps);
-    mmc_json_add(h, "horiz_drift_m", s->hold.horiz_drift_m);
-    mmc_json_add(h, "mass_max_m", s->hold.mass_max_m);
-    cJSON_AddNumberToObject(h, "rail_swings", s->hold.rail_swings);
-    cJSON_AddBoolToObject(h, "rail_cycle", s->hold.rail_cycle);
-    cJSON* osc = cJSON_AddObjectToObject(h, "oscillation");
-    if (osc) {
-      cJSON_AddBoolToObject(osc, "sustained", s->hold.oscillating);
-      if (s->hold.osc_mass)
-        cJSON_AddNumberToObject(osc, "mass", s->hold.osc_mass);
-      else
-        cJSON_AddNullToObject(osc, "mass");
-      cJSON_AddNumberToObject(osc, "swings", s->hold.osc_swings);
-      mmc_json_add(osc, "amplitude_m", s->hold.osc_amp_m);
-      mmc_json_add(osc, "period_s", s->hold.osc_period_s);
-      mmc_json_add(osc, "decay_ratio", s->hold.osc_decay_ratio);
-      mmc_json_add(osc, "period_cv", s->hold.osc_period_cv);
-    }
-    cJSON_AddBoolToObject(h, "limit_cycle", s->hold.limit_cycle);
-    cJSON* fin = cJSON_AddObjectToObject(h, "final");
-    for (int k = 0; fin && k < 2; k++) {
-      cJSON* ax = cJSON_AddObjectToObject(fin, k ? "pitch" : "roll");
-      mmc_json_add(ax, "err_deg", s->hold.final_err_deg[k]);
-      mmc_json_add(ax, "mass_m", s->hold.final_mass_m[k]);
-      mmc_json_add(ax, "domega_rad_s", s->hold.final_domega_rad_s[k]);
-      mmc_json_add(ax, "rate_rms_deg_s", s->hold.final_rate_rms_deg_s[k]);
-    }
-  }
+  if (h) hold_json(h, &s->hold);
   cJSON* tr = cJSON_AddObjectToObject(o, "tracking");
   static const char* const err_max[4] = {"altitude_err_max_m", "roll_err_max_deg", "pitch_err_max_deg",
                                          "yaw_err_max_deg"};
