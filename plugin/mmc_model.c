@@ -153,6 +153,29 @@ static void set_geom(mjModel* m, const char* name, double x, double y, double z,
   if (size_idx >= 0) m->geom_size[3 * g + size_idx] = size;
 }
 
+/* Arm j's visual geoms (by name, optional): arm, rail, end stops, engine and rotor disc follow L, z_m,
+ * z_r and the masses' rest position. */
+static void arm_geoms(mjModel* m, const mmc_params* p, int j, double dx, double dy, double rest) {
+  double half = 0.5 * p->L;
+  char name[32];
+  snprintf(name, sizeof(name), "arm%d", j + 1);
+  set_geom(m, name, dx * half, dy * half, 0.0, 1, half);
+  snprintf(name, sizeof(name), "rail%d", j + 1);
+  set_geom(m, name, dx * rest, dy * rest, p->z_m - 0.046, j % 2 == 0 ? 0 : 1, p->dl + 0.04);
+  /* the rails' end stops (check-model): 5 mm beyond the mass cube at -+dl */
+  snprintf(name, sizeof(name), "stop%d_in", j + 1);
+  set_geom(m, name, dx * (rest - p->dl - 0.05), dy * (rest - p->dl - 0.05), p->z_m, -1, 0.0);
+  snprintf(name, sizeof(name), "stop%d_out", j + 1);
+  set_geom(m, name, dx * (rest + p->dl + 0.05), dy * (rest + p->dl + 0.05), p->z_m, -1, 0.0);
+  /* the engine (radius 0.06) narrowed where a mass at its outer stop would touch it: its face
+   * 5 mm beyond the mass cube at +dl (Table 1 leaves 0.125 m, the Gazebo set 0.05 m), at least 5 mm */
+  snprintf(name, sizeof(name), "engine%d", j + 1);
+  double r_eng = fmax(p->L - (rest + p->dl + 0.045), 0.005);
+  set_geom(m, name, dx * p->L, dy * p->L, p->z_r - 0.09, 0, r_eng < 0.06 ? r_eng : 0.06);
+  snprintf(name, sizeof(name), "disc%d", j + 1);
+  set_geom(m, name, dx * p->L, dy * p->L, p->z_r, -1, 0.0);
+}
+
 int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
   mmc_vehicle v;
   if (mmc_params_validate(p, err, errsz) != 0) return -1;
@@ -211,8 +234,7 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
   double i_cube = p->m * MMC_MASS_CUBE_EDGE_M * MMC_MASS_CUBE_EDGE_M / 6.0;
   mmc_rotor_cfg rotor;
   mmc_rotor_cfg_from_params(p, &rotor);
-  double half = 0.5 * p->L, rest = mmc_params_mass_rest(p);
-  char name[32];
+  double rest = mmc_params_mass_rest(p);
   for (int j = 0; j < 4; j++) {
     double dx = k_arm_dir[j][0], dy = k_arm_dir[j][1];
     int mb = v.body_mass[j];
@@ -246,23 +268,7 @@ int mmc_model_apply(mjModel* m, const mmc_params* p, char* err, size_t errsz) {
     m->actuator_ctrlrange[2 * as] = -p->dl;
     m->actuator_ctrlrange[2 * as + 1] = p->dl;
 
-    /* visual geoms (by name, optional): arms, rails, engines, rotor discs follow L, z_m, z_r */
-    snprintf(name, sizeof(name), "arm%d", j + 1);
-    set_geom(m, name, dx * half, dy * half, 0.0, 1, half);
-    snprintf(name, sizeof(name), "rail%d", j + 1);
-    set_geom(m, name, dx * rest, dy * rest, p->z_m - 0.046, j % 2 == 0 ? 0 : 1, p->dl + 0.04);
-    /* the rails' end stops (check-model): 5 mm beyond the mass cube at -+dl */
-    snprintf(name, sizeof(name), "stop%d_in", j + 1);
-    set_geom(m, name, dx * (rest - p->dl - 0.05), dy * (rest - p->dl - 0.05), p->z_m, -1, 0.0);
-    snprintf(name, sizeof(name), "stop%d_out", j + 1);
-    set_geom(m, name, dx * (rest + p->dl + 0.05), dy * (rest + p->dl + 0.05), p->z_m, -1, 0.0);
-    /* the engine (radius 0.06) narrowed where a mass at its outer stop would touch it: its face
-     * 5 mm beyond the mass cube at +dl (Table 1 leaves 0.125 m, the Gazebo set 0.05 m), at least 5 mm */
-    snprintf(name, sizeof(name), "engine%d", j + 1);
-    double r_eng = fmax(p->L - (rest + p->dl + 0.045), 0.005);
-    set_geom(m, name, dx * p->L, dy * p->L, p->z_r - 0.09, 0, r_eng < 0.06 ? r_eng : 0.06);
-    snprintf(name, sizeof(name), "disc%d", j + 1);
-    set_geom(m, name, dx * p->L, dy * p->L, p->z_r, -1, 0.0);
+    arm_geoms(m, p, j, dx, dy, rest);
   }
   m->opt.gravity[0] = 0.0;
   m->opt.gravity[1] = 0.0;
