@@ -32,6 +32,7 @@ typedef struct report_state {
   report_outcome* out;
   const char* fps;  /* frames of a run with a camera */
   const char* size;
+  const char* const* child_env; /* put in each mmcsim child's environment (report_spawn_env) */
   char p_data[PATH_MAX], p_an[PATH_MAX], p_fig[PATH_MAX], p_gp[PATH_MAX], p_fr[PATH_MAX];
   report_doc doc;
   char an_txt[PATH_MAX + 32];
@@ -140,6 +141,22 @@ static void child_argv(const report_state* st, char* const* args, char** argv) {
   argv[n] = NULL;
 }
 
+/* `mmcsim ARGS` started as c, its stdout to out and its stderr to log, label its name in the
+ * progress lines: 0, or -1 (said). */
+static int start_child(report_state* st, char* const* args, const char* out, const char* log, const char* label,
+                       report_child* c) {
+  char* argv[k_child_args_max];
+  child_argv(st, args, argv);
+  mmc_err e;
+  mmc_err_clear(&e);
+  if (report_spawn_env(c, argv, st->child_env, NULL, out, log, &e) == 0) {
+    spf(c->label, sizeof c->label, "%s", label);
+    return 0;
+  }
+  say(st, "%s", e.msg);
+  return -1;
+}
+
 /* A queue of n child processes run width at a time: start(st, ctx, i, c) starts the i-th into c
  * (0, or -1 when it could not be started, said), whichever ends first is reaped; rc[i] gets each
  * one's exit code (-1: not started, or not waited for).  The results are the caller's to take in
@@ -245,17 +262,9 @@ static int analyze_start(report_state* st, const an_paths* a, int i, report_chil
   /* --gazebo: the side by side G1 (its table, JSON presets and gazebo_steps.csv) */
   char* a1[] = {"analyze", "--gazebo", "--plot-data", st->p_an, NULL};
   char* a2[] = {"analyze", "--gazebo", "--json", NULL};
-  char* argv[k_child_args_max];
-  child_argv(st, i == 0 ? a1 : a2, argv);
   if (i == 0) say(st, "analyze ...");
-  mmc_err e;
-  mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, i == 0 ? st->an_txt : a->json, i == 0 ? a->log : a->log_json, &e) == 0) {
-    spf(c->label, sizeof c->label, "analyze %s", i == 0 ? "--plot-data" : "--json");
-    return 0;
-  }
-  say(st, "%s", e.msg);
-  return -1;
+  return start_child(st, i == 0 ? a1 : a2, i == 0 ? st->an_txt : a->json, i == 0 ? a->log : a->log_json,
+                     i == 0 ? "analyze --plot-data" : "analyze --json", c);
 }
 
 /* Their exit codes rc[0], rc[1]: the JSON and the parameters into the document. */
@@ -404,17 +413,8 @@ static int run_start(report_state* st, const run_job* j, report_child* c) {
   char* args[20];
   run_paths p = j->p;
   run_args(st, j->x, &p, args);
-  char* argv[k_child_args_max];
-  child_argv(st, args, argv);
   say(st, "run %s%s ...", p.scen, j->x->camera ? " with frames" : "");
-  mmc_err e;
-  mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, p.json, p.log, &e) == 0) {
-    spf(c->label, sizeof c->label, "%s", j->x->scenario);
-    return 0;
-  }
-  say(st, "%s", e.msg);
-  return -1;
+  return start_child(st, args, p.json, p.log, j->x->scenario, c);
 }
 
 /* The paths of part k of j: its JSON (the child's stdout) and its stderr; 0, or -1 (too long). */
@@ -429,17 +429,10 @@ static int part_start(report_state* st, const run_job* j, int k, report_child* c
   if (part_paths(st, j, k, json, sizeof json, log, sizeof log) != 0) return -1;
   spf(kt, sizeof kt, "%d", k);
   char* args[] = {"run", (char*)j->p.scen, "--part", kt, NULL};
-  char* argv[k_child_args_max];
-  child_argv(st, args, argv);
   say(st, "run %s part %d of %d ...", j->p.scen, k, j->n_parts);
-  mmc_err e;
-  mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, json, log, &e) == 0) {
-    spf(c->label, sizeof c->label, "%s part %d of %d", j->x->scenario, k, j->n_parts);
-    return 0;
-  }
-  say(st, "%s", e.msg);
-  return -1;
+  char label[128];
+  spf(label, sizeof label, "%s part %d of %d", j->x->scenario, k, j->n_parts);
+  return start_child(st, args, json, log, label, c);
 }
 
 /* The child that merges j's parts (`mmcsim run SCEN --out DIR --json --parts-from DIR.parts`): the
@@ -447,16 +440,9 @@ static int part_start(report_state* st, const run_job* j, int k, report_child* c
 static int merge_start(report_state* st, void* ctx, int i, report_child* c) {
   run_job* j = ((run_job**)ctx)[i];
   char* args[] = {"run", j->p.scen, "--out", j->p.out, "--json", "--parts-from", j->parts_dir, NULL};
-  char* argv[k_child_args_max];
-  child_argv(st, args, argv);
-  mmc_err e;
-  mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, j->p.json, j->p.log, &e) == 0) {
-    spf(c->label, sizeof c->label, "%s: its %d parts merged", j->x->scenario, j->n_parts);
-    return 0;
-  }
-  say(st, "%s", e.msg);
-  return -1;
+  char label[128];
+  spf(label, sizeof label, "%s: its %d parts merged", j->x->scenario, j->n_parts);
+  return start_child(st, args, j->p.json, j->p.log, label, c);
 }
 
 /* The result of a run that has ended, into the document (in slot order). */
@@ -520,17 +506,10 @@ static int sweep_prepare(report_state* st, int k, sweep_job* j) {
 
 static int sweep_start(report_state* st, const sweep_job* j, report_child* c) {
   char* args[] = {"sweep", (char*)j->scen, "--jobs", "1", "--quiet", "--no-progress", "--out", (char*)j->out, NULL};
-  char* argv[k_child_args_max];
-  child_argv(st, args, argv);
   say(st, "sweep %s ...", j->scen);
-  mmc_err e;
-  mmc_err_clear(&e);
-  if (report_spawn(c, argv, NULL, "/dev/null", j->log, &e) == 0) {
-    spf(c->label, sizeof c->label, "sweep %s", j->name);
-    return 0;
-  }
-  say(st, "%s", e.msg);
-  return -1;
+  char label[128];
+  spf(label, sizeof label, "sweep %s", j->name);
+  return start_child(st, args, "/dev/null", j->log, label, c);
 }
 
 /* The index of column name in the header line h (comma-separated), or -1. */
@@ -1026,6 +1005,11 @@ int report_make(const report_opts* o, report_outcome* out, mmc_err* e) {
   st->out = out;
   st->fps = o->quick ? REPORT_QUICK_FPS : REPORT_FULL_FPS;
   st->size = o->quick ? REPORT_QUICK_SIZE : REPORT_FULL_SIZE;
+  /* Mesa's software renderer (llvmpipe) draws a run's frames with a thread per core of its own; with
+   * o->jobs children at once that is o->jobs times too many threads on the cores, and measured 20 %
+   * more CPU for the same report.  One thread each then, unless the caller's environment says. */
+  static const char* const one_render_thread[] = {"LP_NUM_THREADS=1", NULL};
+  st->child_env = o->jobs > 1 ? one_render_thread : NULL;
   int rc = own_check(st, e);
   if (rc == 0 && mmc_fs_mkdir_p(o->out_dir) != 0) /* the folder --out names cannot be used: a bad option */
     rc = mmc_err_set(e, MMC_ERR_INPUT, "cannot create '%s': %s", o->out_dir, strerror(errno));

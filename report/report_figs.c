@@ -501,8 +501,25 @@ static int out_close(mmc_fs_file* o, mmc_fs_file* r, int abort, mmc_err* e) {
   return rc;
 }
 
+/* In a child before exec: each "NAME=VALUE" of env that the environment does not already set. */
+static void child_env(const char* const* env) {
+  for (int i = 0; env && env[i]; i++) {
+    const char* eq = strchr(env[i], '=');
+    char name[64];
+    if (!eq || eq - env[i] >= (long)sizeof name) continue;
+    memcpy(name, env[i], (size_t)(eq - env[i]));
+    name[eq - env[i]] = '\0';
+    setenv(name, eq + 1, 0); /* 0: not over the caller's own */
+  }
+}
+
 int report_spawn(report_child* c, char* const argv[], const char* cwd, const char* stdout_path,
                  const char* stderr_path, mmc_err* e) {
+  return report_spawn_env(c, argv, NULL, cwd, stdout_path, stderr_path, e);
+}
+
+int report_spawn_env(report_child* c, char* const argv[], const char* const* env, const char* cwd,
+                     const char* stdout_path, const char* stderr_path, mmc_err* e) {
   fflush(stdout);
   fflush(stderr);
   memset(c, 0, sizeof *c);
@@ -522,6 +539,7 @@ int report_spawn(report_child* c, char* const argv[], const char* cwd, const cha
     if (stdout_path && redirect(&c->out, stdout_path, 1) != 0) _exit(127);
     if (stderr_path && redirect(&c->err, stderr_path, 2) != 0) _exit(127);
     if (cwd && chdir(cwd) != 0) _exit(127);
+    child_env(env);
     execvp(argv[0], argv);
     _exit(127);
   }

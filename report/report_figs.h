@@ -91,6 +91,10 @@ typedef struct report_child {
 } report_child;
 int report_spawn(report_child* c, char* const argv[], const char* cwd, const char* stdout_path,
                  const char* stderr_path, mmc_err* e);
+/* report_spawn with env: NULL, or "NAME=VALUE" strings ending in NULL, each put in the child's
+ * environment unless it already has NAME. */
+int report_spawn_env(report_child* c, char* const argv[], const char* const* env, const char* cwd,
+                     const char* stdout_path, const char* stderr_path, mmc_err* e);
 int report_wait(report_child* c, mmc_err* e);
 /* Wait for whichever of the n children cs ends first: *which its index (-1 when none could be
  * waited for), the result as report_wait's. */
