@@ -21,6 +21,8 @@
  *  - a kind with parts (--scenario OWN_PARTS, kind convergence: 8 parts) runs as a child per part and
  *    one that merges them: its convergence.csv byte for byte that of `mmcsim run` on its own, the
  *    parts' JSON in data/<name>.parts/, each child's wall and CPU time in the report's log.
+ *  - report_spawn_env puts its NAME=VALUE pairs in the child's environment, but not over the caller's
+ *    own (check_child_env: what the report's --jobs 2 children get, LP_NUM_THREADS=1);
  *  - in headless chromium (tests/report/browser_check.sh) every image of the page loads and the
  *    console stays empty; the screenshot is kept (SCREENSHOT.png, in the build folder).
  * usage: run_report_test MMCSIM SCREENSHOT.png */
@@ -378,6 +380,31 @@ static void check_own_refused(const char* mmcsim, const char* dir) {
 /* text without what differs from one run to the next: the lines with a wall time (the
  * experiments' tables and their progress lines), the date and the command of the page, the last
  * column of a convergence table's rows (each run's wall time), in place. */
+/* A child's environment through report_spawn_env: "LP_NUM_THREADS=1" when the caller has none, the
+ * caller's own value when it has one; no pairs, the variable as the caller has it (unset). */
+static void check_child_env(const char* dir) {
+  static const char* const one[] = {"LP_NUM_THREADS=1", NULL};
+  char* argv[] = {"sh", "-c", "printf '[%s]' \"${LP_NUM_THREADS-unset}\"", NULL};
+  const char* cases[][3] = {{NULL, "1", "[1]"}, {"3", "1", "[3]"}, {NULL, NULL, "[unset]"}};
+  char path[700];
+  snprintf(path, sizeof path, "%s/child_env.txt", dir);
+  for (int k = 0; k < 3; k++) {
+    if (cases[k][0]) setenv("LP_NUM_THREADS", cases[k][0], 1);
+    else unsetenv("LP_NUM_THREADS");
+    report_child c;
+    mmc_err e;
+    mmc_err_clear(&e);
+    CHECK(report_spawn_env(&c, argv, cases[k][1] ? one : NULL, NULL, path, NULL, &e) == 0);
+    CHECK(report_wait(&c, &e) == 0);
+    char* got = test_slurp(path);
+    CHECK(got && !strcmp(got, cases[k][2]));
+    printf("child env: caller %s, pairs %s: the child has %s\n", cases[k][0] ? cases[k][0] : "unset",
+           cases[k][1] ? "LP_NUM_THREADS=1" : "none", got ? got : "(nothing)");
+    free(got);
+  }
+  unsetenv("LP_NUM_THREADS");
+}
+
 static void untimed(char* text) {
   char* w = text;
   for (char* r = text; *r;) {
@@ -487,6 +514,7 @@ int main(int argc, char** argv) {
   check_engine(html, out);
   check_parts(argv[1], out);
   check_own_refused(argv[1], dir);
+  check_child_env(dir);
   CHECK(strstr(html, "<th>paper</th><th>analytical</th><th>simulated</th><th>linearised</th>") != NULL);
 
   /* in a real browser: every image loads, nothing on the console; the screenshot kept */
