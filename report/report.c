@@ -227,7 +227,7 @@ static void fig_queue_add(report_state* st, fig_queue* q, report_item* it, const
  * their stops (dl_m: the run's own). */
 static const char k_own_script[] =
     "set multiplot layout 2,1 title 'attitude and moving masses'\n"
-    "set xlabel 'time [s]'\nset key outside right top\nset ylabel 'angle [deg]'\n"
+    "set xlabel 'time [s]'\n" REPORT_GP_KEY_RIGHT(10, 25) "set ylabel 'angle [deg]'\n"
     "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
     "f using 't_s':'roll_deg' w l lw 2 lc 1 t 'roll', "
     "f using 't_s':'pitch_ref_deg' w l lw 2 dt 3 lc rgb 'gray40' t 'pitch reference', "

@@ -66,7 +66,7 @@ static const report_fig k_figs[] = {
      "for several I_yy, with the limits GM 5 and PM 60 deg",
      "mmcsim analyze --plot-data (A4)", AN "fig7_sweep.csv", 900, 900,
      "set multiplot layout 3,1 title 'margins and crossover vs omega_{mm} (z_m = 0, zeta_{mm} = 0.7)'\n"
-     "set key bottom right\nIs = '2 4 6 8 10'\n"
+     REPORT_GP_KEY_RIGHT(10, 24) "Is = '2 4 6 8 10'\n"
      "set ylabel 'gain margin [dB]'\n"
      "plot for [I in Is] f using 'omega_mm_rad_s':(($1 == 0 && $2 == I + 0) ? $5 : NaN) w l lw 2 "
      "t sprintf('I = %s kg m^2', I), 20*log10(5) w l dt 2 lc rgb 'black' t 'GM = 5'\n"
@@ -80,7 +80,7 @@ static const report_fig k_figs[] = {
     {"fig8", "Fig. 8", "Servo speed-torque demand of a 0.25 m mass step through the PT2S (58)-(59), inside the stepper's curve",
      "mmcsim analyze --plot-data (A5)", AN "fig8_speed_torque.csv", 800, 600,
      "set title 'servo demand of a 0.25 m step'\n"
-     "set xlabel 'pinion speed [rad/s]'\nset ylabel 'torque [N m]'\nset key top right\n"
+     "set xlabel 'pinion speed [rad/s]'\nset ylabel 'torque [N m]'\n" REPORT_GP_KEY_BELOW(4, 5)
      "plot f using 'speed_rad_s':'torque_nm' w l lw 2 t 'demand: torque m a r vs speed v / r', "
      "f using 'speed_rad_s':'curve_torque_nm_at_speed' w l lw 2 dt 2 t 'stepper speed-torque curve'\n"},
     {"fig9", "Fig. 9", "Sensitivity |S_z| (60) of G_mm to z_m, for z_m = +-0.05, +-0.1, +-0.2 m",
@@ -140,7 +140,7 @@ static const report_fig k_figs[] = {
      "mmcsim run scenarios/flight_steps.yaml", FLIGHT, 900, 600,
      "set title sprintf('roll steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\nset key top right\n" SPAN_RESET SPAN("1", "'roll_ref_deg'")
+     "set ytics nomirror\nset y2tics\n" REPORT_GP_KEY_BELOW(2, 7) SPAN_RESET SPAN("1", "'roll_ref_deg'")
      SPAN("1", "'roll_deg'") SPAN("1", "'pitch_deg'") SPAN("2", "(100*column('mass4_m'))")
      SPAN("2", "(100*column('mass2_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
@@ -153,7 +153,7 @@ static const report_fig k_figs[] = {
      "mmcsim run scenarios/flight_steps.yaml", FLIGHT, 900, 600,
      "set title sprintf('pitch steps in free flight (Kp_{in} = %g, Kp_{out} = %g)', Kp_in, Kp_out)\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\nset key top right\n" SPAN_RESET SPAN("1", "'pitch_ref_deg'")
+     "set ytics nomirror\nset y2tics\n" REPORT_GP_KEY_BELOW(2, 7) SPAN_RESET SPAN("1", "'pitch_ref_deg'")
      SPAN("1", "'pitch_deg'") SPAN("1", "'roll_deg'") SPAN("2", "(100*column('mass3_m'))")
      SPAN("2", "(100*column('mass1_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
@@ -168,7 +168,7 @@ static const report_fig k_figs[] = {
      900, 800,
      "set multiplot layout 2,1 title 'outer-gain ramp on the nonlinear simulation (pitch)'\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'Kp_{out} [1/s]'\nset ytics nomirror\nset y2tics\n"
-     "set key top left\n" SPAN_RESET SPAN("1", "'ref_deg'") SPAN("1", "'angle_deg'") SPAN("2", "'Kp_out'")
+     REPORT_GP_KEY_BELOW(4, 5) "set lmargin 10\nset rmargin 10\n" SPAN_RESET SPAN("1", "'ref_deg'") SPAN("1", "'angle_deg'") SPAN("2", "'Kp_out'")
      REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'ref_deg' w l dt 2 lc rgb 'black' t 'reference', f using 't_s':'angle_deg' w l lw 1.5 lc 1 "
      "t 'angle', f using 't_s':'Kp_out' axes x1y2 w l lw 2 lc 7 t 'Kp_{out} (right axis)'\n"
@@ -186,7 +186,7 @@ static const report_fig k_figs[] = {
      "data/identify_inertia/fit.csv", 900, 1100,
      "deg = 180 / pi\n"
      "set multiplot layout 3,1 title 'identification of the moments of inertia (62)'\n"
-     "set xlabel 'time after the release [s]'\nset ylabel 'angle [deg]'\nset key top left\n"
+     "set xlabel 'time after the release [s]'\nset ylabel 'angle [deg]'\n" REPORT_GP_KEY_BELOW(2, 6) "set lmargin 10\n"
      "do for [a=0:1] {\n"
      "  set title (a == 0 ? 'roll: I_{xx}' : 'pitch: I_{yy}')\n"
      "  plot f using (column('axis') == a ? column('t_s') : 1/0):(deg*column('theta_meas_rad')) w p pt 7 ps 0.4 "
@@ -227,7 +227,7 @@ static const report_fig k_figs[] = {
      "the gimbal scenario scenarios/gimbal_steps.yaml", "data/gimbal_steps/log.csv", 900, 900,
      "set multiplot layout 2,1 title 'steps on the gimbal testbed'\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "set ytics nomirror\nset y2tics\n" REPORT_GP_KEY_BELOW(4, 5) "set lmargin 10\nset rmargin 10\n"
      "set title 'roll'\n" SPAN_RESET SPAN("1", "'roll_ref_deg'") SPAN("1", "'roll_deg'")
      SPAN("2", "(100*column('mass2_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'roll_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'roll reference', "
@@ -283,7 +283,7 @@ static const report_fig k_figs[] = {
      "mmcsim run scenarios/hybrid_offset_payload.yaml", "data/hybrid_offset_payload/log.csv", 900, 600,
      "set title 'hybrid: masses for the fast part, rotors for the steady part'\n"
      "set xlabel 'time [s]'\nset ylabel 'pitch [deg], rotor differential [rad/s]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "set ytics nomirror\nset y2tics\n" REPORT_GP_KEY_BELOW(4, 5)
      "plot f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
      "f using 't_s':((column('omega3_rad_s') - column('omega1_rad_s')) / 2) w l lw 2 lc 3 t 'rotor differential', "
      "f using 't_s':(50*(column('mass1_m') + column('mass3_m'))) axes x1y2 w l lw 2 lc 2 t 'pitch masses (right axis)'\n"},
@@ -294,7 +294,8 @@ static const report_fig k_figs[] = {
      "mmcsim run scenarios/adaptive_pickup.yaml", "data/adaptive_pickup/log.csv", 900, 600,
      "set title 'adaptive Kp_{in} after a payload pickup'\n"
      "set xlabel 'time [s]'\nset ylabel 'angle [deg]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\nset key top right\n"
+     "set ytics nomirror\nset y2tics\n" REPORT_GP_KEY_BELOW(4, 5) SPAN_RESET SPAN("1", "'pitch_ref_deg'")
+     SPAN("1", "'pitch_deg'") SPAN("2", "(100*column('mass1_m'))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'pitch_ref_deg' w l lw 2 dt 2 lc rgb 'black' t 'pitch reference', "
      "f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
      "f using 't_s':(100*column('mass1_m')) axes x1y2 w l lw 1 lc 2 t 'mass x_1 (right axis)'\n"},
@@ -399,7 +400,7 @@ static const report_fig k_figs[] = {
      "stats r1 using (column('omega1_ref_rad_s') - W1_min) name 'D1' nooutput\n"
      "stats r1 using (column('omega3_ref_rad_s') - W3_min) name 'D3' nooutput\n"
      "set multiplot layout 3,1 title 'the engine seen by the two attitude paths'\n"
-     "set xlabel 'time [s]'\nset ylabel 'pitch [deg]'\nset key top right\n"
+     "set xlabel 'time [s]'\nset ylabel 'pitch [deg]'\n" REPORT_GP_KEY_RIGHT(10, 30)
      "set title 'moving masses (controller mmc)'\n"
      "plot p0 using 't_s':'pitch_ref_deg' w l lw 1 dt 2 lc rgb 'black' t 'reference', "
      "p0 using 't_s':'pitch_deg' w l lw 5 lc rgb '#a0c8f0' t 'paper engine', "
@@ -413,7 +414,7 @@ static const report_fig k_figs[] = {
      "set title 'pitch rotors at the step, combustion lags (controller rotor)'\nset xrange [1.9:4]\n"
      "lo = D1_min < D3_min ? D1_min : D3_min; hi = D1_max > D3_max ? D1_max : D3_max\n"
      "set yrange [lo - 0.3 * (hi - lo) : hi + 0.3 * (hi - lo)]\n"
-     "set ylabel 'rotor speed change [rad/s]'\nset key outside right top\n"
+     "set ylabel 'rotor speed change [rad/s]'\n"
      "plot r2 using 't_s':(column('omega1_rad_s') - V1_min) w l lw 1 lc rgb '#e0b0b0' t 'rotor 1, with ripple', "
      "r1 using 't_s':(column('omega1_ref_rad_s') - W1_min) w l lw 1 dt 2 lc 3 t 'command 1', "
      "r1 using 't_s':(column('omega1_rad_s') - W1_min) w l lw 2 lc 3 t 'rotor 1', "
@@ -470,6 +471,11 @@ void report_gp_terminal(FILE* o, int width_px, int height_px) {
 }
 
 void report_gp_align_zero(FILE* o) { fputs(REPORT_GP_ALIGN_ZERO, o); }
+
+void report_gp_key_below(FILE* o, int cols, int rows) {
+  fprintf(o, "set key outside bottom center horizontal Left reverse samplen 3 maxcols %d\nset bmargin %d\n", cols,
+          rows + 4);
+}
 
 /* A child's stdout or stderr: /dev/null as it is, a file through its temporary (util/mmc_fs.h:
  * created exclusively, never through a link planted at its name), renamed into place when the child

@@ -60,6 +60,20 @@ void report_gp_align_zero(FILE* o);
   "R2 = 1.05 * (-y2lo / fz > y2hi / (1 - fz) ? -y2lo / fz : y2hi / (1 - fz)); R2 = R2 > 0 ? R2 : 1\n"              \
   "set yrange [-fz * R1 : (1 - fz) * R1]\nset y2range [-fz * R2 : (1 - fz) * R2]\n"
 
+/* The key (legend) outside the plot area, so that it never covers a curve: below it (in at most
+ * COLS columns, filled column by column, e.g. the left axis' curves in the first; the room of
+ * BMARGIN text lines under the axis set by hand, the rows + 4: gnuplot 5.4's own estimate lays the
+ * key's first row over the x label), or to its right (the plot's left and right margins fixed,
+ * LMARGIN and RMARGIN text widths, so that the panels of a multiplot stand one above the other with
+ * their x axes aligned). */
+#define REPORT_GP_KEY_BELOW(cols, bmargin) \
+  "set key outside bottom center horizontal Left reverse samplen 3 maxcols " #cols "\nset bmargin " #bmargin "\n"
+/* REPORT_GP_KEY_BELOW written out, for a key of ROWS rows (BMARGIN rows + 4: the tics, the x label, a gap). */
+void report_gp_key_below(FILE* o, int cols, int rows);
+#define REPORT_GP_KEY_RIGHT(lmargin, rmargin)                                                         \
+  "set key outside right top vertical Left reverse samplen 3\nset lmargin " #lmargin "\nset rmargin " #rmargin \
+  "\n"
+
 /* Run argv[0] (searched on PATH unless it contains '/') with argv, in
  * directory cwd (NULL: unchanged), stdout to stdout_path (NULL: inherited),
  * stderr to stderr_path (NULL: inherited), stdin from /dev/null.  The two

@@ -230,14 +230,37 @@ static void axis_label(FILE* f, const plot_job* j, int axis) {
   gp_str(f, text);
 }
 
-/* The legend entry of column i of run r. */
-static void entry(FILE* f, const plot_job* j, int r, int i) {
-  char text[k_label_max + 160];
+/* The legend entry of column i of run r, into text (k_entry_max); its length. */
+enum { k_entry_max = k_label_max + 160 };
+static size_t entry_text(char* text, const plot_job* j, int r, int i) {
   const char* side = j->axis_unit[1][0] && j->axis[i] == 2 ? " (right axis)" : "";
-  if (j->o->n_logs > 1 && j->n_y > 1) snprintf(text, sizeof text, "%s: %s%s", j->log[r].label, j->y[i], side);
-  else if (j->o->n_logs > 1) snprintf(text, sizeof text, "%s%s", j->log[r].label, side);
-  else snprintf(text, sizeof text, "%s%s", j->y[i], side);
+  if (j->o->n_logs > 1 && j->n_y > 1) snprintf(text, k_entry_max, "%s: %s%s", j->log[r].label, j->y[i], side);
+  else if (j->o->n_logs > 1) snprintf(text, k_entry_max, "%s%s", j->log[r].label, side);
+  else snprintf(text, k_entry_max, "%s%s", j->y[i], side);
+  return strlen(text);
+}
+
+static void entry(FILE* f, const plot_job* j, int r, int i) {
+  char text[k_entry_max];
+  entry_text(text, j, r, i);
   gp_str(f, text);
+}
+
+/* The key below the plot (report_figs.h REPORT_GP_KEY_BELOW): two columns while the longest entry
+ * fits in half the width, one run's entries together (the first half of them in the first column);
+ * the room under the axis for its rows. */
+static void key_below(FILE* f, const plot_job* j) {
+  char text[k_entry_max];
+  size_t longest = 0;
+  int n = 0;
+  for (int r = 0; r < j->o->n_logs; r++)
+    for (int i = 0; i < j->n_y; i++, n++) {
+      size_t len = entry_text(text, j, r, i);
+      longest = len > longest ? len : longest;
+    }
+  /* half of the figure's width in characters of the 10 pt font (about 7 px each), less a sample */
+  int cols = n > 1 && longest * 7 < (size_t)k_width_px / 2 - 60 ? 2 : 1;
+  report_gp_key_below(f, cols, (n + cols - 1) / cols);
 }
 
 /* The data range of the columns of one axis, into lo/hi gnuplot variables, with gnuplot's stats. */
@@ -268,8 +291,9 @@ static void write_script(FILE* f, const plot_job* j) {
   fputs("if (!exists('outfile')) outfile = ", f);
   gp_str(f, o->out);
   fputs("\nset output outfile\nset termoption noenhanced\n"
-        "set datafile separator ','\nset datafile commentschars '#'\nset grid\nset key below\n",
+        "set datafile separator ','\nset datafile commentschars '#'\nset grid\n",
         f);
+  key_below(f, j);
   fputs("t0 = ", f);
   if (isnan(o->t0)) fputs("-1e300", f);
   else fprintf(f, "%.17g", o->t0);
