@@ -102,21 +102,28 @@ static void on_button(GLFWwindow* w, int button, int act, int mods) {
   v->button_left = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   v->button_right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
   v->button_middle = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-  glfwGetCursorPos(w, &v->last_x, &v->last_y);
+  /* the cursor where the press happened: the last motion event's (on_move), not glfwGetCursorPos, which
+   * asks the X server for the pointer now, past the motions still queued behind this press (the events
+   * are read once a frame): a drag would lose them */
   if (act == GLFW_PRESS && (mods & GLFW_MOD_CONTROL) && button != GLFW_MOUSE_BUTTON_MIDDLE) {
     select_body(v, v->last_x, v->last_y);
     v->pert.active = button == GLFW_MOUSE_BUTTON_RIGHT ? mjPERT_TRANSLATE : mjPERT_ROTATE;
     v->perturbed = 1;
+    if (v->pulls++ == 0) v->pull_on_s = v->s->d->time;
+    v->pull_body = v->pert.select;
   }
-  if (act == GLFW_RELEASE) v->pert.active = 0;
+  if (act == GLFW_RELEASE && v->pert.active) {
+    v->pert.active = 0;
+    v->pull_off_s = v->s->d->time;
+  }
 }
 
 static void on_move(GLFWwindow* w, double x, double y) {
   view* v = of(w);
-  if (!v->button_left && !v->button_right && !v->button_middle) return;
   double dx = x - v->last_x, dy = y - v->last_y;
   v->last_x = x;
   v->last_y = y;
+  if (!v->button_left && !v->button_right && !v->button_middle) return;
   int ww, wh;
   glfwGetWindowSize(w, &ww, &wh);
   if (wh < 1) return;
@@ -180,6 +187,7 @@ int view_open(view* v, const view_cfg* cfg, sim* s, mmc_err* e) {
   v->cam.elevation = CAM_ELEVATION_DEG;
   v->cam.distance = CAM_DISTANCE_M;
   mju_copy3(v->cam.lookat, s->d->xpos + 3 * v->vehicle_body);
+  glfwGetCursorPos(v->win, &v->last_x, &v->last_y); /* then kept by the motion events */
   glfwSetWindowUserPointer(v->win, v);
   glfwSetKeyCallback(v->win, on_key);
   glfwSetMouseButtonCallback(v->win, on_button);
@@ -300,6 +308,13 @@ int view_run(view* v, const char* out_dir, sim_result* r, mmc_err* e) {
   if (!ended)
     snprintf(r->status, sizeof r->status, "stopped in the viewer at t = %.3f s (of %.3f s)", t_end,
              (double)s->n_ticks * s->p.T_s);
+  if (v->pulls > 0) { /* the log is no longer the scenario's: say where the mouse acted */
+    const char* body = mj_id2name(s->m, mjOBJ_BODY, v->pull_body);
+    double off_s = v->pert.active ? t_end : v->pull_off_s;
+    size_t n = strlen(r->status);
+    snprintf(r->status + n, sizeof r->status - n, "; pulled by the mouse (body %.40s) from t = %.3f s to %.3f s%s",
+             body ? body : "?", v->pull_on_s, off_s, v->pulls > 1 ? " in several drags" : "");
+  }
   return 0;
 }
 

@@ -67,6 +67,10 @@ typedef struct view {
   int button_left, button_right, button_middle;
   double last_x, last_y;
   int perturbed;        /* the mouse pulled a body once: the log is no longer the scenario's */
+  int pulls;            /* ctrl+drags begun */
+  int pull_body;        /* the body of the last one */
+  double pull_on_s;     /* simulated time the first began */
+  double pull_off_s;    /* ... and the last ended (< pull_on_s while it lasts) */
 } view;
 
 /* The window for s (opened by the caller with exp_open, before sim_begin), its contexts and the
@@ -77,7 +81,9 @@ int view_open(view* v, const view_cfg* cfg, sim* s, mmc_err* e);
 
 /* Fly s (sim_begin with the log into out_dir when not NULL) until the window is closed, escape, or
  * quit_after_s; the result of sim_end into r (the run's status in r->status; stopped before its
- * end: "stopped in the viewer at t = ..."), the screenshot written.  0, or -1 with e. */
+ * end: "stopped in the viewer at t = ..."; pulled by the mouse: "; pulled by the mouse (body B)
+ * from t = ... s to ... s", the first drag's start and the last one's end), the screenshot
+ * written.  0, or -1 with e. */
 int view_run(view* v, const char* out_dir, sim_result* r, mmc_err* e);
 
 /* The mouse's pull as a hook of the simulation (substep: mjv_applyPerturbForce of v->pert before
