@@ -19,19 +19,28 @@ int ana_pade_delay(double tau_s, ana_tf* g) {
  * ZOH[g] and z = 1 (den(G_int) = (z - 1) den(G)), so
  *   L_out = Kp_out num(C) num(G_int) / ((z - 1) (den(C) den(G) + num(C) num(G))),
  * the one integrator of the angle and no near-cancelled pair at z = 1 (which a product of the
- * computed polynomials leaves, with a spurious phase near w = 0).  -1 when the computed den(G_int)
- * is not (z - 1) den(G) to 1e-9. */
+ * computed polynomials leaves, with a spurious phase near w = 0).  A biproper g (ana_tf_c2d_zoh: its
+ * jump seen one sample later) gives den(G) = z P: G_int, strictly proper, is then taken as
+ * z num(G_int) / (z den(G_int)), the same pole at z = 0 in both.  -1 when the computed den(G_int) is not
+ * (z - 1) den(G) to 1e-9. */
 int ana_outer_loop(const ana_tf* C, const ana_tf* G, const ana_tf* G_int, double Kp_out, ana_tf* L) {
   ana_poly zm1, dint, cg_den, cg_num, one_plus;
-  double c[2] = {1.0, -1.0};
+  double c[2] = {1.0, -1.0}, zc[2] = {1.0, 0.0};
   ana_poly_set(&zm1, 2, c);
-  if (ana_poly_mul(&zm1, &G->den, &dint) || dint.n != G_int->den.n) return -1;
+  ana_tf gi = *G_int;
+  if (ana_poly_mul(&zm1, &G->den, &dint)) return -1;
+  if (dint.n == G_int->den.n + 1) { /* the z of a biproper G's delayed jump */
+    ana_poly z;
+    ana_poly_set(&z, 2, zc);
+    if (ana_poly_mul(&z, &G_int->num, &gi.num) || ana_poly_mul(&z, &G_int->den, &gi.den)) return -1;
+  }
+  if (dint.n != gi.den.n) return -1;
   for (int i = 0; i < dint.n; i++)
-    if (fabs(dint.c[i] - G_int->den.c[i]) > 1e-9 * (1.0 + fabs(dint.c[i]))) return -1;
+    if (fabs(dint.c[i] - gi.den.c[i]) > 1e-9 * (1.0 + fabs(dint.c[i]))) return -1;
   if (ana_poly_mul(&C->den, &G->den, &cg_den) || ana_poly_mul(&C->num, &G->num, &cg_num) ||
       ana_poly_add(&cg_den, &cg_num, &one_plus))
     return -1;
-  if (ana_poly_mul(&C->num, &G_int->num, &L->num) || ana_poly_mul(&zm1, &one_plus, &L->den)) return -1;
+  if (ana_poly_mul(&C->num, &gi.num, &L->num) || ana_poly_mul(&zm1, &one_plus, &L->den)) return -1;
   L->T_s = G->T_s;
   if (ana_tf_normalize(L)) return -1;
   return ana_tf_scale(L, Kp_out, L);

@@ -199,7 +199,20 @@ int ana_ss_to_tf(const ana_ss* s, ana_tf* g) {
 int ana_tf_c2d_zoh(const ana_tf* g, double T_s, ana_tf* out) {
   ana_ss c, d;
   if (g->T_s != 0.0 || ana_tf_to_ss(g, &c) || ana_ss_c2d_zoh(&c, T_s, &d)) return -1;
-  return ana_ss_to_tf(&d, out);
+  double D = d.D;
+  if (D == 0.0) return ana_ss_to_tf(&d, out);
+  /* the output sampled at k T_s before the input of k T_s acts: the feedthrough's jump arrives at the
+   * next sample, C (zI - Ad)^-1 Bd + D z^-1 = (z N + D P) / (z P) with N / P the strictly proper part */
+  d.D = 0.0;
+  ana_tf sp;
+  ana_poly z, zn, dp;
+  double zc[2] = {1.0, 0.0};
+  if (ana_ss_to_tf(&d, &sp) || ana_poly_set(&z, 2, zc) || ana_poly_mul(&z, &sp.num, &zn)) return -1;
+  dp = sp.den;
+  ana_poly_scale(&dp, D);
+  if (ana_poly_add(&zn, &dp, &out->num) || ana_poly_mul(&z, &sp.den, &out->den)) return -1;
+  out->T_s = T_s;
+  return ana_tf_normalize(out);
 }
 
 /* ---------------- stability ---------------- */

@@ -62,7 +62,11 @@ int ana_charpoly(int n, const double A[][ANA_SS_CAP], ana_poly* p);
  * num = det(xI - A + B C) - det(xI - A) + D det(xI - A) (SISO identity). */
 int ana_ss_to_tf(const ana_ss* s, ana_tf* g);
 /* Exact ZOH discretisation of a proper continuous G (state space + matrix
- * exponential: poles at s = 0 and repeated poles need no special case). */
+ * exponential: poles at s = 0 and repeated poles need no special case), as a sampled controller sees
+ * the plant: its output measured at k T_s before the input of k T_s is applied.  A biproper G (a
+ * direct feedthrough D, e.g. the PID servo's D on the error: its reference kick moves the body at
+ * once) then gives C (zI - Ad)^-1 Bd + D z^-1: the jump is seen at the next sample, never in the same
+ * one (which would close an algebraic loop through the controller).  Strictly proper G: D = 0. */
 int ana_tf_c2d_zoh(const ana_tf* g, double T_s, ana_tf* out);
 
 /* ---- stability, margins, critical gain ---- */

@@ -92,18 +92,37 @@ int ana_outer_plant(const ana_tf* gd, double Kp_in, ana_tf* out) {
   return ana_tf_mul(&cl, &integ, out);
 }
 
-/* ZOH of the plant augmented with theta' = omega (exact integral). */
+/* ZOH of the plant augmented with theta' = omega = C x + D u (exact integral).  A biproper g (D != 0:
+ * the PID servo's kick) gets one more state before theta, the previous input u_prev, so that the
+ * sampled omega = C x + D u_prev is measured before the input of its instant acts (ana_tf_c2d_zoh). */
 static int cascade_open(const ana_tf* g, double T_s, ana_ss* d) {
-  ana_ss c;
-  if (g->T_s != 0.0 || g->num.n >= g->den.n) return -1; /* strictly proper: D = 0 */
-  if (ana_tf_to_ss(g, &c) || c.n + 1 > ANA_SS_CAP) return -1;
+  ana_ss c, z;
+  if (g->T_s != 0.0 || g->num.n > g->den.n) return -1; /* proper */
+  if (ana_tf_to_ss(g, &c) || c.n + 2 > ANA_SS_CAP) return -1;
   int n = c.n;
-  for (int j = 0; j < n; j++) c.A[n][j] = c.C[j]; /* theta' = C x */
+  double D = c.D;
+  for (int j = 0; j < n; j++) c.A[n][j] = c.C[j]; /* theta' = C x + D u */
   for (int i = 0; i <= n; i++) c.A[i][n] = 0.0;
-  c.B[n] = 0.0;
+  c.B[n] = D;
   c.C[n] = 0.0;
+  c.D = 0.0;
   c.n = n + 1;
-  return ana_ss_c2d_zoh(&c, T_s, d);
+  if (ana_ss_c2d_zoh(&c, T_s, d)) return -1;
+  if (D == 0.0) return 0;
+  z = *d; /* states x (0 .. n-1), u_prev (n), theta (n + 1) */
+  for (int i = 0; i <= n + 1; i++) {
+    int oi = i < n ? i : i == n ? -1 : n;
+    for (int j = 0; j <= n + 1; j++) {
+      int oj = j < n ? j : j == n ? -1 : n;
+      z.A[i][j] = oi >= 0 && oj >= 0 ? d->A[oi][oj] : 0.0;
+    }
+    z.B[i] = oi >= 0 ? d->B[oi] : 1.0;
+    z.C[i] = i < n ? d->C[i] : i == n ? D : 0.0;
+  }
+  z.D = 0.0;
+  z.n = n + 2;
+  *d = z;
+  return 0;
 }
 
 static void cascade_close(const ana_ss* d, double Kp_in, double Kp_out, ana_ss* cl) {

@@ -66,7 +66,8 @@ int ana_outer_plant(const ana_tf* gd, double Kp_in, ana_tf* out);
  * theta the exact integral of omega_y, discretised together by ZOH at T_s;
  * u_k = Kp_in (Kp_out (r_k - theta_k) - omega_k).  Fills the closed-loop
  * discrete system (state x = [plant states, theta], input r, output theta).
- * g must be strictly proper and continuous. */
+ * g must be proper and continuous; a biproper g (the PID servo's D on the error) is measured before
+ * the input of the same instant acts: omega_k = C x_k + D u_(k-1), u_(k-1) one more state before theta. */
 int ana_cascade_exact(const ana_tf* g, double T_s, double Kp_in, double Kp_out, ana_ss* cl);
 /* Largest Kp_out with the exact cascade stable on (0, Kp_out] (scan + bisection, 1e-10 rel). */
 int ana_cascade_exact_critical_gain(const ana_tf* g, double T_s, double Kp_in, double* k_crit);

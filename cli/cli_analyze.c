@@ -43,7 +43,7 @@ static void usage(FILE* f) {
           "  --gazebo          add block G1: Table 1 against the authors' released Gazebo\n"
           "                    simulator's set (models/morus_gazebo.xml) side by side: check-model's\n"
           "                    mass properties, each set's loops (its servo law, its angle PI),\n"
-          "                    the 2 deg pitch step analysed and flown (scenarios/pitch_step_table1.yaml,\n"
+          "                    the 1 deg pitch step analysed and flown (scenarios/pitch_step_table1.yaml,\n"
           "                    pitch_step_gazebo.yaml, and the Gazebo vehicle under Table 1's gains,\n"
           "                    pitch_step_gazebo_t1gains.yaml; --set applies to all); --json: presets\n"
           "  --json            one JSON object on stdout (gain margin null when infinite)\n"

@@ -19,6 +19,14 @@
  * then) < 1: stable.  A small step keeps the masses far from their stops, so
  * the loop stays linear and growth shows as growth.  Bisection on Kp_out in
  * [k_lo, k_hi] until (hi - lo) / lo < rel_tol.
+ * A gain well above the critical one can grow out of the linear regime within
+ * the first third and then swing at a constant amplitude, bounded by the rotors'
+ * or the masses' limits (RK4 at 10 ms, T_r = 0.05 s, Kp_out 30 on the rotors:
+ * pitch +-76 deg, ratio 0.985).  Such a trial is unstable too: a stable loop's
+ * response to the step oscillates about it within its overshoot, at most 100 %
+ * near the critical gain, so its peak-to-peak after the first third stays below
+ * 2 |ref_deg|; the last third's beyond EXP_GAIN_LINEAR_P2P |ref_deg| (twice that)
+ * has left the linear regime.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -193,8 +201,9 @@ static int analytical_rotor(const mmc_params* p, int axis, exp_gain_result* r, m
   return 0;
 }
 
-/* One fixed-gain trial: 1 stable, 0 unstable, -1 error. */
-static int trial(sim* s, const exp_gain_cfg* g, int axis, double K, double* ratio, mmc_err* e) {
+/* One fixed-gain trial into t: 1 stable, 0 unstable, -1 error. */
+static int trial(sim* s, const exp_gain_cfg* g, int axis, double K, exp_gain_trial* t, mmc_err* e) {
+  *t = (exp_gain_trial){.Kp_out = K};
   gain_ctx c = {.axis = axis, .ramp = 0, .k_fixed = K, .g = g, .dl = s->p.dl};
   long n = (long)floor(g->window_s / s->p.T_s + 1e-9);
   if (ctx_alloc(&c, n + 1) != 0) {
@@ -210,19 +219,20 @@ static int trial(sim* s, const exp_gain_cfg* g, int axis, double K, double* rati
     ctx_free(&c);
     return -1;
   }
-  int stable;
   if (res.diverged) {
-    stable = 0;
-    *ratio = INFINITY;
+    t->ratio = t->p2p_end_deg = INFINITY;
+    t->stable = 0;
   } else {
     long t1 = n / 3, t2 = 2 * n / 3;
-    double a_mid = p2p(c.angle_deg, t1, t2), a_end = p2p(c.angle_deg, t2, n + 1);
-    *ratio = a_mid > 0 ? a_end / a_mid : 0.0;
-    stable = *ratio < 1.0;
+    double a_mid = p2p(c.angle_deg, t1, t2);
+    t->p2p_end_deg = p2p(c.angle_deg, t2, n + 1);
+    t->ratio = a_mid > 0 ? t->p2p_end_deg / a_mid : 0.0;
+    t->beyond_linear = t->p2p_end_deg > EXP_GAIN_LINEAR_P2P * fabs(g->ref_deg);
+    t->stable = t->ratio < 1.0 && !t->beyond_linear;
   }
   sim_result_free(&res);
   ctx_free(&c);
-  return stable;
+  return t->stable;
 }
 
 /* The ramp: one run with the gain rising level by level; its levels, the onset, DIR/gain_ramp.csv. */
@@ -285,11 +295,12 @@ static int ramp_levels(sim* s, const exp_gain_cfg* g, const char* out_dir, exp_g
 /* The bisection: fixed-gain trials in [k_lo, k_hi] to rel_tol. */
 static int bisect(sim* s, const exp_gain_cfg* g, const char* path, exp_gain_result* r, mmc_err* e) {
   int rc = 0;
-  double lo = g->k_lo, hi = g->k_hi, ratio;
-  int st_lo = trial(s, g, g->axis, lo, &ratio, e);
-  if (st_lo >= 0) r->trial[r->n_trials++] = (exp_gain_trial){lo, st_lo, ratio};
-  int st_hi = st_lo >= 0 ? trial(s, g, g->axis, hi, &ratio, e) : -1;
-  if (st_hi >= 0) r->trial[r->n_trials++] = (exp_gain_trial){hi, st_hi, ratio};
+  double lo = g->k_lo, hi = g->k_hi;
+  exp_gain_trial t;
+  int st_lo = trial(s, g, g->axis, lo, &t, e);
+  if (st_lo >= 0) r->trial[r->n_trials++] = t;
+  int st_hi = st_lo >= 0 ? trial(s, g, g->axis, hi, &t, e) : -1;
+  if (st_hi >= 0) r->trial[r->n_trials++] = t;
   if (st_lo < 0 || st_hi < 0) {
     rc = -1;
   } else if (st_lo != 1 || st_hi != 0) {
@@ -300,12 +311,12 @@ static int bisect(sim* s, const exp_gain_cfg* g, const char* path, exp_gain_resu
   } else {
     while ((hi - lo) / lo >= g->rel_tol && r->n_trials < EXP_GAIN_TRIALS_MAX) {
       double mid = 0.5 * (lo + hi);
-      int st = trial(s, g, g->axis, mid, &ratio, e);
+      int st = trial(s, g, g->axis, mid, &t, e);
       if (st < 0) {
         rc = -1;
         break;
       }
-      r->trial[r->n_trials++] = (exp_gain_trial){mid, st, ratio};
+      r->trial[r->n_trials++] = t;
       if (st) lo = mid;
       else hi = mid;
     }
@@ -366,10 +377,16 @@ void exp_gain_print(FILE* f, const exp_gain_result* r) {
       fprintf(f, "  %8.1f %8.3g %10.4g %12.4g %6s\n", r->level[i].t0_s, r->level[i].Kp_out, r->level[i].decay,
               r->level[i].amp_deg, r->level[i].mass_at_stop ? "yes" : "");
   } else {
-    fprintf(f, "critical gain by bisection, %s axis: trials (Kp_out, envelope ratio last / middle third)\n", ax);
+    fprintf(f,
+            "critical gain by bisection, %s axis: trials (Kp_out, envelope ratio last / middle third, "
+            "peak-to-peak of the last third)\n",
+            ax);
     for (int i = 0; i < r->n_trials; i++)
-      fprintf(f, "  Kp_out %9.5g  ratio %9.5g  %s\n", r->trial[i].Kp_out, r->trial[i].ratio,
-              r->trial[i].stable ? "stable" : "unstable");
+      fprintf(f, "  Kp_out %9.5g  ratio %9.5g  p2p %9.4g deg  %s\n", r->trial[i].Kp_out, r->trial[i].ratio,
+              r->trial[i].p2p_end_deg,
+              r->trial[i].stable          ? "stable"
+              : r->trial[i].beyond_linear ? "unstable (swings beyond the linear regime)"
+                                          : "unstable");
   }
   fprintf(f, "\n  %-34s %10s %12s %12s %12s\n", "quantity", "paper", "analytical", "simulated", "sim vs ana");
   if (r->ramp) {
@@ -447,6 +464,8 @@ cJSON* exp_gain_json(const exp_gain_result* r) {
       if (!q) break;
       mmc_json_add(q, "Kp_out", r->trial[i].Kp_out);
       mmc_json_add(q, "ratio", r->trial[i].ratio);
+      mmc_json_add(q, "p2p_end_deg", r->trial[i].p2p_end_deg);
+      cJSON_AddBoolToObject(q, "beyond_linear", r->trial[i].beyond_linear);
       cJSON_AddBoolToObject(q, "stable", r->trial[i].stable);
       cJSON_AddItemToArray(tr, q);
     }

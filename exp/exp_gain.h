@@ -35,10 +35,16 @@ typedef struct exp_gain_level {
   int mass_at_stop;     /* a mass reached +-dl in this level */
 } exp_gain_level;
 
+/* A trial whose last third swings by more than this times |ref_deg| peak to peak has left the linear
+ * regime: unstable whatever its envelope ratio (exp_gain.c). */
+#define EXP_GAIN_LINEAR_P2P 4.0
+
 typedef struct exp_gain_trial {
   double Kp_out;
   int stable;           /* 1 stable, 0 unstable */
-  double ratio;         /* envelope ratio, last third / first third of the error after the step */
+  double ratio;         /* envelope ratio: peak-to-peak angle of the last third / of the middle third */
+  double p2p_end_deg;   /* the last third's peak-to-peak angle, deg (inf: diverged) */
+  int beyond_linear;    /* 1: p2p_end_deg > EXP_GAIN_LINEAR_P2P |ref_deg| */
 } exp_gain_trial;
 
 typedef struct exp_gain_result {

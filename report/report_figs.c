@@ -319,14 +319,14 @@ static const report_fig k_figs[] = {
      "w lp pt 4 lw 2 lc 4 t 'critical gain, RK4', "
      "0.4*x w l dt 2 lc rgb 'black' t 'slope 1', 50*x**4 w l dt 3 lc rgb 'black' t 'slope 4'\n"},
     {"gazebo_steps", "Table 1 and the Gazebo set",
-     "A 2 deg pitch step of Table 1 (scenarios/pitch_step_table1.yaml), of the authors' released Gazebo simulator's "
+     "A 1 deg pitch step of Table 1 (scenarios/pitch_step_table1.yaml), of the authors' released Gazebo simulator's "
      "set (pitch_step_gazebo.yaml, its own gains on its servo) and of "
      "the Gazebo vehicle and servo under Table 1's gains (pitch_step_gazebo_t1gains.yaml): flown (solid) and the exact "
      "sampled-data analysis of the same loops (dashed); the pitch change from the step",
      "mmcsim analyze --gazebo --plot-data (G1)", AN "gazebo_steps.csv", 900, 600,
-     "set title 'pitch step of 2 deg: Table 1 against the Gazebo set'\n"
+     "set title 'pitch step of 1 deg: Table 1 against the Gazebo set'\n"
      "set xlabel 'time from the step [s]'\nset ylabel 'pitch change [deg]'\nset key bottom right\n"
-     "set xrange [0:10]\nset yrange [-2:5]\n"
+     "set xrange [0:10]\nset yrange [-1:2.5]\n"
      "plot f using 't_s':'table1_sim_deg' w l lw 2 lc 1 t 'Table 1, flown', "
      "f using 't_s':'table1_ana_deg' w l lw 2 dt 2 lc 1 t 'Table 1, analysis', "
      "f using 't_s':'gazebo_t1gains_sim_deg' w l lw 2 lc 3 t 'Gazebo vehicle, Table 1 gains, flown', "

@@ -402,7 +402,7 @@ static void write_gazebo_section(FILE* f, const report_doc* doc) {
   }
   fputs("<p><code>mmcsim analyze --gazebo</code> (block G1, docs/MODEL.md section 7.1): check-model's mass "
         "properties of each model, each set's loops as it flies (its servo law, its angle PI; sampled exactly at "
-        "T_s), and a 2 deg pitch step analysed and flown. The released attitude gains are stable on the released "
+        "T_s), and a 1 deg pitch step analysed and flown. The released attitude gains are stable on the released "
         "PID servo, whose D acts on the error as ros_controllers has it; the third column flies the Gazebo vehicle "
         "under Table 1's gains.</p>\n<table><tr><th>quantity</th>",
         f);

@@ -2,11 +2,11 @@
 # the PID servo on effort with its D on the error, Kp_in 2.5) without the angle integral (Ki_out 0), as
 # critical_gain.yaml does for Table 1: fixed-gain runs of 30 s with a 0.2 deg pitch reference step, each
 # classified stable or unstable from the angle's envelope, bisected to 0.2 %.  The analytical column is
-# ana_loops' critical Kp_out of the same sampled loops (docs/MODEL.md 7.1): 6.7006, simulated 6.7012,
+# ana_loops' critical Kp_out of the same sampled loops (docs/MODEL.md 7.1): 6.3711, simulated 6.3731,
 # tested by tests/exp/exp_presets_test.c.  With the released Ki_out 1 (--set Ki_out=1) the bisection
-# gives 6.291 against G1's 6.607 (-4.8 %), its trials' envelope ratios not monotonic in the gain: an open
-# point (the slow integral mode in the 30 s classification, or the integral's discretisation).  u ~ Kp_in Kp_out 0.2 deg = 2.5 * 6.6 * 0.0035 = 0.058 m,
-# inside the +-0.3 m travel: an unstable run grows for its 30 s without reaching the stops.
+# gives 6.2910 against G1's 6.2838 (+0.11 %).  Above the critical gain a trial grows until the masses'
+# reference meets its +-0.3 m clamp and then swings at about 3 deg: unstable (exp/exp_gain.h).  The
+# first command Kp_in Kp_out 0.2 deg = 2.5 * 6.4 * 0.0035 = 0.056 m is well inside the travel.
 kind: critical_gain
 model: ../models/morus_gazebo.xml
 duration_s: 30

@@ -3,7 +3,7 @@
 # yaw gains) flown through the same roll and pitch steps as flight_steps.yaml (Table 1), for the
 # report, with the released attitude gains (the model's numerics: Kp_out 3, Ki_out 1, Kp_in 2.5), stable
 # on the released PID servo whose D acts on the error (`mmcsim analyze --gazebo`, block G1: rate-loop
-# phase margin 42.1 deg, angle loop 61.2 deg): rise 0.32 s on the 5 deg steps (14 % overshoot), 0.42 s on
+# phase margin 41.6 deg, angle loop 61.1 deg): rise 0.32 s on the 5 deg steps (14 % overshoot), 0.42 s on
 # the 10 deg ones, where the first command 2.5 * 3 * 10 deg = 1.3 m is far past the +-0.3 m travel and the
 # masses reach their stops (22 %).  `--set Kp_in=0.7 --set Kp_out=1.4 --set Ki_out=0` flies Table 1's.
 kind: flight

@@ -83,13 +83,19 @@ static void test_zoh(void) {
   CHECK_NEAR(d.den.c[2], a2, EXACT_TOL);
   CHECK_NEAR(d.num.c[0], b1, EXACT_TOL);
   CHECK_NEAR(d.num.c[1], b2, EXACT_TOL);
-  /* biproper: (s + 2)/(s + 1) = 1 + 1/(s+1) -> 1 + (1-e^{-T})/(z - e^{-T}) */
+  /* biproper: (s + 2)/(s + 1) = 1 + 1/(s+1), its output sampled before the input of the same instant
+   * acts (the direct term seen one sample later) -> z^-1 + (1-e^{-T})/(z - e^{-T})
+   * = ((2 - e^{-T}) z - e^{-T}) / (z^2 - e^{-T} z): strictly proper */
   double n5[2] = {1, 2}, d5[2] = {1, 1};
+  const double e1 = exp(-T);
   ana_tf_set(&g, 2, n5, 2, d5, 0.0);
-  ana_tf_c2d_zoh(&g, T, &d);
-  CHECK(d.num.n == 2);
-  CHECK_NEAR(d.num.c[0], 1.0, EXACT_TOL);
-  CHECK_NEAR(d.num.c[1], -exp(-T) + 1 - exp(-T), EXACT_TOL);
+  CHECK(ana_tf_c2d_zoh(&g, T, &d) == 0);
+  CHECK(d.num.n == 2 && d.den.n == 3 && d.T_s == T);
+  CHECK_NEAR(d.num.c[0], 2.0 - e1, EXACT_TOL);
+  CHECK_NEAR(d.num.c[1], -e1, EXACT_TOL);
+  CHECK_NEAR(d.den.c[0], 1.0, EXACT_TOL);
+  CHECK_NEAR(d.den.c[1], -e1, EXACT_TOL);
+  CHECK_NEAR(d.den.c[2], 0.0, EXACT_TOL);
 }
 
 static void test_feedback(void) {

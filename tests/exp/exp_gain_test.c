@@ -83,12 +83,38 @@ int main(void) {
     CHECK(fabs(r.linearised_exact - kx) < 0.25 * fabs(r.linearised_exact - r.analytical_printed));
   }
 
+  /* (c) a gain far above the critical one can swing at a bounded amplitude: the rotor cascade with the
+   * engine lag T_r = 0.05 s on RK4 at 10 ms (scenarios/sweep_base_critical_gain_rotor.yaml) at Kp_out
+   * 30 grows out of the linear regime within the first third and swings about +-75 deg, its envelope
+   * ratio just below 1.  It is unstable (beyond EXP_GAIN_LINEAR_P2P times the 0.2 deg step), so the
+   * bracket [1, 30] holds the critical gain, the analysis' 18.015 */
+  if (test_source_scenario("scenarios/sweep_base_critical_gain_rotor.yaml", &sc) != 0) return 1;
+  exp_gain_cfg* gk = test_block(&sc, &exp_critical_gain_block);
+  CHECK(gk && sc.integrator == SIM_INTEGRATOR_RK4 && sc.timestep_s == 0.01);
+  if (!gk) return TEST_SUMMARY();
+  gk->k_hi = 30.0;
+  const char* lag[1] = {"T_r=0.05"};
+  int rc = run_gain(&sc, lag, 1, NULL, &r, &err);
+  CHECK(rc == 0);
+  if (rc != 0) {
+    fprintf(stderr, "%s\n", err.msg);
+  } else {
+    exp_gain_print(stdout, &r);
+    CHECK(r.n_trials >= 2 && r.trial[1].Kp_out == 30.0 && !r.trial[1].stable && r.trial[1].beyond_linear);
+    CHECK(r.trial[1].p2p_end_deg > EXP_GAIN_LINEAR_P2P * gk->ref_deg);
+    /* 1 %: the bisection to 1 % (its midpoint within 0.5 %) and RK4 at 10 ms (the report's sweep on
+     * this base: +0.01 % at T_r = 0.05 s, -0.27 % at 0.5 s) */
+    CHECK_REL(r.critical_gain, r.analytical_exact, 0.01);
+    printf("rotors, T_r 0.05 s, bracket [1, 30]: simulated %.5g, analysis %.5g (%+.3f %%)\n", r.critical_gain,
+           r.analytical_exact, 100.0 * r.rel_diff);
+  }
+
   /* (a) the paper's ramp (Fig. 17, 18), Table 1 */
   if (test_source_scenario("scenarios/gain_ramp.yaml", &sc) != 0) return 1;
   const exp_gain_cfg* gr = sim_scenario_block(&sc, &exp_gain_ramp_block, NULL);
   CHECK(!strcmp(sc.kind_name, "gain_ramp") && exp_kind_of(&sc) == &exp_kind_gain_ramp && gr && gr->k_start == 1.4 &&
         gr->k_step == 1.0);
-  int rc = run_gain(&sc, NULL, 0, NULL, &r, &err);
+  rc = run_gain(&sc, NULL, 0, NULL, &r, &err);
   CHECK(rc == 0);
   if (rc != 0) {
     fprintf(stderr, "%s\n", err.msg);

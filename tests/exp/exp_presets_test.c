@@ -4,12 +4,15 @@
  *    crossover measured on the nonlinear model (scenarios/crossover_gazebo.yaml, RK4 at 1 ms), built
  *    here from the PID's equation (not ana_loops'), and the kind's analytical column equal to it;
  *  - the released Gazebo gains: stable in the analysis (the servo's D on the error) and in flight;
- *  - for Table 1, the released Gazebo set and the Gazebo vehicle under Table 1's gains, the angle's 2 deg
+ *  - for Table 1, the released Gazebo set and the Gazebo vehicle under Table 1's gains, the angle's 1 deg
  *    step flown (scenarios/pitch_step_*.yaml) against the exact
  *    sampled-data analysis of the same loops: rise and overshoot (tolerances below, from the
  *    measured differences and their causes);
  *  - Table 1's angle-loop critical gain from ana_loops' transfer functions equal to the state-space
- *    exact cascade's (ana_cascade_exact_critical_gain), two independent routes;
+ *    exact cascade's (ana_cascade_exact_critical_gain), two independent routes; the same for the
+ *    released set's biproper plant (the PID's kick moves the body at once: measured before the input
+ *    of its instant acts, a z^-1 in the transfer functions, one more state in the state space);
+ *  - the critical_gain kind's bisection on the released set (Ki_out 0) against that analysis;
  *  - the mass properties of each model as check-model measures them (34 / 34.8 kg). */
 #include <complex.h>
 #include <math.h>
@@ -24,11 +27,6 @@
 #include "exp_presets.h"
 #include "test_exp.h"
 #include "test_util.h"
-
-/* the released set flies its 2 deg step with the masses 0.17 m out (Table 1: 0.03 m): the pitch inertia
- * grows by up to 4 m x^2 = 0.12 kg m^2 (1.8 %) and the D kick is a 1 ms pulse, not an impulse; see the
- * measured difference below */
-#define OVERSHOOT_RELEASED_PTS 1.5
 
 static sim_scenario sc;
 
@@ -109,13 +107,15 @@ int main(void) {
     printf("%s: rise %.4f s (analysis %.4f, %+.2f %%), overshoot %.2f %% (analysis %.2f)\n", s->name,
            s->sim.rise_time_s, s->lin.step.rise_s, 100.0 * (s->sim.rise_time_s / s->lin.step.rise_s - 1.0),
            s->sim.overshoot_pct, s->lin.step.overshoot_pct);
-    CHECK(s->step_deg == 2.0);
+    CHECK(s->step_deg == 1.0);
     CHECK(s->sim_mass_max_m < s->p.dl); /* linear: no mass at its stop */
     /* 1 % on the rise and 0.5 points of overshoot: the nonlinear vehicle under Euler at 1 ms (first order,
-     * Table 1's crossover 0.1-0.3 % low with it) and the 2 deg step against the exact sampled-data
-     * linear loops; measured rise +0.10 % (Table 1), +0.12 % (Gazebo vehicle), overshoot -0.04, -0.07 */
+     * Table 1's crossover 0.1-0.3 % low with it), the released set's D kick a 1 ms pulse where the
+     * analysis has an impulse, and the 1 deg step against the exact sampled-data linear loops (the
+     * released set's masses 0.09 m out: its pitch inertia up by 4 m x^2 = 0.03 kg m^2, 0.5 %); measured
+     * rise +0.10 % (Table 1), -0.16 % (released), +0.11 % (Gazebo vehicle), overshoot -0.03, -0.23, -0.00 */
     CHECK_REL(s->sim.rise_time_s, s->lin.step.rise_s, 0.01);
-    CHECK_NEAR(s->sim.overshoot_pct, s->lin.step.overshoot_pct, i == 1 ? OVERSHOOT_RELEASED_PTS : 0.5);
+    CHECK_NEAR(s->sim.overshoot_pct, s->lin.step.overshoot_pct, 0.5);
   }
 
   /* the critical_gain kind on the released Gazebo set without its angle integral
@@ -134,8 +134,19 @@ int main(void) {
   CHECK(ana_loops_compute(&gr.p, &gl, gerr, sizeof gerr) == 0);
   CHECK_REL(gr.analytical_exact, gl.kp_out_crit, 1e-9); /* the same loops, the same parameters */
   CHECK(isnan(gr.analytical_printed) && isnan(gr.linearised_exact)); /* no PT2S or linearised column */
+  /* the biproper plant by the second route: the state-space cascade with the previous input as a state */
+  ana_tf gg;
+  double kg_ss;
+  CHECK(ana_g_flight(&gr.p, &gg) == 0 && gg.num.n == gg.den.n); /* biproper: the kick's direct term */
+  CHECK(ana_cascade_exact_critical_gain(&gg, gr.p.T_s, gr.p.Kp_in, &kg_ss) == 0);
+  printf("gazebo critical Kp_out: loops %.6f, exact cascade %.6f\n", gl.kp_out_crit, kg_ss);
+  CHECK_REL(gl.kp_out_crit, kg_ss, 1e-6);
+  /* the bracket's ends both linear: the last stable trial and the first unstable one swing below
+   * EXP_GAIN_LINEAR_P2P times the step (a swing bounded by the stops is not a stable loop) */
+  for (int i = 0; i < gr.n_trials; i++)
+    if (gr.trial[i].Kp_out == gr.bracket_lo || gr.trial[i].Kp_out == gr.bracket_hi) CHECK(!gr.trial[i].beyond_linear);
   /* 0.5 %: the bisection's 0.2 % bracket, RK4 at 1 ms (Table 1's critical_gain.yaml: +0.08 % against its
-   * exact value) and the D kick as a 1 ms pulse (the crossover above: -0.165 %); measured +0.009 % */
+   * exact value) and the D kick as a 1 ms pulse (the crossover above: -0.165 %); measured +0.03 % */
   CHECK_REL(gr.critical_gain, gr.analytical_exact, 0.005);
   return TEST_SUMMARY();
 }
