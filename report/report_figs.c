@@ -326,14 +326,14 @@ static const report_fig k_figs[] = {
      "mmcsim analyze --gazebo --plot-data (G1)", AN "gazebo_steps.csv", 900, 600,
      "set title 'pitch step of 1 deg: Table 1 against the Gazebo set'\n"
      "set xlabel 'time from the step [s]'\nset ylabel 'pitch change [deg]'\nset key bottom right\n"
-     "set xrange [0:10]\nset yrange [-1:2.5]\n"
+     "set xrange [0:10]\nset yrange [-0.5:1.5]\n"
      "plot f using 't_s':'table1_sim_deg' w l lw 2 lc 1 t 'Table 1, flown', "
      "f using 't_s':'table1_ana_deg' w l lw 2 dt 2 lc 1 t 'Table 1, analysis', "
      "f using 't_s':'gazebo_t1gains_sim_deg' w l lw 2 lc 3 t 'Gazebo vehicle, Table 1 gains, flown', "
      "f using 't_s':'gazebo_t1gains_ana_deg' w l lw 2 dt 2 lc 3 t 'Gazebo vehicle, Table 1 gains, analysis', "
      "f using 't_s':'gazebo_sim_deg' w l lw 2 lc 2 t 'Gazebo set as released, flown', "
      "f using 't_s':'gazebo_ana_deg' w l lw 2 dt 2 lc 2 t 'Gazebo set as released, analysis', "
-     "2 w l lc rgb 'black' dt 3 notitle\n"},
+     "1 w l lc rgb 'black' dt 3 notitle\n"},
     /* the section "Engine dynamics" (report_html.c: write_engine) */
     {"engine_margins", "Engine dynamics: margins",
      "The loops through the rotors against the engine time constant T_r (mmcsim analyze, E1: sampled at T_s, the "
