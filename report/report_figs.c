@@ -283,7 +283,9 @@ static const report_fig k_figs[] = {
      "mmcsim run scenarios/hybrid_offset_payload.yaml", "data/hybrid_offset_payload/log.csv", 900, 600,
      "set title 'hybrid: masses for the fast part, rotors for the steady part'\n"
      "set xlabel 'time [s]'\nset ylabel 'pitch [deg], rotor differential [rad/s]'\nset y2label 'mass position [cm]'\n"
-     "set ytics nomirror\nset y2tics\n" REPORT_GP_KEY_BELOW(4, 5)
+     "set ytics nomirror\nset y2tics\n" REPORT_GP_KEY_BELOW(4, 5) SPAN_RESET SPAN("1", "'pitch_deg'")
+     SPAN("1", "((column('omega3_rad_s') - column('omega1_rad_s')) / 2)")
+     SPAN("2", "(50*(column('mass1_m') + column('mass3_m')))") REPORT_GP_ALIGN_ZERO
      "plot f using 't_s':'pitch_deg' w l lw 2 lc 1 t 'pitch', "
      "f using 't_s':((column('omega3_rad_s') - column('omega1_rad_s')) / 2) w l lw 2 lc 3 t 'rotor differential', "
      "f using 't_s':(50*(column('mass1_m') + column('mass3_m'))) axes x1y2 w l lw 2 lc 2 t 'pitch masses (right axis)'\n"},

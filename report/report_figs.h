@@ -49,13 +49,16 @@ void report_gp_terminal(FILE* o, int width_px, int height_px);
  * height: from the variables y1lo, y1hi, y2lo, y2hi (each axis' data range, which the ranges set
  * contain, with 5 % room). */
 void report_gp_align_zero(FILE* o);
-/* Its text: zero at the fraction fz of each axis' height, fz the larger of the two data's own (so
- * the axis whose data reach further below zero keeps its shape), kept off the edges; each axis then
- * spans R = the smallest length that holds its data below and above that zero. */
+/* Its text: zero at the fraction fz of each axis' height; each axis then spans R = the smallest
+ * length that holds its data below and above that zero.  The data of an axis whose own zero is at
+ * the fraction p (-lo / (hi - lo)) fill fz / p of its height for fz below p, (1 - fz) / (1 - p) above;
+ * fz = pb / (pb + 1 - pa) (pa <= pb the two axes' p) gives both the same share, 1 / (pb + 1 - pa), the
+ * largest the smaller of the two can be (pa = pb: fz = p, both full), kept off the edges. */
 #define REPORT_GP_ALIGN_ZERO                                                                                        \
   "y1lo = y1lo < 0 ? y1lo : 0; y1hi = y1hi > 0 ? y1hi : 0; y2lo = y2lo < 0 ? y2lo : 0; y2hi = y2hi > 0 ? y2hi : 0\n" \
   "fz1 = y1hi > y1lo ? -y1lo / (y1hi - y1lo) : 0.5; fz2 = y2hi > y2lo ? -y2lo / (y2hi - y2lo) : 0.5\n"            \
-  "fz = fz1 > fz2 ? fz1 : fz2; fz = fz < 0.05 ? 0.05 : (fz > 0.95 ? 0.95 : fz)\n"                                  \
+  "fa = fz1 < fz2 ? fz1 : fz2; fb = fz1 < fz2 ? fz2 : fz1; fz = fb / (fb + 1 - fa)\n"                               \
+  "fz = fz < 0.05 ? 0.05 : (fz > 0.95 ? 0.95 : fz)\n"                                                              \
   "R1 = 1.05 * (-y1lo / fz > y1hi / (1 - fz) ? -y1lo / fz : y1hi / (1 - fz)); R1 = R1 > 0 ? R1 : 1\n"              \
   "R2 = 1.05 * (-y2lo / fz > y2hi / (1 - fz) ? -y2lo / fz : y2hi / (1 - fz)); R2 = R2 > 0 ? R2 : 1\n"              \
   "set yrange [-fz * R1 : (1 - fz) * R1]\nset y2range [-fz * R2 : (1 - fz) * R2]\n"

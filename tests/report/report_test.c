@@ -199,21 +199,29 @@ static void check_vectors(const char* dir, const report_fig* figs, int nf) {
   }
 }
 
-/* A twin-axis figure: its script drawn again prints the ranges gnuplot drew; the fraction of each
- * axis below zero is the same (zeros aligned; gnuplot prints 6 significant digits). */
+/* A twin-axis figure: its script drawn again prints the ranges gnuplot drew and the data ranges its
+ * stats found (y1lo, y1hi, y2lo, y2hi, each with 0 in it); the fraction of each axis below zero is
+ * the same (zeros aligned; gnuplot prints 6 significant digits), and where that zero is off the
+ * clamped edges (0.05, 0.95) the data of both axes fill the same share of their height, the largest
+ * both can have (REPORT_GP_ALIGN_ZERO: neither axis squeezed to keep the other's shape). */
 static void check_aligned(const char* dir, const char* id) {
   char cmd[1200];
   snprintf(cmd, sizeof cmd,
            "cd '%s' && gnuplot -e \"fmt='png'\" -e \"set output '/dev/null'\" gp/%s.gp -e 'print GPVAL_Y_MIN, "
-           "GPVAL_Y_MAX, GPVAL_Y2_MIN, GPVAL_Y2_MAX' 2>&1 | tail -1",
+           "GPVAL_Y_MAX, GPVAL_Y2_MIN, GPVAL_Y2_MAX, y1lo, y1hi, y2lo, y2hi' 2>&1 | tail -1",
            dir, id);
   FILE* gp = popen(cmd, "r");
-  double y[4] = {NAN, NAN, NAN, NAN};
-  CHECK(gp && fscanf(gp, "%lf %lf %lf %lf", &y[0], &y[1], &y[2], &y[3]) == 4);
+  double y[8] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+  CHECK(gp && fscanf(gp, "%lf %lf %lf %lf %lf %lf %lf %lf", &y[0], &y[1], &y[2], &y[3], &y[4], &y[5], &y[6],
+                     &y[7]) == 8);
   if (gp) pclose(gp);
   double f1 = -y[0] / (y[1] - y[0]), f2 = -y[2] / (y[3] - y[2]);
-  printf("%s: zero at %.6f of the left axis, %.6f of the right\n", id, f1, f2);
+  double fill1 = (y[5] - y[4]) / (y[1] - y[0]), fill2 = (y[7] - y[6]) / (y[3] - y[2]);
+  printf("%s: zero at %.6f of the left axis, %.6f of the right; the data fill %.4f and %.4f of them\n", id, f1, f2,
+         fill1, fill2);
   CHECK(fabs(f1 - f2) < 1e-5);
+  CHECK(y[4] >= y[0] && y[5] <= y[1] && y[6] >= y[2] && y[7] <= y[3]); /* the data inside */
+  if (f1 > 0.0501 && f1 < 0.9499) CHECK(fabs(fill1 - fill2) < 1e-4); /* 6 printed digits of 4 ranges */
 }
 
 /* One's own scenario (--scenario OWN, a 5 s flight with a 5 deg roll step at 1 s): its section with
@@ -527,6 +535,8 @@ int main(int argc, char** argv) {
   check_aligned(out, "fig15");
   check_aligned(out, "fig16");
   check_aligned(out, "fig22_23"); /* its last panel, pitch */
+  check_aligned(out, "hybrid");   /* the masses' mean all below zero, the pitch and rotors around it */
+  check_aligned(out, "adaptive");
 
   /* one experiment at a time: the same page, but for the command and the timings */
   snprintf(cmd, sizeof cmd,
