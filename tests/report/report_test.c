@@ -41,6 +41,7 @@
 #include <math.h>
 
 #include "mmc_paper.h"
+#include "mmc_png.h"
 #include "report_figs.h"
 #include "report_html.h"
 #include "test_util.h"
@@ -222,6 +223,52 @@ static void check_aligned(const char* dir, const char* id) {
   CHECK(fabs(f1 - f2) < 1e-5);
   CHECK(y[4] >= y[0] && y[5] <= y[1] && y[6] >= y[2] && y[7] <= y[3]); /* the data inside */
   if (f1 > 0.0501 && f1 < 0.9499) CHECK(fabs(fill1 - fill2) < 1e-4); /* 6 printed digits of 4 ranges */
+}
+
+/* The plot area (pixels, top row 0) of figure id's script drawn again into gp/<id>.key<k>.png, the
+ * key as it is (k 0) or unset (k 1); its last panel's.  0, or -1. */
+static int draw_keyed(const char* dir, const char* id, int k, double area[4]) {
+  char cmd[1600];
+  snprintf(cmd, sizeof cmd,
+           "cd '%s' && sed -e \"s|^set output .*|set output 'gp/%s.key%d.png'|\" %s gp/%s.gp > gp/%s.key%d.gp && "
+           "gnuplot gp/%s.key%d.gp -e 'print GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX' "
+           "2>&1 | tail -1",
+           dir, id, k, k ? "-e 's/^set key .*/unset key/'" : "", id, id, k, id, k);
+  FILE* gp = popen(cmd, "r");
+  int n = gp ? fscanf(gp, "%lf %lf %lf %lf", &area[0], &area[1], &area[2], &area[3]) : 0;
+  if (gp) pclose(gp);
+  return n == 4 ? 0 : -1;
+}
+
+/* A figure whose key stands outside the plot: drawn with its key and without it, the plot area (its
+ * last panel's) is the same (the margins fixed) and not one pixel inside it differs, 2 px in from the
+ * border (the antialiased edge); outside it they do differ (the key is drawn, so the check can fail). */
+static void check_key_outside(const char* dir, const char* id) {
+  double a[2][4];
+  CHECK(draw_keyed(dir, id, 0, a[0]) == 0 && draw_keyed(dir, id, 1, a[1]) == 0);
+  for (int i = 0; i < 4; i++) CHECK(fabs(a[0][i] - a[1][i]) < 1e-9);
+  unsigned char* rgb[2] = {NULL, NULL};
+  int w[2] = {0, 0}, h[2] = {0, 0};
+  char p[1200], err[512];
+  for (int k = 0; k < 2; k++) {
+    snprintf(p, sizeof p, "%s/gp/%s.key%d.png", dir, id, k);
+    CHECK(mmc_png_read_rgb(p, &rgb[k], &w[k], &h[k], err, sizeof err) == 0);
+  }
+  long inside = 0, outside = 0;
+  if (rgb[0] && rgb[1] && w[0] == w[1] && h[0] == h[1]) {
+    int x0 = (int)a[0][0] + 2, x1 = (int)a[0][1] - 2, r0 = h[0] - (int)a[0][3] + 2, r1 = h[0] - (int)a[0][2] - 2;
+    for (int r = 0; r < h[0]; r++)
+      for (int x = 0; x < w[0]; x++) {
+        size_t o = 3 * ((size_t)r * (size_t)w[0] + (size_t)x);
+        if (!memcmp(rgb[0] + o, rgb[1] + o, 3)) continue;
+        if (x >= x0 && x <= x1 && r >= r0 && r <= r1) inside++;
+        else outside++;
+      }
+  }
+  printf("%s: the key changes %ld pixels outside the plot area, %ld inside\n", id, outside, inside);
+  CHECK(w[0] == w[1] && h[0] == h[1] && inside == 0 && outside > 0);
+  free(rgb[0]);
+  free(rgb[1]);
 }
 
 /* One's own scenario (--scenario OWN, a 5 s flight with a 5 deg roll step at 1 s): its section with
@@ -537,6 +584,11 @@ int main(int argc, char** argv) {
   check_aligned(out, "fig22_23"); /* its last panel, pitch */
   check_aligned(out, "hybrid");   /* the masses' mean all below zero, the pitch and rotors around it */
   check_aligned(out, "adaptive");
+  /* the figures whose keys covered curves inside the plot (the last panel of a multiplot: fig7's
+   * crossover, fig17_18's masses against their stops, fig20's residuals, fig22_23's pitch) */
+  const char* outside[] = {"fig7",     "fig8",   "fig15",    "fig16",        "fig17_18",      "fig20",
+                           "fig22_23", "hybrid", "adaptive", "engine_steps", "own_short_step"};
+  for (size_t i = 0; i < sizeof outside / sizeof outside[0]; i++) check_key_outside(out, outside[i]);
 
   /* one experiment at a time: the same page, but for the command and the timings */
   snprintf(cmd, sizeof cmd,
