@@ -51,6 +51,14 @@ void cli_progress_hooks(cli_progress* p, const char* cmd, struct sim_hooks* h);
 struct cJSON;
 int cli_write_summary(struct cJSON* o, const char* const* sets, int n_sets, const char* out_dir, int json, mmc_err* e);
 
+/* A kind's result res as `mmcsim run` gives it (cli/cli_run.c; `mmcsim view` too, for its flight):
+ * the kind's table on stdout (stderr with json), its files (kind->write into out_dir), its summary
+ * with "stopped" when a stop signal came (*stop: that signal, 0 for none) through cli_write_summary.
+ * res stays the caller's.  0, or -1 with e. */
+struct exp_kind;
+int cli_kind_outputs(const struct exp_kind* kind, void* res, const char* out_dir, const char* const* sets, int n_sets,
+                     int json, int* stop, mmc_err* e);
+
 /* The exit code of an error kind (signal: the signal of MMC_ERR_INTERRUPTED). */
 int cli_exit_code(mmc_status code, int signal);
 /* Print "mmcsim CMD: MESSAGE" on stderr and return the exit code of e. */

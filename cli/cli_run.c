@@ -333,20 +333,29 @@ static void add_stopped(cJSON* o, int sig, int run_complete) {
   cJSON_AddNumberToObject(s, "exit_code", sim_signal_exit_code(sig));
 }
 
-/* The table, the kind's CSV, summary.json; the claims released; the exit code.  A stop signal
- * received by the time the summary is made decides the exit code (128 + signal) and is in it. */
-static int finish_run(const exp_kind* kind, void* res, const char* out_dir, const run_args* a, mmc_err* e) {
-  int json = a->json;
+int cli_kind_outputs(const exp_kind* kind, void* res, const char* out_dir, const char* const* sets, int n_sets,
+                     int json, int* stop, mmc_err* e) {
   kind->print(json ? stderr : stdout, res);
   int rc = kind->write ? kind->write(res, out_dir, e) : 0;
   int sig = 0;
   const char* status = NULL;
   mmc_status end = kind->ended ? kind->ended(res, &sig, &status) : MMC_OK;
   cJSON* o = rc == 0 ? kind->json(res) : NULL;
-  int stop = end == MMC_ERR_INTERRUPTED ? sig : sim_stop_requested();
-  if (o && stop) add_stopped(o, stop, end != MMC_ERR_INTERRUPTED);
-  if (rc == 0) rc = cli_write_summary(o, a->sets, a->n_sets, out_dir, json, e);
+  *stop = end == MMC_ERR_INTERRUPTED ? sig : sim_stop_requested();
+  if (o && *stop) add_stopped(o, *stop, end != MMC_ERR_INTERRUPTED);
+  if (rc == 0) rc = cli_write_summary(o, sets, n_sets, out_dir, json, e);
   cJSON_Delete(o);
+  return rc;
+}
+
+/* The table, the kind's CSV, summary.json; the claims released; the exit code.  A stop signal
+ * received by the time the summary is made decides the exit code (128 + signal) and is in it. */
+static int finish_run(const exp_kind* kind, void* res, const char* out_dir, const run_args* a, mmc_err* e) {
+  int stop = 0;
+  int rc = cli_kind_outputs(kind, res, out_dir, a->sets, a->n_sets, a->json, &stop, e);
+  int sig = 0;
+  const char* status = NULL;
+  mmc_status end = kind->ended ? kind->ended(res, &sig, &status) : MMC_OK;
   if (rc == 0 && end == MMC_ERR_INTERRUPTED)
     fprintf(stderr, "mmcsim run: %s; the log keeps every tick up to there\n", status);
   else if (rc == 0 && end != MMC_OK)

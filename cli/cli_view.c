@@ -47,8 +47,9 @@ static void usage(FILE* f) {
           "\n"
           "options:\n"
           "  --set NAME=VALUE    a canonical parameter for this run, as for mmcsim run (repeatable)\n"
-          "  --out DIR           write DIR/log.csv and DIR/summary.json, and print the step table, as\n"
-          "                      mmcsim run does for a flight (default: no files)\n"
+          "  --out DIR           write what mmcsim run writes for the flight when the window closes:\n"
+          "                      DIR/log.csv, DIR/summary.json, the tables; a compare: run flown\n"
+          "                      headless then (DIR/compare/log.csv) (default: no files)\n"
           "  --size WxH          the window's size (default 1280x800)\n"
           "  --no-hud            start without the head-up display\n"
           "  --screenshot FILE   write the last frame as a PNG when the viewer quits\n"
@@ -156,17 +157,29 @@ static int prepare_out(const char* out_dir, const char* cmdline, mmc_err* e) {
   return mmc_outdir_claim(out_dir, NULL, cmdline, e);
 }
 
-/* With --out: the summary of the flight as `mmcsim run` gives a flight's (exp_flight.h: the step table
- * on stdout, DIR/summary.json), from the viewer's run r (its status says where it was stopped).  0, or
- * -1 with e. */
-static int write_outputs(const sim_scenario* sc, const mmc_params* p, const sim_result* r, const view_args* a,
-                         mmc_err* e) {
-  static sim_summary sum; /* large; one per process */
-  sim_summary_from_result(&sum, sc, p, r, a->out_dir);
-  exp_flight_summary_print(stdout, &sum);
-  cJSON* o = exp_flight_summary_json(&sum);
-  int rc = cli_write_summary(o, a->sets, a->n_sets, a->out_dir, 0, e);
-  cJSON_Delete(o);
+/* With --out: what `mmcsim run` writes and prints for the flight (exp_flight.h, cli_kind_outputs):
+ * the viewer's run r made the kind flight's result, the compare: block's run flown headless
+ * (DIR/compare/log.csv), the step table, the adaptive controller's and the comparison's tables, and
+ * DIR/summary.json (its status says where the window was closed, and the mouse's pull).  r is taken
+ * (freed with the result); s is closed here.  0, or -1 with e. */
+static int write_outputs(const exp_ctx* c, sim* s, sim_result* r, const view_args* a, mmc_err* e) {
+  const exp_kind* flight = exp_kind_find("flight");
+  exp_flight_result* fr = flight ? calloc(1, sizeof *fr) : NULL;
+  if (!fr) {
+    sim_close(s);
+    sim_result_free(r);
+    return mmc_err_set(e, MMC_ERR_NOMEM, "out of memory for the flight's result");
+  }
+  fr->res = *r;
+  memset(r, 0, sizeof *r);
+  exp_flight_take(c, s, fr);
+  sim_close(s);
+  int stop = 0;
+  int rc = exp_flight_compare(c, fr, e);
+  if (rc == 0) rc = cli_kind_outputs(flight, fr, a->out_dir, a->sets, a->n_sets, 0, &stop, e);
+  *r = fr->res; /* the status and the end for the caller's messages */
+  memset(&fr->res, 0, sizeof fr->res);
+  exp_result_free(flight, fr);
   return rc;
 }
 
@@ -201,7 +214,7 @@ int cli_cmd_view(int argc, char** argv) {
   cli_command_line(cmdline, sizeof cmdline, argc, argv);
   snprintf(title, sizeof title, "mmcsim view: %s", sc.name);
   cfg.title = title;
-  exp_ctx c = {.sc = &sc, .model = &mdl, .ov = &ov};
+  exp_ctx c = {.sc = &sc, .model = &mdl, .ov = &ov, .out_dir = a.out_dir};
   sim s;
   view v;
   memset(&v, 0, sizeof v);
@@ -216,10 +229,15 @@ int cli_cmd_view(int argc, char** argv) {
   if (rc == 0) rc = prepare_out(a.out_dir, cmdline, &e);
   if (rc == 0) rc = view_run(&v, a.out_dir, &r, &e);
   view_close(&v);
-  if (rc == 0 && a.out_dir) rc = write_outputs(&sc, &s.p, &r, &a, &e);
-  sim_close(&s);
+  if (rc == 0 && a.out_dir)
+    rc = write_outputs(&c, &s, &r, &a, &e);
+  else
+    sim_close(&s);
   sim_model_free(&mdl);
-  if (rc != 0) return cli_outputs_end(cli_fail("view", &e), 0);
+  if (rc != 0) {
+    sim_result_free(&r);
+    return cli_outputs_end(cli_fail("view", &e), 0);
+  }
   fprintf(stderr, "mmcsim view: %s%s\n", r.status, a.out_dir ? "" : " (no log: --out DIR writes one)");
   if (a.out_dir) fprintf(stderr, "mmcsim view: log %s/log.csv, summary %s/summary.json\n", a.out_dir, a.out_dir);
   if (a.screenshot) fprintf(stderr, "mmcsim view: screenshot %s\n", a.screenshot);

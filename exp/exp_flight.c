@@ -88,9 +88,14 @@ const sim_block exp_compare_block =
               "    compare: {controller: mmc}   # flight: the same scenario flown again with this controller,\n"
               "                                 # its summary beside the run's, its log OUT/compare/log.csv\n");
 
-static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
-  exp_flight_result* r = result;
-  if (fly_adapt(c, NULL, 1, c->out_dir, &r->sum, &r->res, &r->adapt, e) != 0) return -1;
+void exp_flight_take(const exp_ctx* c, sim* s, exp_flight_result* r) {
+  memset(&r->sum, 0, sizeof r->sum);
+  r->sum.sc = c->sc;
+  sim_summary_from_result(&r->sum, c->sc, &s->p, &r->res, c->out_dir);
+  adapt_take(s, &r->adapt);
+}
+
+int exp_flight_compare(const exp_ctx* c, exp_flight_result* r, mmc_err* e) {
   int present = 0;
   const compare_cfg* cc = sim_scenario_block(c->sc, &exp_compare_block, &present);
   if (!cc || !present || sim_stop_requested()) return 0;
@@ -112,6 +117,12 @@ static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
   r->other->sc = c->sc; /* the run's own scenario (the copy is freed with the result) */
   r->compared = 1;
   return 0;
+}
+
+static int flight_run(const exp_ctx* c, void* result, mmc_err* e) {
+  exp_flight_result* r = result;
+  if (fly_adapt(c, NULL, 1, c->out_dir, &r->sum, &r->res, &r->adapt, e) != 0) return -1;
+  return exp_flight_compare(c, r, e);
 }
 
 int exp_fly(const sim_scenario* sc, const char* const* sets, int n_sets, const char* out_dir, sim_summary* sum,
@@ -184,12 +195,14 @@ static void adapt_print(FILE* f, const exp_flight_result* r) {
              "the first phase with Kp_in0 and of the last phase with the scheduled Kp_in, RLS updates\n");
 }
 
-void exp_flight_summary_print(FILE* f, const sim_summary* sum) {
+/* One flight's table (the steps, hold, the plants of its phases) and JSON document (sim_summary_json with
+ * the phases' plants), without the adaptive controller's and the comparison's parts. */
+static void exp_flight_summary_print(FILE* f, const sim_summary* sum) {
   sim_summary_print(f, sum);
   exp_plant_print(f, sum); /* the plant simulated, when it is not the parameters' own */
 }
 
-cJSON* exp_flight_summary_json(const sim_summary* sum) {
+static cJSON* exp_flight_summary_json(const sim_summary* sum) {
   cJSON* doc = sim_summary_json(sum);
   if (doc) exp_plant_json(doc, sum);
   return doc;

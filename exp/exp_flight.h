@@ -59,11 +59,15 @@ typedef struct exp_flight_result {
 int exp_flight_adapt_margins(const sim_summary* sum, const exp_flight_adapt* ad, int axis, double* gm_design,
                              double* gm_end, double* I_true, double* z_true);
 
-/* One flight's summary as `mmcsim run` gives it for kind flight (without a compare: run and the
- * adaptive controller's table, which are the kind's run's): its table (the steps, hold, the plants of
- * its phases) into f, and its JSON document (sim_summary_json with the phases' plants). */
-void exp_flight_summary_print(FILE* f, const sim_summary* sum);
-cJSON* exp_flight_summary_json(const sim_summary* sum);
+/* A flight flown by its caller (mmcsim view: exp_open, then its own sim_begin, ticks, sim_end) made
+ * the kind flight's result, as `mmcsim run` makes it: exp_flight_take after sim_end (r->res set by
+ * the caller, r's other fields zero; s not yet closed): the summary (the log in c->out_dir) and the
+ * adaptive controller's end; then exp_flight_compare (s closed or not): the scenario's compare:
+ * block's run flown headless, its log c->out_dir/compare/log.csv (nothing without the block or after
+ * a stop request).  The kind's print and json (exp_kind_flight) then give run's table and summary;
+ * exp_result_free(&exp_kind_flight, r) frees it.  exp_flight_compare: 0, or -1 with e. */
+void exp_flight_take(const exp_ctx* c, sim* s, exp_flight_result* r);
+int exp_flight_compare(const exp_ctx* c, exp_flight_result* r, mmc_err* e);
 
 /* P-only static error (deg) of an attitude step to r_deg on the testbed, and its friction band (deg). */
 void exp_gimbal_static_error(const mmc_params* p, int axis, double r_deg, double* e_deg, double* band_deg);

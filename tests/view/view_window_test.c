@@ -11,6 +11,8 @@
  *  - nobody touching the keys: the log of `view --out DIR --quit-after 100` (past the 5 s end) is
  *    byte for byte the log of `mmcsim run` (cmp), and its summary.json is run's but for the wall
  *    times (`performance`) and the log's path (`log`): the same steps, hold, status, parameters;
+ *    the same on tests/data/adaptive_compare.yaml (controller adaptive, a compare: run with mmc):
+ *    DIR/compare/log.csv byte for byte too, the summary's adaptive and compare objects equal;
  *  - a bad option (--quit-after -1) is refused with exit 2 before any window opens.
  * Under ASan the window's process runs without the leak check (XVFB below).
  * usage: view_window_test MMCSIM */
@@ -82,6 +84,66 @@ static long differing(const img* a, const img* b) {
   return n;
 }
 
+/* Nobody at the keys: `view SCENARIO --out DIR/NAME_view --quit-after 100` (past the end) writes
+ * what `run SCENARIO --out DIR/NAME_run` writes: log.csv byte for byte (cmp), compare/log.csv too
+ * when the scenario has a compare: run, summary.json the same but for the wall times
+ * (`performance`) and the logs' paths (`log`, compare.log), with n_steps steps; with
+ * adaptive_compare, run's summary has the adaptive and compare objects and the tables run prints
+ * for them (the adaptive controller's, the comparison's) are in the viewer's output too. */
+static void same_as_run(const char* scen, const char* name, int n_steps, int adaptive_compare) {
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd,
+           XVFB "'%s' view '%s' --size 320x240 --out '%s/%s_view' --quit-after 100 > '%s/%s_view.out' 2> "
+                "'%s/%s_view.err' && '%s' run '%s' --out '%s/%s_run' > '%s/%s_run.out' 2>&1 && cmp '%s/%s_view/log.csv' "
+                "'%s/%s_run/log.csv'",
+           g_mmcsim, scen, g_dir, name, g_dir, name, g_dir, name, g_mmcsim, scen, g_dir, name, g_dir, name, g_dir,
+           name, g_dir, name);
+  int rc = sh(cmd);
+  if (rc != 0) {
+    snprintf(cmd, sizeof cmd, "cat '%s/%s_view.err' >&2", g_dir, name);
+    if (sh(cmd) != 0) fprintf(stderr, "(no stderr)\n");
+  }
+  CHECK(rc == 0);
+  snprintf(cmd, sizeof cmd, "grep -q 'mmcsim view: ok' '%s/%s_view.err'", g_dir, name);
+  CHECK(sh(cmd) == 0);
+  cJSON* js[2] = {NULL, NULL};
+  const char* sub[2] = {"view", "run"};
+  for (int i = 0; i < 2; i++) {
+    char p[700];
+    snprintf(p, sizeof p, "%s/%s_%s/summary.json", g_dir, name, sub[i]);
+    char* t = test_slurp(p);
+    js[i] = t ? cJSON_Parse(t) : NULL;
+    free(t);
+    CHECK(js[i] != NULL);
+    cJSON_DeleteItemFromObjectCaseSensitive(js[i], "performance"); /* wall times */
+    cJSON_DeleteItemFromObjectCaseSensitive(js[i], "log");         /* DIR/NAME_view/log.csv, DIR/NAME_run/log.csv */
+    cJSON_DeleteItemFromObjectCaseSensitive(cJSON_GetObjectItemCaseSensitive(js[i], "compare"), "log");
+  }
+  CHECK(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(js[0], "steps")) == n_steps);
+  int compared = cJSON_GetObjectItemCaseSensitive(js[1], "compare") != NULL;
+  int adaptive = cJSON_GetObjectItemCaseSensitive(js[1], "adaptive") != NULL;
+  CHECK(compared == adaptive_compare && adaptive == adaptive_compare);
+  if (compared) { /* the compare: run's log, flown headless after the window */
+    snprintf(cmd, sizeof cmd, "cmp '%s/%s_view/compare/log.csv' '%s/%s_run/compare/log.csv'", g_dir, name, g_dir, name);
+    CHECK(sh(cmd) == 0);
+  }
+  if (adaptive) {
+    snprintf(cmd, sizeof cmd, "grep -q '^adaptive: ' '%s/%s_view.out'", g_dir, name);
+    CHECK(sh(cmd) == 0);
+  }
+  if (compared) {
+    snprintf(cmd, sizeof cmd, "grep -q '^compare: ' '%s/%s_view.out'", g_dir, name);
+    CHECK(sh(cmd) == 0);
+  }
+  int same = js[0] && js[1] && cJSON_Compare(js[0], js[1], 1);
+  if (!same) fprintf(stderr, "%s: the summary.json of view and of run differ beyond performance and log\n", name);
+  CHECK(same);
+  printf("%s: view --out writes run's log%s and summary%s\n", name, compared ? ", compare/log.csv" : "",
+         compared ? " (with its compare and adaptive objects)" : "");
+  cJSON_Delete(js[0]);
+  cJSON_Delete(js[1]);
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     fprintf(stderr, "usage: view_window_test MMCSIM\n");
@@ -119,38 +181,9 @@ int main(int argc, char** argv) {
   CHECK(d_hud > 1000); /* eleven lines of text */
   free(a.rgb), free(a2.rgb), free(b.rgb), free(bh.rgb);
 
-  /* nobody at the keys: the log of mmcsim run */
-  snprintf(cmd, sizeof cmd,
-           XVFB "'%s' view '%s' --size 320x240 --out '%s/view' --quit-after 100 2> '%s/view.err' && '%s' run '%s' "
-                "--out '%s/run' > /dev/null 2>&1 && cmp '%s/view/log.csv' '%s/run/log.csv'",
-           g_mmcsim, SCEN, g_dir, g_dir, g_mmcsim, SCEN, g_dir, g_dir, g_dir);
-  int rc = sh(cmd);
-  if (rc != 0) {
-    snprintf(cmd, sizeof cmd, "cat '%s/view.err' >&2", g_dir);
-    if (sh(cmd) != 0) fprintf(stderr, "(no stderr)\n");
-  }
-  CHECK(rc == 0);
-  snprintf(cmd, sizeof cmd, "grep -q 'mmcsim view: ok' '%s/view.err'", g_dir);
-  CHECK(sh(cmd) == 0);
-  cJSON* js[2] = {NULL, NULL};
-  const char* sub[2] = {"view", "run"};
-  for (int i = 0; i < 2; i++) {
-    char p[700];
-    snprintf(p, sizeof p, "%s/%s/summary.json", g_dir, sub[i]);
-    char* t = test_slurp(p);
-    js[i] = t ? cJSON_Parse(t) : NULL;
-    free(t);
-    CHECK(js[i] != NULL);
-    cJSON_DeleteItemFromObjectCaseSensitive(js[i], "performance"); /* wall times */
-    cJSON_DeleteItemFromObjectCaseSensitive(js[i], "log");         /* DIR/view/log.csv, DIR/run/log.csv */
-  }
-  cJSON* steps = cJSON_GetObjectItemCaseSensitive(js[0], "steps");
-  CHECK(cJSON_GetArraySize(steps) == 1); /* the roll step of short_step.yaml */
-  int same = js[0] && js[1] && cJSON_Compare(js[0], js[1], 1);
-  if (!same) fprintf(stderr, "the summary.json of view and of run differ beyond performance and log\n");
-  CHECK(same);
-  cJSON_Delete(js[0]);
-  cJSON_Delete(js[1]);
+  /* nobody at the keys: what mmcsim run writes */
+  same_as_run(SCEN, "plain", 1, 0);
+  same_as_run(MMC_SOURCE_DIR "/tests/data/adaptive_compare.yaml", "adapt", 1, 1);
 
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
   if (sh(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
