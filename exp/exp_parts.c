@@ -22,12 +22,13 @@ typedef struct parts_pool {
   pthread_mutex_t lock;
 } parts_pool;
 
-/* Part k into out[k] with its wall time; rc[k] and errs[k] say how it went. */
-static void part_one(const exp_parts* ps, const exp_ctx* c, int k, exp_part* out, int* rc, mmc_err* e) {
+/* Part k into out with its wall time: 0, or -1 with e. */
+static int part_one(const exp_parts* ps, const exp_ctx* c, int k, exp_part* out, mmc_err* e) {
   double t0 = mmc_now_s();
-  memset(&out[k], 0, sizeof out[k]);
-  rc[k] = ps->run(c, k, &out[k], e) == 0 ? 0 : -1;
-  out[k].wall_s = mmc_now_s() - t0;
+  memset(out, 0, sizeof *out);
+  int rc = ps->run(c, k, out, e) == 0 ? 0 : -1;
+  out->wall_s = mmc_now_s() - t0;
+  return rc;
 }
 
 static void* parts_worker(void* arg) {
@@ -40,7 +41,7 @@ static void* parts_worker(void* arg) {
     int k = P->failed || P->next >= P->n ? -1 : P->order[P->next++];
     pthread_mutex_unlock(&P->lock);
     if (k < 0) return NULL;
-    part_one(P->ps, &c, k, P->out, P->rc, &P->errs[k]);
+    P->rc[k] = part_one(P->ps, &c, k, &P->out[k], &P->errs[k]);
     if (P->rc[k] != 0) {
       pthread_mutex_lock(&P->lock);
       P->failed = 1;
@@ -93,7 +94,7 @@ int exp_parts_run(const exp_parts* ps, const exp_ctx* c, void* result, mmc_err* 
     pthread_mutex_destroy(&P.lock);
   } else {
     for (int k = 0; rc == 0 && k < n && !P.failed; k++) {
-      part_one(ps, c, k, P.out, P.rc, &P.errs[k]);
+      P.rc[k] = part_one(ps, c, k, &P.out[k], &P.errs[k]);
       P.failed = P.rc[k] != 0;
     }
   }
@@ -118,10 +119,7 @@ int exp_part_run(const exp_parts* ps, const exp_ctx* c, int k, int* n_parts, exp
   *n_parts = n;
   if (k < 0 || k >= n)
     return mmc_err_set(e, MMC_ERR_INPUT, "--part %d: %s has %d parts (allowed: 0 .. %d)", k, c->sc->path, n, n - 1);
-  double t0 = mmc_now_s();
-  int r = ps->run(c, k, out, e);
-  out->wall_s = mmc_now_s() - t0;
-  return r;
+  return part_one(ps, c, k, out, e);
 }
 
 cJSON* exp_part_json(const char* kind, int k, int n_parts, const exp_part* pt) {
