@@ -59,6 +59,10 @@ struct exp_kind;
 int cli_kind_outputs(const struct exp_kind* kind, void* res, const char* out_dir, const char* const* sets, int n_sets,
                      int json, int* stop, mmc_err* e);
 
+/* --jobs N of command cmd, at most the online CPUs: above them, "mmcsim CMD: --jobs N is more than the C
+ * online CPUs: running C WHAT" on stderr and C. */
+long cli_jobs_online(const char* cmd, long jobs, const char* what);
+
 /* The exit code of an error kind (signal: the signal of MMC_ERR_INTERRUPTED). */
 int cli_exit_code(mmc_status code, int signal);
 /* Print "mmcsim CMD: MESSAGE" on stderr and return the exit code of e. */

@@ -38,6 +38,7 @@
 #include "mmc_json.h"
 #include "mmc_units.h"
 #include "cli.h"
+#include "mmc_parse.h"
 #include "exp_flight.h"
 #include "sim.h"
 #include "sweep.h"
@@ -329,9 +330,7 @@ static const char* default_file(const char* rel, char* buf, size_t bufsz) {
 
 /* A number option in [lo, hi]; 0, or -1 with the message printed. */
 static int parse_count(const char* opt, const char* text, long lo, long hi, long* v) {
-  char* end;
-  *v = strtol(text, &end, 10);
-  if (*end || *v < lo || *v > hi) {
+  if (mmc_parse_long(text, lo, hi, v) != 0) {
     fprintf(stderr, "mmcsim bench: %s expects %ld..%ld, got '%s'\n", opt, lo, hi, text);
     return -1;
   }

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "mmc_parse.h"
 #include "report.h"
 
 #ifndef MMC_VERSION
@@ -58,20 +59,13 @@ static int parse(int argc, char** argv, report_opts* o, const char** own, int* r
     } else if (!strcmp(a, "--quick")) {
       o->quick = 1;
     } else if (!strcmp(a, "--jobs")) {
-      char* end = NULL;
-      long j = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : 0;
-      if (i + 1 >= argc || end == argv[i + 1] || *end || j < 1 || j > 1024) {
+      long j = 0;
+      if (i + 1 >= argc || mmc_parse_long(argv[i + 1], 1, 1024, &j) != 0) {
         fprintf(stderr, "mmcsim report: --jobs expects 1..1024, got '%s'\n", i + 1 < argc ? argv[i + 1] : "");
         *rc = CLI_EXIT_USAGE;
         return -1;
       }
-      long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-      if (cpus >= 1 && j > cpus) {
-        fprintf(stderr, "mmcsim report: --jobs %ld is more than the %ld online CPUs: running %ld at once\n", j, cpus,
-                cpus);
-        j = cpus;
-      }
-      o->jobs = (int)j;
+      o->jobs = (int)cli_jobs_online("report", j, "at once");
       i++;
     } else if (!strcmp(a, "--scenario")) {
       if (i + 1 >= argc || !argv[i + 1][0] || o->n_own >= REPORT_OWN_MAX) {

@@ -128,14 +128,6 @@ static int usage_error(const char* fmt, const char* a, const char* b) {
 }
 
 /* 0, or an exit code after a message. */
-static int parse_long(const char* s, long lo, long hi, long* out) {
-  char* end;
-  long v = strtol(s, &end, 10);
-  if (end == s || *end || v < lo || v > hi) return -1;
-  *out = v;
-  return 0;
-}
-
 static int parse_args(int argc, char** argv, run_args* a) {
   memset(a, 0, sizeof *a);
   long cpus = sysconf(_SC_NPROCESSORS_ONLN);
@@ -186,16 +178,12 @@ static int parse_args(int argc, char** argv, run_args* a) {
     } else if (!strcmp(x, "--camera")) {
       a->camera = v;
     } else if (!strcmp(x, "--jobs")) {
-      if (parse_long(v, 1, 1024, &a->jobs) != 0) return usage_error("--jobs expects 1..1024, got '%s'%s", v, "");
-      if (cpus >= 1 && a->jobs > cpus) {
-        fprintf(stderr, "mmcsim run: --jobs %ld is more than the %ld online CPUs: running %ld at once\n", a->jobs, cpus,
-                cpus);
-        a->jobs = cpus;
-      }
+      if (mmc_parse_long(v, 1, 1024, &a->jobs) != 0) return usage_error("--jobs expects 1..1024, got '%s'%s", v, "");
+      a->jobs = cli_jobs_online("run", a->jobs, "at once");
     } else if (!strcmp(x, "--part")) {
       char top[16];
       snprintf(top, sizeof top, "%d", EXP_PARTS_MAX - 1);
-      if (parse_long(v, 0, EXP_PARTS_MAX - 1, &a->part) != 0)
+      if (mmc_parse_long(v, 0, EXP_PARTS_MAX - 1, &a->part) != 0)
         return usage_error("--part expects a part's index 0..%s, got '%s'", top, v);
     } else if (!strcmp(x, "--parts-from")) {
       a->parts_from = v;

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "mmc_parse.h"
 #include "mmc_fs.h"
 #include "mmc_outdir.h"
 #include "report_figs.h"
@@ -107,14 +108,6 @@ static void usage(FILE* f) {
           k_large_cases);
 }
 
-static int parse_int(const char* s, long lo, long hi, long* out) {
-  char* end;
-  long v = strtol(s, &end, 10);
-  if (end == s || *end || v < lo || v > hi) return -1;
-  *out = v;
-  return 0;
-}
-
 static int has_suffix(const char* s, const char* suf) {
   size_t n = strlen(s), k = strlen(suf);
   return n >= k && !strcmp(s + n - k, suf);
@@ -136,7 +129,7 @@ static int parse_value(sweep_args* a, const char* opt, const char* v) {
   if (!strcmp(opt, "--out")) {
     a->out_dir = v;
   } else if (!strcmp(opt, "--jobs")) {
-    if (parse_int(v, 1, 1024, &a->jobs) != 0) {
+    if (mmc_parse_long(v, 1, 1024, &a->jobs) != 0) {
       fprintf(stderr, "mmcsim sweep: --jobs expects 1..1024, got '%s'\n", v);
       return -1;
     }
@@ -145,8 +138,8 @@ static int parse_value(sweep_args* a, const char* opt, const char* v) {
     snprintf(buf, sizeof buf, "%s", v);
     char* slash = strchr(buf, '/');
     if (slash) *slash = '\0';
-    if (!slash || parse_int(buf, 0, 1000000, &a->shard_i) != 0 || parse_int(slash + 1, 1, 1000000, &a->shard_n) != 0 ||
-        a->shard_i >= a->shard_n) {
+    if (!slash || mmc_parse_long(buf, 0, 1000000, &a->shard_i) != 0 ||
+        mmc_parse_long(slash + 1, 1, 1000000, &a->shard_n) != 0 || a->shard_i >= a->shard_n) {
       fprintf(stderr, "mmcsim sweep: --shard expects I/N with 0 <= I < N, got '%s'\n", v);
       return -1;
     }
@@ -171,7 +164,7 @@ static int parse_args(int argc, char** argv, sweep_args* a) {
       a->resume = 1;
     } else if (!strcmp(x, "--keep-logs")) {
       long n = 0;
-      if (i + 1 >= argc || (strcmp(argv[i + 1], "all") && parse_int(argv[i + 1], 1, 10000000, &n) != 0)) {
+      if (i + 1 >= argc || (strcmp(argv[i + 1], "all") && mmc_parse_long(argv[i + 1], 1, 10000000, &n) != 0)) {
         fprintf(stderr, "mmcsim sweep: --keep-logs expects 'all' or a number of cases 1..10000000, got '%s'\n",
                 i + 1 < argc ? argv[i + 1] : "");
         return CLI_EXIT_USAGE;
@@ -236,12 +229,8 @@ static int draw_bands(const sweep_spec* sw, const char* out_dir, mmc_err* e) {
 
 /* The sweep's cases in threads; the exit code. */
 static int run_sweep(const sweep_args* a, const sweep_spec* sw, mmc_err* e) {
-  long jobs = a->jobs, cpus = sysconf(_SC_NPROCESSORS_ONLN);
-  if (cpus >= 1 && jobs > cpus) { /* more threads than cores: only memory and time (one mjData each) */
-    fprintf(stderr, "mmcsim sweep: --jobs %ld is more than the %ld online CPUs: running %ld threads\n", jobs, cpus,
-            cpus);
-    jobs = cpus;
-  }
+  /* more threads than cores: only memory and time (one mjData each) */
+  long jobs = cli_jobs_online("sweep", a->jobs, "threads");
   sweep_opts o = {.jobs = (int)jobs,
                   .shard_i = (int)a->shard_i,
                   .shard_n = (int)a->shard_n,

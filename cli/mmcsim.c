@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "mmc_fs.h"
 #include "mmc_json.h"
@@ -19,6 +20,13 @@ int cli_exit_code(mmc_status code, int signal) {
     case MMC_ERR_INTERRUPTED: return sim_signal_exit_code(signal);
     default: return CLI_EXIT_FAIL;
   }
+}
+
+long cli_jobs_online(const char* cmd, long jobs, const char* what) {
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  if (cpus < 1 || jobs <= cpus) return jobs;
+  fprintf(stderr, "mmcsim %s: --jobs %ld is more than the %ld online CPUs: running %ld %s\n", cmd, jobs, cpus, cpus, what);
+  return cpus;
 }
 
 void cli_command_line(char* buf, size_t n, int argc, char** argv) {

@@ -21,6 +21,15 @@ int mmc_parse_double(const char* s, double* out) {
   return MMC_PARSE_OK;
 }
 
+int mmc_parse_long(const char* s, long lo, long hi, long* out) {
+  if (!s) return -1;
+  char* end;
+  long v = strtol(s, &end, 10);
+  if (end == s || *end || v < lo || v > hi) return -1;
+  *out = v;
+  return 0;
+}
+
 mmc_num_text mmc_num_str(double v) {
   mmc_num_text t;
   for (int digits = 6; digits <= 17; digits++) { /* %g's usual 6 when they suffice */

@@ -15,6 +15,10 @@ enum {
  * number).  Returns MMC_PARSE_OK and sets *out, or a negative code and leaves *out alone. */
 int mmc_parse_double(const char* s, double* out);
 
+/* Parse s as a whole decimal integer in [lo, hi] (strtol's leading blanks and sign; nothing after the
+ * digits): 0 and *out set, or -1 and *out left alone.  The command-line counts (--jobs, --shard, ...). */
+int mmc_parse_long(const char* s, long lo, long hi, long* out);
+
 /* v as text with as few digits as read back to v exactly (at least %g's 6, at most 17), for
  * messages: "1000000.0000001 is out of range (allowed (0, 1e+06])" shows why.  In an argument list:
  * printf("%s", mmc_num_str(v).s) (C11: the temporary lives to the end of the full expression). */

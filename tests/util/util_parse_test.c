@@ -21,6 +21,18 @@ int main(void) {
   CHECK(mmc_parse_double("1e999", &v) == MMC_PARSE_NOT_A_NUMBER); /* ERANGE */
   CHECK(mmc_parse_double("nan", &v) == MMC_PARSE_NOT_FINITE);
   CHECK(mmc_parse_double("-inf", &v) == MMC_PARSE_NOT_FINITE);
+  /* whole decimal integers in a range: the command-line counts */
+  long n = -5;
+  CHECK(mmc_parse_long("12", 1, 1024, &n) == 0 && n == 12);
+  CHECK(mmc_parse_long("0", 0, 3, &n) == 0 && n == 0);
+  n = 7;
+  CHECK(mmc_parse_long("1025", 1, 1024, &n) == -1 && n == 7); /* beyond the range: left alone */
+  CHECK(mmc_parse_long("0", 1, 1024, &n) == -1 && n == 7);
+  CHECK(mmc_parse_long("2x", 1, 1024, &n) == -1 && n == 7);   /* strtol would give 2 */
+  CHECK(mmc_parse_long("", 0, 1024, &n) == -1 && n == 7);     /* strtol would give 0 */
+  CHECK(mmc_parse_long("2.5", 1, 1024, &n) == -1 && n == 7);
+  CHECK(mmc_parse_long(NULL, 0, 1, &n) == -1 && n == 7);
+  CHECK(mmc_parse_long("99999999999999999999", 1, 1024, &n) == -1 && n == 7); /* ERANGE: LONG_MAX, above hi */
   CHECK(mmc_parse_double("Infinity", &v) == MMC_PARSE_NOT_FINITE);
   CHECK(v == 7.0); /* a refused string leaves the value alone */
   /* underflow (strtod's ERANGE towards 0) gives the nearest double: the smallest denormal is a number */
